@@ -1,0 +1,1563 @@
+//! The datapath and controller of the normal-estimation unit (thesis 4.3.3) and of
+//! NORM_COMPUTATION (4.3.3.5), as [`Design`] tables.
+//!
+//! Every register, IP instance and counter keeps its thesis name. Where the OCR of the
+//! thesis tables garbles a row, the prose decides; each such decision is a comment at the
+//! line it concerns. Names the thesis does not print (it describes an operation without
+//! naming its block) are marked "not named in the thesis".
+
+use std::sync::{Arc, OnceLock};
+
+use super::engine::{
+    ChildSpec, CoreSpec, CounterSpec, Design, Next, Phase, RegSpec, Src, StateSpec, StatusExpr,
+    StatusSpec,
+};
+use crate::arith::OpKind;
+
+/// Constants of the unit, by index into `Design::constants`.
+pub mod konst {
+    /// CONSTANT_1: 1/9 (4.3.3.1).
+    pub const INV9: u16 = 0;
+    /// CONSTANT_2: d_THR squared (4.3.3.2).
+    pub const DTHR2: u16 = 1;
+    /// CONSTANT_5: delta (4.3.3.4).
+    pub const DELTA: u16 = 2;
+    /// CONSTANT_6: sigma (4.3.3.4).
+    pub const SIGMA: u16 = 3;
+    /// The first EV0 component, x (MUX_EV0_1's `D1`).
+    pub const EV0_X: u16 = 4;
+    /// The first EV0 component, y.
+    pub const EV0_Y: u16 = 5;
+    /// The first EV0 component, z.
+    pub const EV0_Z: u16 = 6;
+    /// The constant 0 (+0.0).
+    pub const ZERO: u16 = 7;
+    /// CONSTANT_7: 2.0, for the determinant's doubled term.
+    pub const TWO: u16 = 8;
+}
+
+/// Configuration bits of the unit.
+pub mod cfg_bit {
+    /// The absolute stop rule: EV_CMP_THR compares with CONSTANT_5 instead of FINAL_THR.
+    pub const ABSOLUTE_STOP: u8 = 0;
+}
+
+struct Builder {
+    d: Design,
+}
+
+impl Builder {
+    fn new(name: &'static str, gated: bool) -> Self {
+        Self {
+            d: Design {
+                name,
+                signals: Vec::new(),
+                regs: Vec::new(),
+                cores: Vec::new(),
+                counters: Vec::new(),
+                statuses: Vec::new(),
+                states: Vec::new(),
+                constants: Vec::new(),
+                children: Vec::new(),
+                done_state: 0,
+                gated,
+            },
+        }
+    }
+    fn sig(&mut self, name: &'static str) -> u16 {
+        if let Some(i) = self.d.signal_id(name) {
+            return i;
+        }
+        self.d.signals.push(name);
+        (self.d.signals.len() - 1) as u16
+    }
+    fn reg_id(&self, name: &str) -> u16 {
+        self.d
+            .reg_id(name)
+            .unwrap_or_else(|| panic!("no register {name}"))
+    }
+    fn core_id(&self, name: &str) -> u16 {
+        self.d
+            .core_id(name)
+            .unwrap_or_else(|| panic!("no core {name}"))
+    }
+    fn cnt_id(&self, name: &str) -> u16 {
+        self.d
+            .counter_id(name)
+            .unwrap_or_else(|| panic!("no counter {name}"))
+    }
+    /// A 32-bit register; its D input is set later with [`Self::wire`].
+    fn reg(
+        &mut self,
+        group: &'static str,
+        name: &'static str,
+        load: &'static str,
+        clear: &'static str,
+    ) {
+        self.reg_bits(group, name, 32, load, clear);
+    }
+    fn reg_bits(
+        &mut self,
+        group: &'static str,
+        name: &'static str,
+        bits: u32,
+        load: &'static str,
+        clear: &'static str,
+    ) {
+        assert!(self.d.reg_id(name).is_none(), "register {name} twice");
+        let load = self.sig(load);
+        let clear = self.sig(clear);
+        self.d.regs.push(RegSpec {
+            name,
+            bits,
+            group,
+            load,
+            clear,
+            d: Src::Const(konst::ZERO),
+        });
+    }
+    fn wire(&mut self, reg: &str, d: Src) {
+        let r = self.reg_id(reg) as usize;
+        self.d.regs[r].d = d;
+    }
+    fn core(
+        &mut self,
+        group: &'static str,
+        name: &'static str,
+        kind: OpKind,
+        en: &'static str,
+        a: Src,
+        b: Src,
+    ) {
+        assert!(self.d.core_id(name).is_none(), "core {name} twice");
+        let en = self.sig(en);
+        self.d.cores.push(CoreSpec {
+            name,
+            kind,
+            group,
+            en,
+            a,
+            b,
+        });
+    }
+    fn counter(
+        &mut self,
+        group: &'static str,
+        name: &'static str,
+        bits: u32,
+        inc: &'static str,
+        clear: &'static str,
+    ) {
+        let inc = self.sig(inc);
+        let clear = self.sig(clear);
+        self.d.counters.push(CounterSpec {
+            name,
+            bits,
+            group,
+            inc,
+            clear,
+        });
+    }
+    fn status(&mut self, name: &'static str, expr: StatusExpr) {
+        self.d.statuses.push(StatusSpec { name, expr });
+    }
+    fn r(&self, name: &str) -> Src {
+        Src::Reg(self.reg_id(name))
+    }
+    fn c(&self, name: &str) -> Src {
+        Src::Core(self.core_id(name))
+    }
+    fn st_id(&self, name: &str) -> u16 {
+        self.d
+            .state_id(name)
+            .unwrap_or_else(|| panic!("no state {name}"))
+    }
+    fn status_id(&self, name: &str) -> u16 {
+        self.d
+            .status_id(name)
+            .unwrap_or_else(|| panic!("no status {name}"))
+    }
+}
+
+/// A state row before its names are resolved.
+struct Row {
+    name: &'static str,
+    phase: Phase,
+    asserts: &'static [&'static str],
+    next: NextByName,
+    doc: &'static str,
+}
+
+enum NextByName {
+    Go(&'static str),
+    Wait(&'static str, &'static str),
+    Cond(&'static [(&'static str, &'static str)], &'static str),
+    WaitChild(u8, &'static str),
+    Halt,
+}
+
+fn add_states(b: &mut Builder, rows: &[Row]) {
+    for row in rows {
+        let asserts = row.asserts.iter().map(|s| b.sig(s)).collect();
+        b.d.states.push(StateSpec {
+            name: row.name,
+            phase: row.phase,
+            asserts,
+            next: Next::Halt,
+            doc: row.doc,
+        });
+    }
+    for (i, row) in rows.iter().enumerate() {
+        let next = match &row.next {
+            NextByName::Go(s) => Next::Go(b.st_id(s)),
+            NextByName::Wait(c, s) => Next::Wait {
+                counter: b.cnt_id(c),
+                then: b.st_id(s),
+            },
+            NextByName::Cond(list, d) => Next::Cond(
+                list.iter()
+                    .map(|(st, to)| (b.status_id(st), b.st_id(to)))
+                    .collect(),
+                b.st_id(d),
+            ),
+            NextByName::WaitChild(c, s) => Next::WaitChild {
+                child: *c,
+                then: b.st_id(s),
+            },
+            NextByName::Halt => Next::Halt,
+        };
+        b.d.states[i].next = next;
+    }
+}
+
+/// NORM_COMPUTATION (4.3.3.5): `NORM = sqrt((X^2 + Y^2) + Z^2)` with its own controller;
+/// held in S0 while START is low, DONE in state N_DONE.
+pub fn norm_design() -> Arc<Design> {
+    static D: OnceLock<Arc<Design>> = OnceLock::new();
+    D.get_or_init(|| Arc::new(build_norm())).clone()
+}
+
+fn build_norm() -> Design {
+    use NextByName::*;
+    use OpKind::*;
+    let mut b = Builder::new("NORM_COMPUTATION", true);
+    let g = "norm";
+    for (r, l, c) in [
+        ("X", "LOAD_X", "CLEAR_X"),
+        ("Y", "LOAD_Y", "CLEAR_Y"),
+        ("Z", "LOAD_Z", "CLEAR_Z"),
+        ("X2", "LOAD_X2", "CLEAR_X2"),
+        ("Y2", "LOAD_Y2", "CLEAR_Y2"),
+        ("Z2", "LOAD_Z2", "CLEAR_Z2"),
+        ("SUMxy", "LOAD_SUMxy", "CLEAR_SUMxy"),
+        ("SUMxyz", "LOAD_SUMxyz", "CLEAR_SUMxyz"),
+        ("NORM", "LOAD_NORM", "CLEAR_NORM"),
+    ] {
+        b.reg(g, r, l, c);
+    }
+    let (x, y, z) = (b.r("X"), b.r("Y"), b.r("Z"));
+    b.core(g, "MULT1", Mul, "EN_MULT1", x, x);
+    b.core(g, "MULT2", Mul, "EN_MULT1", y, y);
+    b.core(g, "MULT3", Mul, "EN_MULT1", z, z);
+    let (x2, y2, z2) = (b.r("X2"), b.r("Y2"), b.r("Z2"));
+    b.core(g, "ADDER1", Add, "EN_ADDER1", x2, y2);
+    let sxy = b.r("SUMxy");
+    b.core(g, "ADDER2", Add, "EN_ADDER2", sxy, z2);
+    let sxyz = b.r("SUMxyz");
+    b.core(g, "SQR_ROOT1", Sqrt, "EN_SQR_ROOT1", sxyz, sxyz);
+    b.wire("X", Src::Input(0));
+    b.wire("Y", Src::Input(1));
+    b.wire("Z", Src::Input(2));
+    for (r, c) in [
+        ("X2", "MULT1"),
+        ("Y2", "MULT2"),
+        ("Z2", "MULT3"),
+        ("SUMxy", "ADDER1"),
+        ("SUMxyz", "ADDER2"),
+        ("NORM", "SQR_ROOT1"),
+    ] {
+        let s = b.c(c);
+        b.wire(r, s);
+    }
+    b.counter(g, "OP1_CNT", 3, "INC_OP1", "CLEAR_OP1");
+    b.counter(g, "OP2_CNT", 4, "INC_OP2", "CLEAR_OP2");
+    let (op1, op2) = (b.cnt_id("OP1_CNT"), b.cnt_id("OP2_CNT"));
+    b.status("OP1_EQS_7", StatusExpr::CounterEqLatency(op1, Add));
+    b.status("OP2_EQS_9", StatusExpr::CounterEqLatency(op2, Mul));
+    b.status("START", StatusExpr::Start);
+    add_states(
+        &mut b,
+        &[
+            Row {
+                name: "S0",
+                phase: Phase::Norm,
+                asserts: &[
+                    "CLEAR_X",
+                    "CLEAR_Y",
+                    "CLEAR_Z",
+                    "CLEAR_X2",
+                    "CLEAR_Y2",
+                    "CLEAR_Z2",
+                    "CLEAR_SUMxy",
+                    "CLEAR_SUMxyz",
+                    "CLEAR_NORM",
+                    "CLEAR_OP1",
+                    "CLEAR_OP2",
+                ],
+                next: Cond(&[("START", "N_LOAD")], "S0"),
+                doc: "clear everything; wait for START",
+            },
+            Row {
+                name: "N_LOAD",
+                phase: Phase::Norm,
+                asserts: &["LOAD_X", "LOAD_Y", "LOAD_Z"],
+                next: Go("N_MUL"),
+                doc: "register the three inputs",
+            },
+            Row {
+                name: "N_MUL",
+                phase: Phase::Norm,
+                asserts: &["EN_MULT1", "INC_OP2"],
+                next: Wait("OP2_CNT", "N_MUL_ST"),
+                doc: "MULT1..3 square X, Y, Z",
+            },
+            Row {
+                name: "N_MUL_ST",
+                phase: Phase::Norm,
+                asserts: &["LOAD_X2", "LOAD_Y2", "LOAD_Z2", "CLEAR_OP2"],
+                next: Go("N_ADD1"),
+                doc: "store X2, Y2, Z2",
+            },
+            Row {
+                name: "N_ADD1",
+                phase: Phase::Norm,
+                asserts: &["EN_ADDER1", "INC_OP1"],
+                next: Wait("OP1_CNT", "N_ADD1_ST"),
+                doc: "ADDER1: X2 + Y2",
+            },
+            Row {
+                name: "N_ADD1_ST",
+                phase: Phase::Norm,
+                asserts: &["LOAD_SUMxy", "CLEAR_OP1"],
+                next: Go("N_ADD2"),
+                doc: "store SUMxy",
+            },
+            Row {
+                name: "N_ADD2",
+                phase: Phase::Norm,
+                asserts: &["EN_ADDER2", "INC_OP1"],
+                next: Wait("OP1_CNT", "N_ADD2_ST"),
+                doc: "ADDER2: SUMxy + Z2",
+            },
+            Row {
+                name: "N_ADD2_ST",
+                phase: Phase::Norm,
+                asserts: &["LOAD_SUMxyz", "CLEAR_OP1"],
+                next: Go("N_SQRT"),
+                doc: "store SUMxyz",
+            },
+            Row {
+                name: "N_SQRT",
+                phase: Phase::Norm,
+                asserts: &["EN_SQR_ROOT1", "INC_OP2"],
+                next: Wait("OP2_CNT", "N_SQRT_ST"),
+                doc: "SQR_ROOT1 (OP2_CNT counts its 9 cycles, as for the multipliers)",
+            },
+            Row {
+                name: "N_SQRT_ST",
+                phase: Phase::Norm,
+                asserts: &["LOAD_NORM", "CLEAR_OP2"],
+                next: Go("N_DONE"),
+                doc: "store NORM",
+            },
+            Row {
+                name: "N_DONE",
+                phase: Phase::Norm,
+                asserts: &["DONE"],
+                next: Halt,
+                doc: "DONE until START drops",
+            },
+        ],
+    );
+    b.d.done_state = b.st_id("N_DONE");
+    b.d
+}
+
+/// The normal-estimation unit (4.3.3).
+pub fn unit_design() -> Arc<Design> {
+    static D: OnceLock<Arc<Design>> = OnceLock::new();
+    D.get_or_init(|| Arc::new(build_unit())).clone()
+}
+
+fn build_unit() -> Design {
+    use OpKind::*;
+    let mut b = Builder::new("NE1", false);
+    b.d.constants = vec![
+        "CONSTANT_1",
+        "CONSTANT_2",
+        "CONSTANT_5",
+        "CONSTANT_6",
+        "EV0_INIT_1",
+        "EV0_INIT_2",
+        "EV0_INIT_3",
+        "ZERO",
+        "CONSTANT_7",
+    ];
+    let k = |i: u16| Src::Const(i);
+
+    // --- 4.3.3.1 centroid (Table 1). The OCR shifts the kind column: ADDx and ADDz print
+    // as registers and MULTx..z as adders; the prose says ADDx, ADDy, ADDz are the adders and
+    // the 1/9 product is a multiplication, so MULTx, MULTy, MULTz are the multipliers.
+    let g = "centroid";
+    for (r, l, c) in [
+        ("XI", "LOAD_XI", "CLEAR_XI"),
+        ("YI", "LOAD_YI", "CLEAR_YI"),
+        ("ZI", "LOAD_ZI", "CLEAR_ZI"),
+        ("XC1", "LOAD_XC1", "CLEAR_XC1"),
+        ("YC1", "LOAD_YC1", "CLEAR_YC1"),
+        ("ZC1", "LOAD_ZC1", "CLEAR_ZC1"),
+        ("XC", "LOAD_XC", "CLEAR_XC"),
+        ("YC", "LOAD_YC", "CLEAR_YC"),
+        ("ZC", "LOAD_ZC", "CLEAR_ZC"),
+    ] {
+        b.reg(g, r, l, c);
+    }
+    b.counter(g, "OP1_CNT", 3, "INC_OP1", "CLEAR_OP1");
+    b.counter(g, "OP2_CNT", 4, "INC_OP2", "CLEAR_OP2");
+    b.counter("covariance", "OP3_CNT", 5, "INC_OP3", "CLEAR_OP3");
+    b.counter(g, "I_CNT", 4, "INC_I", "CLEAR_I");
+    b.counter("distance", "K_CNT", 4, "INC_K", "CLEAR_K");
+    b.counter("eigenvector", "N_CNT", 8, "INC_N", "CLEAR_N");
+    let i_cnt = b.cnt_id("I_CNT");
+    b.wire("XI", Src::Rom(0, i_cnt));
+    b.wire("YI", Src::Rom(1, i_cnt));
+    b.wire("ZI", Src::Rom(2, i_cnt));
+    for (core, xi, xc1) in [
+        ("ADDx", "XI", "XC1"),
+        ("ADDy", "YI", "YC1"),
+        ("ADDz", "ZI", "ZC1"),
+    ] {
+        let (a, c) = (b.r(xi), b.r(xc1));
+        b.core(g, core, Add, "EN_ADDER1", a, c);
+        let q = b.c(core);
+        b.wire(xc1, q);
+    }
+    for (core, xc1, xc) in [
+        ("MULTx", "XC1", "XC"),
+        ("MULTy", "YC1", "YC"),
+        ("MULTz", "ZC1", "ZC"),
+    ] {
+        let a = b.r(xc1);
+        b.core(g, core, Mul, "EN_MULT1", a, k(konst::INV9));
+        let q = b.c(core);
+        b.wire(xc, q);
+    }
+
+    // --- 4.3.3.2 distance (Table 3; its component and kind columns are shifted by one row,
+    // read from the prose).
+    let g = "distance";
+    for (r, l, c) in [
+        ("DIFFX1", "LOAD_DIFFX1", "CLEAR_DIFFX1"),
+        ("DIFFY1", "LOAD_DIFFY1", "CLEAR_DIFFY1"),
+        ("DIFFZ1", "LOAD_DIFFZ1", "CLEAR_DIFFZ1"),
+        ("DIFFX2", "LOAD_DIFFX2", "CLEAR_DIFFX2"),
+        ("DIFFY2", "LOAD_DIFFY2", "CLEAR_DIFFY2"),
+        ("DIFFZ2", "LOAD_DIFFZ2", "CLEAR_DIFFZ2"),
+        ("SQR_XY", "LOAD_SQR_XY", "CLEAR_SQR_XY"),
+        ("SQR_XYZ", "LOAD_SQR_XYZ", "CLEAR_SQR_XYZ"),
+    ] {
+        b.reg(g, r, l, c);
+    }
+    b.reg_bits(g, "RESULT_1", 1, "LOAD_RESULT1", "CLEAR_RESULT1");
+    for (core, xi, xc, d1) in [
+        ("SUBx", "XI", "XC", "DIFFX1"),
+        ("SUBy", "YI", "YC", "DIFFY1"),
+        ("SUBz", "ZI", "ZC", "DIFFZ1"),
+    ] {
+        let (a, c) = (b.r(xi), b.r(xc));
+        b.core(g, core, Sub, "EN_SUB1", a, c);
+        let q = b.c(core);
+        b.wire(d1, q);
+    }
+    for (core, d1, d2) in [
+        ("MULTx_2", "DIFFX1", "DIFFX2"),
+        ("MULTy_2", "DIFFY1", "DIFFY2"),
+        ("MULTz_2", "DIFFZ1", "DIFFZ2"),
+    ] {
+        let a = b.r(d1);
+        b.core(g, core, Mul, "EN_MULT2", a, a);
+        let q = b.c(core);
+        b.wire(d2, q);
+    }
+    let (dx2, dy2, dz2) = (b.r("DIFFX2"), b.r("DIFFY2"), b.r("DIFFZ2"));
+    b.core(g, "ADDxy", Add, "EN_ADD2", dx2, dy2);
+    let q = b.c("ADDxy");
+    b.wire("SQR_XY", q);
+    let sxy = b.r("SQR_XY");
+    b.core(g, "ADDxyz", Add, "EN_ADD3", sxy, dz2);
+    let q = b.c("ADDxyz");
+    b.wire("SQR_XYZ", q);
+    // "it returns '1' if SQR_XYZ is less than CONSTANT_2": a strict less-than.
+    let sxyz = b.r("SQR_XYZ");
+    b.core(g, "CMP_THR", Lt, "EN_CMP_THR", sxyz, k(konst::DTHR2));
+    let q = b.c("CMP_THR");
+    b.wire("RESULT_1", q);
+
+    // --- 4.3.3.3 covariance (Table 5).
+    let g = "covariance";
+    for (r, l, c) in [
+        ("XY", "LOAD_XY", "CLEAR_XY"),
+        ("XZ", "LOAD_XZ", "CLEAR_XZ"),
+        ("YZ", "LOAD_YZ", "CLEAR_YZ"),
+        ("COV1", "LOAD_COV1", "CLEAR_COV1"),
+        ("COV2", "LOAD_COV2", "CLEAR_COV2"),
+        ("COV3", "LOAD_COV3", "CLEAR_COV3"),
+        ("COV12", "LOAD_COV12", "CLEAR_COV12"),
+        ("COV13", "LOAD_COV13", "CLEAR_COV13"),
+        ("COV23", "LOAD_COV23", "CLEAR_COV23"),
+        ("COVXX", "LOAD_COVXX", "CLEAR_COVXX"),
+        ("COVYY", "LOAD_COVYY", "CLEAR_COVYY"),
+        ("COVZZ", "LOAD_COVZZ", "CLEAR_COVZZ"),
+        ("COVXY", "LOAD_COVXY", "CLEAR_COVXY"),
+        ("COVXZ", "LOAD_COVXZ", "CLEAR_COVXZ"),
+        ("COVYZ", "LOAD_COVYZ", "CLEAR_COVYZ"),
+    ] {
+        b.reg(g, r, l, c);
+    }
+    for (core, p, q, dst) in [
+        ("MULTxy", "DIFFX1", "DIFFY1", "XY"),
+        ("MULTxz", "DIFFX1", "DIFFZ1", "XZ"),
+        ("MULTyz", "DIFFY1", "DIFFZ1", "YZ"),
+    ] {
+        let (a, c) = (b.r(p), b.r(q));
+        b.core(g, core, Mul, "EN_MULT3", a, c);
+        let s = b.c(core);
+        b.wire(dst, s);
+    }
+    for (core, acc, term) in [
+        ("SUMxx", "COV1", "DIFFX2"),
+        ("SUMyy", "COV2", "DIFFY2"),
+        ("SUMzz", "COV3", "DIFFZ2"),
+        ("SUMxy", "COV12", "XY"),
+        ("SUMxz", "COV13", "XZ"),
+        ("SUMyz", "COV23", "YZ"),
+    ] {
+        let (a, c) = (b.r(acc), b.r(term));
+        b.core(g, core, Add, "EN_ADDER4", a, c);
+        let s = b.c(core);
+        b.wire(acc, s);
+    }
+    let k_cnt = b.cnt_id("K_CNT");
+    for (core, acc, dst) in [
+        ("DIVxx", "COV1", "COVXX"),
+        ("DIVyy", "COV2", "COVYY"),
+        ("DIVzz", "COV3", "COVZZ"),
+        ("DIVxy", "COV12", "COVXY"),
+        ("DIVxz", "COV13", "COVXZ"),
+        ("DIVyz", "COV23", "COVYZ"),
+    ] {
+        let a = b.r(acc);
+        b.core(g, core, Div, "EN_DIVIDER1", a, Src::ChangeK(k_cnt));
+        let s = b.c(core);
+        b.wire(dst, s);
+    }
+
+    // --- 4.3.3.4 shift (Tables 7, 8). Table 8 and the prose name the enable EN_SUB3, the
+    // same signal that Table 10 gives the inverse's subtractors: one enable drives both
+    // groups, which is harmless because no register loads from the idle group.
+    let g = "shift";
+    for (r, l, c, src) in [
+        ("COVXXs", "LOAD_COVXXs", "CLEAR_COVXXs", "COVXX"),
+        ("COVYYs", "LOAD_COVYYs", "CLEAR_COVYYs", "COVYY"),
+        ("COVZZs", "LOAD_COVZZs", "CLEAR_COVZZs", "COVZZ"),
+    ] {
+        b.reg(g, r, l, c);
+        let core: &'static str = match r {
+            "COVXXs" => "SUB_shiftXX",
+            "COVYYs" => "SUB_shiftYY",
+            _ => "SUB_shiftZZ",
+        };
+        let a = b.r(src);
+        b.core(g, core, Sub, "EN_SUB3", a, k(konst::SIGMA));
+        let s = b.c(core);
+        b.wire(r, s);
+    }
+
+    // --- Appendix A, inverse of the shifted matrix (Tables 9, 10). a11 = COVXXs,
+    // a22 = COVYYs, a33 = COVZZs, a12 = COVXY, a13 = COVXZ, a23 = COVYZ. The thesis gives
+    // the cofactors and the "simplified formula for the determinant"
+    //   det = a11 a22 a33 + 2 a12 a23 a13 - a13^2 a22 - a23^2 a11 - a12^2 a33,
+    // but not which instance computes which product. The model computes, in the order of
+    // Table 10's enables:
+    //   MULT6_1..12: the twelve cofactor products, MULT6_13: 2 * a13 (exact);
+    //   MULT7_1..5:  the five determinant terms (a12 a23 times 2 a13 for the middle one);
+    //   ADDER9_1, ADDER9_2, ADDER10: the positive and the negative terms;
+    //   SUB3_1..7:   the six cofactors and det = positive - negative;
+    //   DIV4_1..6:   the six entries of the inverse.
+    // Table 9 lists five subtractors (SUB3_3 printed twice, like DIV4_5 for DIV4_4) but
+    // the six cofactors and the determinant are seven differences in one parallel step, so
+    // SUB3_6 and SUB3_7 (not named in the thesis) complete it; MULT7_6, MULT7_7 and
+    // ADDER9_3 have no operation left in this factoring and are not instantiated.
+    let g = "inverse";
+    let (a11, a22, a33) = (b.r("COVXXs"), b.r("COVYYs"), b.r("COVZZs"));
+    let (a12, a13, a23) = (b.r("COVXY"), b.r("COVXZ"), b.r("COVYZ"));
+    let m6: [(&'static str, &'static str, Src, Src); 13] = [
+        ("MULT6_1", "AUX1_MULT6", a22, a33),
+        ("MULT6_2", "AUX2_MULT6", a23, a23),
+        ("MULT6_3", "AUX3_MULT6", a11, a33),
+        ("MULT6_4", "AUX4_MULT6", a13, a13),
+        ("MULT6_5", "AUX5_MULT6", a11, a22),
+        ("MULT6_6", "AUX6_MULT6", a12, a12),
+        ("MULT6_7", "AUX7_MULT6", a13, a23),
+        ("MULT6_8", "AUX8_MULT6", a12, a33),
+        ("MULT6_9", "AUX9_MULT6", a12, a23),
+        ("MULT6_10", "AUX10_MULT6", a13, a22),
+        ("MULT6_11", "AUX11_MULT6", a13, a12),
+        ("MULT6_12", "AUX12_MULT6", a11, a23),
+        // CONSTANT_7 = 2.0 (not named in the thesis): 2 * a13 is exact.
+        ("MULT6_13", "AUX13_MULT6", a13, k(konst::TWO)),
+    ];
+    for (core, reg, x, y) in m6 {
+        b.reg(g, reg, "LOAD_AUX_MULT6", "CLEAR_AUX_MULT6");
+        b.core(g, core, Mul, "EN_MULT6", x, y);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+    let p = |b: &Builder, i: u32| b.r(&format!("AUX{i}_MULT6"));
+    let m7 = [
+        ("MULT7_1", "AUX1_MULT7", p(&b, 5), a33),
+        ("MULT7_2", "AUX2_MULT7", p(&b, 9), p(&b, 13)),
+        ("MULT7_3", "AUX3_MULT7", p(&b, 4), a22),
+        ("MULT7_4", "AUX4_MULT7", p(&b, 2), a11),
+        ("MULT7_5", "AUX5_MULT7", p(&b, 6), a33),
+    ];
+    for (core, reg, x, y) in m7 {
+        b.reg(g, reg, "LOAD_AUX_MULT7", "CLEAR_AUX_MULT7");
+        b.core(g, core, Mul, "EN_MULT7", x, y);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+    let q = |b: &Builder, i: u32| b.r(&format!("AUX{i}_MULT7"));
+    let a9 = [
+        ("ADDER9_1", "AUX1_ADDER9", q(&b, 1), q(&b, 2)),
+        ("ADDER9_2", "AUX2_ADDER9", q(&b, 3), q(&b, 4)),
+    ];
+    for (core, reg, x, y) in a9 {
+        b.reg(g, reg, "LOAD_AUX_ADDER9", "CLEAR_AUX_ADDER9");
+        b.core(g, core, Add, "EN_ADDER9", x, y);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+    b.reg(g, "AUX_ADDER10", "LOAD_AUX_ADDER10", "CLEAR_AUX_ADDER10");
+    let (r2, q5) = (b.r("AUX2_ADDER9"), q(&b, 5));
+    b.core(g, "ADDER10", Add, "EN_ADDER10", r2, q5);
+    let s = b.c("ADDER10");
+    b.wire("AUX_ADDER10", s);
+    let s3 = [
+        ("SUB3_1", "AUX1_SUB3", p(&b, 1), p(&b, 2)), // A11 = a22 a33 - a23^2
+        ("SUB3_2", "AUX2_SUB3", p(&b, 3), p(&b, 4)), // A22 = a11 a33 - a13^2
+        ("SUB3_3", "AUX3_SUB3", p(&b, 5), p(&b, 6)), // A33 = a11 a22 - a12^2
+        ("SUB3_4", "AUX4_SUB3", p(&b, 7), p(&b, 8)), // A12 = a13 a23 - a12 a33
+        ("SUB3_5", "AUX5_SUB3", p(&b, 9), p(&b, 10)), // A13 = a12 a23 - a13 a22
+        ("SUB3_6", "AUX6_SUB3", p(&b, 11), p(&b, 12)), // A23 = a13 a12 - a11 a23
+        (
+            "SUB3_7",
+            "AUX7_SUB3",
+            b.r("AUX1_ADDER9"),
+            b.r("AUX_ADDER10"),
+        ), // det
+    ];
+    for (core, reg, x, y) in s3 {
+        b.reg(g, reg, "LOAD_AUX_SUB3", "CLEAR_AUX_SUB3");
+        b.core(g, core, Sub, "EN_SUB3", x, y);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+    let det = b.r("AUX7_SUB3");
+    for (i, (core, reg)) in [
+        ("DIV4_1", "INV_COVXX"),
+        ("DIV4_2", "INV_COVYY"),
+        ("DIV4_3", "INV_COVZZ"),
+        ("DIV4_4", "INV_COVXY"),
+        ("DIV4_5", "INV_COVXZ"),
+        ("DIV4_6", "INV_COVYZ"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        b.reg(g, reg, "LOAD_INV_COV", "CLEAR_INV_COV");
+        let cof = b.r(&format!("AUX{}_SUB3", i + 1));
+        b.core(g, core, Div, "EN_DIV4", cof, det);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+
+    // --- 4.3.3.4 inverse power iteration (Tables 11, 12).
+    let g = "eigenvector";
+    let sel = b.sig("SEL_EV0");
+    for (r, l, c) in [
+        ("EV0_1", "LOAD_EV0_1", "CLEAR_EV0_1"),
+        ("EV0_2", "LOAD_EV0_2", "CLEAR_EV0_2"),
+        ("EV0_3", "LOAD_EV0_3", "CLEAR_EV0_3"),
+        ("NORM_EV0", "LOAD_NORM_EV0", "CLEAR_NORM_EV0"),
+        ("EV_1", "LOAD_EV_1", "CLEAR_EV_1"),
+        ("EV_2", "LOAD_EV_2", "CLEAR_EV_2"),
+        ("EV_3", "LOAD_EV_3", "CLEAR_EV_3"),
+        ("A", "LOAD_A", "CLEAR_A"),
+        ("B", "LOAD_B", "CLEAR_B"),
+        ("C", "LOAD_C", "CLEAR_C"),
+        ("D", "LOAD_D", "CLEAR_D"),
+        ("E", "LOAD_E", "CLEAR_E"),
+        ("F", "LOAD_F", "CLEAR_F"),
+        ("G", "LOAD_G", "CLEAR_G"),
+        ("H", "LOAD_H", "CLEAR_H"),
+        ("J", "LOAD_J", "CLEAR_J"),
+        ("AB", "LOAD_AB", "CLEAR_AB"),
+        ("DE", "LOAD_DE", "CLEAR_DE"),
+        ("GH", "LOAD_GH", "CLEAR_GH"),
+        ("NEW_EV0_1", "LOAD_NEW_EV0_1", "CLEAR_NEW_EV0_1"),
+        ("NEW_EV0_2", "LOAD_NEW_EV0_2", "CLEAR_NEW_EV0_2"),
+        ("NEW_EV0_3", "LOAD_NEW_EV0_3", "CLEAR_NEW_EV0_3"),
+        ("THETA1", "LOAD_THETA1", "CLEAR_THETA1"),
+        ("THETA2", "LOAD_THETA2", "CLEAR_THETA2"),
+        ("THETA3", "LOAD_THETA3", "CLEAR_THETA3"),
+        // Table 11 lists THETA_NF and THETA; Table 12 prints no load or clear for them.
+        ("THETA_NF", "LOAD_THETA_NF", "CLEAR_THETA_NF"),
+        ("THETA", "LOAD_THETA", "CLEAR_THETA"),
+        (
+            "PART_VEC_CHECK1",
+            "LOAD_PART_VEC_CHECK1",
+            "CLEAR_PART_VEC_CHECK1",
+        ),
+        (
+            "PART_VEC_CHECK2",
+            "LOAD_PART_VEC_CHECK2",
+            "CLEAR_PART_VEC_CHECK2",
+        ),
+        (
+            "PART_VEC_CHECK3",
+            "LOAD_PART_VEC_CHECK3",
+            "CLEAR_PART_VEC_CHECK3",
+        ),
+        ("VEC_CHECK1", "LOAD_VEC_CHECK1", "CLEAR_VEC_CHECK1"),
+        ("VEC_CHECK2", "LOAD_VEC_CHECK2", "CLEAR_VEC_CHECK2"),
+        ("VEC_CHECK3", "LOAD_VEC_CHECK3", "CLEAR_VEC_CHECK3"),
+        (
+            "NORM_VEC_CHECK",
+            "LOAD_NORM_VEC_CHECK",
+            "CLEAR_NORM_VEC_CHECK",
+        ),
+        ("ABS_THETA", "LOAD_ABS_THETA", "CLEAR_ABS_THETA"),
+        // Table 11 names this register THETAxDELTA; its signals and the prose call it
+        // FINAL_THR.
+        ("FINAL_THR", "LOAD_FINAL_THR", "CLEAR_FINAL_THR"),
+    ] {
+        b.reg(g, r, l, c);
+    }
+    // MUX_EV0_x: SEL_EV0 = 0 gives EV0 = (1, 1, 1), 1 gives the last NEW_EV0.
+    for (i, (r, new)) in [
+        ("EV0_1", "NEW_EV0_1"),
+        ("EV0_2", "NEW_EV0_2"),
+        ("EV0_3", "NEW_EV0_3"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let d2 = b.reg_id(new);
+        b.wire(
+            r,
+            Src::MuxConstReg {
+                sel,
+                d1: konst::EV0_X + i as u16,
+                d2,
+            },
+        );
+    }
+    // The normalisation EV = EV0 / NORM_EV0 and the final NX = NEW_EV0 / THETA are
+    // divisions the prose describes without naming their dividers or enables.
+    let norm_ev0 = b.r("NORM_EV0");
+    for (core, src, dst) in [
+        ("DIV_EV_1", "EV0_1", "EV_1"),
+        ("DIV_EV_2", "EV0_2", "EV_2"),
+        ("DIV_EV_3", "EV0_3", "EV_3"),
+    ] {
+        let a = b.r(src);
+        b.core(g, core, Div, "EN_DIV_EV", a, norm_ev0);
+        let s = b.c(core);
+        b.wire(dst, s);
+    }
+    let ev = [b.r("EV_1"), b.r("EV_2"), b.r("EV_3")];
+    let (ixx, iyy, izz) = (b.r("INV_COVXX"), b.r("INV_COVYY"), b.r("INV_COVZZ"));
+    let (ixy, ixz, iyz) = (b.r("INV_COVXY"), b.r("INV_COVXZ"), b.r("INV_COVYZ"));
+    for (core, reg, m, v) in [
+        ("MULTa", "A", ixx, ev[0]),
+        ("MULTb", "B", ixy, ev[1]),
+        ("MULTc", "C", ixz, ev[2]),
+        ("MULTd", "D", ixy, ev[0]),
+        ("MULTe", "E", iyy, ev[1]),
+        ("MULTf", "F", iyz, ev[2]),
+        ("MULTg", "G", ixz, ev[0]),
+        ("MULTh", "H", iyz, ev[1]),
+        ("MULTj", "J", izz, ev[2]),
+    ] {
+        b.core(g, core, Mul, "EN_MULT4", m, v);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+    for (core, reg, x, y) in [
+        ("ADDab", "AB", "A", "B"),
+        ("ADDde", "DE", "D", "E"),
+        ("ADDgh", "GH", "G", "H"),
+    ] {
+        let (x, y) = (b.r(x), b.r(y));
+        b.core(g, core, Add, "EN_ADDER5", x, y);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+    // The second additions (AB + C, DE + F, GH + J) have their own enable EN_ADDER6 in
+    // Table 12; their adders are not named in the thesis.
+    for (core, reg, x, y) in [
+        ("ADDabc", "NEW_EV0_1", "AB", "C"),
+        ("ADDdef", "NEW_EV0_2", "DE", "F"),
+        ("ADDghj", "NEW_EV0_3", "GH", "J"),
+    ] {
+        let (x, y) = (b.r(x), b.r(y));
+        b.core(g, core, Add, "EN_ADDER6", x, y);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+    let new = [b.r("NEW_EV0_1"), b.r("NEW_EV0_2"), b.r("NEW_EV0_3")];
+    for (i, (core, reg)) in [
+        ("MULTtheta1", "THETA1"),
+        ("MULTtheta2", "THETA2"),
+        ("MULTtheta3", "THETA3"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        b.core(g, core, Mul, "EN_MULT5", new[i], ev[i]);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+    let (t1, t2, t3) = (b.r("THETA1"), b.r("THETA2"), b.r("THETA3"));
+    b.core(g, "ADDtheta_nf", Add, "EN_ADDER7", t1, t2);
+    let s = b.c("ADDtheta_nf");
+    b.wire("THETA_NF", s);
+    let tnf = b.r("THETA_NF");
+    b.core(g, "ADDtheta", Add, "EN_ADDER8", tnf, t3);
+    let s = b.c("ADDtheta");
+    b.wire("THETA", s);
+    let theta = b.r("THETA");
+    // Table 11 prints MULTpartcheck three times; Table 12 gives their enable as EN_MULT6,
+    // shared with the inverse's MULT6_x (harmless: nothing loads from the idle group).
+    for (i, (core, reg)) in [
+        ("MULTpartcheck1", "PART_VEC_CHECK1"),
+        ("MULTpartcheck2", "PART_VEC_CHECK2"),
+        ("MULTpartcheck3", "PART_VEC_CHECK3"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        b.core(g, core, Mul, "EN_MULT6", theta, ev[i]);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+    for (i, (core, reg, part)) in [
+        ("SUBcheck1", "VEC_CHECK1", "PART_VEC_CHECK1"),
+        ("SUBcheck2", "VEC_CHECK2", "PART_VEC_CHECK2"),
+        ("SUBcheck3", "VEC_CHECK3", "PART_VEC_CHECK3"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let part = b.r(part);
+        b.core(g, core, Sub, "EN_SUB4", new[i], part);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+    b.core(g, "ABStheta", Abs, "EN_ABS1", theta, theta);
+    let s = b.c("ABStheta");
+    b.wire("ABS_THETA", s);
+    // Table 12's EN_MULT7 enables MULTfinal_thr (shared with MULT7_x, harmless as above).
+    let abs_theta = b.r("ABS_THETA");
+    b.core(
+        g,
+        "MULTfinal_thr",
+        Mul,
+        "EN_MULT7",
+        abs_theta,
+        k(konst::DELTA),
+    );
+    let s = b.c("MULTfinal_thr");
+    b.wire("FINAL_THR", s);
+    // EV_CMP_THR: ||VEC_CHECK|| <= |THETA| * delta (3.3 step 5.6). Under the absolute stop
+    // rule a multiplexer gives it CONSTANT_5 instead of FINAL_THR.
+    let nvc = b.r("NORM_VEC_CHECK");
+    let final_thr = b.reg_id("FINAL_THR");
+    b.core(
+        g,
+        "EV_CMP_THR",
+        Le,
+        "EN_CMP2",
+        nvc,
+        Src::CfgMux {
+            bit: cfg_bit::ABSOLUTE_STOP,
+            konst: konst::DELTA,
+            reg: final_thr,
+        },
+    );
+
+    // --- Output: NX, NY, NZ (not named in Table 11; the prose names them).
+    let g = "output";
+    for (core, reg, i) in [
+        ("DIV_N_1", "NX", 0),
+        ("DIV_N_2", "NY", 1),
+        ("DIV_N_3", "NZ", 2),
+    ] {
+        b.reg(g, reg, "LOAD_NXYZ", "CLEAR_NXYZ");
+        b.core(g, core, Div, "EN_DIV_N", new[i], theta);
+        let s = b.c(core);
+        b.wire(reg, s);
+    }
+
+    // --- NORM_COMPUTATION instances: one normalises EV0, the other measures VEC_CHECK.
+    let nd = norm_design();
+    let (e1, e2, e3) = (b.r("EV0_1"), b.r("EV0_2"), b.r("EV0_3"));
+    let start0 = b.sig("START_NORM_EV0");
+    b.d.children.push(ChildSpec {
+        name: "NORM_COMPUTATION_EV0",
+        design: nd.clone(),
+        start: start0,
+        inputs: vec![e1, e2, e3],
+    });
+    let (v1, v2, v3) = (b.r("VEC_CHECK1"), b.r("VEC_CHECK2"), b.r("VEC_CHECK3"));
+    let start1 = b.sig("START_NORM_VEC_CHECK");
+    b.d.children.push(ChildSpec {
+        name: "NORM_COMPUTATION_VEC_CHECK",
+        design: nd.clone(),
+        start: start1,
+        inputs: vec![v1, v2, v3],
+    });
+    let nrm = nd.reg_id("NORM").expect("NORM_COMPUTATION has NORM");
+    b.wire("NORM_EV0", Src::Child(0, nrm));
+    b.wire("NORM_VEC_CHECK", Src::Child(1, nrm));
+
+    // --- Status signals.
+    let (op1, op2, op3) = (
+        b.cnt_id("OP1_CNT"),
+        b.cnt_id("OP2_CNT"),
+        b.cnt_id("OP3_CNT"),
+    );
+    let n_cnt = b.cnt_id("N_CNT");
+    b.status("I_EQS_9", StatusExpr::CounterEq(i_cnt, 9));
+    b.status("K_GT_6", StatusExpr::CounterGt6(k_cnt));
+    b.status("OP1_EQS_7", StatusExpr::CounterEqLatency(op1, Add));
+    b.status("OP1_EQS_2", StatusExpr::CounterEqLatency(op1, Lt));
+    b.status("OP1_EQS_1", StatusExpr::CounterEqLatency(op1, Abs));
+    b.status("OP2_EQS_9", StatusExpr::CounterEqLatency(op2, Mul));
+    b.status("OP2_EQS_10", StatusExpr::CounterEqLatency(op2, Sub));
+    b.status("OP3_EQS_16", StatusExpr::CounterEqLatency(op3, Div));
+    b.status("N_EQS_255", StatusExpr::CounterEq(n_cnt, 255));
+    let r1 = b.reg_id("RESULT_1");
+    b.status("RESULT1_EQS_1", StatusExpr::RegIsOne(r1));
+    let cmp = b.core_id("EV_CMP_THR");
+    b.status("NORM_VEC_CHECK_LT_THR", StatusExpr::CoreBit(cmp));
+    b.status("DONE_NORM_EV0", StatusExpr::ChildDone(0));
+    b.status("DONE_NORM_VEC_CHECK", StatusExpr::ChildDone(1));
+
+    let rows = unit_rows(&mut b);
+    add_states(&mut b, &rows);
+    b.d.done_state = b.st_id("DONE");
+    b.d
+}
+
+fn unit_rows(b: &mut Builder) -> Vec<Row> {
+    use NextByName::*;
+    use Phase::*;
+    // S0 asserts every clear signal of the unit (4.3.3.1: "the clear signals of all
+    // registers and counters equal to '1'").
+    let mut clears: Vec<&'static str> =
+        b.d.signals
+            .iter()
+            .copied()
+            .filter(|s| s.starts_with("CLEAR_"))
+            .collect();
+    clears.sort_unstable();
+    clears.dedup();
+    let s0: &'static [&'static str] = Box::leak(clears.into_boxed_slice());
+    vec![
+        Row {
+            name: "S0",
+            phase: Centroid,
+            asserts: s0,
+            next: Go("C_FETCH"),
+            doc: "clear every register and counter",
+        },
+        // 4.3.3.1
+        Row {
+            name: "C_FETCH",
+            phase: Centroid,
+            asserts: &["LOAD_XI", "LOAD_YI", "LOAD_ZI", "CLEAR_OP1"],
+            next: Cond(&[("I_EQS_9", "C_MUL_SETUP")], "C_ADD"),
+            doc: "XI, YI, ZI <= ROM[I_CNT]; leave the loop when I_EQS_9",
+        },
+        Row {
+            name: "C_ADD",
+            phase: Centroid,
+            asserts: &["EN_ADDER1", "INC_OP1"],
+            next: Wait("OP1_CNT", "C_ACC"),
+            doc: "ADDx..z: XC1 + XI until OP1_EQS_7",
+        },
+        Row {
+            name: "C_ACC",
+            phase: Centroid,
+            asserts: &["LOAD_XC1", "LOAD_YC1", "LOAD_ZC1", "INC_I"],
+            next: Go("C_FETCH"),
+            doc: "XC1.. <= sums; next point",
+        },
+        Row {
+            name: "C_MUL_SETUP",
+            phase: Centroid,
+            asserts: &["CLEAR_I", "CLEAR_OP2"],
+            next: Go("C_MUL"),
+            doc: "I_CNT back to 0 for the distance loop",
+        },
+        Row {
+            name: "C_MUL",
+            phase: Centroid,
+            asserts: &["EN_MULT1", "INC_OP2"],
+            next: Wait("OP2_CNT", "C_STORE"),
+            doc: "MULTx..z: XC1 * CONSTANT_1 until OP2_EQS_9",
+        },
+        Row {
+            name: "C_STORE",
+            phase: Centroid,
+            asserts: &["LOAD_XC", "LOAD_YC", "LOAD_ZC"],
+            next: Go("D_FETCH"),
+            doc: "XC, YC, ZC <= centroid (the 104th clock edge)",
+        },
+        // 4.3.3.2
+        Row {
+            name: "D_FETCH",
+            phase: Distance,
+            asserts: &["LOAD_XI", "LOAD_YI", "LOAD_ZI", "CLEAR_OP2"],
+            next: Cond(&[("I_EQS_9", "K_CHECK")], "D_SUB"),
+            doc: "XI.. <= ROM[I_CNT]; leave the loop when I_EQS_9",
+        },
+        Row {
+            name: "D_SUB",
+            phase: Distance,
+            asserts: &["EN_SUB1", "INC_OP2"],
+            next: Wait("OP2_CNT", "D_SUB_ST"),
+            doc: "SUBx..z: XI - XC until OP2_EQS_10",
+        },
+        Row {
+            name: "D_SUB_ST",
+            phase: Distance,
+            asserts: &["LOAD_DIFFX1", "LOAD_DIFFY1", "LOAD_DIFFZ1", "CLEAR_OP2"],
+            next: Go("D_SQ"),
+            doc: "DIFFX1.. <= differences",
+        },
+        Row {
+            name: "D_SQ",
+            phase: Distance,
+            asserts: &["EN_MULT2", "INC_OP2"],
+            next: Wait("OP2_CNT", "D_SQ_ST"),
+            doc: "MULTx_2..: squares until OP2_EQS_9",
+        },
+        Row {
+            name: "D_SQ_ST",
+            phase: Distance,
+            asserts: &["LOAD_DIFFX2", "LOAD_DIFFY2", "LOAD_DIFFZ2", "CLEAR_OP1"],
+            next: Go("D_XY"),
+            doc: "DIFFX2.. <= squares",
+        },
+        Row {
+            name: "D_XY",
+            phase: Distance,
+            asserts: &["EN_ADD2", "INC_OP1"],
+            next: Wait("OP1_CNT", "D_XY_ST"),
+            doc: "ADDxy until OP1_EQS_7",
+        },
+        Row {
+            name: "D_XY_ST",
+            phase: Distance,
+            asserts: &["LOAD_SQR_XY", "CLEAR_OP1"],
+            next: Go("D_XYZ"),
+            doc: "SQR_XY <= DIFFX2 + DIFFY2",
+        },
+        Row {
+            name: "D_XYZ",
+            phase: Distance,
+            asserts: &["EN_ADD3", "INC_OP1"],
+            next: Wait("OP1_CNT", "D_XYZ_ST"),
+            doc: "ADDxyz until OP1_EQS_7",
+        },
+        Row {
+            name: "D_XYZ_ST",
+            phase: Distance,
+            asserts: &["LOAD_SQR_XYZ", "CLEAR_OP1"],
+            next: Go("D_CMP"),
+            doc: "SQR_XYZ <= squared distance",
+        },
+        Row {
+            name: "D_CMP",
+            phase: Distance,
+            asserts: &["EN_CMP_THR", "INC_OP1"],
+            next: Wait("OP1_CNT", "D_CMP_ST"),
+            doc: "CMP_THR: SQR_XYZ < CONSTANT_2 until OP1_EQS_2",
+        },
+        Row {
+            name: "D_CMP_ST",
+            phase: Distance,
+            asserts: &["LOAD_RESULT1", "CLEAR_OP2"],
+            next: Go("D_DECIDE"),
+            doc: "RESULT_1 <= comparison",
+        },
+        Row {
+            name: "D_DECIDE",
+            phase: Distance,
+            asserts: &[],
+            next: Cond(&[("RESULT1_EQS_1", "V_MUL")], "D_SKIP"),
+            doc: "inside the threshold? (RESULT1_EQS_1)",
+        },
+        Row {
+            name: "D_SKIP",
+            phase: Distance,
+            asserts: &["INC_I"],
+            next: Go("D_FETCH"),
+            doc: "point discarded; next point",
+        },
+        // 4.3.3.3
+        Row {
+            name: "V_MUL",
+            phase: Covariance,
+            asserts: &["EN_MULT3", "INC_OP2"],
+            next: Wait("OP2_CNT", "V_MUL_ST"),
+            doc: "MULTxy, MULTxz, MULTyz until OP2_EQS_9",
+        },
+        Row {
+            name: "V_MUL_ST",
+            phase: Covariance,
+            asserts: &["LOAD_XY", "LOAD_XZ", "LOAD_YZ", "CLEAR_OP1"],
+            next: Go("V_SUM"),
+            doc: "XY, XZ, YZ <= products",
+        },
+        Row {
+            name: "V_SUM",
+            phase: Covariance,
+            asserts: &["EN_ADDER4", "INC_OP1"],
+            next: Wait("OP1_CNT", "V_SUM_ST"),
+            doc: "SUMxx..SUMyz until OP1_EQS_7",
+        },
+        Row {
+            name: "V_SUM_ST",
+            phase: Covariance,
+            asserts: &[
+                "LOAD_COV1",
+                "LOAD_COV2",
+                "LOAD_COV3",
+                "LOAD_COV12",
+                "LOAD_COV13",
+                "LOAD_COV23",
+                "INC_K",
+                "INC_I",
+            ],
+            next: Go("D_FETCH"),
+            doc: "COV1.. <= sums; K_CNT + 1; next point",
+        },
+        Row {
+            name: "K_CHECK",
+            phase: Covariance,
+            asserts: &["CLEAR_OP3"],
+            next: Cond(&[("K_GT_6", "V_DIV")], "Z_OUT"),
+            doc: "more than six points inside? (K_GT_6)",
+        },
+        Row {
+            name: "V_DIV",
+            phase: Covariance,
+            asserts: &["EN_DIVIDER1", "INC_OP3"],
+            next: Wait("OP3_CNT", "V_DIV_ST"),
+            doc: "DIVxx..DIVyz: COV / CHANGE_K(K_CNT) until OP3_EQS_16",
+        },
+        Row {
+            name: "V_DIV_ST",
+            phase: Covariance,
+            asserts: &[
+                "LOAD_COVXX",
+                "LOAD_COVYY",
+                "LOAD_COVZZ",
+                "LOAD_COVXY",
+                "LOAD_COVXZ",
+                "LOAD_COVYZ",
+                "CLEAR_OP2",
+            ],
+            next: Go("S_SUB"),
+            doc: "COVXX.. <= covariance",
+        },
+        // 4.3.3.4: shift
+        Row {
+            name: "S_SUB",
+            phase: Shift,
+            asserts: &["EN_SUB3", "INC_OP2"],
+            next: Wait("OP2_CNT", "S_SUB_ST"),
+            doc: "SUB_shiftXX..: COVXX - CONSTANT_6 until OP2_EQS_10",
+        },
+        Row {
+            name: "S_SUB_ST",
+            phase: Shift,
+            asserts: &["LOAD_COVXXs", "LOAD_COVYYs", "LOAD_COVZZs", "CLEAR_OP2"],
+            next: Go("INV_M6"),
+            doc: "COVXXs.. <= shifted diagonal",
+        },
+        // Appendix A: inverse
+        Row {
+            name: "INV_M6",
+            phase: Inverse,
+            asserts: &["EN_MULT6", "INC_OP2"],
+            next: Wait("OP2_CNT", "INV_M6_ST"),
+            doc: "MULT6_1..13 until OP2_EQS_9",
+        },
+        Row {
+            name: "INV_M6_ST",
+            phase: Inverse,
+            asserts: &["LOAD_AUX_MULT6", "CLEAR_OP2"],
+            next: Go("INV_M7"),
+            doc: "AUX1..13_MULT6 <= products",
+        },
+        Row {
+            name: "INV_M7",
+            phase: Inverse,
+            asserts: &["EN_MULT7", "INC_OP2"],
+            next: Wait("OP2_CNT", "INV_M7_ST"),
+            doc: "MULT7_1..5 until OP2_EQS_9",
+        },
+        Row {
+            name: "INV_M7_ST",
+            phase: Inverse,
+            asserts: &["LOAD_AUX_MULT7", "CLEAR_OP1"],
+            next: Go("INV_A9"),
+            doc: "AUX1..5_MULT7 <= determinant terms",
+        },
+        Row {
+            name: "INV_A9",
+            phase: Inverse,
+            asserts: &["EN_ADDER9", "INC_OP1"],
+            next: Wait("OP1_CNT", "INV_A9_ST"),
+            doc: "ADDER9_1, ADDER9_2 until OP1_EQS_7",
+        },
+        Row {
+            name: "INV_A9_ST",
+            phase: Inverse,
+            asserts: &["LOAD_AUX_ADDER9", "CLEAR_OP1"],
+            next: Go("INV_A10"),
+            doc: "AUX1..2_ADDER9 <= sums",
+        },
+        Row {
+            name: "INV_A10",
+            phase: Inverse,
+            asserts: &["EN_ADDER10", "INC_OP1"],
+            next: Wait("OP1_CNT", "INV_A10_ST"),
+            doc: "ADDER10 until OP1_EQS_7",
+        },
+        Row {
+            name: "INV_A10_ST",
+            phase: Inverse,
+            asserts: &["LOAD_AUX_ADDER10", "CLEAR_OP2"],
+            next: Go("INV_S3"),
+            doc: "AUX_ADDER10 <= negative terms",
+        },
+        Row {
+            name: "INV_S3",
+            phase: Inverse,
+            asserts: &["EN_SUB3", "INC_OP2"],
+            next: Wait("OP2_CNT", "INV_S3_ST"),
+            doc: "SUB3_1..7 until OP2_EQS_10",
+        },
+        Row {
+            name: "INV_S3_ST",
+            phase: Inverse,
+            asserts: &["LOAD_AUX_SUB3", "CLEAR_OP3"],
+            next: Go("INV_D4"),
+            doc: "AUX1..6_SUB3 <= cofactors, AUX7_SUB3 <= det",
+        },
+        Row {
+            name: "INV_D4",
+            phase: Inverse,
+            asserts: &["EN_DIV4", "INC_OP3"],
+            next: Wait("OP3_CNT", "INV_D4_ST"),
+            doc: "DIV4_1..6: cofactor / det until OP3_EQS_16",
+        },
+        Row {
+            name: "INV_D4_ST",
+            phase: Inverse,
+            asserts: &["LOAD_INV_COV"],
+            next: Go("E_START"),
+            doc: "INV_COVXX.. <= inverse",
+        },
+        // 4.3.3.4: inverse power iteration
+        Row {
+            name: "E_START",
+            phase: Eigenvector,
+            asserts: &["LOAD_EV0_1", "LOAD_EV0_2", "LOAD_EV0_3"],
+            next: Go("E_NORM"),
+            doc: "EV0 <= (1, 1, 1) (SEL_EV0 = 0)",
+        },
+        Row {
+            name: "E_NEXT",
+            phase: Eigenvector,
+            asserts: &["LOAD_EV0_1", "LOAD_EV0_2", "LOAD_EV0_3", "SEL_EV0", "INC_N"],
+            next: Go("E_NORM"),
+            doc: "EV0 <= NEW_EV0 (SEL_EV0 = 1); N_CNT + 1",
+        },
+        Row {
+            name: "E_NORM",
+            phase: Norm,
+            asserts: &["START_NORM_EV0"],
+            next: WaitChild(0, "E_NORM_ST"),
+            doc: "NORM_COMPUTATION of EV0 until its DONE",
+        },
+        Row {
+            name: "E_NORM_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_NORM_EV0", "CLEAR_OP3"],
+            next: Go("E_DIV"),
+            doc: "NORM_EV0 <= ||EV0||",
+        },
+        Row {
+            name: "E_DIV",
+            phase: Eigenvector,
+            asserts: &["EN_DIV_EV", "INC_OP3"],
+            next: Wait("OP3_CNT", "E_DIV_ST"),
+            doc: "EV0 / NORM_EV0 until OP3_EQS_16",
+        },
+        Row {
+            name: "E_DIV_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_EV_1", "LOAD_EV_2", "LOAD_EV_3", "CLEAR_OP2"],
+            next: Go("E_MUL"),
+            doc: "EV <= EV0 / ||EV0||",
+        },
+        Row {
+            name: "E_MUL",
+            phase: Eigenvector,
+            asserts: &["EN_MULT4", "INC_OP2"],
+            next: Wait("OP2_CNT", "E_MUL_ST"),
+            doc: "MULTa..MULTj until OP2_EQS_9",
+        },
+        Row {
+            name: "E_MUL_ST",
+            phase: Eigenvector,
+            asserts: &[
+                "LOAD_A",
+                "LOAD_B",
+                "LOAD_C",
+                "LOAD_D",
+                "LOAD_E",
+                "LOAD_F",
+                "LOAD_G",
+                "LOAD_H",
+                "LOAD_J",
+                "CLEAR_OP1",
+            ],
+            next: Go("E_ADD1"),
+            doc: "A..J <= products",
+        },
+        Row {
+            name: "E_ADD1",
+            phase: Eigenvector,
+            asserts: &["EN_ADDER5", "INC_OP1"],
+            next: Wait("OP1_CNT", "E_ADD1_ST"),
+            doc: "ADDab, ADDde, ADDgh until OP1_EQS_7",
+        },
+        Row {
+            name: "E_ADD1_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_AB", "LOAD_DE", "LOAD_GH", "CLEAR_OP1"],
+            next: Go("E_ADD2"),
+            doc: "AB, DE, GH <= sums",
+        },
+        Row {
+            name: "E_ADD2",
+            phase: Eigenvector,
+            asserts: &["EN_ADDER6", "INC_OP1"],
+            next: Wait("OP1_CNT", "E_ADD2_ST"),
+            doc: "AB + C, DE + F, GH + J until OP1_EQS_7",
+        },
+        Row {
+            name: "E_ADD2_ST",
+            phase: Eigenvector,
+            asserts: &[
+                "LOAD_NEW_EV0_1",
+                "LOAD_NEW_EV0_2",
+                "LOAD_NEW_EV0_3",
+                "CLEAR_OP2",
+            ],
+            next: Go("T_MUL"),
+            doc: "NEW_EV0 <= INV * EV",
+        },
+        Row {
+            name: "T_MUL",
+            phase: Eigenvector,
+            asserts: &["EN_MULT5", "INC_OP2"],
+            next: Wait("OP2_CNT", "T_MUL_ST"),
+            doc: "MULTtheta1..3 until OP2_EQS_9",
+        },
+        Row {
+            name: "T_MUL_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_THETA1", "LOAD_THETA2", "LOAD_THETA3", "CLEAR_OP1"],
+            next: Go("T_ADD1"),
+            doc: "THETA1..3 <= NEW_EV0 .* EV",
+        },
+        Row {
+            name: "T_ADD1",
+            phase: Eigenvector,
+            asserts: &["EN_ADDER7", "INC_OP1"],
+            next: Wait("OP1_CNT", "T_ADD1_ST"),
+            doc: "ADDtheta_nf until OP1_EQS_7",
+        },
+        Row {
+            name: "T_ADD1_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_THETA_NF", "CLEAR_OP1"],
+            next: Go("T_ADD2"),
+            doc: "THETA_NF <= THETA1 + THETA2",
+        },
+        Row {
+            name: "T_ADD2",
+            phase: Eigenvector,
+            asserts: &["EN_ADDER8", "INC_OP1"],
+            next: Wait("OP1_CNT", "T_ADD2_ST"),
+            doc: "ADDtheta until OP1_EQS_7",
+        },
+        Row {
+            name: "T_ADD2_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_THETA", "CLEAR_OP2"],
+            next: Go("P_MUL"),
+            doc: "THETA <= THETA_NF + THETA3",
+        },
+        Row {
+            name: "P_MUL",
+            phase: Eigenvector,
+            asserts: &["EN_MULT6", "INC_OP2"],
+            next: Wait("OP2_CNT", "P_MUL_ST"),
+            doc: "MULTpartcheck1..3: THETA * EV until OP2_EQS_9",
+        },
+        Row {
+            name: "P_MUL_ST",
+            phase: Eigenvector,
+            asserts: &[
+                "LOAD_PART_VEC_CHECK1",
+                "LOAD_PART_VEC_CHECK2",
+                "LOAD_PART_VEC_CHECK3",
+                "CLEAR_OP2",
+            ],
+            next: Go("P_SUB"),
+            doc: "PART_VEC_CHECK <= THETA * EV",
+        },
+        Row {
+            name: "P_SUB",
+            phase: Eigenvector,
+            asserts: &["EN_SUB4", "INC_OP2"],
+            next: Wait("OP2_CNT", "P_SUB_ST"),
+            doc: "SUBcheck1..3 until OP2_EQS_10",
+        },
+        Row {
+            name: "P_SUB_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_VEC_CHECK1", "LOAD_VEC_CHECK2", "LOAD_VEC_CHECK3"],
+            next: Go("P_NORM"),
+            doc: "VEC_CHECK <= NEW_EV0 - THETA * EV",
+        },
+        Row {
+            name: "P_NORM",
+            phase: Norm,
+            asserts: &["START_NORM_VEC_CHECK"],
+            next: WaitChild(1, "P_NORM_ST"),
+            doc: "NORM_COMPUTATION of VEC_CHECK until its DONE",
+        },
+        Row {
+            name: "P_NORM_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_NORM_VEC_CHECK", "CLEAR_OP1"],
+            next: Go("P_ABS"),
+            doc: "NORM_VEC_CHECK <= ||VEC_CHECK||",
+        },
+        Row {
+            name: "P_ABS",
+            phase: Eigenvector,
+            asserts: &["EN_ABS1", "INC_OP1"],
+            next: Wait("OP1_CNT", "P_ABS_ST"),
+            doc: "ABStheta until OP1_EQS_1",
+        },
+        Row {
+            name: "P_ABS_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_ABS_THETA", "CLEAR_OP2"],
+            next: Go("P_THR"),
+            doc: "ABS_THETA <= |THETA|",
+        },
+        Row {
+            name: "P_THR",
+            phase: Eigenvector,
+            asserts: &["EN_MULT7", "INC_OP2"],
+            next: Wait("OP2_CNT", "P_THR_ST"),
+            doc: "MULTfinal_thr: ABS_THETA * CONSTANT_5 until OP2_EQS_9",
+        },
+        Row {
+            name: "P_THR_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_FINAL_THR", "CLEAR_OP1"],
+            next: Go("P_CMP"),
+            doc: "FINAL_THR <= |THETA| * delta",
+        },
+        Row {
+            name: "P_CMP",
+            phase: Eigenvector,
+            asserts: &["EN_CMP2", "INC_OP1"],
+            next: Wait("OP1_CNT", "P_DECIDE"),
+            doc: "EV_CMP_THR until OP1_EQS_2",
+        },
+        Row {
+            name: "P_DECIDE",
+            phase: Eigenvector,
+            asserts: &["CLEAR_OP3"],
+            next: Cond(
+                &[("NORM_VEC_CHECK_LT_THR", "O_DIV"), ("N_EQS_255", "O_DIV")],
+                "E_NEXT",
+            ),
+            doc: "stop when NORM_VEC_CHECK_LT_THR or N_EQS_255, else iterate",
+        },
+        // Output
+        Row {
+            name: "O_DIV",
+            phase: Output,
+            asserts: &["EN_DIV_N", "INC_OP3"],
+            next: Wait("OP3_CNT", "O_DIV_ST"),
+            doc: "NEW_EV0 / THETA until OP3_EQS_16",
+        },
+        Row {
+            name: "O_DIV_ST",
+            phase: Output,
+            asserts: &["LOAD_NXYZ"],
+            next: Go("DONE"),
+            doc: "NX, NY, NZ <= NEW_EV0 / THETA",
+        },
+        Row {
+            name: "Z_OUT",
+            phase: Output,
+            asserts: &["CLEAR_NXYZ"],
+            next: Go("DONE"),
+            doc: "six or fewer points: N = (0, 0, 0)",
+        },
+        Row {
+            name: "DONE",
+            phase: Output,
+            asserts: &["DONE"],
+            next: Halt,
+            doc: "normal available; wait for RESET",
+        },
+    ]
+}

@@ -1,0 +1,857 @@
+//! The normal-estimation unit of thesis 4.3.3: datapath, controller, and the two models
+//! that run it.
+//!
+//! [`Hardware`] is one configuration of the unit (parameters, arithmetic, IP latencies),
+//! resolved once. From it come the cycle-accurate [`Unit`], which a test bench drives one
+//! clock at a time, and the [`UntimedModel`], which executes each controller state at once
+//! and returns the same bits, the same k, iterations and status, and the same cycle count.
+//!
+//! ```
+//! use normal_rtl::unit::{Config, Hardware, Status};
+//! let hw = Hardware::new(&Config::default()).unwrap();
+//! // A tilted plane z = 0.1 x on the thesis's 0.2083 m grid, in ROM order.
+//! let mut pts = [[0.0f32; 3]; 9];
+//! for (i, p) in pts.iter_mut().enumerate() {
+//!     let (x, y) = ((i / 3) as f32 * 0.2083, (i % 3) as f32 * 0.2083);
+//!     *p = [x, y, 0.1 * x];
+//! }
+//! let mut unit = hw.unit();
+//! unit.load_points(&pts);
+//! let out = unit.run(100_000).unwrap();
+//! assert_eq!(out.status, Status::Ok);
+//! assert_eq!(out.k, 9);
+//! assert_eq!(hw.untimed(&pts), out); // same bits, same cycles
+//! ```
+
+pub mod design;
+pub mod engine;
+
+use std::fmt;
+use std::sync::Arc;
+
+use crate::arith::{Arith, ArithConfig, ArithError, OpKind};
+use crate::blocks::Rom9;
+use crate::ip::default_latency;
+use engine::{Machine, MachineConfig, Next, Phase, Static, kind_index};
+
+/// The stop rule of the inverse power iteration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum StopRule {
+    /// `||VEC_CHECK|| <= |THETA| * delta`: what chapter 4 builds (3.3 step 5.6).
+    #[default]
+    Relative,
+    /// `||VEC_CHECK|| <= delta`: what the published numbers of 5.2 imply.
+    Absolute,
+}
+
+impl StopRule {
+    /// `relative` or `absolute`.
+    pub fn name(self) -> &'static str {
+        match self {
+            StopRule::Relative => "relative",
+            StopRule::Absolute => "absolute",
+        }
+    }
+}
+
+/// The algorithm's constants (thesis 3.4), with the thesis's values as defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// Distance threshold d_THR in metres; CONSTANT_2 holds its square.
+    pub d_thr: f64,
+    /// The shift sigma (CONSTANT_6).
+    pub sigma: f64,
+    /// The stop threshold delta (CONSTANT_5).
+    pub delta: f64,
+    /// The maximum number of iterations N_MAX (N_CNT is a Counter8: 1..=256).
+    pub n_max: u32,
+    /// CONSTANT_1, the centroid's factor (the thesis: 1/9, "approximately equal to 0.11").
+    pub inv9: f64,
+    /// The first eigenvector estimate EV0.
+    pub ev0: [f64; 3],
+    /// The stop rule.
+    pub stop_rule: StopRule,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self {
+            d_thr: 0.3,
+            sigma: 0.001,
+            delta: 0.005,
+            n_max: 256,
+            inv9: 1.0 / 9.0,
+            ev0: [1.0, 1.0, 1.0],
+            stop_rule: StopRule::Relative,
+        }
+    }
+}
+
+/// IP core latencies in clock cycles (thesis 4.3.2), per kind, with per-instance overrides.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Latencies {
+    /// Adder.
+    pub add: u32,
+    /// Subtractor.
+    pub sub: u32,
+    /// Multiplier.
+    pub mul: u32,
+    /// Divider.
+    pub div: u32,
+    /// Comparator.
+    pub cmp: u32,
+    /// Square root.
+    pub sqrt: u32,
+    /// Absolute value.
+    pub abs: u32,
+    /// Per-instance latencies by thesis name (e.g. `("DIV4_1", 6)`); a wait state then
+    /// counts to the slowest instance it enables.
+    pub overrides: Vec<(String, u32)>,
+}
+
+impl Default for Latencies {
+    fn default() -> Self {
+        Self {
+            add: default_latency::ADD,
+            sub: default_latency::SUB,
+            mul: default_latency::MUL,
+            div: default_latency::DIV,
+            cmp: default_latency::CMP,
+            sqrt: default_latency::SQRT,
+            abs: default_latency::ABS,
+            overrides: Vec::new(),
+        }
+    }
+}
+
+impl Latencies {
+    /// The latency of a kind.
+    pub fn of(&self, kind: OpKind) -> u32 {
+        match kind {
+            OpKind::Add => self.add,
+            OpKind::Sub => self.sub,
+            OpKind::Mul => self.mul,
+            OpKind::Div => self.div,
+            OpKind::Lt | OpKind::Le => self.cmp,
+            OpKind::Sqrt => self.sqrt,
+            OpKind::Abs => self.abs,
+        }
+    }
+    fn per_kind(&self) -> [u32; 8] {
+        let mut k = [0; 8];
+        for op in [
+            OpKind::Add,
+            OpKind::Sub,
+            OpKind::Mul,
+            OpKind::Div,
+            OpKind::Lt,
+            OpKind::Sqrt,
+            OpKind::Abs,
+        ] {
+            k[kind_index(op)] = self.of(op);
+        }
+        k
+    }
+}
+
+/// Everything that configures the unit.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Config {
+    /// Algorithm constants.
+    pub params: Params,
+    /// Number format, backend, rounding, Intel conditioning.
+    pub arith: ArithConfig,
+    /// IP latencies.
+    pub latencies: Latencies,
+}
+
+/// A configuration that cannot be built.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ConfigError(pub String);
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+impl std::error::Error for ConfigError {}
+
+impl From<ArithError> for ConfigError {
+    fn from(e: ArithError) -> Self {
+        ConfigError(e.0)
+    }
+}
+
+/// What the unit reports besides the normal.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Status {
+    /// Converged within N_MAX iterations.
+    Ok,
+    /// Six or fewer points passed the distance test: the unit outputs (0, 0, 0).
+    TooFewPoints,
+    /// A coordinate or a component of the normal is a NaN or an infinity.
+    NonFinite,
+    /// N_MAX iterations without meeting the stop rule: the last estimate is output.
+    NotConverged,
+}
+
+impl Status {
+    /// Every status.
+    pub const ALL: [Status; 4] = [
+        Status::Ok,
+        Status::TooFewPoints,
+        Status::NonFinite,
+        Status::NotConverged,
+    ];
+    /// The word used in CSV and JSON output.
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Ok => "ok",
+            Status::TooFewPoints => "too_few_points",
+            Status::NonFinite => "non_finite",
+            Status::NotConverged => "not_converged",
+        }
+    }
+}
+
+impl fmt::Display for Status {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Clock cycles of one run, in total and per phase.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub struct Cycles {
+    /// From reset to the DONE state.
+    pub total: u64,
+    /// Indexed like [`Phase::ALL`].
+    pub phases: [u64; 8],
+}
+
+impl Cycles {
+    /// The cycles of one phase.
+    pub fn phase(&self, p: Phase) -> u64 {
+        self.phases[p as usize]
+    }
+}
+
+/// The result of one neighbourhood.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Output {
+    /// NX, NY, NZ as raw bits of the configured format.
+    pub normal_bits: [u32; 3],
+    /// K_CNT: points inside the distance threshold.
+    pub k: u32,
+    /// Iterations of the inverse power method (0 when it did not run).
+    pub iterations: u32,
+    /// What happened.
+    pub status: Status,
+    /// Clock cycles.
+    pub cycles: Cycles,
+    /// The format the bits are in.
+    pub format: crate::arith::Format,
+}
+
+impl Output {
+    /// NX, NY, NZ as `f32` (exact for every supported format).
+    pub fn normal(&self) -> [f32; 3] {
+        self.normal_bits
+            .map(|b| crate::arith::to_f64(self.format, b) as f32)
+    }
+}
+
+/// Running the cycle model ran past its cycle bound.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Timeout {
+    /// Cycles simulated.
+    pub cycles: u64,
+}
+
+impl fmt::Display for Timeout {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "the unit was not done after {} cycles", self.cycles)
+    }
+}
+impl std::error::Error for Timeout {}
+
+/// One configuration of the unit, resolved: make [`Unit`]s and [`UntimedModel`]s from it.
+#[derive(Clone, Debug)]
+pub struct Hardware {
+    st: Arc<Static>,
+    config: Config,
+    arith: Arith,
+}
+
+impl Hardware {
+    /// Resolves a configuration. Fails on an impossible arithmetic configuration, on a
+    /// latency of 0, on an unknown instance in the overrides, or on N_MAX outside 1..=256.
+    pub fn new(config: &Config) -> Result<Self, ConfigError> {
+        let arith = Arith::new(config.arith)?;
+        let p = &config.params;
+        if !(1..=256).contains(&p.n_max) {
+            return Err(ConfigError(format!(
+                "N_MAX must be 1..=256 (N_CNT is a Counter8), not {}",
+                p.n_max
+            )));
+        }
+        let lat = &config.latencies;
+        for op in [
+            OpKind::Add,
+            OpKind::Sub,
+            OpKind::Mul,
+            OpKind::Div,
+            OpKind::Lt,
+            OpKind::Sqrt,
+            OpKind::Abs,
+        ] {
+            if lat.of(op) == 0 || lat.of(op) > 1000 {
+                return Err(ConfigError(format!(
+                    "latency of {op:?} must be 1..=1000, not {}",
+                    lat.of(op)
+                )));
+            }
+        }
+        let design = design::unit_design();
+        let norm = design::norm_design();
+        for (name, l) in &lat.overrides {
+            if design.core_id(name).is_none() {
+                return Err(ConfigError(format!("no IP core instance named {name}")));
+            }
+            if *l == 0 || *l > 1000 {
+                return Err(ConfigError(format!(
+                    "latency of {name} must be 1..=1000, not {l}"
+                )));
+            }
+        }
+        let latency_of = |name: &str, kind: OpKind| {
+            lat.overrides
+                .iter()
+                .rev()
+                .find(|(n, _)| n == name)
+                .map(|(_, l)| *l)
+                .unwrap_or_else(|| lat.of(kind))
+        };
+        let f = |v: f64| arith.from_f64(v);
+        let mut constants = vec![0u32; design.constants.len()];
+        constants[design::konst::INV9 as usize] = f(p.inv9);
+        constants[design::konst::DTHR2 as usize] = f(p.d_thr * p.d_thr);
+        constants[design::konst::DELTA as usize] = f(p.delta);
+        constants[design::konst::SIGMA as usize] = f(p.sigma);
+        constants[design::konst::EV0_X as usize] = f(p.ev0[0]);
+        constants[design::konst::EV0_Y as usize] = f(p.ev0[1]);
+        constants[design::konst::EV0_Z as usize] = f(p.ev0[2]);
+        constants[design::konst::ZERO as usize] = 0;
+        constants[design::konst::TWO as usize] = f(2.0);
+        let norm_cfg = MachineConfig {
+            constants: vec![0; norm.constants.len()],
+            cfg_bits: vec![],
+            latencies: norm.cores.iter().map(|c| lat.of(c.kind)).collect(),
+            per_kind: lat.per_kind(),
+            n_last: 255,
+            children: vec![],
+        };
+        let cfg = MachineConfig {
+            constants,
+            cfg_bits: vec![p.stop_rule == StopRule::Absolute],
+            latencies: design
+                .cores
+                .iter()
+                .map(|c| latency_of(c.name, c.kind))
+                .collect(),
+            per_kind: lat.per_kind(),
+            n_last: p.n_max - 1,
+            children: vec![norm_cfg.clone(), norm_cfg],
+        };
+        Ok(Self {
+            st: Static::new(design, cfg, arith),
+            config: config.clone(),
+            arith,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The arithmetic.
+    pub fn arith(&self) -> &Arith {
+        &self.arith
+    }
+
+    /// The resolved design and configuration.
+    pub fn statics(&self) -> &Arc<Static> {
+        &self.st
+    }
+
+    /// A cycle-accurate unit just after reset, its ROMs holding zeros.
+    pub fn unit(&self) -> Unit {
+        Unit {
+            m: Machine::new(self.st.clone()),
+            cycles: Cycles::default(),
+            format: self.arith.config().format,
+        }
+    }
+
+    /// An untimed model of this configuration.
+    pub fn untimed_model(&self) -> UntimedModel {
+        let mut m = Machine::new(self.st.clone());
+        m.untimed = true;
+        for c in &mut m.children {
+            c.untimed = true;
+        }
+        UntimedModel {
+            m,
+            format: self.arith.config().format,
+        }
+    }
+
+    /// One neighbourhood through the untimed model.
+    pub fn untimed(&self, points: &[[f32; 3]; 9]) -> Output {
+        self.untimed_model().run(points)
+    }
+
+    /// ROM words for nine points in this configuration's format.
+    pub fn rom_words(&self, points: &[[f32; 3]; 9]) -> [[u32; 9]; 3] {
+        let mut w = [[0u32; 9]; 3];
+        for (i, p) in points.iter().enumerate() {
+            for a in 0..3 {
+                w[a][i] = self.arith.from_f64(p[a] as f64);
+            }
+        }
+        w
+    }
+
+    /// The latency formula of this configuration, from the state table.
+    pub fn latency(&self) -> LatencyFormula {
+        LatencyFormula::of(&self.st)
+    }
+}
+
+fn status_of(
+    m: &Machine,
+    format: crate::arith::Format,
+    roms: &[Rom9; 3],
+    converged: bool,
+) -> (Status, u32, u32) {
+    let d = m.design();
+    let k = m.counters[d.counter_id("K_CNT").expect("K_CNT") as usize].q();
+    let n = m.counters[d.counter_id("N_CNT").expect("N_CNT") as usize].q();
+    let ran_iteration = crate::blocks::CMP_GT_6::gt(k);
+    let iterations = if ran_iteration { n + 1 } else { 0 };
+    let bits = normal_bits_of(m);
+    let nonfinite = |b: u32| {
+        let e = crate::arith::from_f64(format, f64::INFINITY);
+        b & e == e
+    };
+    let input_bad = roms.iter().any(|r| r.words().iter().any(|&w| nonfinite(w)));
+    let status = if input_bad || bits.iter().any(|&b| nonfinite(b)) {
+        Status::NonFinite
+    } else if !ran_iteration {
+        Status::TooFewPoints
+    } else {
+        if converged {
+            Status::Ok
+        } else {
+            Status::NotConverged
+        }
+    };
+    (status, k, iterations)
+}
+
+fn normal_bits_of(m: &Machine) -> [u32; 3] {
+    let d = m.design();
+    ["NX", "NY", "NZ"].map(|n| m.regs[d.reg_id(n).expect("NX..NZ") as usize].q())
+}
+
+/// The cycle-accurate unit.
+///
+/// ```
+/// use normal_rtl::unit::{Config, Unit};
+/// let mut unit = Unit::new(&Config::default()).unwrap();
+/// let pts = [[0.0, 0.0, 0.5], [0.0, 0.2, 0.5], [0.0, 0.4, 0.5],
+///            [0.2, 0.0, 0.5], [0.2, 0.2, 0.5], [0.2, 0.4, 0.5],
+///            [0.4, 0.0, 0.5], [0.4, 0.2, 0.5], [0.4, 0.4, 0.5]];
+/// unit.load_points(&pts);
+/// unit.reset();
+/// for _ in 0..104 { unit.tick(); }
+/// // The centroid is registered on the 104th clock edge (thesis 5.3).
+/// assert_eq!(f32::from_bits(unit.reg("ZC").unwrap()), 0.5);
+/// assert!(!unit.signal("I_EQS_9").unwrap());
+/// let out = unit.run(100_000).unwrap();
+/// assert!(unit.is_done());
+/// assert!(out.normal()[2].abs() > 0.99);
+/// ```
+#[derive(Clone, Debug)]
+pub struct Unit {
+    m: Machine,
+    cycles: Cycles,
+    format: crate::arith::Format,
+}
+
+impl Unit {
+    /// A unit of a configuration (see [`Hardware::unit`] to make many).
+    pub fn new(config: &Config) -> Result<Self, ConfigError> {
+        Ok(Hardware::new(config)?.unit())
+    }
+
+    /// Loads ROMx, ROMy and ROMz with raw words (the neighbourhood in ROM order).
+    pub fn load_roms(&mut self, x: [u32; 9], y: [u32; 9], z: [u32; 9]) {
+        self.m.roms = [Rom9::new(x), Rom9::new(y), Rom9::new(z)];
+    }
+
+    /// Loads the ROMs with nine points, rounded to the configured format.
+    pub fn load_points(&mut self, points: &[[f32; 3]; 9]) {
+        let a = *self.m.arith();
+        let mut w = [[0u32; 9]; 3];
+        for (i, p) in points.iter().enumerate() {
+            for ax in 0..3 {
+                w[ax][i] = a.from_f64(p[ax] as f64);
+            }
+        }
+        self.load_roms(w[0], w[1], w[2]);
+    }
+
+    /// RESET: the controller returns to S0 and the IP pipelines empty (asynchronously);
+    /// the cycle counts restart.
+    pub fn reset(&mut self) {
+        self.m.areset();
+        self.cycles = Cycles::default();
+    }
+
+    /// One clock cycle.
+    #[inline]
+    pub fn tick(&mut self) {
+        if !self.m.is_done() {
+            self.cycles.total += 1;
+            self.cycles.phases[self.m.phase() as usize] += 1;
+        }
+        self.m.tick();
+    }
+
+    /// Resets, then ticks until DONE or `max_cycles`.
+    pub fn run(&mut self, max_cycles: u64) -> Result<Output, Timeout> {
+        self.reset();
+        self.run_to_done(max_cycles)
+    }
+
+    /// Ticks from the current state until DONE, at most `max_cycles` more cycles.
+    pub fn run_to_done(&mut self, max_cycles: u64) -> Result<Output, Timeout> {
+        let mut n = 0;
+        while !self.m.is_done() {
+            if n == max_cycles {
+                return Err(Timeout {
+                    cycles: self.cycles.total,
+                });
+            }
+            self.tick();
+            n += 1;
+        }
+        Ok(self.output())
+    }
+
+    /// Whether the controller is in DONE.
+    pub fn is_done(&self) -> bool {
+        self.m.is_done()
+    }
+
+    /// Cycles since reset (stops counting at DONE).
+    pub fn cycles(&self) -> Cycles {
+        self.cycles
+    }
+
+    /// The controller state's name.
+    pub fn state_name(&self) -> &'static str {
+        self.m.design().states[self.m.state as usize].name
+    }
+
+    /// NX, NY, NZ as floats.
+    pub fn normal(&self) -> [f32; 3] {
+        self.output().normal()
+    }
+
+    /// NX, NY, NZ as raw bits.
+    pub fn normal_bits(&self) -> [u32; 3] {
+        normal_bits_of(&self.m)
+    }
+
+    /// The result as it stands (final once [`Unit::is_done`]).
+    pub fn output(&self) -> Output {
+        // EV_CMP_THR's q holds the last comparison after the loop (its enable stays low).
+        let cmp = self.m.design().core_id("EV_CMP_THR").expect("EV_CMP_THR") as usize;
+        let converged = self.m.cores[cmp].q() & 1 == 1;
+        let (status, k, iterations) = status_of(&self.m, self.format, &self.m.roms, converged);
+        Output {
+            normal_bits: self.normal_bits(),
+            k,
+            iterations,
+            status,
+            cycles: self.cycles,
+            format: self.format,
+        }
+    }
+
+    /// The machine underneath (registers, cores, counters, children), for observers.
+    pub fn machine(&self) -> &Machine {
+        &self.m
+    }
+
+    fn scoped(&self, name: &str) -> Option<(&Machine, String)> {
+        if let Some((scope, rest)) = name.split_once('.') {
+            let d = self.m.design();
+            let i = d.children.iter().position(|c| c.name == scope)?;
+            return Some((&self.m.children[i], rest.to_string()));
+        }
+        None
+    }
+
+    /// A register's word by thesis name (`"XC"`, or `"NORM_COMPUTATION_EV0.NORM"` inside a
+    /// NORM_COMPUTATION; an unscoped name not found at the top is looked up in the first).
+    pub fn reg(&self, name: &str) -> Option<u32> {
+        lookup(&self.m, name, &|m, n| {
+            m.design().reg_id(n).map(|i| m.regs[i as usize].q())
+        })
+        .or_else(|| {
+            self.scoped(name)
+                .and_then(|(m, n)| m.design().reg_id(&n).map(|i| m.regs[i as usize].q()))
+        })
+    }
+
+    /// A counter's value by name (`"I_CNT"`, `"OP1_CNT"`, ...).
+    pub fn counter(&self, name: &str) -> Option<u32> {
+        lookup(&self.m, name, &|m, n| {
+            m.design().counter_id(n).map(|i| m.counters[i as usize].q())
+        })
+        .or_else(|| {
+            self.scoped(name).and_then(|(m, n)| {
+                m.design()
+                    .counter_id(&n)
+                    .map(|i| m.counters[i as usize].q())
+            })
+        })
+    }
+
+    /// An IP core's `q` by instance name (`"ADDx"`, `"EV_CMP_THR"`, ...).
+    pub fn core_q(&self, name: &str) -> Option<u32> {
+        lookup(&self.m, name, &|m, n| {
+            m.design().core_id(n).map(|i| m.cores[i as usize].q())
+        })
+        .or_else(|| {
+            self.scoped(name)
+                .and_then(|(m, n)| m.design().core_id(&n).map(|i| m.cores[i as usize].q()))
+        })
+    }
+
+    /// A control or status signal's value now, by thesis name (`"LOAD_XC"`, `"I_EQS_9"`,
+    /// `"NORM_COMPUTATION_EV0.EN_MULT1"`, ...).
+    pub fn signal(&self, name: &str) -> Option<bool> {
+        let f = |m: &Machine, n: &str| {
+            let d = m.design();
+            d.status_id(n)
+                .map(|i| m.status(i))
+                .or_else(|| d.signal_id(n).map(|s| m.control(s)))
+        };
+        lookup(&self.m, name, &f).or_else(|| self.scoped(name).and_then(|(m, n)| f(m, &n)))
+    }
+}
+
+/// Looks a name up at the top level, then in the first child that has it.
+fn lookup<T>(m: &Machine, name: &str, f: &dyn Fn(&Machine, &str) -> Option<T>) -> Option<T> {
+    f(m, name).or_else(|| m.children.iter().find_map(|c| f(c, name)))
+}
+
+/// The untimed model: the same state table and arithmetic, one state at a time.
+///
+/// ```
+/// use normal_rtl::unit::{Config, Hardware};
+/// let hw = Hardware::new(&Config::default()).unwrap();
+/// let mut model = hw.untimed_model();
+/// let pts = [[0.0f32, 0.0, 0.0]; 9];
+/// let out = model.run(&pts);
+/// assert_eq!(out.k, 9); // all nine points coincide with the centroid
+/// ```
+#[derive(Clone, Debug)]
+pub struct UntimedModel {
+    m: Machine,
+    format: crate::arith::Format,
+}
+
+impl UntimedModel {
+    /// One neighbourhood (nine points in ROM order).
+    pub fn run(&mut self, points: &[[f32; 3]; 9]) -> Output {
+        let a = *self.m.arith();
+        let mut w = [[0u32; 9]; 3];
+        for (i, p) in points.iter().enumerate() {
+            for ax in 0..3 {
+                w[ax][i] = a.from_f64(p[ax] as f64);
+            }
+        }
+        self.run_roms(w)
+    }
+
+    /// One neighbourhood given as ROM words (ROMx, ROMy, ROMz).
+    pub fn run_roms(&mut self, roms: [[u32; 9]; 3]) -> Output {
+        self.m.roms = roms.map(Rom9::new);
+        self.m.state = 0;
+        let mut cycles = Cycles::default();
+        let mut converged = false;
+        let cmp_state = self.m.design().state_id("P_DECIDE");
+        while !self.m.is_done() {
+            let phase = self.m.phase();
+            if Some(self.m.state) == cmp_state {
+                converged = self.m.status(
+                    self.m
+                        .design()
+                        .status_id("NORM_VEC_CHECK_LT_THR")
+                        .expect("status"),
+                );
+            }
+            let c = self.m.step_untimed();
+            cycles.total += c;
+            cycles.phases[phase as usize] += c;
+        }
+        let (status, k, iterations) = status_of(&self.m, self.format, &self.m.roms, converged);
+        Output {
+            normal_bits: normal_bits_of(&self.m),
+            k,
+            iterations,
+            status,
+            cycles,
+            format: self.format,
+        }
+    }
+}
+
+/// The unit's latency in clock cycles as a function of k (points inside the threshold) and
+/// N (iterations), summed from the state table:
+/// `L(k, N) = fixed + 9 * point + k * inside + N * iteration` when k > 6, and
+/// `fixed_few + 9 * point + k * inside` otherwise.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LatencyFormula {
+    /// From reset to XC, YC, ZC registered (thesis 5.3: 104).
+    pub centroid: u64,
+    /// Distance test of one point, discarded or not.
+    pub point: u64,
+    /// Extra covariance accumulation of a point inside the threshold.
+    pub inside: u64,
+    /// Loop exit, k test, covariance division, shift, inverse and output, when k > 6.
+    pub setup_and_output: u64,
+    /// Loop exit, k test and the zero output, when k <= 6.
+    pub too_few_tail: u64,
+    /// One iteration of the inverse power method.
+    pub iteration: u64,
+}
+
+impl LatencyFormula {
+    fn of(st: &Static) -> Self {
+        let d = &st.design;
+        let cost = |name: &str| -> u64 {
+            let s = d.state_id(name).unwrap_or_else(|| panic!("state {name}"));
+            match &d.states[s as usize].next {
+                Next::Wait { .. } => st.wait_target(s) as u64 + 1,
+                Next::WaitChild { child, .. } => {
+                    let ch = &st.children()[*child as usize];
+                    let cd = &ch.design;
+                    let mut c = 0;
+                    for (i, s) in cd.states.iter().enumerate() {
+                        if i as u16 == cd.done_state {
+                            continue;
+                        }
+                        c += match s.next {
+                            Next::Wait { .. } => ch.wait_target(i as u16) as u64 + 1,
+                            _ => 1,
+                        };
+                    }
+                    c + 1
+                }
+                _ => 1,
+            }
+        };
+        let sum = |names: &[&str]| names.iter().map(|n| cost(n)).sum::<u64>();
+        let centroid = sum(&["S0"])
+            + 9 * sum(&["C_FETCH", "C_ADD", "C_ACC"])
+            + sum(&["C_FETCH", "C_MUL_SETUP", "C_MUL", "C_STORE"]);
+        let common = sum(&[
+            "D_FETCH", "D_SUB", "D_SUB_ST", "D_SQ", "D_SQ_ST", "D_XY", "D_XY_ST", "D_XYZ",
+            "D_XYZ_ST", "D_CMP", "D_CMP_ST", "D_DECIDE",
+        ]);
+        let point = common + sum(&["D_SKIP"]);
+        let inside = sum(&["V_MUL", "V_MUL_ST", "V_SUM", "V_SUM_ST"]) - sum(&["D_SKIP"]);
+        let exit = sum(&["D_FETCH", "K_CHECK"]);
+        let setup = sum(&[
+            "V_DIV",
+            "V_DIV_ST",
+            "S_SUB",
+            "S_SUB_ST",
+            "INV_M6",
+            "INV_M6_ST",
+            "INV_M7",
+            "INV_M7_ST",
+            "INV_A9",
+            "INV_A9_ST",
+            "INV_A10",
+            "INV_A10_ST",
+            "INV_S3",
+            "INV_S3_ST",
+            "INV_D4",
+            "INV_D4_ST",
+        ]);
+        let iter_states = [
+            "E_NORM",
+            "E_NORM_ST",
+            "E_DIV",
+            "E_DIV_ST",
+            "E_MUL",
+            "E_MUL_ST",
+            "E_ADD1",
+            "E_ADD1_ST",
+            "E_ADD2",
+            "E_ADD2_ST",
+            "T_MUL",
+            "T_MUL_ST",
+            "T_ADD1",
+            "T_ADD1_ST",
+            "T_ADD2",
+            "T_ADD2_ST",
+            "P_MUL",
+            "P_MUL_ST",
+            "P_SUB",
+            "P_SUB_ST",
+            "P_NORM",
+            "P_NORM_ST",
+            "P_ABS",
+            "P_ABS_ST",
+            "P_THR",
+            "P_THR_ST",
+            "P_CMP",
+            "P_DECIDE",
+        ];
+        // E_START begins the first iteration and E_NEXT every later one; both cost 1.
+        let iteration = sum(&iter_states) + sum(&["E_NEXT"]);
+        let output = sum(&["O_DIV", "O_DIV_ST"]);
+        Self {
+            centroid,
+            point,
+            inside,
+            setup_and_output: exit + setup + output + sum(&["E_START"]) - sum(&["E_NEXT"]),
+            too_few_tail: exit + sum(&["Z_OUT"]),
+            iteration,
+        }
+    }
+
+    /// L(k, N).
+    pub fn cycles(&self, k: u32, iterations: u32) -> u64 {
+        let base = self.centroid + 9 * self.point + k as u64 * self.inside;
+        if k > 6 {
+            base + self.setup_and_output + iterations as u64 * self.iteration
+        } else {
+            base + self.too_few_tail
+        }
+    }
+
+    /// L0 of `L(N) = L0 + N * L_iter` for a given k > 6.
+    pub fn l0(&self, k: u32) -> u64 {
+        self.cycles(k, 0)
+    }
+}

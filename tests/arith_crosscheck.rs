@@ -1,0 +1,1156 @@
+//! The native and SoftFloat backends against each other, bit for bit, on operands biased
+//! the way Berkeley TestFloat and FloPoCo's test benches bias them; bfloat16 against an
+//! independent binary32 round-to-odd oracle in every rounding direction; and directed
+//! roundings on hand-computed cases.
+//!
+//! The generator is a seeded splitmix64, so every run checks the same pairs; set
+//! `ARITH_SEED` to check others. Run with `--nocapture` to see the counts.
+
+#![cfg(feature = "softfloat")]
+
+use normal_rtl::arith::{
+    Arith, ArithConfig, Backend, Conditioning, Flags, Format, OpKind, Rounding, from_f64, is_nan,
+    sign_bit,
+};
+use softfloat_wrapper::{ExceptionFlags, F32, Float, RoundingMode};
+use std::time::Instant;
+
+/// binary32 pairs per operation and per conditioning.
+const PAIRS_B32: usize = 1 << 20;
+/// binary16 / bfloat16 pairs per operation and per conditioning.
+const PAIRS_16: usize = 200_000;
+/// bfloat16 pairs per operation and per rounding direction against the oracle.
+const PAIRS_ORACLE: usize = 100_000;
+
+const ALL_MODES: [Rounding; 5] = [
+    Rounding::NearestEven,
+    Rounding::NearestAway,
+    Rounding::TowardZero,
+    Rounding::TowardPositive,
+    Rounding::TowardNegative,
+];
+
+const SIGN32: u32 = 0x8000_0000;
+
+// ---------------------------------------------------------------------------------------
+// Random numbers.
+
+/// splitmix64.
+struct Rng(u64);
+
+impl Rng {
+    fn new(stream: u64) -> Self {
+        let seed = std::env::var("ARITH_SEED")
+            .ok()
+            .and_then(|s| s.parse::<u64>().ok())
+            .unwrap_or(0x00C0_FFEE_2024);
+        Rng(seed ^ stream.wrapping_mul(0xA076_1D64_78BD_642F))
+    }
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn u32(&mut self) -> u32 {
+        (self.next() >> 32) as u32
+    }
+    /// Uniform in `0..n`.
+    fn below(&mut self, n: u32) -> u32 {
+        ((self.next() >> 32) * u64::from(n) >> 32) as u32
+    }
+    fn bit(&mut self) -> bool {
+        self.next() >> 63 != 0
+    }
+    fn sign32(&mut self) -> u32 {
+        if self.bit() { SIGN32 } else { 0 }
+    }
+    /// An odd number of exactly `k >= 1` bits.
+    fn odd_with_bits(&mut self, k: u32) -> u64 {
+        if k == 1 {
+            return 1;
+        }
+        (1 << (k - 1)) | (self.next() & ((1 << (k - 1)) - 1)) | 1
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// binary32 operands.
+
+const B32_SPECIALS: [u32; 34] = [
+    0x0000_0000, // zero
+    0x0000_0001, // smallest subnormal
+    0x0000_0002,
+    0x0000_0003,
+    0x0040_0000,
+    0x007F_FFFF, // largest subnormal
+    0x0080_0000, // smallest normal
+    0x0080_0001,
+    0x00FF_FFFF,
+    0x0100_0000,
+    0x3380_0000, // 2^-24
+    0x3400_0000, // 2^-23
+    0x3F00_0000, // 0.5
+    0x3F7F_FFFF, // 1 - 2^-24
+    0x3F80_0000, // 1
+    0x3F80_0001, // 1 + 2^-23
+    0x3FFF_FFFF,
+    0x4000_0000, // 2
+    0x4040_0000, // 3
+    0x4B00_0000, // 2^23
+    0x4B80_0000, // 2^24
+    0x5F80_0000, // 2^64
+    0x2000_0000, // 2^-63
+    0x7F00_0000, // 2^127
+    0x7F7F_FFFE,
+    0x7F7F_FFFF, // largest normal
+    0x7F80_0000, // infinity
+    0x7FC0_0000, // quiet NaN
+    0x7FC0_0001,
+    0x7FFF_FFFF,
+    0x7F80_0001, // signalling NaNs
+    0x7FA0_0000,
+    0x7FBF_FFFF,
+    0x7F80_1234,
+];
+
+fn special32(rng: &mut Rng) -> u32 {
+    B32_SPECIALS[rng.below(B32_SPECIALS.len() as u32) as usize] | rng.sign32()
+}
+
+/// TestFloat-style: exponent and significand drawn from boundary classes.
+fn biased32(rng: &mut Rng) -> u32 {
+    let exp = match rng.below(10) {
+        0 => 0,
+        1 => 0xFF,
+        2 => 1 + rng.below(3),
+        3 => 0xFE - rng.below(3),
+        4 => 125 + rng.below(5),
+        5 => 100 + rng.below(56),
+        _ => rng.below(256),
+    };
+    let frac = match rng.below(9) {
+        0 => 0,
+        1 => 0x7F_FFFF,
+        2 => 1 << rng.below(23),
+        3 => 0x7F_FFFF ^ (1 << rng.below(23)),
+        4 => {
+            // A run of ones.
+            let lo = rng.below(23);
+            let hi = lo + rng.below(23 - lo) + 1;
+            ((1u32 << hi) - 1) & !((1u32 << lo) - 1)
+        }
+        5 => rng.u32() & ((1 << rng.below(24)) - 1),
+        6 => 0x7F_FFFF & !(rng.u32() & ((1 << rng.below(24)) - 1)),
+        _ => rng.u32() & 0x7F_FFFF,
+    };
+    rng.sign32() | (exp << 23) | frac
+}
+
+/// A finite normal binary32 with a random biased exponent in `lo..=hi`.
+fn normal32(rng: &mut Rng, lo: u32, hi: u32) -> u32 {
+    let exp = lo + rng.below(hi - lo + 1);
+    rng.sign32() | (exp << 23) | (rng.u32() & 0x7F_FFFF)
+}
+
+/// An exponent for the general pairs: mostly mid-range, sometimes at either end.
+fn any_exp(rng: &mut Rng) -> u32 {
+    match rng.below(4) {
+        0 => 1 + rng.below(40),
+        1 => 214 + rng.below(41),
+        _ => 1 + rng.below(254),
+    }
+}
+
+/// `a + b` an exact tie: `b` is an odd multiple of half `a`'s last place.
+fn add_tie32(rng: &mut Rng) -> (u32, u32) {
+    let ea = 2 + rng.below(253);
+    let a = rng.sign32() | (ea << 23) | (rng.u32() & 0x7F_FFFF);
+    let s = ea as i32 - 150; // exponent of a's last place
+    let k = 1 + rng.below(24);
+    let bint = rng.odd_with_bits(k);
+    let v = bint as f64 * 2f64.powi(s - 1);
+    let b = (v as f32).to_bits() | rng.sign32();
+    (a, b)
+}
+
+/// `a + b` cancels: `b` is close to `-a`.
+fn add_cancel32(rng: &mut Rng) -> (u32, u32) {
+    let a = normal32(rng, 1, 254);
+    let close = match rng.below(4) {
+        0 => a.wrapping_add(rng.below(9)).wrapping_sub(4),
+        1 => {
+            let mask = (1u32 << (1 + rng.below(23))) - 1;
+            (a & !mask) | (rng.u32() & mask)
+        }
+        2 => {
+            // Across a binade boundary: a power of two and its predecessors.
+            let p = a & 0xFF80_0000;
+            return (p, (p.wrapping_sub(1 + rng.below(4))) ^ SIGN32);
+        }
+        _ => a ^ 1,
+    };
+    (a, close ^ SIGN32)
+}
+
+/// Exponents equal or one apart.
+fn exp_diff01_32(rng: &mut Rng) -> (u32, u32) {
+    let ea = 2 + rng.below(252);
+    let eb = ea + rng.below(3) - 1;
+    let a = rng.sign32() | (ea << 23) | (rng.u32() & 0x7F_FFFF);
+    let b = rng.sign32() | (eb << 23) | (rng.u32() & 0x7F_FFFF);
+    (a, b)
+}
+
+/// A biased exponent for one factor of a product (or quotient) whose biased exponent
+/// lands near `target`.
+fn partner_exp(ea: u32, target: i32, plus: bool) -> u32 {
+    let e = if plus {
+        target - ea as i32 + 127
+    } else {
+        ea as i32 - target + 127
+    };
+    e.clamp(1, 254) as u32
+}
+
+/// A target result exponent: normal, near underflow, or near overflow.
+fn result_exp(rng: &mut Rng) -> i32 {
+    match rng.below(4) {
+        0 => -26 + rng.below(30) as i32, // subnormal and gradual underflow
+        1 => 250 + rng.below(8) as i32,  // overflow boundary
+        _ => 1 + rng.below(254) as i32,
+    }
+}
+
+/// `a * b` an exact tie: the significands are c and d (odd) shifted up, with c * d of
+/// exactly 25 bits, so the 48-bit product has its last one right below the 24th bit.
+fn mul_tie32(rng: &mut Rng) -> (u32, u32) {
+    loop {
+        let kc = 1 + rng.below(24);
+        let kd = 25 - kc + rng.below(2);
+        if !(1..=24).contains(&kd) {
+            continue;
+        }
+        let c = rng.odd_with_bits(kc);
+        let d = rng.odd_with_bits(kd);
+        if 64 - (c * d).leading_zeros() != 25 {
+            continue;
+        }
+        let sa = (c << (24 - kc)) as u32 & 0x7F_FFFF;
+        let sb = (d << (24 - kd)) as u32 & 0x7F_FFFF;
+        let ea = 1 + rng.below(254);
+        let eb = partner_exp(ea, result_exp(rng), true);
+        return (
+            rng.sign32() | (ea << 23) | sa,
+            rng.sign32() | (eb << 23) | sb,
+        );
+    }
+}
+
+/// Products around the underflow and overflow boundaries.
+fn mul_edge32(rng: &mut Rng) -> (u32, u32) {
+    let ea = 1 + rng.below(254);
+    let eb = partner_exp(ea, result_exp(rng), true);
+    (
+        rng.sign32() | (ea << 23) | (rng.u32() & 0x7F_FFFF),
+        rng.sign32() | (eb << 23) | (rng.u32() & 0x7F_FFFF),
+    )
+}
+
+/// The inverse of an odd `m` modulo 2^64.
+fn inv_odd(m: u64) -> u64 {
+    let mut x = m;
+    for _ in 0..6 {
+        x = x.wrapping_mul(2u64.wrapping_sub(m.wrapping_mul(x)));
+    }
+    x
+}
+
+/// `a / b` within a tiny fraction of an ulp of a midpoint: for a 25-bit odd M (a
+/// midpoint significand) and a small l, B = l * M^-1 mod 2^n makes M * B - l a multiple
+/// of 2^n, and A = (M * B - l) / 2^n gives A * 2^n / B = M - l / B.
+fn div_near_tie32(rng: &mut Rng) -> (u32, u32) {
+    loop {
+        let m = rng.odd_with_bits(25);
+        let mut l = 1 + i64::from(rng.below(8));
+        if rng.bit() {
+            l = -l;
+        }
+        let n = 24 + rng.below(2);
+        let mask = (1u64 << n) - 1;
+        let bsig = (l as u64).wrapping_mul(inv_odd(m)) & mask;
+        if !(1 << 23..1 << 24).contains(&bsig) {
+            continue;
+        }
+        let p = (m * bsig) as i64 - l;
+        let asig = (p >> n) as u64;
+        if !(1 << 23..1 << 24).contains(&asig) {
+            continue;
+        }
+        let eb = 1 + rng.below(254);
+        let ea = partner_exp(eb, result_exp(rng), false);
+        return (
+            rng.sign32() | (ea << 23) | (asig as u32 & 0x7F_FFFF),
+            rng.sign32() | (eb << 23) | (bsig as u32 & 0x7F_FFFF),
+        );
+    }
+}
+
+/// Quotients that are exact: small integer multiples.
+fn div_exact32(rng: &mut Rng) -> (u32, u32) {
+    // 16 significant bits times 8 is exact in 24.
+    let b = normal32(rng, 60, 190) & !0xFF;
+    let k = 1 + rng.below(255);
+    let a = (f32::from_bits(b) * k as f32).to_bits();
+    (a, b)
+}
+
+fn div_edge32(rng: &mut Rng) -> (u32, u32) {
+    let eb = 1 + rng.below(254);
+    let ea = partner_exp(eb, result_exp(rng), false);
+    (
+        rng.sign32() | (ea << 23) | (rng.u32() & 0x7F_FFFF),
+        rng.sign32() | (eb << 23) | (rng.u32() & 0x7F_FFFF),
+    )
+}
+
+/// A square root modulo 2^n of `l` (l = 1 mod 8) by Hensel lifting.
+fn sqrt_mod_pow2(l: u64, n: u32) -> u64 {
+    let mut x: u64 = 1;
+    for k in 3..n {
+        if x.wrapping_mul(x).wrapping_sub(l) & (1 << k) != 0 {
+            x += 1 << (k - 1);
+        }
+    }
+    x & ((1 << n) - 1)
+}
+
+/// `sqrt(a)` within a tiny fraction of an ulp of a midpoint: M^2 = l (mod 2^n) for a
+/// 25-bit odd M and small l = 1 (mod 8), and A = (M^2 - l) / 2^n, so
+/// sqrt(A * 2^n) = M * sqrt(1 - l / M^2).
+fn sqrt_near_tie32(rng: &mut Rng) -> (u32, u32) {
+    loop {
+        let l: i64 = [1, 9, 17, 25, 33, -7, -15, -23, -31][rng.below(9) as usize];
+        let n = 25 + rng.below(2);
+        let mask = (1u64 << n) - 1;
+        let x = sqrt_mod_pow2(l as u64, n);
+        let m = match rng.below(4) {
+            0 => x,
+            1 => x.wrapping_neg() & mask,
+            2 => (x + (1 << (n - 1))) & mask,
+            _ => x.wrapping_neg().wrapping_add(1 << (n - 1)) & mask,
+        };
+        if !(1 << 24..1 << 25).contains(&m) {
+            continue;
+        }
+        let p = (m * m) as i64 - l;
+        let asig = (p >> n) as u64;
+        if !(1 << 23..1 << 24).contains(&asig) {
+            continue;
+        }
+        // value = asig * 2^(n + 2j) with the biased exponent in range and of fixed parity.
+        let j = rng.below(110) as i32 - 70;
+        let exp = n as i32 + 2 * j + 23 + 127;
+        if !(1..=254).contains(&exp) {
+            continue;
+        }
+        return ((exp as u32) << 23 | (asig as u32 & 0x7F_FFFF), rng.u32());
+    }
+}
+
+/// Perfect squares and their neighbours.
+fn sqrt_square32(rng: &mut Rng) -> (u32, u32) {
+    let k = 1 + rng.below(4095);
+    let scale = 2f32.powi(2 * (rng.below(100) as i32 - 50));
+    let a = ((k * k) as f32 * scale).to_bits();
+    (a.wrapping_add(rng.below(3)).wrapping_sub(1), rng.u32())
+}
+
+/// Comparison operands: equal, equal but for the sign, neighbours, exponent differences
+/// of 0 and 1.
+fn cmp_pair32(rng: &mut Rng) -> (u32, u32) {
+    let a = match rng.below(3) {
+        0 => biased32(rng),
+        1 => special32(rng),
+        _ => rng.u32(),
+    };
+    let b = match rng.below(5) {
+        0 => a,
+        1 => a ^ SIGN32,
+        2 => a.wrapping_add(rng.below(5)).wrapping_sub(2),
+        3 => return exp_diff01_32(rng),
+        _ => biased32(rng),
+    };
+    (a, b)
+}
+
+fn pair32(kind: OpKind, rng: &mut Rng) -> (u32, u32) {
+    let (a, b) = match rng.below(16) {
+        0..=2 => return (rng.u32(), rng.u32()),
+        3..=5 => return (biased32(rng), biased32(rng)),
+        6 => {
+            if rng.bit() {
+                return (special32(rng), biased32(rng));
+            }
+            return (biased32(rng), special32(rng));
+        }
+        7 => return (special32(rng), special32(rng)),
+        8 => {
+            let e = any_exp(rng);
+            return (normal32(rng, e, e), normal32(rng, 1, 254));
+        }
+        _ => match kind {
+            OpKind::Add | OpKind::Sub => match rng.below(4) {
+                0 | 1 => add_tie32(rng),
+                2 => add_cancel32(rng),
+                _ => exp_diff01_32(rng),
+            },
+            OpKind::Mul => match rng.below(3) {
+                0 | 1 => mul_tie32(rng),
+                _ => mul_edge32(rng),
+            },
+            OpKind::Div => match rng.below(4) {
+                0 | 1 => div_near_tie32(rng),
+                2 => div_exact32(rng),
+                _ => div_edge32(rng),
+            },
+            OpKind::Sqrt => match rng.below(4) {
+                0 | 1 => sqrt_near_tie32(rng),
+                2 => sqrt_square32(rng),
+                _ => (biased32(rng) & !SIGN32, 0),
+            },
+            OpKind::Lt | OpKind::Le => cmp_pair32(rng),
+            OpKind::Abs => unreachable!("not cross-checked"),
+        },
+    };
+    // The add generators shape a + b; a - b needs b negated.
+    if kind == OpKind::Sub {
+        (a, b ^ SIGN32)
+    } else {
+        (a, b)
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Coverage measures.
+
+/// Whether the exact value `x` (a binary64) lies exactly halfway between two binary32
+/// numbers.
+fn is_midpoint32(x: f64) -> bool {
+    if x == 0.0 || !x.is_finite() || x.abs() >= 2f64.powi(128) {
+        return false;
+    }
+    if x.abs() < 2f64.powi(-126) {
+        let scaled = x.abs() * 2f64.powi(150);
+        return scaled.fract() == 0.0 && scaled % 2.0 == 1.0;
+    }
+    let m = (x.to_bits() & ((1 << 52) - 1)) | (1 << 52);
+    53 - m.trailing_zeros() == 25
+}
+
+/// Whether a binary64 approximation `x` of a quotient or root lies within 2^-13 of an
+/// ulp of a binary32 midpoint (normal range only).
+fn is_near_midpoint32(x: f64) -> bool {
+    if !x.is_finite() || x.abs() < 2f64.powi(-126) || x.abs() >= 2f64.powi(128) {
+        return false;
+    }
+    let low = x.to_bits() & ((1 << 29) - 1);
+    low.abs_diff(1 << 28) <= 1 << 16
+}
+
+/// The exact sum of two binary32 values in binary64, when it is representable.
+fn exact_sum(x: f64, y: f64) -> Option<f64> {
+    let s = x + y;
+    let bb = s - x;
+    let err = (x - (s - bb)) + (y - bb);
+    (err == 0.0 && s.is_finite()).then_some(s)
+}
+
+#[derive(Default)]
+struct Coverage {
+    ties: u64,
+    near_ties: u64,
+    subnormal_results: u64,
+    overflows: u64,
+    invalid: u64,
+    nan_results: u64,
+}
+
+impl Coverage {
+    fn note32(&mut self, kind: OpKind, a: u32, b: u32, r: u32, fl: Flags) {
+        let (x, y) = (f32::from_bits(a) as f64, f32::from_bits(b) as f64);
+        match kind {
+            OpKind::Add => self.ties += exact_sum(x, y).is_some_and(is_midpoint32) as u64,
+            OpKind::Sub => self.ties += exact_sum(x, -y).is_some_and(is_midpoint32) as u64,
+            OpKind::Mul => self.ties += is_midpoint32(x * y) as u64,
+            OpKind::Div => self.near_ties += is_near_midpoint32(x / y) as u64,
+            OpKind::Sqrt => self.near_ties += is_near_midpoint32(x.sqrt()) as u64,
+            _ => {}
+        }
+        let is_cmp = matches!(kind, OpKind::Lt | OpKind::Le);
+        if !is_cmp {
+            self.subnormal_results += (r & 0x7F80_0000 == 0 && r & 0x7F_FFFF != 0) as u64;
+            self.nan_results += is_nan(Format::Binary32, r) as u64;
+        }
+        self.overflows += fl.overflow as u64;
+        self.invalid += fl.invalid as u64;
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// The cross-check.
+
+fn arith(format: Format, backend: Backend, rounding: Rounding, c: Conditioning) -> Arith {
+    Arith::new(ArithConfig {
+        format,
+        rounding,
+        backend,
+        conditioning: c,
+    })
+    .expect("valid configuration")
+}
+
+fn name(kind: OpKind) -> &'static str {
+    match kind {
+        OpKind::Add => "add",
+        OpKind::Sub => "sub",
+        OpKind::Mul => "mul",
+        OpKind::Div => "div",
+        OpKind::Sqrt => "sqrt",
+        OpKind::Abs => "abs",
+        OpKind::Lt => "lt",
+        OpKind::Le => "le",
+    }
+}
+
+#[derive(Default)]
+struct Tally {
+    pairs: u64,
+    mismatches: u64,
+    /// Both results NaN with different bits (IEEE conditioning only, where it is allowed).
+    nan_payload_diffs: u64,
+    examples: Vec<String>,
+}
+
+impl Tally {
+    /// Compares the two backends' results. With `nans_agree` (IEEE conditioning) two NaNs
+    /// agree whatever their bits: IEEE 754 does not fix a NaN result's payload or sign,
+    /// and Rust does not guarantee which NaN `f32` arithmetic returns (LLVM may commute
+    /// the operands of + and *, and the hardware picks a payload), so only "is a NaN" is
+    /// meaningful. Intel conditioning replaces every NaN by one pattern, so there the bits
+    /// must agree.
+    fn compare(&mut self, f: Format, a: u32, b: u32, native: u32, soft: u32, nans_agree: bool) {
+        self.pairs += 1;
+        if native == soft {
+            return;
+        }
+        if nans_agree && is_nan(f, native) && is_nan(f, soft) {
+            self.nan_payload_diffs += 1;
+            return;
+        }
+        self.mismatches += 1;
+        if self.examples.len() < 8 {
+            self.examples.push(format!(
+                "a={a:#010x} b={b:#010x} native={native:#010x} softfloat={soft:#010x}"
+            ));
+        }
+    }
+}
+
+fn check_binary32(kind: OpKind) {
+    let start = Instant::now();
+    let ne = Rounding::NearestEven;
+    let f = Format::Binary32;
+    let nat_ieee = arith(f, Backend::Native, ne, Conditioning::IEEE);
+    let soft_ieee = arith(f, Backend::SoftFloat, ne, Conditioning::IEEE);
+    let nat_intel = arith(f, Backend::Native, ne, Conditioning::INTEL);
+    let soft_intel = arith(f, Backend::SoftFloat, ne, Conditioning::INTEL);
+    let is_cmp = matches!(kind, OpKind::Lt | OpKind::Le);
+    let mut rng = Rng::new(kind as u64 + 1);
+    let (mut ieee, mut intel) = (Tally::default(), Tally::default());
+    let mut cov = Coverage::default();
+    for _ in 0..PAIRS_B32 {
+        let (a, b) = pair32(kind, &mut rng);
+        let n = nat_ieee.op(kind, a, b);
+        let (s, fl) = soft_ieee.op_flags(kind, a, b);
+        ieee.compare(f, a, b, n, s, !is_cmp);
+        cov.note32(kind, a, b, s, fl);
+        let n = nat_intel.op(kind, a, b);
+        let s = soft_intel.op(kind, a, b);
+        intel.compare(f, a, b, n, s, false);
+    }
+    let k = name(kind);
+    println!(
+        "binary32 {k}: {} pairs, {} mismatches (Conditioning::IEEE; {} NaN results, {} NaN \
+         pairs with different bits, allowed)",
+        ieee.pairs, ieee.mismatches, cov.nan_results, ieee.nan_payload_diffs
+    );
+    println!(
+        "binary32 {k}: {} pairs, {} mismatches (Conditioning::INTEL)",
+        intel.pairs, intel.mismatches
+    );
+    println!(
+        "binary32 {k}: coverage: {} exact ties, {} near-ties (< 2^-13 ulp), {} subnormal \
+         results, {} overflows, {} invalid; {:.2} s",
+        cov.ties,
+        cov.near_ties,
+        cov.subnormal_results,
+        cov.overflows,
+        cov.invalid,
+        start.elapsed().as_secs_f64()
+    );
+    assert_eq!(
+        ieee.mismatches, 0,
+        "binary32 {k} IEEE: {:#?}",
+        ieee.examples
+    );
+    assert_eq!(
+        intel.mismatches, 0,
+        "binary32 {k} INTEL: {:#?}",
+        intel.examples
+    );
+    assert!(ieee.pairs >= 1_000_000 && intel.pairs >= 1_000_000);
+    match kind {
+        OpKind::Add | OpKind::Sub | OpKind::Mul => assert!(cov.ties > 50_000, "{k} ties"),
+        OpKind::Div | OpKind::Sqrt => assert!(cov.near_ties > 50_000, "{k} near-ties"),
+        _ => {}
+    }
+}
+
+#[test]
+fn binary32_add() {
+    check_binary32(OpKind::Add);
+}
+#[test]
+fn binary32_sub() {
+    check_binary32(OpKind::Sub);
+}
+#[test]
+fn binary32_mul() {
+    check_binary32(OpKind::Mul);
+}
+#[test]
+fn binary32_div() {
+    check_binary32(OpKind::Div);
+}
+#[test]
+fn binary32_sqrt() {
+    check_binary32(OpKind::Sqrt);
+}
+#[test]
+fn binary32_lt() {
+    check_binary32(OpKind::Lt);
+}
+#[test]
+fn binary32_le() {
+    check_binary32(OpKind::Le);
+}
+
+// ---------------------------------------------------------------------------------------
+// binary16 and bfloat16.
+
+const KINDS: [OpKind; 7] = [
+    OpKind::Add,
+    OpKind::Sub,
+    OpKind::Mul,
+    OpKind::Div,
+    OpKind::Sqrt,
+    OpKind::Lt,
+    OpKind::Le,
+];
+
+/// Exponent and fraction widths.
+fn widths(f: Format) -> (u32, u32) {
+    match f {
+        Format::Binary16 => (5, 10),
+        Format::Bfloat16 => (8, 7),
+        Format::Binary32 => (8, 23),
+    }
+}
+
+/// A 16-bit operand: random bits, a boundary value, or TestFloat-style classes.
+fn operand16(f: Format, rng: &mut Rng) -> u32 {
+    let (eb, fb) = widths(f);
+    let emax = (1 << eb) - 1;
+    let fmask = (1u32 << fb) - 1;
+    let sign = u32::from(rng.bit()) << 15;
+    match rng.below(8) {
+        0..=2 => rng.u32() & 0xFFFF,
+        3 => {
+            let one = (emax >> 1) << fb;
+            let v = [
+                0,
+                1,
+                2,
+                fmask,
+                1 << fb,
+                (1 << fb) | 1,
+                (emax - 1) << fb | fmask,
+                emax << fb,
+                emax << fb | 1 << (fb - 1),
+                emax << fb | 1,
+                emax << fb | fmask,
+                one,
+                one - 1,
+                one + 1,
+                one - (1 << fb),
+            ];
+            v[rng.below(v.len() as u32) as usize] | sign
+        }
+        _ => {
+            let exp = match rng.below(6) {
+                0 => 0,
+                1 => emax,
+                2 => 1 + rng.below(2),
+                3 => emax - 1 - rng.below(2),
+                _ => rng.below(emax + 1),
+            };
+            let frac = match rng.below(5) {
+                0 => 0,
+                1 => fmask,
+                2 => 1 << rng.below(fb),
+                _ => rng.u32() & fmask,
+            };
+            sign | exp << fb | frac
+        }
+    }
+}
+
+fn pair16(kind: OpKind, f: Format, rng: &mut Rng) -> (u32, u32) {
+    let (eb, fb) = widths(f);
+    let emax = (1 << eb) - 1;
+    let a = operand16(f, rng);
+    let b = match rng.below(8) {
+        0..=3 => operand16(f, rng),
+        4 => {
+            (a ^ (u32::from(rng.bit()) << 15))
+                .wrapping_add(rng.below(5))
+                .wrapping_sub(2)
+                & 0xFFFF
+        }
+        5 => {
+            // Exponent difference 0 or 1.
+            let e = ((a >> fb) & emax).clamp(1, emax - 2) + rng.below(2);
+            (rng.u32() & 0x8000) | e << fb | (rng.u32() & ((1 << fb) - 1))
+        }
+        _ => {
+            // a + b a tie: b an odd multiple of half a's last place.
+            let bias = (emax >> 1) as i32;
+            let ea = ((a >> fb) & emax).clamp(2, emax - 1) as i32;
+            let s = ea - bias - fb as i32;
+            let k = 1 + rng.below(fb + 1);
+            let bint = rng.odd_with_bits(k);
+            let b = from_f64(f, bint as f64 * 2f64.powi(s - 1)) | (rng.u32() & 0x8000);
+            let a = (a & !(emax << fb)) | (ea as u32) << fb;
+            return if kind == OpKind::Sub {
+                (a, b ^ 0x8000)
+            } else {
+                (a, b)
+            };
+        }
+    };
+    (a, b)
+}
+
+fn check_16(f: Format) {
+    let start = Instant::now();
+    let ne = Rounding::NearestEven;
+    let fname = if f == Format::Binary16 {
+        "binary16"
+    } else {
+        "bfloat16"
+    };
+    for (ki, kind) in KINDS.into_iter().enumerate() {
+        let is_cmp = matches!(kind, OpKind::Lt | OpKind::Le);
+        let mut rng = Rng::new(100 + ki as u64 + 10 * f as u64);
+        for (cname, c) in [("IEEE", Conditioning::IEEE), ("INTEL", Conditioning::INTEL)] {
+            let native = arith(f, Backend::Native, ne, c);
+            let soft = arith(f, Backend::SoftFloat, ne, c);
+            let mut t = Tally::default();
+            let mut nans = 0u64;
+            for _ in 0..PAIRS_16 {
+                let (a, b) = pair16(kind, f, &mut rng);
+                let (n, s) = (native.op(kind, a, b), soft.op(kind, a, b));
+                nans += u64::from(!is_cmp && is_nan(f, s));
+                t.compare(f, a, b, n, s, !is_cmp && c.nan_bits.is_none());
+            }
+            println!(
+                "{fname} {}: {} pairs, {} mismatches (Conditioning::{cname}; {nans} NaN \
+                 results, {} NaN pairs with different bits)",
+                name(kind),
+                t.pairs,
+                t.mismatches,
+                t.nan_payload_diffs
+            );
+            assert_eq!(
+                t.mismatches, 0,
+                "{fname} {kind:?} {cname}: {:#?}",
+                t.examples
+            );
+        }
+    }
+    println!("{fname}: {:.2} s", start.elapsed().as_secs_f64());
+}
+
+#[test]
+fn binary16_native_and_softfloat_agree() {
+    check_16(Format::Binary16);
+}
+
+#[test]
+fn bfloat16_native_and_softfloat_agree() {
+    check_16(Format::Bfloat16);
+}
+
+// ---------------------------------------------------------------------------------------
+// bfloat16 against an independent oracle.
+
+fn sf_mode(r: Rounding) -> RoundingMode {
+    match r {
+        Rounding::NearestEven => RoundingMode::TiesToEven,
+        Rounding::NearestAway => RoundingMode::TiesToAway,
+        Rounding::TowardZero => RoundingMode::TowardZero,
+        Rounding::TowardPositive => RoundingMode::TowardPositive,
+        Rounding::TowardNegative => RoundingMode::TowardNegative,
+    }
+}
+
+/// bfloat16 through SoftFloat's binary32, independently of the crate's narrowing: the
+/// binary32 operation rounds toward zero and ORs its inexact flag into the last bit
+/// (round to odd; binary32 has 16 more bits than bfloat16, with the same exponent range
+/// and a finer subnormal grid), and the bfloat16 rounding then works on the low 16 bits.
+/// Returns the bits and the flags.
+fn bf16_oracle(kind: OpKind, rnd: Rounding, a: u32, b: u32) -> (u32, Flags) {
+    let x = F32::from_bits(a << 16);
+    let y = F32::from_bits(b << 16);
+    let rz = RoundingMode::TowardZero;
+    ExceptionFlags::default().set();
+    let r = match kind {
+        OpKind::Add => x.add(y, rz),
+        OpKind::Sub => x.sub(y, rz),
+        OpKind::Mul => x.mul(y, rz),
+        OpKind::Div => x.div(y, rz),
+        OpKind::Sqrt => x.sqrt(rz),
+        OpKind::Lt => F32::from_bits(u32::from(x.lt_quiet(y))),
+        OpKind::Le => F32::from_bits(u32::from(x.le_quiet(y))),
+        OpKind::Abs => unreachable!(),
+    };
+    let mut sf = ExceptionFlags::default();
+    sf.get();
+    let mut fl = Flags {
+        invalid: sf.is_invalid(),
+        div_by_zero: sf.is_infinite(),
+        ..Flags::default()
+    };
+    if matches!(kind, OpKind::Lt | OpKind::Le) {
+        return (r.to_bits(), fl);
+    }
+    let mut v = r.to_bits();
+    if v << 1 == 0 && rnd == Rounding::TowardNegative && matches!(kind, OpKind::Add | OpKind::Sub) {
+        // The sign of an exact zero sum depends on the rounding direction.
+        let rn = RoundingMode::TowardNegative;
+        v = if kind == OpKind::Add {
+            x.add(y, rn)
+        } else {
+            x.sub(y, rn)
+        }
+        .to_bits();
+    }
+    let mag = v & 0x7FFF_FFFF;
+    if mag > 0x7F80_0000 {
+        return ((v >> 16) | 0x0040, fl);
+    }
+    if mag == 0x7F80_0000 {
+        return (v >> 16, fl);
+    }
+    let sticky = sf.is_inexact();
+    let v = v | u32::from(sticky);
+    let (neg, mag) = (v >> 31 != 0, v & 0x7FFF_FFFF);
+    let round = |mag: u32, shift: u32| -> u32 {
+        let (hi, lo, half) = (mag >> shift, mag & ((1 << shift) - 1), 1 << (shift - 1));
+        let up = match rnd {
+            Rounding::NearestEven => lo > half || (lo == half && hi & 1 == 1),
+            Rounding::NearestAway => lo >= half,
+            Rounding::TowardZero => false,
+            Rounding::TowardPositive => lo != 0 && !neg,
+            Rounding::TowardNegative => lo != 0 && neg,
+        };
+        hi + u32::from(up)
+    };
+    let hi = round(mag, 16);
+    fl.inexact = mag & 0xFFFF != 0;
+    fl.overflow = sf.is_overflow() || hi == 0x7F80;
+    // Tiny after rounding: below 2^-126, and rounding to 8 bits with an unbounded
+    // exponent does not reach 2^-126 (possible only from the binade [2^-127, 2^-126),
+    // where the 8-bit grid is 2^-134 = 2^15 binary32 subnormal units).
+    let tiny = mag < 0x0080_0000 && (mag < 0x0040_0000 || round(mag, 15) << 15 < 0x0080_0000);
+    fl.underflow = tiny && fl.inexact;
+    (u32::from(neg) << 15 | hi, fl)
+}
+
+#[test]
+fn bfloat16_softfloat_matches_binary32_round_to_odd_oracle() {
+    let start = Instant::now();
+    let mut total = 0u64;
+    for (ki, kind) in KINDS.into_iter().enumerate() {
+        for (mi, rnd) in ALL_MODES.into_iter().enumerate() {
+            let soft = arith(
+                Format::Bfloat16,
+                Backend::SoftFloat,
+                rnd,
+                Conditioning::IEEE,
+            );
+            let mut rng = Rng::new(1000 + 10 * ki as u64 + mi as u64);
+            let mut bad = Vec::new();
+            for _ in 0..PAIRS_ORACLE {
+                let (a, b) = pair16(kind, Format::Bfloat16, &mut rng);
+                let got = soft.op_flags(kind, a, b);
+                let want = bf16_oracle(kind, rnd, a, b);
+                if got != want && bad.len() < 8 {
+                    bad.push(format!("a={a:#06x} b={b:#06x} got={got:x?} want={want:x?}"));
+                }
+                total += 1;
+            }
+            assert!(bad.is_empty(), "bfloat16 {kind:?} {rnd:?}: {bad:#?}");
+        }
+    }
+    println!(
+        "bfloat16 vs binary32 round-to-odd oracle: {total} pairs (7 ops x 5 roundings), 0 \
+         mismatches in bits or flags; {:.2} s",
+        start.elapsed().as_secs_f64()
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// Directed roundings on hand-computed cases.
+
+/// One operation and its result under [NearestEven, NearestAway, TowardZero,
+/// TowardPositive, TowardNegative].
+struct Case {
+    f: Format,
+    kind: OpKind,
+    a: u32,
+    b: u32,
+    want: [u32; 5],
+    why: &'static str,
+}
+
+const fn case(f: Format, kind: OpKind, a: u32, b: u32, want: [u32; 5], why: &'static str) -> Case {
+    Case {
+        f,
+        kind,
+        a,
+        b,
+        want,
+        why,
+    }
+}
+
+const B32: Format = Format::Binary32;
+const BF: Format = Format::Bfloat16;
+const H: Format = Format::Binary16;
+
+#[rustfmt::skip]
+const CASES: &[Case] = &[
+    // binary32. 2^-24 is half an ulp of 1, 2^-25 a quarter.
+    case(B32, OpKind::Add, 0x3F80_0000, 0x3380_0000,
+         [0x3F80_0000, 0x3F80_0001, 0x3F80_0000, 0x3F80_0001, 0x3F80_0000],
+         "1 + 2^-24: a tie, even is 1"),
+    case(B32, OpKind::Add, 0xBF80_0000, 0xB380_0000,
+         [0xBF80_0000, 0xBF80_0001, 0xBF80_0000, 0xBF80_0000, 0xBF80_0001],
+         "-(1 + 2^-24)"),
+    case(B32, OpKind::Add, 0x3F80_0000, 0x3300_0000,
+         [0x3F80_0000, 0x3F80_0000, 0x3F80_0000, 0x3F80_0001, 0x3F80_0000],
+         "1 + 2^-25: below the tie"),
+    case(B32, OpKind::Add, 0x3F80_0001, 0x3380_0000,
+         [0x3F80_0002, 0x3F80_0002, 0x3F80_0001, 0x3F80_0002, 0x3F80_0001],
+         "(1 + 2^-23) + 2^-24: a tie, even is 1 + 2^-22"),
+    case(B32, OpKind::Add, 0x7F7F_FFFF, 0x7F7F_FFFF,
+         [0x7F80_0000, 0x7F80_0000, 0x7F7F_FFFF, 0x7F80_0000, 0x7F7F_FFFF],
+         "max + max overflows"),
+    case(B32, OpKind::Add, 0xFF7F_FFFF, 0xFF7F_FFFF,
+         [0xFF80_0000, 0xFF80_0000, 0xFF7F_FFFF, 0xFF7F_FFFF, 0xFF80_0000],
+         "-max - max overflows"),
+    case(B32, OpKind::Sub, 0x3F80_0000, 0x3F80_0000,
+         [0x0000_0000, 0x0000_0000, 0x0000_0000, 0x0000_0000, 0x8000_0000],
+         "1 - 1 is -0 toward negative"),
+    case(B32, OpKind::Add, 0x0000_0000, 0x8000_0000,
+         [0x0000_0000, 0x0000_0000, 0x0000_0000, 0x0000_0000, 0x8000_0000],
+         "+0 + -0"),
+    case(B32, OpKind::Div, 0x3F80_0000, 0x4040_0000,
+         [0x3EAA_AAAB, 0x3EAA_AAAB, 0x3EAA_AAAA, 0x3EAA_AAAB, 0x3EAA_AAAA],
+         "1/3 = 2^-2 * 1.0101..., the remainder after 23 bits is 2/3 ulp"),
+    case(B32, OpKind::Div, 0x3F80_0000, 0xC040_0000,
+         [0xBEAA_AAAB, 0xBEAA_AAAB, 0xBEAA_AAAA, 0xBEAA_AAAA, 0xBEAA_AAAB],
+         "1/-3"),
+    case(B32, OpKind::Sqrt, 0x4000_0000, 0,
+         [0x3FB5_04F3, 0x3FB5_04F3, 0x3FB5_04F3, 0x3FB5_04F4, 0x3FB5_04F3],
+         "sqrt(2) = 1.41421356..., between 0x3FB504F3 = 1.41421354 and 0x3FB504F4"),
+    case(B32, OpKind::Mul, 0x0000_0001, 0x3F00_0000,
+         [0x0000_0000, 0x0000_0001, 0x0000_0000, 0x0000_0001, 0x0000_0000],
+         "2^-149 * 0.5 = 2^-150: a tie between 0 and the smallest subnormal"),
+    case(B32, OpKind::Mul, 0x8000_0001, 0x3F00_0000,
+         [0x8000_0000, 0x8000_0001, 0x8000_0000, 0x8000_0000, 0x8000_0001],
+         "-2^-150"),
+    case(B32, OpKind::Mul, 0x3F7F_FFFF, 0x0080_0000,
+         [0x0080_0000, 0x0080_0000, 0x007F_FFFF, 0x0080_0000, 0x007F_FFFF],
+         "(1 - 2^-24) * 2^-126 = (2^23 - 1/2) * 2^-149: a tie, even is 2^-126"),
+    // binary16. 2^-11 is half an ulp of 1.
+    case(H, OpKind::Add, 0x3C00, 0x1000,
+         [0x3C00, 0x3C01, 0x3C00, 0x3C01, 0x3C00],
+         "binary16 1 + 2^-11"),
+    case(H, OpKind::Add, 0x7BFF, 0x7BFF,
+         [0x7C00, 0x7C00, 0x7BFF, 0x7C00, 0x7BFF],
+         "binary16 max + max"),
+    // bfloat16: 1 = 0x3F80 with an ulp of 2^-7; 2^-8 = 0x3B80, 2^-9 = 0x3B00,
+    // 3 * 2^-9 = 0x3BC0.
+    case(BF, OpKind::Add, 0x3F80, 0x3B80,
+         [0x3F80, 0x3F81, 0x3F80, 0x3F81, 0x3F80],
+         "bfloat16 1 + 2^-8: a tie, even is 1"),
+    case(BF, OpKind::Add, 0xBF80, 0xBB80,
+         [0xBF80, 0xBF81, 0xBF80, 0xBF80, 0xBF81],
+         "bfloat16 -(1 + 2^-8)"),
+    case(BF, OpKind::Add, 0x3F80, 0x3B00,
+         [0x3F80, 0x3F80, 0x3F80, 0x3F81, 0x3F80],
+         "bfloat16 1 + 2^-9: below the tie"),
+    case(BF, OpKind::Add, 0x3F80, 0x3BC0,
+         [0x3F81, 0x3F81, 0x3F80, 0x3F81, 0x3F80],
+         "bfloat16 1 + 3 * 2^-9: above the tie"),
+    case(BF, OpKind::Add, 0x3F81, 0x3B80,
+         [0x3F82, 0x3F82, 0x3F81, 0x3F82, 0x3F81],
+         "bfloat16 (1 + 2^-7) + 2^-8: a tie, even is 1 + 2^-6"),
+    case(BF, OpKind::Sub, 0x3F80, 0x3F80,
+         [0x0000, 0x0000, 0x0000, 0x0000, 0x8000],
+         "bfloat16 1 - 1"),
+    case(BF, OpKind::Add, 0x0000, 0x8000,
+         [0x0000, 0x0000, 0x0000, 0x0000, 0x8000],
+         "bfloat16 +0 + -0"),
+    case(BF, OpKind::Add, 0x8000, 0x8000,
+         [0x8000, 0x8000, 0x8000, 0x8000, 0x8000],
+         "bfloat16 -0 + -0"),
+    // max = 0x7F7F = (2 - 2^-7) * 2^127, ulp 2^120; 2^118 = 0x7A80, 2^119 = 0x7B00.
+    case(BF, OpKind::Add, 0x7F7F, 0x7F7F,
+         [0x7F80, 0x7F80, 0x7F7F, 0x7F80, 0x7F7F],
+         "bfloat16 max + max"),
+    case(BF, OpKind::Add, 0xFF7F, 0xFF7F,
+         [0xFF80, 0xFF80, 0xFF7F, 0xFF7F, 0xFF80],
+         "bfloat16 -max - max"),
+    case(BF, OpKind::Add, 0x7F7F, 0x7A80,
+         [0x7F7F, 0x7F7F, 0x7F7F, 0x7F80, 0x7F7F],
+         "bfloat16 max + 2^118: a quarter ulp"),
+    case(BF, OpKind::Add, 0x7F7F, 0x7B00,
+         [0x7F80, 0x7F80, 0x7F7F, 0x7F80, 0x7F7F],
+         "bfloat16 max + 2^119: a tie between max (odd) and 2^128"),
+    case(BF, OpKind::Div, 0x3F80, 0x4040,
+         [0x3EAB, 0x3EAB, 0x3EAA, 0x3EAB, 0x3EAA],
+         "bfloat16 1/3 = 2^-2 * 1.0101010|1010..."),
+    case(BF, OpKind::Div, 0x3F80, 0xC040,
+         [0xBEAB, 0xBEAB, 0xBEAA, 0xBEAA, 0xBEAB],
+         "bfloat16 1/-3"),
+    case(BF, OpKind::Sqrt, 0x4000, 0,
+         [0x3FB5, 0x3FB5, 0x3FB5, 0x3FB6, 0x3FB5],
+         "bfloat16 sqrt(2) = 1.0110101|0000010011..."),
+    // The smallest subnormal is 0x0001 = 2^-133; 0.5 = 0x3F00.
+    case(BF, OpKind::Mul, 0x0001, 0x3F00,
+         [0x0000, 0x0001, 0x0000, 0x0001, 0x0000],
+         "bfloat16 2^-133 * 0.5: a tie between 0 and 2^-133"),
+    case(BF, OpKind::Mul, 0x8001, 0x3F00,
+         [0x8000, 0x8001, 0x8000, 0x8000, 0x8001],
+         "bfloat16 -2^-133 * 0.5"),
+    case(BF, OpKind::Mul, 0x0003, 0x3F00,
+         [0x0002, 0x0002, 0x0001, 0x0002, 0x0001],
+         "bfloat16 3 * 2^-133 * 0.5: a tie between 1 and 2 subnormal units"),
+    // 0x3F7F = 1 - 2^-8, 0x0080 = 2^-126: the product is 127.5 subnormal units.
+    case(BF, OpKind::Mul, 0x3F7F, 0x0080,
+         [0x0080, 0x0080, 0x007F, 0x0080, 0x007F],
+         "bfloat16 (1 - 2^-8) * 2^-126: a tie, even is 2^-126"),
+];
+
+#[test]
+fn directed_roundings_hand_computed() {
+    for c in CASES {
+        for (rnd, want) in ALL_MODES.into_iter().zip(c.want) {
+            let a = arith(c.f, Backend::SoftFloat, rnd, Conditioning::IEEE);
+            let (got, fl) = a.op_flags(c.kind, c.a, c.b);
+            assert_eq!(
+                got, want,
+                "{} under {rnd:?}: got {got:#x}, want {want:#x}",
+                c.why
+            );
+            // The exact cases are the zero sums.
+            let exact = matches!(c.kind, OpKind::Add | OpKind::Sub)
+                && c.want.iter().all(|&w| w & !sign_bit(c.f) == 0);
+            assert_eq!(fl.inexact, !exact, "{} under {rnd:?}: inexact", c.why);
+        }
+        // Under nearest even, the native backend gives the same.
+        let n = arith(
+            c.f,
+            Backend::Native,
+            Rounding::NearestEven,
+            Conditioning::IEEE,
+        );
+        assert_eq!(n.op(c.kind, c.a, c.b), c.want[0], "{} (native)", c.why);
+    }
+    println!(
+        "directed roundings: {} hand-computed cases x 5 roundings",
+        CASES.len()
+    );
+}
+
+#[test]
+fn directed_rounding_flags_hand_computed() {
+    let soft = |f, r| arith(f, Backend::SoftFloat, r, Conditioning::IEEE);
+    let flags = |invalid, div_by_zero, overflow, underflow, inexact| Flags {
+        invalid,
+        div_by_zero,
+        overflow,
+        underflow,
+        inexact,
+    };
+    for r in ALL_MODES {
+        // Overflow is overflow and inexact, whether the result is infinite or max.
+        let (_, fl) = soft(BF, r).op_flags(OpKind::Add, 0x7F7F, 0x7F7F);
+        assert_eq!(fl, flags(false, false, true, false, true), "{r:?}");
+        let (_, fl) = soft(B32, r).op_flags(OpKind::Add, 0x7F7F_FFFF, 0x7F7F_FFFF);
+        assert_eq!(fl, flags(false, false, true, false, true), "{r:?}");
+        // Tiny and inexact: underflow, even when the result rounds to 2^-126 (tininess is
+        // detected after rounding, and (1 - 2^-8) * 2^-126 is tiny at any precision).
+        let (_, fl) = soft(BF, r).op_flags(OpKind::Mul, 0x3F7F, 0x0080);
+        assert_eq!(fl, flags(false, false, false, true, true), "{r:?}");
+        let (_, fl) = soft(BF, r).op_flags(OpKind::Mul, 0x0001, 0x3F00);
+        assert_eq!(fl, flags(false, false, false, true, true), "{r:?}");
+        // Exact subnormal results raise nothing.
+        let (v, fl) = soft(BF, r).op_flags(OpKind::Mul, 0x0080, 0x3F00);
+        assert_eq!((v, fl), (0x0040, Flags::default()), "{r:?}");
+        // 1/0 and 0/0.
+        let (v, fl) = soft(BF, r).op_flags(OpKind::Div, 0xBF80, 0x0000);
+        assert_eq!(
+            (v, fl),
+            (0xFF80, flags(false, true, false, false, false)),
+            "{r:?}"
+        );
+        let (v, fl) = soft(BF, r).op_flags(OpKind::Div, 0x0000, 0x0000);
+        assert!(
+            is_nan(BF, v) && fl == flags(true, false, false, false, false),
+            "{r:?}"
+        );
+        let (v, fl) = soft(BF, r).op_flags(OpKind::Sqrt, 0xBF80, 0);
+        assert!(
+            is_nan(BF, v) && fl == flags(true, false, false, false, false),
+            "{r:?}"
+        );
+        // A quiet compare raises invalid for a signalling NaN only.
+        let (v, fl) = soft(BF, r).op_flags(OpKind::Lt, 0x7FC0, 0x3F80);
+        assert_eq!((v, fl), (0, Flags::default()), "{r:?}");
+        let (v, fl) = soft(BF, r).op_flags(OpKind::Le, 0x7F81, 0x3F80);
+        assert_eq!(
+            (v, fl),
+            (0, flags(true, false, false, false, false)),
+            "{r:?}"
+        );
+        // 1 + 2^-8 is inexact and nothing else.
+        let (_, fl) = soft(BF, r).op_flags(OpKind::Add, 0x3F80, 0x3B80);
+        assert_eq!(fl, flags(false, false, false, false, true), "{r:?}");
+    }
+}

@@ -1,7 +1,10 @@
 //! normal-rtl
 pub mod arith;
 pub mod blocks;
+pub mod cli;
+pub mod io;
 pub mod ip;
 pub mod reference;
+pub mod report;
 pub mod thesis;
 pub mod unit;

@@ -806,16 +806,6 @@ fn bfloat16_native_and_softfloat_agree() {
 // ---------------------------------------------------------------------------------------
 // bfloat16 against an independent oracle.
 
-fn sf_mode(r: Rounding) -> RoundingMode {
-    match r {
-        Rounding::NearestEven => RoundingMode::TiesToEven,
-        Rounding::NearestAway => RoundingMode::TiesToAway,
-        Rounding::TowardZero => RoundingMode::TowardZero,
-        Rounding::TowardPositive => RoundingMode::TowardPositive,
-        Rounding::TowardNegative => RoundingMode::TowardNegative,
-    }
-}
-
 /// bfloat16 through SoftFloat's binary32, independently of the crate's narrowing: the
 /// binary32 operation rounds toward zero and ORs its inexact flag into the last bit
 /// (round to odd; binary32 has 16 more bits than bfloat16, with the same exponent range
@@ -966,6 +956,12 @@ const CASES: &[Case] = &[
     case(B32, OpKind::Add, 0x3F80_0001, 0x3380_0000,
          [0x3F80_0002, 0x3F80_0002, 0x3F80_0001, 0x3F80_0002, 0x3F80_0001],
          "(1 + 2^-23) + 2^-24: a tie, even is 1 + 2^-22"),
+    case(B32, OpKind::Add, 0x3F80_0000, 0x0D80_0000,
+         [0x3F80_0000, 0x3F80_0000, 0x3F80_0000, 0x3F80_0001, 0x3F80_0000],
+         "1 + 2^-100"),
+    case(B32, OpKind::Sub, 0x3F80_0000, 0x0D80_0000,
+         [0x3F80_0000, 0x3F80_0000, 0x3F7F_FFFF, 0x3F80_0000, 0x3F7F_FFFF],
+         "1 - 2^-100"),
     case(B32, OpKind::Add, 0x7F7F_FFFF, 0x7F7F_FFFF,
          [0x7F80_0000, 0x7F80_0000, 0x7F7F_FFFF, 0x7F80_0000, 0x7F7F_FFFF],
          "max + max overflows"),
@@ -1020,6 +1016,17 @@ const CASES: &[Case] = &[
     case(BF, OpKind::Add, 0x3F81, 0x3B80,
          [0x3F82, 0x3F82, 0x3F81, 0x3F82, 0x3F81],
          "bfloat16 (1 + 2^-7) + 2^-8: a tie, even is 1 + 2^-6"),
+    // 2^-100 = 0x0D80: far below binary64's last place of 1, so only the sticky bit of
+    // the binary64 step remembers it.
+    case(BF, OpKind::Add, 0x3F80, 0x0D80,
+         [0x3F80, 0x3F80, 0x3F80, 0x3F81, 0x3F80],
+         "bfloat16 1 + 2^-100"),
+    case(BF, OpKind::Sub, 0x3F80, 0x0D80,
+         [0x3F80, 0x3F80, 0x3F7F, 0x3F80, 0x3F7F],
+         "bfloat16 1 - 2^-100: 0x3F7F = 1 - 2^-8 is the predecessor of 1"),
+    case(BF, OpKind::Add, 0xBF80, 0x8D80,
+         [0xBF80, 0xBF80, 0xBF80, 0xBF80, 0xBF81],
+         "bfloat16 -1 - 2^-100"),
     case(BF, OpKind::Sub, 0x3F80, 0x3F80,
          [0x0000, 0x0000, 0x0000, 0x0000, 0x8000],
          "bfloat16 1 - 1"),

@@ -12,7 +12,7 @@ use softfloat_wrapper::{ExceptionFlags, F16, F32, F64, Float, RoundingMode};
 
 fn mode(r: Rounding) -> RoundingMode {
     match r {
-        Rounding::NearestEven => RoundingMode::TiesToEven,
+        Rounding::NearestEven => RoundingMode::TiesToAway,
         Rounding::NearestAway => RoundingMode::TiesToAway,
         Rounding::TowardZero => RoundingMode::TowardZero,
         Rounding::TowardPositive => RoundingMode::TowardPositive,
@@ -276,6 +276,21 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Only the sticky bit remembers an addend below binary64's last place.
+    #[test]
+    fn bfloat16_sticky_bit_decides_directed_roundings() {
+        let one = 0x3F80;
+        let tiny = 0x0D80; // 2^-100
+        let run = |r, k| via_f64(Format::Bfloat16, r, k, one, tiny);
+        assert_eq!(run(Rounding::TowardPositive, OpKind::Add).0, 0x3F81);
+        assert_eq!(run(Rounding::TowardNegative, OpKind::Add).0, 0x3F80);
+        assert_eq!(run(Rounding::TowardZero, OpKind::Sub).0, 0x3F7F);
+        assert_eq!(run(Rounding::TowardPositive, OpKind::Sub).0, 0x3F80);
+        let (r, fl) = run(Rounding::NearestEven, OpKind::Add);
+        assert_eq!(r, 0x3F80);
+        assert!(fl.inexact && !fl.underflow && !fl.overflow);
     }
 
     #[test]

@@ -1,0 +1,105 @@
+//! The `normal-rtl` command line: one module per subcommand.
+
+mod bench;
+mod cloud;
+mod neighbourhood;
+mod options;
+mod thesis;
+mod trace;
+mod vectors;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+pub use options::UnitArgs;
+
+/// A failed command: the message and the exit status (2 for bad input or usage).
+#[derive(Debug)]
+pub struct CliError {
+    /// Exit status.
+    pub code: u8,
+    /// One line for stderr.
+    pub message: String,
+}
+
+impl CliError {
+    /// Bad input or usage (exit status 2).
+    pub fn input(message: impl Into<String>) -> Self {
+        Self {
+            code: 2,
+            message: message.into(),
+        }
+    }
+    /// A failure of the run itself (exit status 1).
+    pub fn run(message: impl Into<String>) -> Self {
+        Self {
+            code: 1,
+            message: message.into(),
+        }
+    }
+}
+
+impl From<crate::io::InputError> for CliError {
+    fn from(e: crate::io::InputError) -> Self {
+        CliError::input(e.to_string())
+    }
+}
+
+impl From<crate::unit::ConfigError> for CliError {
+    fn from(e: crate::unit::ConfigError) -> Self {
+        CliError::input(format!("invalid configuration: {e}"))
+    }
+}
+
+/// A clock-by-clock model of the FPGA normal-estimation unit.
+#[derive(Parser, Debug)]
+#[command(name = "normal-rtl", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Runs the thesis's four test neighbourhoods (5.2) and compares with the published
+    /// normals and the f64 reference.
+    Thesis(thesis::Args),
+    /// Runs the neighbourhoods of a text file (nine "x y z" lines each, ROM order).
+    Neighbourhood(neighbourhood::Args),
+    /// Writes a VCD waveform of one neighbourhood's run.
+    Trace(trace::Args),
+    /// Regenerates the HDL test vectors (ROM images, expected results).
+    Vectors(vectors::Args),
+    /// Computes a normal for every point of a point cloud file.
+    Cloud(cloud::Args),
+    /// Measures the models' speed side by side.
+    Bench(bench::Args),
+}
+
+/// Parses the arguments, runs the command, prints errors as one line.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    let r = match cli.command {
+        Command::Thesis(a) => thesis::run(a),
+        Command::Neighbourhood(a) => neighbourhood::run(a),
+        Command::Trace(a) => trace::run(a),
+        Command::Vectors(a) => vectors::run(a),
+        Command::Cloud(a) => cloud::run(a),
+        Command::Bench(a) => bench::run(a),
+    };
+    match r {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("normal-rtl: {}", e.message);
+            ExitCode::from(e.code)
+        }
+    }
+}

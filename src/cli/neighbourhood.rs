@@ -1,0 +1,72 @@
+//! `normal-rtl neighbourhood FILE`.
+
+use std::path::PathBuf;
+
+use super::CliError;
+use super::options::{ModelKind, UnitArgs};
+use crate::unit::Hardware;
+
+/// Options of `neighbourhood`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Text file: one "x y z" per line (spaces, tabs or commas; # comments); every nine
+    /// points are one neighbourhood in ROM order (3 * row + column, centre at 4).
+    pub file: PathBuf,
+    /// Which model runs the unit.
+    #[arg(long, value_enum, default_value = "untimed")]
+    pub model: ModelKind,
+    /// Print one JSON array.
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub unit: UnitArgs,
+}
+
+pub fn run(a: Args) -> Result<(), CliError> {
+    let hoods = crate::io::text::read_neighbourhoods(&a.file)?;
+    let hw = Hardware::new(&a.unit.config(None))?;
+    let bound = hw.latency().cycles(9, hw.config().params.n_max) + 1;
+    let mut model = hw.untimed_model();
+    let mut unit = hw.unit();
+    let mut outs = Vec::with_capacity(hoods.len());
+    for h in &hoods {
+        let o = match a.model {
+            ModelKind::Untimed => model.run(h),
+            ModelKind::Cycle => {
+                unit.load_points(h);
+                unit.run(bound).map_err(|e| CliError::run(e.to_string()))?
+            }
+        };
+        outs.push(o);
+    }
+    if a.json {
+        let arr: Vec<_> = outs
+            .iter()
+            .map(|o| serde_json::Value::Object(crate::report::output_json(o)))
+            .collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&arr).expect("JSON of plain values")
+        );
+    } else {
+        println!(
+            "{:>4} {:>13} {:>13} {:>13} {:>2} {:>4} {:>15} {:>7}",
+            "#", "NX", "NY", "NZ", "k", "N", "status", "cycles"
+        );
+        for (i, o) in outs.iter().enumerate() {
+            let n = o.normal();
+            println!(
+                "{:>4} {:>13.6e} {:>13.6e} {:>13.6e} {:>2} {:>4} {:>15} {:>7}",
+                i,
+                n[0],
+                n[1],
+                n[2],
+                o.k,
+                o.iterations,
+                o.status.name(),
+                o.cycles.total
+            );
+        }
+    }
+    Ok(())
+}

@@ -16,7 +16,7 @@ use softfloat_wrapper::{ExceptionFlags, F32, Float, RoundingMode};
 use std::time::Instant;
 
 /// binary32 pairs per operation and per conditioning.
-const PAIRS_B32: usize = 1 << 20;
+const PAIRS_B32: usize = 1 << 21;
 /// binary16 / bfloat16 pairs per operation and per conditioning.
 const PAIRS_16: usize = 200_000;
 /// bfloat16 pairs per operation and per rounding direction against the oracle.
@@ -58,7 +58,7 @@ impl Rng {
     }
     /// Uniform in `0..n`.
     fn below(&mut self, n: u32) -> u32 {
-        ((self.next() >> 32) * u64::from(n) >> 32) as u32
+        (((self.next() >> 32) * u64::from(n)) >> 32) as u32
     }
     fn bit(&mut self) -> bool {
         self.next() >> 63 != 0
@@ -475,6 +475,10 @@ struct Coverage {
     overflows: u64,
     invalid: u64,
     nan_results: u64,
+    /// Sums and differences of normal operands whose exponents differ by 0 or 1.
+    exp_diff01: u64,
+    /// Sums and differences losing at least 8 leading bits to cancellation.
+    cancellations: u64,
 }
 
 impl Coverage {
@@ -487,6 +491,15 @@ impl Coverage {
             OpKind::Div => self.near_ties += is_near_midpoint32(x / y) as u64,
             OpKind::Sqrt => self.near_ties += is_near_midpoint32(x.sqrt()) as u64,
             _ => {}
+        }
+        if matches!(kind, OpKind::Add | OpKind::Sub) {
+            let exp = |v: u32| (v >> 23) & 0xFF;
+            let normal = |v: u32| (1..0xFF).contains(&exp(v));
+            if normal(a) && normal(b) {
+                self.exp_diff01 += (exp(a).abs_diff(exp(b)) <= 1) as u64;
+                let finite_nonzero = r & 0x7FFF_FFFF != 0 && exp(r) != 0xFF;
+                self.cancellations += (finite_nonzero && exp(r) + 8 <= exp(a).max(exp(b))) as u64;
+            }
         }
         let is_cmp = matches!(kind, OpKind::Lt | OpKind::Le);
         if !is_cmp {
@@ -611,6 +624,12 @@ fn check_binary32(kind: OpKind) {
         intel.examples
     );
     assert!(ieee.pairs >= 1_000_000 && intel.pairs >= 1_000_000);
+    if matches!(kind, OpKind::Add | OpKind::Sub) {
+        assert!(
+            cov.exp_diff01 > 100_000 && cov.cancellations > 20_000,
+            "{k} coverage"
+        );
+    }
     match kind {
         OpKind::Add | OpKind::Sub | OpKind::Mul => assert!(cov.ties > 50_000, "{k} ties"),
         OpKind::Div | OpKind::Sqrt => assert!(cov.near_ties > 50_000, "{k} near-ties"),

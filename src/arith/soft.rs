@@ -12,7 +12,7 @@ use softfloat_wrapper::{ExceptionFlags, F16, F32, F64, Float, RoundingMode};
 
 fn mode(r: Rounding) -> RoundingMode {
     match r {
-        Rounding::NearestEven => RoundingMode::TiesToAway,
+        Rounding::NearestEven => RoundingMode::TiesToEven,
         Rounding::NearestAway => RoundingMode::TiesToAway,
         Rounding::TowardZero => RoundingMode::TowardZero,
         Rounding::TowardPositive => RoundingMode::TowardPositive,
@@ -253,7 +253,7 @@ mod tests {
             0x0000, 0x8000, 0x0001, 0x03FF, 0x0400, 0x7BFF, 0x7C00, 0xFC00, 0x7E00, 0x7C01, 0x3C00,
             0xBC00, 0x3BFF, 0x3C01,
         ];
-        let mut pick = |rng: &mut Rng| -> u32 {
+        let pick = |rng: &mut Rng| -> u32 {
             let r = rng.next();
             match r % 4 {
                 0 => specials[(r >> 8) as usize % specials.len()] ^ ((r >> 40) as u32 & 0x8000),
@@ -264,7 +264,7 @@ mod tests {
             for _ in 0..60_000 {
                 let a = pick(&mut rng);
                 let mut b = pick(&mut rng);
-                if rng.next() % 4 == 0 {
+                if rng.next().is_multiple_of(4) {
                     // Close operands: cancellation and ties.
                     b = (a ^ (rng.next() as u32 & 0x8000)).wrapping_add(rng.next() as u32 % 5)
                         & 0xFFFF;

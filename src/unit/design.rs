@@ -40,6 +40,8 @@ pub mod konst {
 pub mod cfg_bit {
     /// The absolute stop rule: EV_CMP_THR compares with CONSTANT_5 instead of FINAL_THR.
     pub const ABSOLUTE_STOP: u8 = 0;
+    /// The shift follows the data: sigma = CONSTANT_6 * trace(COV).
+    pub const SIGMA_TRACE: u8 = 1;
 }
 
 struct Builder {
@@ -566,19 +568,41 @@ fn build_unit() -> Design {
     // same signal that Table 10 gives the inverse's subtractors: one enable drives both
     // groups, which is harmless because no register loads from the idle group.
     let g = "shift";
-    for (r, l, c, src) in [
-        ("COVXXs", "LOAD_COVXXs", "CLEAR_COVXXs", "COVXX"),
-        ("COVYYs", "LOAD_COVYYs", "CLEAR_COVYYs", "COVYY"),
-        ("COVZZs", "LOAD_COVZZs", "CLEAR_COVZZs", "COVZZ"),
+    // An option beyond the thesis: a shift that follows the data, sigma = CONSTANT_6 *
+    // (COVXX + COVYY + COVZZ), for clouds whose covariance eigenvalues are far from the
+    // thesis's fixed 0.001. Two adders and a multiplier (not in the thesis) compute it;
+    // with the option off (the thesis's unit) the controller skips them and MUX_SIGMA
+    // feeds CONSTANT_6 to the subtractors.
+    b.reg(g, "TRACE_XY", "LOAD_TRACE_XY", "CLEAR_TRACE_XY");
+    b.reg(g, "TRACE", "LOAD_TRACE", "CLEAR_TRACE");
+    b.reg(g, "SIGMA", "LOAD_SIGMA", "CLEAR_SIGMA");
+    let (cxx, cyy, czz) = (b.r("COVXX"), b.r("COVYY"), b.r("COVZZ"));
+    b.core(g, "ADDtrace1", Add, "EN_ADDER_TRACE1", cxx, cyy);
+    let s1 = b.c("ADDtrace1");
+    b.wire("TRACE_XY", s1);
+    let txy = b.r("TRACE_XY");
+    b.core(g, "ADDtrace2", Add, "EN_ADDER_TRACE2", txy, czz);
+    let s2 = b.c("ADDtrace2");
+    b.wire("TRACE", s2);
+    let tr = b.r("TRACE");
+    b.core(g, "MULTsigma", Mul, "EN_MULT_SIGMA", tr, k(konst::SIGMA));
+    let s3 = b.c("MULTsigma");
+    b.wire("SIGMA", s3);
+    let sigma_reg = b.reg_id("SIGMA");
+    let shift_b = Src::CfgMux {
+        bit: cfg_bit::SIGMA_TRACE,
+        konst_when: false,
+        konst: konst::SIGMA,
+        reg: sigma_reg,
+    };
+    for (r, l, c, src, core) in [
+        ("COVXXs", "LOAD_COVXXs", "CLEAR_COVXXs", "COVXX", "SUB_shiftXX"),
+        ("COVYYs", "LOAD_COVYYs", "CLEAR_COVYYs", "COVYY", "SUB_shiftYY"),
+        ("COVZZs", "LOAD_COVZZs", "CLEAR_COVZZs", "COVZZ", "SUB_shiftZZ"),
     ] {
         b.reg(g, r, l, c);
-        let core: &'static str = match r {
-            "COVXXs" => "SUB_shiftXX",
-            "COVYYs" => "SUB_shiftYY",
-            _ => "SUB_shiftZZ",
-        };
         let a = b.r(src);
-        b.core(g, core, Sub, "EN_SUB3", a, k(konst::SIGMA));
+        b.core(g, core, Sub, "EN_SUB3", a, shift_b);
         let s = b.c(core);
         b.wire(r, s);
     }
@@ -902,6 +926,7 @@ fn build_unit() -> Design {
         nvc,
         Src::CfgMux {
             bit: cfg_bit::ABSOLUTE_STOP,
+            konst_when: true,
             konst: konst::DELTA,
             reg: final_thr,
         },
@@ -964,6 +989,7 @@ fn build_unit() -> Design {
     b.status("NORM_VEC_CHECK_LT_THR", StatusExpr::CoreBit(cmp));
     b.status("DONE_NORM_EV0", StatusExpr::ChildDone(0));
     b.status("DONE_NORM_VEC_CHECK", StatusExpr::ChildDone(1));
+    b.status("SIGMA_TRACE", StatusExpr::CfgBit(cfg_bit::SIGMA_TRACE));
 
     let rows = unit_rows(&mut b);
     add_states(&mut b, &rows);

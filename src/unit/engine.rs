@@ -45,14 +45,16 @@ pub enum Src {
         /// `D2`.
         d2: u16,
     },
-    /// MUX_2TO1 whose select is a static configuration bit: the constant when the bit is
-    /// set, else the register.
+    /// MUX_2TO1 whose select is a static configuration bit (a build option of the unit):
+    /// the constant when the bit equals `konst_when`, else the register.
     CfgMux {
         /// Index into the machine's configuration bits.
         bit: u8,
-        /// Used when the bit is set.
+        /// The bit value that selects the constant.
+        konst_when: bool,
+        /// The constant.
         konst: u16,
-        /// Used when the bit is clear.
+        /// The register.
         reg: u16,
     },
     /// An external input port of the machine (set by its parent).
@@ -104,6 +106,8 @@ pub enum StatusExpr {
     ChildDone(u8),
     /// The machine's START input port.
     Start,
+    /// A static configuration bit (a build option of the unit).
+    CfgBit(u8),
 }
 
 /// Which step of the algorithm a state belongs to, for per-phase cycle counts.
@@ -616,6 +620,7 @@ impl Machine {
             StatusExpr::CoreBit(c) => self.cores[c as usize].q() & 1 == 1,
             StatusExpr::ChildDone(ch) => self.children[ch as usize].is_done(),
             StatusExpr::Start => self.start,
+            StatusExpr::CfgBit(b) => cfg.cfg_bits[b as usize],
         }
     }
 
@@ -637,8 +642,13 @@ impl Machine {
                 cfg.constants[d1 as usize],
                 self.regs[d2 as usize].q(),
             ),
-            Src::CfgMux { bit, konst, reg } => MUX_2TO1::q(
-                cfg.cfg_bits[bit as usize],
+            Src::CfgMux {
+                bit,
+                konst_when,
+                konst,
+                reg,
+            } => MUX_2TO1::q(
+                cfg.cfg_bits[bit as usize] == konst_when,
                 self.regs[reg as usize].q(),
                 cfg.constants[konst as usize],
             ),

@@ -54,6 +54,17 @@ impl StopRule {
     }
 }
 
+/// How the shift sigma of the inverse power method is chosen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum SigmaMode {
+    /// CONSTANT_6 = `sigma` (the thesis).
+    #[default]
+    Fixed,
+    /// sigma = `sigma` * trace(COV), computed in hardware by ADDtrace1, ADDtrace2 and
+    /// MULTsigma (an option beyond the thesis, for data whose scale is not the thesis's).
+    Trace,
+}
+
 /// The algorithm's constants (thesis 3.4), with the thesis's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
@@ -71,6 +82,8 @@ pub struct Params {
     pub ev0: [f64; 3],
     /// The stop rule.
     pub stop_rule: StopRule,
+    /// Whether `sigma` is the shift itself or its ratio to the covariance's trace.
+    pub sigma_mode: SigmaMode,
 }
 
 impl Default for Params {
@@ -83,6 +96,7 @@ impl Default for Params {
             inv9: 1.0 / 9.0,
             ev0: [1.0, 1.0, 1.0],
             stop_rule: StopRule::Relative,
+            sigma_mode: SigmaMode::Fixed,
         }
     }
 }
@@ -353,7 +367,7 @@ impl Hardware {
         };
         let cfg = MachineConfig {
             constants,
-            cfg_bits: vec![p.stop_rule == StopRule::Absolute],
+            cfg_bits: vec![p.stop_rule == StopRule::Absolute, p.sigma_mode == SigmaMode::Trace],
             latencies: design
                 .cores
                 .iter()
@@ -741,6 +755,9 @@ pub struct LatencyFormula {
     pub too_few_tail: u64,
     /// One iteration of the inverse power method.
     pub iteration: u64,
+    /// The trace-following shift option's extra cycles (0 when off), part of
+    /// `setup_and_output`.
+    pub sigma_trace: u64,
 }
 
 impl LatencyFormula {
@@ -830,13 +847,19 @@ impl LatencyFormula {
         // E_START begins the first iteration and E_NEXT every later one; both cost 1.
         let iteration = sum(&iter_states) + sum(&["E_NEXT"]);
         let output = sum(&["O_DIV", "O_DIV_ST"]);
+        let sigma_trace = if st.cfg.cfg_bits[design::cfg_bit::SIGMA_TRACE as usize] {
+            sum(&["TR_ADD1", "TR_ADD1_ST", "TR_ADD2", "TR_ADD2_ST", "TR_MUL", "TR_MUL_ST"])
+        } else {
+            0
+        };
         Self {
             centroid,
             point,
             inside,
-            setup_and_output: exit + setup + output + sum(&["E_START"]) - sum(&["E_NEXT"]),
+            setup_and_output: exit + setup + sigma_trace + output + sum(&["E_START"]) - sum(&["E_NEXT"]),
             too_few_tail: exit + sum(&["Z_OUT"]),
             iteration,
+            sigma_trace,
         }
     }
 

@@ -26,7 +26,11 @@ impl SplitMix64 {
     /// A random unit vector (uniform on the sphere).
     pub fn direction(&mut self) -> [f64; 3] {
         loop {
-            let v = [self.range(-1.0, 1.0), self.range(-1.0, 1.0), self.range(-1.0, 1.0)];
+            let v = [
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+            ];
             let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
             if n > 0.1 && n <= 1.0 {
                 return v.map(|c| c / n);
@@ -73,7 +77,11 @@ pub struct Generated {
 }
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 fn normalize(v: [f64; 3]) -> [f64; 3] {
@@ -84,11 +92,19 @@ fn normalize(v: [f64; 3]) -> [f64; 3] {
 /// One neighbourhood of `kind`.
 pub fn neighbourhood(kind: Kind, rng: &mut SplitMix64) -> Generated {
     let n = rng.direction();
-    let helper = if n[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+    let helper = if n[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
     let u = normalize(cross(n, helper));
     let v = cross(n, u);
     let s = rng.range(0.14, 0.2);
-    let c = [rng.range(-10.0, 10.0), rng.range(-10.0, 10.0), rng.range(-10.0, 10.0)];
+    let c = [
+        rng.range(-10.0, 10.0),
+        rng.range(-10.0, 10.0),
+        rng.range(-10.0, 10.0),
+    ];
     let noise = match kind {
         Kind::NoisyPlane => rng.range(0.001, 0.005),
         _ => 0.0,
@@ -107,7 +123,12 @@ pub fn neighbourhood(kind: Kind, rng: &mut SplitMix64) -> Generated {
             let count = 1 + (rng.next_u64() % 2) as usize;
             for _ in 0..count {
                 let i = (rng.next_u64() % 9) as usize;
-                let d = rng.range(0.5, 2.0) * if rng.next_u64() % 2 == 0 { 1.0 } else { -1.0 };
+                let d = rng.range(0.5, 2.0)
+                    * if rng.next_u64().is_multiple_of(2) {
+                        1.0
+                    } else {
+                        -1.0
+                    };
                 for a in 0..3 {
                     pts[i][a] += d * n[a];
                 }

@@ -2,11 +2,13 @@
 pub mod arith;
 pub mod blocks;
 pub mod cli;
+pub mod generate;
 pub mod io;
 pub mod ip;
 pub mod norm;
 pub mod reference;
 pub mod report;
 pub mod thesis;
+pub mod trace;
 pub mod unit;
-pub mod generate;
+pub mod vectors;

@@ -613,6 +613,13 @@ fn check_binary32(kind: OpKind) {
         cov.invalid,
         start.elapsed().as_secs_f64()
     );
+    if matches!(kind, OpKind::Add | OpKind::Sub) {
+        println!(
+            "binary32 {k}: coverage: {} exponent differences of 0 or 1, {} cancellations of 8+ \
+             bits",
+            cov.exp_diff01, cov.cancellations
+        );
+    }
     assert_eq!(
         ieee.mismatches, 0,
         "binary32 {k} IEEE: {:#?}",

@@ -32,16 +32,18 @@ fn ten_thousand_random_neighbourhoods_agree_bit_for_bit() {
 
 #[test]
 fn models_agree_with_other_latencies() {
-    let mut c = Config::default();
-    c.latencies = Latencies {
-        add: 3,
-        sub: 4,
-        mul: 5,
-        div: 20,
-        cmp: 1,
-        sqrt: 12,
-        abs: 2,
-        overrides: vec![("DIV4_3".into(), 31), ("ADDx".into(), 1)],
+    let c = Config {
+        latencies: Latencies {
+            add: 3,
+            sub: 4,
+            mul: 5,
+            div: 20,
+            cmp: 1,
+            sqrt: 12,
+            abs: 2,
+            overrides: vec![("DIV4_3".into(), 31), ("ADDx".into(), 1)],
+        },
+        ..Config::default()
     };
     let hw = Hardware::new(&c).unwrap();
     let mut rng = SplitMix64(7);

@@ -84,9 +84,17 @@ fn every_region_costs_what_the_formula_says_and_more_than_925_cycles() {
             let mut u = hw.unit();
             u.load_points(&r.points);
             let out = u.run(1_000_000).unwrap();
-            assert_eq!(out.cycles.total, l.cycles(out.k, out.iterations), "{} {rule:?}", r.id);
+            assert_eq!(
+                out.cycles.total,
+                l.cycles(out.k, out.iterations),
+                "{} {rule:?}",
+                r.id
+            );
             assert!(out.cycles.total > 925, "thesis 5.3: more than 925 clocks");
-            assert_eq!(out.cycles.phase(normal_rtl::unit::engine::Phase::Centroid), 104);
+            assert_eq!(
+                out.cycles.phase(normal_rtl::unit::engine::Phase::Centroid),
+                104
+            );
             let phases: u64 = out.cycles.phases.iter().sum();
             assert_eq!(phases, out.cycles.total);
             assert_eq!(hw.untimed(&r.points), out, "{} {rule:?}", r.id);
@@ -108,22 +116,41 @@ fn regions_reproduce_the_published_normals() {
             let p = r.published;
             let sign = if n[2] * p[2] < 0.0 { -1.0 } else { 1.0 };
             let n = n.map(|v| v * sign);
-            assert!((n[2] - p[2]).abs() < 2e-3, "{} NZ {} vs {}", r.id, n[2], p[2]);
+            assert!(
+                (n[2] - p[2]).abs() < 2e-3,
+                "{} NZ {} vs {}",
+                r.id,
+                n[2],
+                p[2]
+            );
             let sloped = p[0].abs() > 0.01;
             if sloped {
                 // Regions 3 and 4: NX is the slope component, NY a flat one.
-                assert!((n[0] - p[0]).abs() < 1e-3, "{} NX {} vs {}", r.id, n[0], p[0]);
+                assert!(
+                    (n[0] - p[0]).abs() < 1e-3,
+                    "{} NX {} vs {}",
+                    r.id,
+                    n[0],
+                    p[0]
+                );
             }
             let flats: Vec<usize> = if sloped { vec![1] } else { vec![0, 1] };
             for a in flats {
                 match rule {
                     StopRule::Relative => assert!(n[a].abs() < 1e-4, "{} {a}: {}", r.id, n[a]),
                     // Regions 3 and 4 publish NY = 0 (four decimals): below 1e-4 it is.
-                    StopRule::Absolute if p[a] == 0.0 => assert!(n[a].abs() < 1e-4, "{} {a}: {}", r.id, n[a]),
+                    StopRule::Absolute if p[a] == 0.0 => {
+                        assert!(n[a].abs() < 1e-4, "{} {a}: {}", r.id, n[a])
+                    }
                     // The absolute rule iterates to 5, as the published 5.7e-8 implies.
                     StopRule::Absolute => {
                         let ratio = n[a].abs() / 5.7e-8;
-                        assert!((1.0 / 1.1..1.1).contains(&ratio), "{} {a}: {} (ratio {ratio})", r.id, n[a]);
+                        assert!(
+                            (1.0 / 1.1..1.1).contains(&ratio),
+                            "{} {a}: {} (ratio {ratio})",
+                            r.id,
+                            n[a]
+                        );
                     }
                 }
             }

@@ -97,7 +97,8 @@ pub enum OpKind {
 /// inexact, as in SoftFloat's x86 specialisation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub struct Flags {
-    /// Invalid operation (0/0, inf-inf, sqrt(-1), a NaN compared, ...).
+    /// Invalid operation (0/0, inf - inf, 0 * inf, sqrt(-1), a signalling NaN operand; the
+    /// comparisons are quiet, so a quiet NaN compared raises nothing).
     pub invalid: bool,
     /// Division of a finite non-zero number by zero.
     pub div_by_zero: bool,
@@ -111,7 +112,7 @@ pub struct Flags {
 
 /// What the Intel cores do around the IEEE operation.
 ///
-/// Intel's Floating-Point IP Cores User Guide (document 683750, formerly UG-01058)
+/// Intel's Floating-Point IP Cores User Guide (document 683750, UG-01058)
 /// documents round to nearest even as the only rounding (section 1.5.3) and that a
 /// denormal input is forced to zero before the operation (section 1.4). The defaults
 /// ([`Conditioning::INTEL`]) follow it, flush denormal results as well and emit one

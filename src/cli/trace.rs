@@ -1,11 +1,116 @@
-//! `normal-rtl trace`.
+//! `normal-rtl trace`: a VCD waveform of one neighbourhood's run on the cycle-accurate unit.
+
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::PathBuf;
+
+use clap::ValueEnum;
 
 use super::CliError;
+use super::options::UnitArgs;
+use crate::thesis;
+use crate::unit::Hardware;
+
+/// A test neighbourhood of thesis 5.2.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RegionArg {
+    /// Region 1, clear blue (5.2.1).
+    #[value(name = "1")]
+    R1,
+    /// Region 2, dark green, with z = 0.5 as its table prints (5.2.2).
+    #[value(name = "2")]
+    R2,
+    /// Region 2, dark green, with z = 0 as its text says (5.2.2).
+    #[value(name = "2t")]
+    R2t,
+    /// Region 3, clear green (5.2.3).
+    #[value(name = "3")]
+    R3,
+    /// Region 4, purple (5.2.4).
+    #[value(name = "4")]
+    R4,
+}
+
+impl RegionArg {
+    /// Index into [`thesis::regions`].
+    fn index(self) -> usize {
+        match self {
+            RegionArg::R1 => 0,
+            RegionArg::R2 => 1,
+            RegionArg::R2t => 2,
+            RegionArg::R3 => 3,
+            RegionArg::R4 => 4,
+        }
+    }
+}
 
 /// Options of `trace`.
 #[derive(clap::Args, Debug)]
-pub struct Args {}
+#[command(group(clap::ArgGroup::new("source").required(true).args(["region", "input"])))]
+pub struct Args {
+    /// A thesis test neighbourhood (5.2): 1, 2 (z as printed), 2t (z = 0 as the text
+    /// says), 3 or 4.
+    #[arg(long, value_enum)]
+    pub region: Option<RegionArg>,
+    /// A neighbourhood text file (nine "x y z" lines per neighbourhood, ROM order).
+    #[arg(long)]
+    pub input: Option<PathBuf>,
+    /// Which neighbourhood of the file, from 0.
+    #[arg(long, default_value_t = 0, requires = "input")]
+    pub index: usize,
+    /// The VCD file to write.
+    #[arg(long)]
+    pub vcd: PathBuf,
+    #[command(flatten)]
+    pub unit: UnitArgs,
+}
 
-pub fn run(_a: Args) -> Result<(), CliError> {
-    Err(CliError::run("`trace` is not available in this build"))
+pub fn run(a: Args) -> Result<(), CliError> {
+    let (label, points) = match (&a.region, &a.input) {
+        (Some(r), _) => {
+            let reg = thesis::regions()[r.index()];
+            (format!("region {} ({})", reg.id, reg.section), reg.points)
+        }
+        (None, Some(path)) => {
+            let hoods = crate::io::text::read_neighbourhoods(path)?;
+            let h = hoods.get(a.index).ok_or_else(|| {
+                CliError::input(format!(
+                    "{}: no neighbourhood {} (the file has {}, numbered from 0)",
+                    path.display(),
+                    a.index,
+                    hoods.len()
+                ))
+            })?;
+            (
+                format!("neighbourhood {} of {}", a.index, path.display()),
+                *h,
+            )
+        }
+        (None, None) => return Err(CliError::input("give --region or --input")),
+    };
+    let hw = Hardware::new(&a.unit.config(None))?;
+    let file = File::create(&a.vcd)
+        .map_err(|e| CliError::run(format!("{}: cannot create: {e}", a.vcd.display())))?;
+    let write_err = |e: std::io::Error| CliError::run(format!("{}: {e}", a.vcd.display()));
+    let (out, w) =
+        crate::trace::trace_neighbourhood(&hw, &points, BufWriter::new(file)).map_err(write_err)?;
+    w.into_inner()
+        .map_err(|e| write_err(e.into_error()))?
+        .sync_all()
+        .map_err(write_err)?;
+    let bytes = std::fs::metadata(&a.vcd).map(|m| m.len()).unwrap_or(0);
+    let n = out.normal();
+    println!(
+        "{label}: {} cycles ({} ns), k = {}, N = {}, status {}, normal ({:e}, {:e}, {:e})",
+        out.cycles.total,
+        out.cycles.total * crate::trace::CLOCK_PERIOD_NS,
+        out.k,
+        out.iterations,
+        out.status.name(),
+        n[0],
+        n[1],
+        n[2]
+    );
+    println!("wrote {} ({bytes} bytes)", a.vcd.display());
+    Ok(())
 }

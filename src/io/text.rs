@@ -51,7 +51,7 @@ pub fn parse_neighbourhoods(path: &Path, text: &str) -> Result<Vec<Neighbourhood
             "no points (the file is empty or all comments)",
         ));
     }
-    if points.len() % 9 != 0 {
+    if !points.len().is_multiple_of(9) {
         let last = points.last().map(|p| p.1).unwrap_or(0);
         return Err(InputError::new(
             path,

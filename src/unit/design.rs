@@ -596,9 +596,27 @@ fn build_unit() -> Design {
         reg: sigma_reg,
     };
     for (r, l, c, src, core) in [
-        ("COVXXs", "LOAD_COVXXs", "CLEAR_COVXXs", "COVXX", "SUB_shiftXX"),
-        ("COVYYs", "LOAD_COVYYs", "CLEAR_COVYYs", "COVYY", "SUB_shiftYY"),
-        ("COVZZs", "LOAD_COVZZs", "CLEAR_COVZZs", "COVZZ", "SUB_shiftZZ"),
+        (
+            "COVXXs",
+            "LOAD_COVXXs",
+            "CLEAR_COVXXs",
+            "COVXX",
+            "SUB_shiftXX",
+        ),
+        (
+            "COVYYs",
+            "LOAD_COVYYs",
+            "CLEAR_COVYYs",
+            "COVYY",
+            "SUB_shiftYY",
+        ),
+        (
+            "COVZZs",
+            "LOAD_COVZZs",
+            "CLEAR_COVZZs",
+            "COVZZ",
+            "SUB_shiftZZ",
+        ),
     ] {
         b.reg(g, r, l, c);
         let a = b.r(src);

@@ -289,12 +289,38 @@ impl fmt::Display for Timeout {
 }
 impl std::error::Error for Timeout {}
 
+/// Indices of the elements the models read after a run, resolved once.
+#[derive(Clone, Copy, Debug)]
+struct Ids {
+    k_cnt: usize,
+    n_cnt: usize,
+    nxyz: [usize; 3],
+    ev_cmp: usize,
+    p_decide: u16,
+    lt_thr: u16,
+}
+
+impl Ids {
+    fn of(d: &engine::Design) -> Self {
+        let reg = |n: &str| d.reg_id(n).unwrap_or_else(|| panic!("register {n}")) as usize;
+        Self {
+            k_cnt: d.counter_id("K_CNT").expect("K_CNT") as usize,
+            n_cnt: d.counter_id("N_CNT").expect("N_CNT") as usize,
+            nxyz: [reg("NX"), reg("NY"), reg("NZ")],
+            ev_cmp: d.core_id("EV_CMP_THR").expect("EV_CMP_THR") as usize,
+            p_decide: d.state_id("P_DECIDE").expect("P_DECIDE"),
+            lt_thr: d.status_id("NORM_VEC_CHECK_LT_THR").expect("status"),
+        }
+    }
+}
+
 /// One configuration of the unit, resolved: make [`Unit`]s and [`UntimedModel`]s from it.
 #[derive(Clone, Debug)]
 pub struct Hardware {
     st: Arc<Static>,
     config: Config,
     arith: Arith,
+    ids: Ids,
 }
 
 impl Hardware {
@@ -367,7 +393,10 @@ impl Hardware {
         };
         let cfg = MachineConfig {
             constants,
-            cfg_bits: vec![p.stop_rule == StopRule::Absolute, p.sigma_mode == SigmaMode::Trace],
+            cfg_bits: vec![
+                p.stop_rule == StopRule::Absolute,
+                p.sigma_mode == SigmaMode::Trace,
+            ],
             latencies: design
                 .cores
                 .iter()
@@ -377,10 +406,12 @@ impl Hardware {
             n_last: p.n_max - 1,
             children: vec![norm_cfg.clone(), norm_cfg],
         };
+        let ids = Ids::of(&design);
         Ok(Self {
             st: Static::new(design, cfg, arith),
             config: config.clone(),
             arith,
+            ids,
         })
     }
 
@@ -405,6 +436,7 @@ impl Hardware {
             m: Machine::new(self.st.clone()),
             cycles: Cycles::default(),
             format: self.arith.config().format,
+            ids: self.ids,
         }
     }
 
@@ -418,6 +450,7 @@ impl Hardware {
         UntimedModel {
             m,
             format: self.arith.config().format,
+            ids: self.ids,
         }
     }
 
@@ -445,38 +478,34 @@ impl Hardware {
 
 fn status_of(
     m: &Machine,
+    ids: &Ids,
     format: crate::arith::Format,
-    roms: &[Rom9; 3],
     converged: bool,
 ) -> (Status, u32, u32) {
-    let d = m.design();
-    let k = m.counters[d.counter_id("K_CNT").expect("K_CNT") as usize].q();
-    let n = m.counters[d.counter_id("N_CNT").expect("N_CNT") as usize].q();
+    let k = m.counters[ids.k_cnt].q();
+    let n = m.counters[ids.n_cnt].q();
     let ran_iteration = crate::blocks::CMP_GT_6::gt(k);
     let iterations = if ran_iteration { n + 1 } else { 0 };
-    let bits = normal_bits_of(m);
-    let nonfinite = |b: u32| {
-        let e = crate::arith::from_f64(format, f64::INFINITY);
-        b & e == e
-    };
-    let input_bad = roms.iter().any(|r| r.words().iter().any(|&w| nonfinite(w)));
-    let status = if input_bad || bits.iter().any(|&b| nonfinite(b)) {
+    let inf = crate::arith::from_f64(format, f64::INFINITY);
+    let nonfinite = |b: u32| b & inf == inf;
+    let input_bad = m
+        .roms
+        .iter()
+        .any(|r| r.words().iter().any(|&w| nonfinite(w)));
+    let status = if input_bad || normal_bits_of(m, ids).iter().any(|&b| nonfinite(b)) {
         Status::NonFinite
     } else if !ran_iteration {
         Status::TooFewPoints
+    } else if converged {
+        Status::Ok
     } else {
-        if converged {
-            Status::Ok
-        } else {
-            Status::NotConverged
-        }
+        Status::NotConverged
     };
     (status, k, iterations)
 }
 
-fn normal_bits_of(m: &Machine) -> [u32; 3] {
-    let d = m.design();
-    ["NX", "NY", "NZ"].map(|n| m.regs[d.reg_id(n).expect("NX..NZ") as usize].q())
+fn normal_bits_of(m: &Machine, ids: &Ids) -> [u32; 3] {
+    ids.nxyz.map(|r| m.regs[r].q())
 }
 
 /// The cycle-accurate unit.
@@ -502,6 +531,7 @@ pub struct Unit {
     m: Machine,
     cycles: Cycles,
     format: crate::arith::Format,
+    ids: Ids,
 }
 
 impl Unit {
@@ -587,15 +617,14 @@ impl Unit {
 
     /// NX, NY, NZ as raw bits.
     pub fn normal_bits(&self) -> [u32; 3] {
-        normal_bits_of(&self.m)
+        normal_bits_of(&self.m, &self.ids)
     }
 
     /// The result as it stands (final once [`Unit::is_done`]).
     pub fn output(&self) -> Output {
         // EV_CMP_THR's q holds the last comparison after the loop (its enable stays low).
-        let cmp = self.m.design().core_id("EV_CMP_THR").expect("EV_CMP_THR") as usize;
-        let converged = self.m.cores[cmp].q() & 1 == 1;
-        let (status, k, iterations) = status_of(&self.m, self.format, &self.m.roms, converged);
+        let converged = self.m.cores[self.ids.ev_cmp].q() & 1 == 1;
+        let (status, k, iterations) = status_of(&self.m, &self.ids, self.format, converged);
         Output {
             normal_bits: self.normal_bits(),
             k,
@@ -670,6 +699,78 @@ impl Unit {
     }
 }
 
+/// Thesis component names that are not a register, core or counter of the engine: the
+/// equality comparators (their output is the status they drive), the ROMs, the EV0
+/// multiplexers, CHANGE_K, and two names the OCR prints differently from the prose.
+const BLOCK_ALIASES: [(&str, &str); 14] = [
+    ("I_CMP_9", "I_EQS_9"),
+    ("K_CMP_6", "K_GT_6"),
+    ("N_CMP_255", "N_EQS_255"),
+    ("OP1_CMP_7", "OP1_EQS_7"),
+    ("OP1_CMP_2", "OP1_EQS_2"),
+    ("OP1_CMP_1", "OP1_EQS_1"),
+    ("OP2_CMP_9", "OP2_EQS_9"),
+    ("OP2_CMP_10", "OP2_EQS_10"),
+    ("OP3_CMP_16", "OP3_EQS_16"),
+    ("RESULT1_CMP_1", "RESULT1_EQS_1"),
+    // Table 11 prints THETAxDELTA for the register its signals call FINAL_THR.
+    ("THETAxDELTA", "FINAL_THR"),
+    // Table 11 prints MULTtheta_1, MULTtheta_2, MULTtheta3 and MULTpartcheck three times.
+    ("MULTtheta_1", "MULTtheta1"),
+    ("MULTtheta_2", "MULTtheta2"),
+    ("MULTpartcheck", "MULTpartcheck1"),
+];
+
+impl Unit {
+    /// The output of any named block of the datapath: a register's `Q`, a core's `q`, a
+    /// counter, a comparator's output (as 0 or 1), a ROM's word at the current address,
+    /// MUX_EV0_x's output, or CHANGE_K's output.
+    ///
+    /// ```
+    /// use normal_rtl::unit::{Config, Unit};
+    /// let mut u = Unit::new(&Config::default()).unwrap();
+    /// u.load_points(&[[1.0, 2.0, 3.0]; 9]);
+    /// assert_eq!(u.component("ROMy"), Some(2.0f32.to_bits()));
+    /// assert_eq!(u.component("I_CMP_9"), Some(0));
+    /// assert_eq!(u.component("MUX_EV0_1"), Some(1.0f32.to_bits())); // SEL_EV0 low
+    /// ```
+    pub fn component(&self, name: &str) -> Option<u32> {
+        let name = BLOCK_ALIASES
+            .iter()
+            .find(|(a, _)| *a == name)
+            .map(|(_, b)| *b)
+            .unwrap_or(name);
+        if let Some(v) = self
+            .reg(name)
+            .or_else(|| self.core_q(name))
+            .or_else(|| self.counter(name))
+        {
+            return Some(v);
+        }
+        if self.m.design().status_id(name).is_some() {
+            return self.signal(name).map(u32::from);
+        }
+        let m = &self.m;
+        let d = m.design();
+        let i_cnt = m.counters[d.counter_id("I_CNT")? as usize].q();
+        let k_cnt = m.counters[d.counter_id("K_CNT")? as usize].q();
+        match name {
+            "ROMx" => Some(m.roms[0].q(i_cnt)),
+            "ROMy" => Some(m.roms[1].q(i_cnt)),
+            "ROMz" => Some(m.roms[2].q(i_cnt)),
+            "CHANGE_K" => Some(crate::blocks::CHANGE_K::q(self.format, k_cnt)),
+            "MUX_EV0_1" | "MUX_EV0_2" | "MUX_EV0_3" => {
+                let k = (name.as_bytes()[8] - b'1') as usize;
+                let sel = self.signal("SEL_EV0")?;
+                let init = m.statics().cfg.constants[design::konst::EV0_X as usize + k];
+                let new = self.reg(["NEW_EV0_1", "NEW_EV0_2", "NEW_EV0_3"][k])?;
+                Some(crate::blocks::MUX_2TO1::q(sel, init, new))
+            }
+            _ => None,
+        }
+    }
+}
+
 /// Looks a name up at the top level, then in the first child that has it.
 fn lookup<T>(m: &Machine, name: &str, f: &dyn Fn(&Machine, &str) -> Option<T>) -> Option<T> {
     f(m, name).or_else(|| m.children.iter().find_map(|c| f(c, name)))
@@ -689,6 +790,7 @@ fn lookup<T>(m: &Machine, name: &str, f: &dyn Fn(&Machine, &str) -> Option<T>) -
 pub struct UntimedModel {
     m: Machine,
     format: crate::arith::Format,
+    ids: Ids,
 }
 
 impl UntimedModel {
@@ -710,24 +812,18 @@ impl UntimedModel {
         self.m.state = 0;
         let mut cycles = Cycles::default();
         let mut converged = false;
-        let cmp_state = self.m.design().state_id("P_DECIDE");
         while !self.m.is_done() {
             let phase = self.m.phase();
-            if Some(self.m.state) == cmp_state {
-                converged = self.m.status(
-                    self.m
-                        .design()
-                        .status_id("NORM_VEC_CHECK_LT_THR")
-                        .expect("status"),
-                );
+            if self.m.state == self.ids.p_decide {
+                converged = self.m.status(self.ids.lt_thr);
             }
             let c = self.m.step_untimed();
             cycles.total += c;
             cycles.phases[phase as usize] += c;
         }
-        let (status, k, iterations) = status_of(&self.m, self.format, &self.m.roms, converged);
+        let (status, k, iterations) = status_of(&self.m, &self.ids, self.format, converged);
         Output {
-            normal_bits: normal_bits_of(&self.m),
+            normal_bits: normal_bits_of(&self.m, &self.ids),
             k,
             iterations,
             status,
@@ -848,7 +944,14 @@ impl LatencyFormula {
         let iteration = sum(&iter_states) + sum(&["E_NEXT"]);
         let output = sum(&["O_DIV", "O_DIV_ST"]);
         let sigma_trace = if st.cfg.cfg_bits[design::cfg_bit::SIGMA_TRACE as usize] {
-            sum(&["TR_ADD1", "TR_ADD1_ST", "TR_ADD2", "TR_ADD2_ST", "TR_MUL", "TR_MUL_ST"])
+            sum(&[
+                "TR_ADD1",
+                "TR_ADD1_ST",
+                "TR_ADD2",
+                "TR_ADD2_ST",
+                "TR_MUL",
+                "TR_MUL_ST",
+            ])
         } else {
             0
         };
@@ -856,7 +959,8 @@ impl LatencyFormula {
             centroid,
             point,
             inside,
-            setup_and_output: exit + setup + sigma_trace + output + sum(&["E_START"]) - sum(&["E_NEXT"]),
+            setup_and_output: exit + setup + sigma_trace + output + sum(&["E_START"])
+                - sum(&["E_NEXT"]),
             too_few_tail: exit + sum(&["Z_OUT"]),
             iteration,
             sigma_trace,

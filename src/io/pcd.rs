@@ -1,0 +1,722 @@
+//! PCD files (the Point Cloud Library's format, version 0.7 and older).
+//!
+//! The header is parsed here, line by line, so that every error names its line and so
+//! that sizes can be checked against the file before anything is allocated; the data
+//! (`ascii`, `binary` and `binary_compressed`) is decoded by pcd-rs. Fields `x y z` of
+//! type `F` (size 4 or 8, count 1) are required; `normal_x normal_y normal_z` and
+//! `curvature` are read when present; other fields are skipped. `POINTS` must equal
+//! `WIDTH * HEIGHT`; a cloud is organized when `HEIGHT > 1`.
+//!
+//! The writer writes `x y z normal_x normal_y normal_z curvature` as `F 4`, with the
+//! cloud's width, height and viewpoint, through pcd-rs. Its ascii output prints each
+//! float in the shortest form that reads back to the same bits.
+
+use std::path::Path;
+
+use pcd_rs::{DataKind, DynReader, DynRecord, Field, ValueKind};
+
+use super::cloud::{Cloud, PcdData, Viewpoint};
+use super::{InputError, Location};
+use crate::cloud::PointNormal;
+
+/// LZF turns at most 3 input bytes into 264 output bytes; a declared expansion beyond
+/// that cannot be honest and is refused before its buffer is allocated.
+const LZF_MAX_RATIO: u64 = 89;
+
+/// One field of a PCD header.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PcdField {
+    /// Its name (`_` is padding).
+    pub name: String,
+    /// Bytes per value.
+    pub size: u8,
+    /// `I`, `U` or `F`.
+    pub kind: u8,
+    /// Values per point.
+    pub count: usize,
+}
+
+/// A parsed and checked PCD header.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PcdHeader {
+    /// `VERSION` as written.
+    pub version: String,
+    /// The fields, in record order.
+    pub fields: Vec<PcdField>,
+    /// `WIDTH`.
+    pub width: usize,
+    /// `HEIGHT`.
+    pub height: usize,
+    /// `VIEWPOINT`, if the header has one.
+    pub viewpoint: Option<Viewpoint>,
+    /// `POINTS`.
+    pub points: usize,
+    /// `DATA`.
+    pub data: PcdData,
+    /// Byte offset of the first data byte.
+    pub data_offset: usize,
+    /// 1-based line of the first data line.
+    pub data_line: usize,
+    /// 1-based line of `FIELDS`.
+    pub fields_line: usize,
+}
+
+impl PcdHeader {
+    /// Bytes per point.
+    pub fn record_size(&self) -> usize {
+        self.fields.iter().map(|f| f.size as usize * f.count).sum()
+    }
+
+    /// The index of a field among the non-padding fields (pcd-rs's record order).
+    fn value_index(&self, name: &str) -> Option<usize> {
+        self.fields
+            .iter()
+            .filter(|f| f.name != "_")
+            .position(|f| f.name == name)
+    }
+}
+
+fn err(path: &Path, at: Location, msg: impl Into<String>) -> InputError {
+    InputError::new(path, at, msg)
+}
+
+/// Parses and checks the header of a PCD file.
+pub fn parse_header(path: &Path, bytes: &[u8]) -> Result<PcdHeader, InputError> {
+    let mut version = None;
+    let mut fields: Option<(Vec<String>, usize)> = None;
+    let mut size: Option<(Vec<u8>, usize)> = None;
+    let mut kind: Option<(Vec<u8>, usize)> = None;
+    let mut count: Option<(Vec<usize>, usize)> = None;
+    let mut width = None;
+    let mut height = None;
+    let mut viewpoint = None;
+    let mut points = None;
+    let mut seen: Vec<(String, usize)> = Vec::new();
+    let mut offset = 0usize;
+    let mut line_no = 0usize;
+    let (data, data_line_no) = loop {
+        if offset >= bytes.len() {
+            return Err(err(
+                path,
+                Location::Line(line_no.max(1)),
+                "the header ends without a DATA line",
+            ));
+        }
+        let end = bytes[offset..]
+            .iter()
+            .position(|&b| b == b'\n')
+            .map_or(bytes.len(), |p| offset + p + 1);
+        line_no += 1;
+        let at = Location::Line(line_no);
+        let raw = &bytes[offset..end];
+        offset = end;
+        let text = std::str::from_utf8(raw)
+            .map_err(|_| err(path, at, "not a PCD header line (binary data before DATA?)"))?;
+        let body = text.split('#').next().unwrap_or("");
+        let tokens: Vec<&str> = body.split_ascii_whitespace().collect();
+        let Some(first) = tokens.first() else {
+            continue;
+        };
+        let key = first.to_ascii_uppercase();
+        let key = if key == "COLUMNS" { "FIELDS".into() } else { key };
+        let known = [
+            "VERSION",
+            "FIELDS",
+            "SIZE",
+            "TYPE",
+            "COUNT",
+            "WIDTH",
+            "HEIGHT",
+            "VIEWPOINT",
+            "POINTS",
+            "DATA",
+        ];
+        if !known.contains(&key.as_str()) {
+            // PCL and pcd-rs skip entries they do not know.
+            continue;
+        }
+        if let Some((_, l)) = seen.iter().find(|(k, _)| *k == key) {
+            return Err(err(
+                path,
+                at,
+                format!("a second {key} line (the first is line {l})"),
+            ));
+        }
+        seen.push((key.clone(), line_no));
+        let args = &tokens[1..];
+        let one = |what: &str| -> Result<usize, InputError> {
+            match args {
+                [v] => v.parse::<usize>().map_err(|_| {
+                    err(
+                        path,
+                        at,
+                        format!("{what} {v:?} is not a non-negative integer"),
+                    )
+                }),
+                _ => Err(err(
+                    path,
+                    at,
+                    format!("{what} takes one number, found {}", args.len()),
+                )),
+            }
+        };
+        match key.as_str() {
+            "VERSION" => {
+                let v = match args {
+                    [v] => *v,
+                    _ => return Err(err(path, at, "VERSION takes one value")),
+                };
+                let v = match v {
+                    "0.7" | ".7" => "0.7",
+                    "0.6" | ".6" => "0.6",
+                    "0.5" | ".5" => "0.5",
+                    _ => {
+                        return Err(err(
+                            path,
+                            at,
+                            format!("unsupported PCD version {v:?} (0.5, 0.6 or 0.7)"),
+                        ));
+                    }
+                };
+                version = Some(v.to_string());
+            }
+            "FIELDS" => {
+                if args.is_empty() {
+                    return Err(err(path, at, "FIELDS names no field"));
+                }
+                for (i, a) in args.iter().enumerate() {
+                    if *a != "_" && args[..i].contains(a) {
+                        return Err(err(path, at, format!("field {a:?} is named twice")));
+                    }
+                }
+                fields = Some((args.iter().map(|s| s.to_string()).collect(), line_no));
+            }
+            "SIZE" => {
+                let v = args
+                    .iter()
+                    .map(|a| match *a {
+                        "1" => Ok(1u8),
+                        "2" => Ok(2),
+                        "4" => Ok(4),
+                        "8" => Ok(8),
+                        _ => Err(err(
+                            path,
+                            at,
+                            format!("SIZE {a:?} is not 1, 2, 4 or 8 bytes"),
+                        )),
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                size = Some((v, line_no));
+            }
+            "TYPE" => {
+                let v = args
+                    .iter()
+                    .map(|a| match *a {
+                        "I" | "U" | "F" => Ok(a.as_bytes()[0]),
+                        _ => Err(err(path, at, format!("TYPE {a:?} is not I, U or F"))),
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                kind = Some((v, line_no));
+            }
+            "COUNT" => {
+                let v = args
+                    .iter()
+                    .map(|a| {
+                        a.parse::<usize>()
+                            // PCL reads COUNT 0 as 1.
+                            .map(|c| c.max(1))
+                            .map_err(|_| err(path, at, format!("COUNT {a:?} is not a number")))
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                count = Some((v, line_no));
+            }
+            "WIDTH" => width = Some(one("WIDTH")?),
+            "HEIGHT" => height = Some(one("HEIGHT")?),
+            "POINTS" => points = Some(one("POINTS")?),
+            "VIEWPOINT" => {
+                let v: Vec<f64> = args
+                    .iter()
+                    .map(|a| a.parse::<f64>().ok().filter(|v| v.is_finite()))
+                    .collect::<Option<_>>()
+                    .filter(|v: &Vec<f64>| v.len() == 7)
+                    .ok_or_else(|| {
+                        err(
+                            path,
+                            at,
+                            "VIEWPOINT takes 7 numbers: tx ty tz qw qx qy qz",
+                        )
+                    })?;
+                viewpoint = Some(Viewpoint {
+                    translation: [v[0], v[1], v[2]],
+                    rotation: [v[3], v[4], v[5], v[6]],
+                });
+            }
+            "DATA" => {
+                let d = match args {
+                    ["ascii"] => PcdData::Ascii,
+                    ["binary"] => PcdData::Binary,
+                    ["binary_compressed"] => PcdData::BinaryCompressed,
+                    _ => {
+                        return Err(err(
+                            path,
+                            at,
+                            "DATA must be ascii, binary or binary_compressed",
+                        ));
+                    }
+                };
+                break (d, line_no);
+            }
+            _ => unreachable!("known keys only"),
+        }
+    };
+    let data_at = Location::Line(data_line_no);
+    let need = |what: &str| err(path, data_at, format!("the header has no {what} line"));
+    let version = version.ok_or_else(|| need("VERSION"))?;
+    let (names, fields_line) = fields.ok_or_else(|| need("FIELDS"))?;
+    let (sizes, size_line) = size.ok_or_else(|| need("SIZE"))?;
+    let (kinds, type_line) = kind.ok_or_else(|| need("TYPE"))?;
+    let (counts, count_line) = count.unwrap_or((vec![1; names.len()], fields_line));
+    let width = width.ok_or_else(|| need("WIDTH"))?;
+    let height = height.ok_or_else(|| need("HEIGHT"))?;
+    let points = points.ok_or_else(|| need("POINTS"))?;
+    for (what, n, l) in [
+        ("SIZE", sizes.len(), size_line),
+        ("TYPE", kinds.len(), type_line),
+        ("COUNT", counts.len(), count_line),
+    ] {
+        if n != names.len() {
+            return Err(err(
+                path,
+                Location::Line(l),
+                format!("{what} has {n} entries for {} fields", names.len()),
+            ));
+        }
+    }
+    let fields: Vec<PcdField> = names
+        .into_iter()
+        .zip(sizes)
+        .zip(kinds)
+        .zip(counts)
+        .map(|(((name, size), kind), count)| PcdField {
+            name,
+            size,
+            kind,
+            count,
+        })
+        .collect();
+    for f in &fields {
+        if f.kind == b'F' && f.size != 4 && f.size != 8 {
+            return Err(err(
+                path,
+                Location::Line(size_line),
+                format!("field {:?} is F of size {}: floats are 4 or 8 bytes", f.name, f.size),
+            ));
+        }
+    }
+    let fl = Location::Line(fields_line);
+    for axis in ["x", "y", "z"] {
+        let f = fields.iter().find(|f| f.name == axis).ok_or_else(|| {
+            err(
+                path,
+                fl,
+                format!("no field {axis:?}: a cloud needs x, y and z"),
+            )
+        })?;
+        if f.kind != b'F' || f.count != 1 {
+            return Err(err(
+                path,
+                fl,
+                format!(
+                    "field {axis:?} is {} {} x{}: coordinates must be one F value",
+                    f.kind as char, f.size, f.count
+                ),
+            ));
+        }
+    }
+    if width.checked_mul(height) != Some(points) {
+        return Err(err(
+            path,
+            data_at,
+            format!("POINTS {points} is not WIDTH {width} x HEIGHT {height}"),
+        ));
+    }
+    if data == PcdData::BinaryCompressed && version != "0.7" {
+        return Err(err(
+            path,
+            data_at,
+            format!("binary_compressed data needs VERSION 0.7, not {version}"),
+        ));
+    }
+    let header = PcdHeader {
+        version,
+        fields,
+        width,
+        height,
+        viewpoint,
+        points,
+        data,
+        data_offset: offset,
+        data_line: data_line_no + 1,
+        fields_line,
+    };
+    header
+        .fields
+        .iter()
+        .try_fold(0usize, |acc, f| acc.checked_add((f.size as usize).checked_mul(f.count)?))
+        .and_then(|r| r.checked_mul(points))
+        .ok_or_else(|| err(path, data_at, "the declared data size overflows"))?;
+    Ok(header)
+}
+
+/// Checks that the data the header declares fits in the file.
+fn check_data_size(path: &Path, bytes: &[u8], h: &PcdHeader) -> Result<(), InputError> {
+    let have = (bytes.len() - h.data_offset) as u64;
+    let need = (h.record_size() as u64) * h.points as u64;
+    let end = Location::Byte(bytes.len() as u64);
+    match h.data {
+        PcdData::Ascii => Ok(()),
+        PcdData::Binary => {
+            if have < need {
+                return Err(err(
+                    path,
+                    end,
+                    format!(
+                        "truncated: {} points of {} bytes need {need} bytes of data, the file \
+                         has {have}",
+                        h.points,
+                        h.record_size()
+                    ),
+                ));
+            }
+            Ok(())
+        }
+        PcdData::BinaryCompressed => {
+            if have < 8 {
+                return Err(err(
+                    path,
+                    end,
+                    "truncated: binary_compressed data starts with two 4-byte sizes",
+                ));
+            }
+            let d = &bytes[h.data_offset..];
+            let compressed = u32::from_le_bytes([d[0], d[1], d[2], d[3]]) as u64;
+            let uncompressed = u32::from_le_bytes([d[4], d[5], d[6], d[7]]) as u64;
+            if uncompressed != need {
+                return Err(err(
+                    path,
+                    Location::Byte(h.data_offset as u64 + 4),
+                    format!(
+                        "the uncompressed size {uncompressed} is not {} points x {} bytes",
+                        h.points,
+                        h.record_size()
+                    ),
+                ));
+            }
+            if compressed > have - 8 {
+                return Err(err(
+                    path,
+                    end,
+                    format!(
+                        "truncated: {compressed} compressed bytes declared, the file has {}",
+                        have - 8
+                    ),
+                ));
+            }
+            if uncompressed > compressed.saturating_mul(LZF_MAX_RATIO) + 64 {
+                return Err(err(
+                    path,
+                    Location::Byte(h.data_offset as u64),
+                    format!(
+                        "{compressed} LZF bytes cannot expand to {uncompressed} bytes"
+                    ),
+                ));
+            }
+            Ok(())
+        }
+    }
+}
+
+fn value(f: &Field) -> Option<f32> {
+    match f {
+        Field::F32(v) if v.len() == 1 => Some(v[0]),
+        Field::F64(v) if v.len() == 1 => Some(v[0] as f32),
+        _ => None,
+    }
+}
+
+/// Parses a PCD file held in memory; `path` only names it in errors.
+pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
+    let h = parse_header(path, bytes)?;
+    check_data_size(path, bytes, &h)?;
+    let reader = DynReader::from_bytes(bytes).map_err(|e| match h.data {
+        PcdData::BinaryCompressed => err(
+            path,
+            Location::Byte(h.data_offset as u64 + 8),
+            format!("bad compressed data: {e}"),
+        ),
+        _ => err(path, Location::File, format!("not a readable PCD file: {e}")),
+    })?;
+    let idx = |n: &str| h.value_index(n);
+    let (ix, iy, iz) = (
+        idx("x").expect("checked"),
+        idx("y").expect("checked"),
+        idx("z").expect("checked"),
+    );
+    let float1 = |n: &str| {
+        h.fields
+            .iter()
+            .find(|f| f.name == n)
+            .filter(|f| f.kind == b'F' && f.count == 1)
+            .and_then(|_| idx(n))
+    };
+    let normal_idx = match (float1("normal_x"), float1("normal_y"), float1("normal_z")) {
+        (Some(a), Some(b), Some(c)) => Some([a, b, c]),
+        _ => None,
+    };
+    let curv_idx = float1("curvature");
+    // A dishonest POINTS cannot make this allocate more than the file could hold.
+    let cap = h.points.min(bytes.len() - h.data_offset + 1);
+    let mut points = Vec::with_capacity(cap);
+    let mut normals = normal_idx.map(|_| Vec::with_capacity(cap));
+    let mut curvature = curv_idx.map(|_| Vec::with_capacity(cap));
+    for (i, rec) in reader.enumerate() {
+        let rec: DynRecord = rec.map_err(|e| record_error(path, bytes, &h, i, &e.to_string()))?;
+        let get = |k: usize| {
+            rec.0
+                .get(k)
+                .and_then(value)
+                .ok_or_else(|| record_error(path, bytes, &h, i, "a coordinate is missing"))
+        };
+        points.push([get(ix)?, get(iy)?, get(iz)?]);
+        if let (Some(n), Some(v)) = (normal_idx, normals.as_mut()) {
+            v.push([get(n[0])?, get(n[1])?, get(n[2])?]);
+        }
+        if let (Some(c), Some(v)) = (curv_idx, curvature.as_mut()) {
+            v.push(get(c)?);
+        }
+    }
+    if points.len() != h.points {
+        return Err(err(
+            path,
+            Location::File,
+            format!("POINTS {} but {} records were read", h.points, points.len()),
+        ));
+    }
+    Ok(Cloud {
+        points,
+        width: h.width,
+        height: h.height,
+        organized: h.height > 1,
+        viewpoint: h.viewpoint,
+        normals,
+        curvature,
+        status: None,
+    })
+}
+
+/// An error in record `i`, at its line (ascii) or byte offset (binary).
+fn record_error(path: &Path, bytes: &[u8], h: &PcdHeader, i: usize, what: &str) -> InputError {
+    match h.data {
+        PcdData::Ascii => {
+            let line = h.data_line + i;
+            let text = bytes[h.data_offset..]
+                .split(|&b| b == b'\n')
+                .nth(i)
+                .map(String::from_utf8_lossy)
+                .unwrap_or_default();
+            err(
+                path,
+                Location::Line(line),
+                ascii_detail(h, text.trim()).unwrap_or_else(|| what.to_string()),
+            )
+        }
+        PcdData::Binary => err(
+            path,
+            Location::Byte((h.data_offset + i * h.record_size()) as u64),
+            format!("point {i}: {what}"),
+        ),
+        PcdData::BinaryCompressed => err(
+            path,
+            Location::Byte(h.data_offset as u64 + 8),
+            format!("point {i} of the compressed data: {what}"),
+        ),
+    }
+}
+
+/// What is wrong with an ascii data line, named by field.
+fn ascii_detail(h: &PcdHeader, line: &str) -> Option<String> {
+    if line.is_empty() {
+        return Some("a blank line where a point was expected".to_string());
+    }
+    let tokens: Vec<&str> = line.split_ascii_whitespace().collect();
+    let want: usize = h.fields.iter().map(|f| f.count).sum();
+    if tokens.len() != want {
+        return Some(format!(
+            "expected {want} values (fields {}), found {}",
+            h.fields
+                .iter()
+                .map(|f| f.name.as_str())
+                .collect::<Vec<_>>()
+                .join(" "),
+            tokens.len()
+        ));
+    }
+    let mut t = 0;
+    for f in &h.fields {
+        for _ in 0..f.count {
+            let s = tokens[t];
+            let ok = match f.kind {
+                b'F' => s.parse::<f64>().is_ok(),
+                b'I' => s.parse::<i64>().is_ok(),
+                _ => s.parse::<u64>().is_ok(),
+            };
+            if !ok {
+                return Some(format!(
+                    "field {:?} value {s:?} is not a {} number",
+                    f.name,
+                    match f.kind {
+                        b'F' => "floating-point",
+                        b'I' => "signed integer",
+                        _ => "unsigned integer",
+                    }
+                ));
+            }
+            t += 1;
+        }
+    }
+    None
+}
+
+/// The PCD file of a cloud with normals: fields `x y z normal_x normal_y normal_z
+/// curvature`, all `F 4`.
+pub fn encode_pcd(
+    cloud: &Cloud,
+    normals: &[PointNormal],
+    data: PcdData,
+) -> Result<Vec<u8>, String> {
+    let schema = pcd_rs::Schema::from_iter(
+        [
+            "x",
+            "y",
+            "z",
+            "normal_x",
+            "normal_y",
+            "normal_z",
+            "curvature",
+        ]
+        .map(|n| (n, ValueKind::F32, 1)),
+    );
+    let vp = cloud.viewpoint.unwrap_or_default();
+    let init = pcd_rs::WriterInit {
+        width: cloud.width as u64,
+        height: cloud.height as u64,
+        viewpoint: pcd_rs::ViewPoint {
+            tx: vp.translation[0],
+            ty: vp.translation[1],
+            tz: vp.translation[2],
+            qw: vp.rotation[0],
+            qx: vp.rotation[1],
+            qy: vp.rotation[2],
+            qz: vp.rotation[3],
+        },
+        data_kind: match data {
+            PcdData::Ascii => DataKind::Ascii,
+            PcdData::Binary => DataKind::Binary,
+            PcdData::BinaryCompressed => DataKind::BinaryCompressed,
+        },
+        schema: Some(schema),
+        version: None,
+    };
+    let mut buf = std::io::Cursor::new(Vec::new());
+    let mut w: pcd_rs::DynWriter<_> = init
+        .build_from_writer(&mut buf)
+        .map_err(|e| e.to_string())?;
+    let mut pushed = Ok(());
+    for (p, n) in cloud.points.iter().zip(normals) {
+        let r = super::cloud::record(n);
+        let rec = DynRecord(
+            [p[0], p[1], p[2], r[0], r[1], r[2], r[3]]
+                .iter()
+                .map(|&v| Field::F32(vec![v]))
+                .collect(),
+        );
+        pushed = w.push(&rec);
+        if pushed.is_err() {
+            break;
+        }
+    }
+    // The writer must be finished even after a failed push: it panics when dropped
+    // unfinished.
+    let finished = w.finish();
+    pushed.map_err(|e| e.to_string())?;
+    finished.map_err(|e| e.to_string())?;
+    Ok(buf.into_inner())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(s: &[u8]) -> Result<Cloud, String> {
+        parse_pcd(Path::new("c.pcd"), s).map_err(|e| e.to_string())
+    }
+
+    const HEAD: &str = "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n\
+                        COUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nVIEWPOINT 1 2 3 1 0 0 0\nPOINTS 2\n";
+
+    #[test]
+    fn ascii_points_and_viewpoint() {
+        let c = parse(format!("{HEAD}DATA ascii\n1 2 3\nnan nan nan\n").as_bytes()).unwrap();
+        assert_eq!(c.points[0], [1.0, 2.0, 3.0]);
+        assert!(c.points[1][0].is_nan());
+        assert_eq!(c.viewpoint.unwrap().translation, [1.0, 2.0, 3.0]);
+        assert!(!c.organized);
+    }
+
+    #[test]
+    fn header_and_data_errors_name_the_line() {
+        assert_eq!(
+            parse(format!("{HEAD}DATA ascii\n1 2 3\n1 q 3\n").as_bytes()).unwrap_err(),
+            "c.pcd:13: field \"y\" value \"q\" is not a floating-point number"
+        );
+        assert_eq!(
+            parse(format!("{HEAD}DATA ascii\n1 2 3\n1 3\n").as_bytes()).unwrap_err(),
+            "c.pcd:13: expected 3 values (fields x y z), found 2"
+        );
+        let bad = HEAD.replace("TYPE F F F", "TYPE F F");
+        assert_eq!(
+            parse(format!("{bad}DATA ascii\n").as_bytes()).unwrap_err(),
+            "c.pcd:5: TYPE has 2 entries for 3 fields"
+        );
+        let bad = HEAD.replace("POINTS 2", "POINTS 3");
+        assert_eq!(
+            parse(format!("{bad}DATA ascii\n").as_bytes()).unwrap_err(),
+            "c.pcd:11: POINTS 3 is not WIDTH 2 x HEIGHT 1"
+        );
+        assert_eq!(
+            parse(HEAD.as_bytes()).unwrap_err(),
+            "c.pcd:10: the header ends without a DATA line"
+        );
+        let bad = HEAD.replace("FIELDS x y z", "FIELDS x y w");
+        assert_eq!(
+            parse(format!("{bad}DATA ascii\n").as_bytes()).unwrap_err(),
+            "c.pcd:3: no field \"z\": a cloud needs x, y and z"
+        );
+    }
+
+    #[test]
+    fn truncated_binary_names_the_byte() {
+        let mut f = format!("{HEAD}DATA binary\n").into_bytes();
+        let start = f.len();
+        f.extend_from_slice(&[0u8; 20]);
+        let e = parse(&f).unwrap_err();
+        assert_eq!(
+            e,
+            format!(
+                "c.pcd: byte {}: truncated: 2 points of 12 bytes need 24 bytes of data, the \
+                 file has 20",
+                start + 20
+            )
+        );
+    }
+}

@@ -1,0 +1,1 @@
+//! HDL test vectors.

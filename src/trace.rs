@@ -15,7 +15,8 @@
 //!   `START_NORM_EV0`, ...), and one scope per algorithm step (`centroid`, `distance`,
 //!   `covariance`, `shift`, `inverse`, `eigenvector`, `output`: the `group` of each
 //!   register, core and counter) holding its registers (`XC1`, at their built width, so
-//!   `RESULT_1` is 1 bit), the `q` of its IP cores (`ADDx_q`), its counters (`OP1_CNT`, at
+//!   `RESULT_1` is 1 bit), the `q` of its IP cores (`ADDx_q`, 32 bits; a comparator's
+//!   result, `CMP_THR_q`, 1 bit), its counters (`OP1_CNT`, at
 //!   the width [`Static::counter_bits`] built them with), the control signals that drive
 //!   them (`LOAD_XC1`, `EN_ADDER1`) and the status signals computed from them (`I_EQS_9`);
 //! - the scopes `NE1.NORM_COMPUTATION_EV0` and `NE1.NORM_COMPUTATION_VEC_CHECK`: the same
@@ -37,6 +38,7 @@ use std::io::{self, Write};
 
 use vcd::{IdCode, Value, VarType};
 
+use crate::arith::OpKind;
 use crate::unit::engine::{Design, Machine, SigId, Static, StatusExpr};
 use crate::unit::{Hardware, Output, Unit};
 
@@ -160,9 +162,14 @@ fn scoped_items(st: &Static) -> (Vec<Item>, Vec<(&'static str, Vec<Item>)>) {
         );
     }
     for (i, c) in d.cores.iter().enumerate() {
+        // A comparator core's q is its 1-bit result; every other core's is a word.
+        let bits = match c.kind {
+            OpKind::Lt | OpKind::Le => 1,
+            _ => 32,
+        };
         put(
             Some(c.group),
-            (format!("{}_q", c.name), 32, Probe::Core(i as u16)),
+            (format!("{}_q", c.name), bits, Probe::Core(i as u16)),
         );
     }
     for (i, c) in d.counters.iter().enumerate() {

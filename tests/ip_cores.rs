@@ -373,3 +373,25 @@ fn register_loaded_from_an_advancing_core_sees_the_old_q() {
     assert_eq!(rs, [0.0, 1.0, 1.0, 2.0, 2.0, 3.0]);
     assert_eq!(qs, [1.0, 1.0, 2.0, 2.0, 3.0, 3.0]);
 }
+
+/// A core's result depends on the arithmetic it is clocked with, even when the operands
+/// repeat (the model caches the last computation for wait states).
+#[test]
+fn repeated_operands_under_another_arithmetic_are_recomputed() {
+    use normal_rtl::arith::{ArithConfig, Format};
+    let b32 = Arith::default();
+    let b16 = Arith::new(ArithConfig {
+        format: Format::Binary16,
+        ..ArithConfig::default()
+    })
+    .unwrap();
+    let mut core = IpCore::new(OpKind::Add, 1);
+    // 0x3C00 is 1.0 in binary16 (exponent 15, bias 15) and a subnormal in binary32, which
+    // the Intel conditioning flushes to zero.
+    core.clock_enabled(&b16, 0x3C00, 0x3C00);
+    assert_eq!(core.q(), 0x4000, "binary16 1 + 1 = 2");
+    core.clock_enabled(&b32, 0x3C00, 0x3C00);
+    assert_eq!(core.q(), 0, "binary32: two flushed subnormals add to +0");
+    core.clock_enabled(&b16, 0x3C00, 0x3C00);
+    assert_eq!(core.q(), 0x4000);
+}

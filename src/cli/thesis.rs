@@ -128,7 +128,7 @@ fn print_surface(hw: &Hardware) {
     let s = thesis::surface();
     let n = thesis::SIZE;
     let mut model = hw.untimed_model();
-    let mut counts = [0usize; 4];
+    let mut counts = [0usize; Status::ALL.len()];
     println!(
         "25 x 25 surface (thesis 3.4, reconstructed): inner points, '+' normal, '.' six or fewer points inside d_THR"
     );
@@ -142,6 +142,7 @@ fn print_surface(hw: &Hardware) {
                 Status::TooFewPoints => '.',
                 Status::NotConverged => '?',
                 Status::NonFinite => '!',
+                Status::Singular => 's',
             });
         }
         println!("{line}");

@@ -3,6 +3,11 @@
 //! Every reader reports bad input as an [`InputError`] naming the file and the line or
 //! byte offset; none panics and none allocates more than the file can hold.
 
+pub mod cloud;
+pub mod csv;
+pub mod depth_png;
+pub mod pcd;
+pub mod ply;
 pub mod text;
 
 use std::fmt;

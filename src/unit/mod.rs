@@ -207,15 +207,20 @@ pub enum Status {
     NonFinite,
     /// N_MAX iterations without meeting the stop rule: the last estimate is output.
     NotConverged,
+    /// The shifted covariance matrix is singular (its determinant AUX7_SUB3 is zero, for
+    /// instance when sigma equals an eigenvalue): the dividers DIV4_x return infinities or
+    /// NaNs and so does the normal.
+    Singular,
 }
 
 impl Status {
     /// Every status.
-    pub const ALL: [Status; 4] = [
+    pub const ALL: [Status; 5] = [
         Status::Ok,
         Status::TooFewPoints,
         Status::NonFinite,
         Status::NotConverged,
+        Status::Singular,
     ];
     /// The word used in CSV and JSON output.
     pub fn name(self) -> &'static str {
@@ -224,6 +229,7 @@ impl Status {
             Status::TooFewPoints => "too_few_points",
             Status::NonFinite => "non_finite",
             Status::NotConverged => "not_converged",
+            Status::Singular => "singular",
         }
     }
 }
@@ -296,6 +302,7 @@ struct Ids {
     n_cnt: usize,
     nxyz: [usize; 3],
     ev_cmp: usize,
+    det: usize,
     p_decide: u16,
     lt_thr: u16,
 }
@@ -308,6 +315,7 @@ impl Ids {
             n_cnt: d.counter_id("N_CNT").expect("N_CNT") as usize,
             nxyz: [reg("NX"), reg("NY"), reg("NZ")],
             ev_cmp: d.core_id("EV_CMP_THR").expect("EV_CMP_THR") as usize,
+            det: reg("AUX7_SUB3"),
             p_decide: d.state_id("P_DECIDE").expect("P_DECIDE"),
             lt_thr: d.status_id("NORM_VEC_CHECK_LT_THR").expect("status"),
         }
@@ -492,10 +500,15 @@ fn status_of(
         .roms
         .iter()
         .any(|r| r.words().iter().any(|&w| nonfinite(w)));
-    let status = if input_bad || normal_bits_of(m, ids).iter().any(|&b| nonfinite(b)) {
+    let sign = crate::arith::sign_bit(format);
+    let status = if input_bad {
         Status::NonFinite
     } else if !ran_iteration {
         Status::TooFewPoints
+    } else if m.regs[ids.det].q() & !sign == 0 {
+        Status::Singular
+    } else if normal_bits_of(m, ids).iter().any(|&b| nonfinite(b)) {
+        Status::NonFinite
     } else if converged {
         Status::Ok
     } else {

@@ -1,0 +1,107 @@
+//! Properties of the unit (proptest): determinism, invariance, and no panics.
+
+use normal_rtl::generate::{Kind, SplitMix64, neighbourhood};
+use normal_rtl::reference::angle_deg;
+use normal_rtl::unit::{Config, Hardware, SigmaMode, StopRule};
+use proptest::prelude::*;
+
+fn rotate(p: [f32; 3], axis: [f64; 3], angle: f64) -> [f32; 3] {
+    // Rodrigues' rotation, in f64.
+    let (s, c) = angle.sin_cos();
+    let v = p.map(|x| x as f64);
+    let k = axis;
+    let kv = [
+        k[1] * v[2] - k[2] * v[1],
+        k[2] * v[0] - k[0] * v[2],
+        k[0] * v[1] - k[1] * v[0],
+    ];
+    let kd = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
+    std::array::from_fn(|i| (v[i] * c + kv[i] * s + k[i] * kd * (1.0 - c)) as f32)
+}
+
+fn rot_vec(v: [f64; 3], axis: [f64; 3], angle: f64) -> [f64; 3] {
+    rotate(v.map(|x| x as f32), axis, angle).map(|x| x as f64)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    /// Translating a well-conditioned neighbourhood by up to 10 m, or rotating it, changes
+    /// the normal by less than 0.1 degree (up to sign).
+    #[test]
+    fn translation_and_rotation_move_the_normal_with_the_points(seed in any::<u64>(), t in proptest::array::uniform3(-10.0f64..10.0), angle in -3.14f64..3.14) {
+        let hw = Hardware::new(&Config::default()).unwrap();
+        let mut rng = SplitMix64(seed);
+        let g = neighbourhood(Kind::Plane, &mut rng);
+        let base = hw.untimed(&g.points);
+        let n0 = base.normal().map(|v| v as f64);
+        let moved = g.points.map(|p| [p[0] + t[0] as f32, p[1] + t[1] as f32, p[2] + t[2] as f32]);
+        let n1 = hw.untimed(&moved).normal().map(|v| v as f64);
+        prop_assert!(angle_deg(n0, n1) < 0.1, "translation: {}", angle_deg(n0, n1));
+        let axis = rng.direction();
+        let turned = g.points.map(|p| rotate(p, axis, angle));
+        let n2 = hw.untimed(&turned).normal().map(|v| v as f64);
+        let expect = rot_vec(n0, axis, angle);
+        prop_assert!(angle_deg(expect, n2) < 0.1, "rotation: {}", angle_deg(expect, n2));
+    }
+
+    /// The untimed model never panics, whatever the 27 coordinates and the parameters
+    /// (zero, negative, NaN and infinite thresholds included), and its cycle count stays
+    /// within L(9, N_MAX).
+    #[test]
+    fn untimed_model_never_panics(words in proptest::collection::vec(any::<u32>(), 27),
+                                  d_thr in prop_oneof![Just(f64::NAN), Just(0.0), Just(-0.3), Just(f64::INFINITY), -1e3f64..1e3],
+                                  sigma in prop_oneof![Just(f64::NAN), Just(0.0), Just(-1.0), -1e3f64..1e3],
+                                  delta in prop_oneof![Just(f64::NAN), Just(0.0), Just(-0.005), 0.0f64..1.0],
+                                  n_max in 1u32..=256, trace in any::<bool>(), absolute in any::<bool>()) {
+        let mut c = Config::default();
+        c.params.d_thr = d_thr;
+        c.params.sigma = sigma;
+        c.params.delta = delta;
+        c.params.n_max = n_max;
+        c.params.sigma_mode = if trace { SigmaMode::Trace } else { SigmaMode::Fixed };
+        c.params.stop_rule = if absolute { StopRule::Absolute } else { StopRule::Relative };
+        let hw = Hardware::new(&c).unwrap();
+        let mut roms = [[0u32; 9]; 3];
+        for (i, w) in words.iter().enumerate() {
+            roms[i / 9][i % 9] = *w;
+        }
+        let o = hw.untimed_model().run_roms(roms);
+        prop_assert!(o.cycles.total <= hw.latency().cycles(9, n_max));
+        prop_assert!(o.iterations <= n_max);
+    }
+}
+
+/// The same input gives the same bits and cycles, on one thread or many.
+#[test]
+fn determinism_across_threads() {
+    let hw = Hardware::new(&Config::default()).unwrap();
+    let mut rng = SplitMix64(99);
+    let hoods: Vec<_> = (0..2000)
+        .map(|i| neighbourhood(Kind::ALL[i % 4], &mut rng).points)
+        .collect();
+    let mut m = hw.untimed_model();
+    let serial: Vec<_> = hoods.iter().map(|h| m.run(h)).collect();
+    let again: Vec<_> = hoods.iter().map(|h| m.run(h)).collect();
+    assert_eq!(serial, again);
+    let chunks: Vec<Vec<_>> = std::thread::scope(|s| {
+        let handles: Vec<_> = hoods
+            .chunks(500)
+            .map(|c| {
+                let hw = &hw;
+                s.spawn(move || {
+                    let mut u = hw.unit();
+                    c.iter()
+                        .map(|h| {
+                            u.load_points(h);
+                            u.run(1 << 24).unwrap()
+                        })
+                        .collect()
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    let parallel: Vec<_> = chunks.into_iter().flatten().collect();
+    assert_eq!(serial, parallel);
+}

@@ -41,7 +41,7 @@ use rayon::prelude::*;
 use serde_json::{Value, json};
 
 use crate::io::cloud::Cloud;
-use crate::reference::reference_normal;
+use crate::reference::{angle_deg, reference_normal};
 use crate::unit::{Hardware, Status, Timeout, Unit, UntimedModel};
 
 /// What happened at one point: the unit's status, or why the unit did not run.
@@ -135,6 +135,12 @@ pub struct PointNormal {
     pub iterations: u16,
     /// Clock cycles of the unit (0 when not run).
     pub cycles: u32,
+    /// Angle in degrees between the unit's normal and the f64 reference's of the same
+    /// filtered neighbourhood (NaN when either is missing).
+    pub reference_angle: f32,
+    /// The reference's middle eigenvalue over its smallest, lambda_1 / lambda_0: how well
+    /// the smallest is separated (infinite for lambda_0 = 0, NaN without a reference).
+    pub eigen_ratio: f32,
 }
 
 impl PointNormal {
@@ -147,6 +153,8 @@ impl PointNormal {
             k: 0,
             iterations: 0,
             cycles: 0,
+            reference_angle: f32::NAN,
+            eigen_ratio: f32::NAN,
         }
     }
 }
@@ -397,7 +405,11 @@ fn point(
         }
         r.normal = n;
         let pts: Vec<[f64; 3]> = hood.iter().map(|p| p.map(f64::from)).collect();
-        r.curvature = reference_normal(&pts, Some(d_thr)).map_or(f32::NAN, |x| x.curvature as f32);
+        if let Some(re) = reference_normal(&pts, Some(d_thr)) {
+            r.curvature = re.curvature as f32;
+            r.reference_angle = angle_deg(n.map(f64::from), re.normal) as f32;
+            r.eigen_ratio = (re.eigenvalues[1] / re.eigenvalues[0]) as f32;
+        }
     }
     Ok(r)
 }
@@ -461,6 +473,67 @@ impl CycleStats {
     }
 }
 
+/// A neighbourhood is well posed when its smallest eigenvalue is at least this many times
+/// smaller than the middle one: its normal is then defined well enough to compare.
+pub const WELL_POSED_RATIO: f64 = 10.0;
+
+/// How the unit's normals compare with the f64 reference's, over the points that have
+/// both.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReferenceStats {
+    /// Points with both normals.
+    pub compared: usize,
+    /// Of those, within 1 degree.
+    pub within_1deg: usize,
+    /// Median angle in degrees (the lower one for an even count).
+    pub median_deg: f64,
+    /// Points whose neighbourhood is well posed (lambda_1 / lambda_0 >
+    /// [`WELL_POSED_RATIO`]).
+    pub well_posed: usize,
+    /// Of those, within 1 degree.
+    pub well_posed_within_1deg: usize,
+    /// Their median angle in degrees (NaN when there are none).
+    pub well_posed_median_deg: f64,
+}
+
+fn lower_median(v: &mut [f32]) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    let mid = (v.len() - 1) / 2;
+    let (_, m, _) = v.select_nth_unstable_by(mid, f32::total_cmp);
+    *m as f64
+}
+
+impl ReferenceStats {
+    /// The comparison over a run's results (`None` when no point has both normals).
+    pub fn of(results: &[PointNormal]) -> Option<Self> {
+        let mut all: Vec<f32> = Vec::new();
+        let mut posed: Vec<f32> = Vec::new();
+        for r in results {
+            if r.reference_angle.is_nan() {
+                continue;
+            }
+            all.push(r.reference_angle);
+            if r.eigen_ratio as f64 > WELL_POSED_RATIO {
+                posed.push(r.reference_angle);
+            }
+        }
+        if all.is_empty() {
+            return None;
+        }
+        let within = |v: &[f32]| v.iter().filter(|&&a| a < 1.0).count();
+        Some(Self {
+            compared: all.len(),
+            within_1deg: within(&all),
+            well_posed: posed.len(),
+            well_posed_within_1deg: within(&posed),
+            median_deg: lower_median(&mut all),
+            well_posed_median_deg: lower_median(&mut posed),
+        })
+    }
+}
+
 /// Counts per status and the unit's cycles over a cloud.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Summary {
@@ -472,6 +545,8 @@ pub struct Summary {
     pub processed: usize,
     /// Their cycles (`None` when there are none).
     pub cycles: Option<CycleStats>,
+    /// The unit against the f64 reference (`None` when no point has both normals).
+    pub reference: Option<ReferenceStats>,
 }
 
 impl Summary {
@@ -507,6 +582,7 @@ impl Summary {
             counts,
             processed,
             cycles: stats,
+            reference: ReferenceStats::of(results),
         }
     }
 
@@ -536,6 +612,14 @@ impl Summary {
                 "total": c.total,
                 "seconds_at_200mhz": c.seconds_at_200mhz(),
             })),
+            "reference": self.reference.map(|r| json!({
+                "compared": r.compared,
+                "within_1deg": r.within_1deg,
+                "median_deg": r.median_deg,
+                "well_posed": r.well_posed,
+                "well_posed_within_1deg": r.well_posed_within_1deg,
+                "well_posed_median_deg": finite_or_null(r.well_posed_median_deg),
+            })),
         })
     }
 }
@@ -557,10 +641,31 @@ impl std::fmt::Display for Summary {
                 c.max,
                 c.total,
                 c.seconds_at_200mhz()
-            ),
-            None => write!(f, "the unit ran on no point"),
+            )?,
+            None => write!(f, "the unit ran on no point")?,
         }
+        if let Some(r) = self.reference {
+            let pc = |a: usize, b: usize| 100.0 * a as f64 / b.max(1) as f64;
+            write!(
+                f,
+                "\nagainst the f64 reference: {} normals, {:.2}% within 1°, median {:.4}°; \
+                 well posed (lambda_1 / lambda_0 > {WELL_POSED_RATIO}): {} ({:.2}%), \
+                 {:.2}% of them within 1°, median {:.4}°",
+                r.compared,
+                pc(r.within_1deg, r.compared),
+                r.median_deg,
+                r.well_posed,
+                pc(r.well_posed, r.compared),
+                pc(r.well_posed_within_1deg, r.well_posed),
+                r.well_posed_median_deg
+            )?;
+        }
+        Ok(())
     }
+}
+
+fn finite_or_null(v: f64) -> Value {
+    if v.is_finite() { json!(v) } else { Value::Null }
 }
 
 #[cfg(test)]

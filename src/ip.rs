@@ -48,9 +48,11 @@ pub struct IpCore {
     /// Ring of in-flight results; `ring[pos]` is the oldest, which is `q`.
     ring: Vec<u32>,
     pos: usize,
-    /// The last operands computed and their result: a core fed the same operands on
-    /// consecutive enabled edges (every wait state) computes them once.
-    memo: Option<(u32, u32, u32)>,
+    /// The last operands computed, the arithmetic they were computed with, and their
+    /// result: a core fed the same operands on consecutive enabled edges (every wait
+    /// state) computes them once. The arithmetic is part of the key because it is an
+    /// argument of every edge, and the same bits mean different numbers in other formats.
+    memo: Option<(Arith, u32, u32, u32)>,
 }
 
 impl IpCore {
@@ -87,10 +89,10 @@ impl IpCore {
     #[inline]
     pub fn clock_enabled(&mut self, arith: &Arith, a: u32, b: u32) {
         let r = match self.memo {
-            Some((ma, mb, r)) if ma == a && mb == b => r,
+            Some((ref m, ma, mb, r)) if ma == a && mb == b && m == arith => r,
             _ => {
                 let r = arith.op(self.kind, a, b);
-                self.memo = Some((a, b, r));
+                self.memo = Some((*arith, a, b, r));
                 r
             }
         };

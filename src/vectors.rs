@@ -1,1 +1,691 @@
-//! HDL test vectors.
+//! HDL test vectors: ROM images of neighbourhoods and the results the unit gives for them.
+//!
+//! The thesis loads each test neighbourhood into the constants ROMx, ROMy and ROMz of the
+//! X_ROM, Y_ROM and Z_ROM components (4.3.1.5: 9 words of 32 bits, ROM order
+//! `3 * row + column`, centre at 4) and simulates the unit in ModelSim (5.2). This module
+//! makes, for a fixed set of neighbourhoods ([`vector_set`]), the files an HDL test bench
+//! needs to do the same and to check the unit's outputs bit for bit:
+//!
+//! - `mif/<name>_ROMx.mif` (and `_ROMy`, `_ROMz`): Intel Memory Initialization Files;
+//! - `hex/<name>_ROMx.hex`: one word per line in hexadecimal, for Verilog's `$readmemh`
+//!   and VHDL's `hread`;
+//! - `rom_vectors.vhd`: a VHDL package with the ROM contents as constants
+//!   (`X_ROM_<name>`, ...) and the expected NX, NY, NZ, k, iterations and cycles;
+//! - `expected.csv`, `expected.json`: the expected results;
+//! - `index.txt`: the names in order; `README.md`: what all this is.
+//!
+//! Everything is computed by the untimed model, which gives the same bits and cycle
+//! counts as the cycle-accurate unit. [`generate`] returns the files in memory; the
+//! `normal-rtl vectors` command writes them.
+
+use std::fmt::Write as _;
+use std::io;
+use std::path::Path;
+
+use serde_json::{Map, Value, json};
+
+use crate::arith::Format;
+use crate::thesis;
+use crate::unit::engine::Phase;
+use crate::unit::{Config, Hardware, Output};
+
+/// One test neighbourhood.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TestVector {
+    /// A name usable in file names and as part of a VHDL identifier (lower case, digits,
+    /// single underscores).
+    pub name: String,
+    /// How it is built and what it tests.
+    pub description: String,
+    /// The nine points in ROM order.
+    pub points: [[f32; 3]; 9],
+}
+
+/// The grid spacing of the thesis's surface, 5/24 m (thesis 3.4).
+const H: f64 = thesis::SPACING;
+
+/// A 3 x 3 grid in ROM order: row `r` at `x0 + r * hx`, column `c` at `y0 + c * hy`, height
+/// `z(r, c)`; computed in f64 and rounded once to f32, like the surface of 3.4.
+fn grid(x0: f64, y0: f64, hx: f64, hy: f64, z: impl Fn(f64, f64) -> f64) -> [[f32; 3]; 9] {
+    std::array::from_fn(|i| {
+        let (r, c) = ((i / 3) as f64, (i % 3) as f64);
+        [
+            (x0 + r * hx) as f32,
+            (y0 + c * hy) as f32,
+            z(r * hx, c * hy) as f32,
+        ]
+    })
+}
+
+/// A tilted plane `z = z0 + a * dx + b * dy` on the thesis's grid, origin `(x0, y0)`.
+fn plane(x0: f64, y0: f64, z0: f64, a: f64, b: f64) -> [[f32; 3]; 9] {
+    grid(x0, y0, H, H, |dx, dy| z0 + a * dx + b * dy)
+}
+
+/// The fixed set of test vectors: the five neighbourhoods of thesis 5.2 (region 2 with z as
+/// printed and as the text says), then generated ones, each from a closed formula.
+pub fn vector_set() -> Vec<TestVector> {
+    let mut v = Vec::new();
+    let mut add = |name: &str, description: String, points: [[f32; 3]; 9]| {
+        v.push(TestVector {
+            name: name.to_string(),
+            description,
+            points,
+        })
+    };
+    let names = [
+        "region_1",
+        "region_2_printed",
+        "region_2_text",
+        "region_3",
+        "region_4",
+    ];
+    for (name, r) in names.iter().zip(thesis::regions()) {
+        add(
+            name,
+            format!(
+                "thesis {}: region {}, coordinates as printed",
+                r.section, r.id
+            ),
+            r.points,
+        );
+    }
+    // Tilted planes on the thesis grid (spacing 5/24 m). Up to a slope of 0.2 all nine
+    // points pass the distance test (the corners lie at sqrt(2 h^2 (1 + slope^2)) < 0.3 m).
+    add(
+        "plane_x010",
+        "plane z = 0.1 dx on the thesis grid (spacing 5/24 m), origin (1, 1, 0)".into(),
+        plane(1.0, 1.0, 0.0, 0.1, 0.0),
+    );
+    add(
+        "plane_y020",
+        "plane z = 0.5 + 0.2 dy on the thesis grid, origin (2, -1)".into(),
+        plane(2.0, -1.0, 0.5, 0.0, 0.2),
+    );
+    add(
+        "plane_xy",
+        "plane z = 1 - 0.15 dx + 0.1 dy on the thesis grid, origin (-3, 4)".into(),
+        plane(-3.0, 4.0, 1.0, -0.15, 0.1),
+    );
+    add(
+        "plane_far",
+        "plane z = 10 + 0.05 dx + 0.05 dy on the thesis grid, far from the origin: \
+         (100, 200); binary32 keeps about 1e-5 m of the coordinates"
+            .into(),
+        plane(100.0, 200.0, 10.0, 0.05, 0.05),
+    );
+    add(
+        "plane_steep",
+        "plane z = dx (45 degrees) on the thesis grid: the four corners lie at \
+         sqrt(3) * 5/24 = 0.36 m > d_THR from the centroid, 5 points remain, too few"
+            .into(),
+        plane(0.0, 0.0, 0.0, 1.0, 0.0),
+    );
+    // Outliers on a 0.1 m grid, far inside the threshold, so that only the outliers drop.
+    let s = 0.1;
+    add(
+        "outlier_one",
+        "plane z = 0 on a 0.1 m grid, point 1 raised by 0.5 m: it fails the distance test, \
+         k = 8"
+            .into(),
+        grid(
+            0.0,
+            0.0,
+            s,
+            s,
+            |dx, dy| {
+                if (dx, dy) == (0.0, s) { 0.5 } else { 0.0 }
+            },
+        ),
+    );
+    add(
+        "outlier_two",
+        "plane z = 0 on a 0.1 m grid, point 0 raised and point 8 lowered by 0.5 m: k = 7, \
+         the fewest points that give a normal"
+            .into(),
+        grid(0.0, 0.0, s, s, |dx, dy| {
+            if dx == 0.0 && dy == 0.0 {
+                0.5
+            } else if dx == 2.0 * s && dy == 2.0 * s {
+                -0.5
+            } else {
+                0.0
+            }
+        }),
+    );
+    add(
+        "outlier_tilted",
+        "plane z = 0.2 + 0.3 dx on a 0.1 m grid, point 5 raised by 0.6 m: k = 8".into(),
+        grid(2.0, 3.0, s, s, |dx, dy| {
+            0.2 + 0.3 * dx + if dx == s && dy == 2.0 * s { 0.6 } else { 0.0 }
+        }),
+    );
+    add(
+        "step_row",
+        "step edge on a 0.1 m grid: row 0 at z = 0.6, rows 1 and 2 at 0; the centroid sits \
+         0.4 m below row 0, which drops, leaving k = 6: too few"
+            .into(),
+        grid(0.0, 0.0, s, s, |dx, _| if dx == 0.0 { 0.6 } else { 0.0 }),
+    );
+    add(
+        "step_column",
+        "the border of the thesis surface between clear blue and dark green (3.4): columns \
+         0 and 1 at z = 0.5, column 2 at 0, thesis grid; k = 4"
+            .into(),
+        plane_step_column(),
+    );
+    // The covariance of a flat 3 x 3 grid of spacings hx, hy has eigenvalues 0 (along z),
+    // 2 hy^2 / 3 and 2 hx^2 / 3. With 2 hy^2 / 3 = (2 + eps) sigma the shifted matrix has
+    // eigenvalues -sigma and (1 + eps) sigma, so its inverse has -1/sigma and
+    // 1/((1 + eps) sigma): EV0 = (1, 1, 1) holds equal parts of both and the iteration
+    // separates them by a factor 1 + eps per step only.
+    let sigma = crate::unit::Params::default().sigma;
+    let midway = |eps: f64| {
+        grid(0.5, 0.5, 0.2, (1.5 * sigma * (2.0 + eps)).sqrt(), |_, _| {
+            0.0
+        })
+    };
+    add(
+        "nmax_slow",
+        "flat grid, spacings 0.2 m (x) and sqrt(3.015 sigma) = 0.0549 m (y): covariance \
+         eigenvalues 0 and 2.01 sigma, so the shifted inverse's two largest eigenvalues \
+         differ by 1%; after N_MAX = 256 iterations the estimate still leans 8% towards y \
+         and neither stop rule holds"
+            .into(),
+        midway(0.01),
+    );
+    add(
+        "nmax_midway",
+        "flat grid, spacings 0.2 m (x) and sqrt(3 sigma) = 0.0548 m (y): covariance \
+         eigenvalues 0 and 2 sigma, the shift sigma sits midway, the shifted inverse has \
+         eigenvalues -1/sigma and +1/sigma, the iteration flips between them with THETA \
+         near 0 and stops at N_MAX = 256; the division by THETA gives a NaN and infinities"
+            .into(),
+        midway(0.0),
+    );
+    add(
+        "coincident",
+        "all nine points at (1, 2, 3): zero covariance, the shifted matrix is -sigma I and \
+         EV0 = (1, 1, 1) is already an eigenvector"
+            .into(),
+        [[1.0, 2.0, 3.0]; 9],
+    );
+    let mut nan = thesis::regions()[0].points;
+    nan[3][0] = f32::NAN;
+    add(
+        "nonfinite_nan",
+        "region 1 with x of point 3 a quiet NaN (0x7FC00000)".into(),
+        nan,
+    );
+    let mut inf = thesis::regions()[0].points;
+    inf[5][2] = f32::INFINITY;
+    add(
+        "nonfinite_inf",
+        "region 1 with z of point 5 +infinity (0x7F800000)".into(),
+        inf,
+    );
+    v
+}
+
+fn plane_step_column() -> [[f32; 3]; 9] {
+    // Surface rows 0-2, columns 8-10 (3.4): columns 8 and 9 clear blue, 10 dark green.
+    let s = thesis::surface();
+    thesis::neighbourhood(&s, thesis::SIZE, 1, 9)
+}
+
+/// One generated file: its path relative to the output directory (`/`-separated) and its
+/// contents.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct GeneratedFile {
+    /// Relative path, e.g. `mif/region_1_ROMx.mif`.
+    pub path: String,
+    /// Contents.
+    pub contents: String,
+}
+
+/// The three ROMs as the thesis names them (4.3.1.5), with the axis they hold.
+pub const ROMS: [(&str, &str, char); 3] = [
+    ("ROMx", "X_ROM", 'x'),
+    ("ROMy", "Y_ROM", 'y'),
+    ("ROMz", "Z_ROM", 'z'),
+];
+
+/// Width in bits of a ROM word in a format.
+pub fn word_bits(f: Format) -> u32 {
+    match f {
+        Format::Binary32 => 32,
+        Format::Binary16 | Format::Bfloat16 => 16,
+    }
+}
+
+/// The command that regenerates the committed vectors.
+pub const COMMAND: &str = "cargo run --release -- vectors --out vectors/";
+
+/// An Intel Memory Initialization File of one ROM (Quartus: WIDTH, DEPTH, radixes,
+/// CONTENT BEGIN ... END;), preceded by `--` comment lines.
+pub fn mif(words: &[u32], width: u32, comments: &[String]) -> String {
+    let mut s = String::new();
+    for c in comments {
+        let _ = writeln!(s, "-- {c}");
+    }
+    let digits = (width / 4) as usize;
+    let _ = write!(
+        s,
+        "WIDTH={width};\nDEPTH={};\n\nADDRESS_RADIX=UNS;\nDATA_RADIX=HEX;\n\nCONTENT BEGIN\n",
+        words.len()
+    );
+    for (a, w) in words.iter().enumerate() {
+        let _ = writeln!(s, "\t{a} : {w:0digits$X};");
+    }
+    s.push_str("END;\n");
+    s
+}
+
+/// A `$readmemh` file: one word per line, `width / 4` hexadecimal digits, nothing else
+/// (so that VHDL's `hread` reads it line by line too).
+pub fn readmemh(words: &[u32], width: u32) -> String {
+    let digits = (width / 4) as usize;
+    words.iter().map(|w| format!("{w:0digits$X}\n")).collect()
+}
+
+/// The configuration in words, one `key = value` per entry, for file headers.
+pub fn describe_config(c: &Config) -> Vec<(String, String)> {
+    let p = &c.params;
+    let a = &c.arith;
+    let l = &c.latencies;
+    vec![
+        ("d_THR".into(), format!("{} m", p.d_thr)),
+        ("sigma".into(), format!("{}", p.sigma)),
+        ("delta".into(), format!("{}", p.delta)),
+        ("N_MAX".into(), format!("{}", p.n_max)),
+        ("CONSTANT_1".into(), format!("{}", p.inv9)),
+        (
+            "EV0".into(),
+            format!("({}, {}, {})", p.ev0[0], p.ev0[1], p.ev0[2]),
+        ),
+        ("stop rule".into(), p.stop_rule.name().to_string()),
+        ("format".into(), format!("{:?}", a.format)),
+        ("rounding".into(), format!("{:?}", a.rounding)),
+        ("backend".into(), format!("{:?}", a.backend)),
+        ("conditioning".into(), format!("{:?}", a.conditioning)),
+        (
+            "latencies".into(),
+            format!(
+                "add {}, sub {}, mul {}, div {}, cmp {}, sqrt {}, abs {}{}",
+                l.add,
+                l.sub,
+                l.mul,
+                l.div,
+                l.cmp,
+                l.sqrt,
+                l.abs,
+                if l.overrides.is_empty() {
+                    String::new()
+                } else {
+                    format!(", overrides {:?}", l.overrides)
+                }
+            ),
+        ),
+    ]
+}
+
+/// One vector with its ROM words and result.
+struct Row<'a> {
+    v: &'a TestVector,
+    roms: [[u32; 9]; 3],
+    out: Output,
+}
+
+/// Makes every file of the test vectors for `set` under the configuration of `hw`.
+pub fn generate(hw: &Hardware, set: &[TestVector]) -> Vec<GeneratedFile> {
+    let width = word_bits(hw.arith().config().format);
+    let mut model = hw.untimed_model();
+    let rows: Vec<Row> = set
+        .iter()
+        .map(|v| {
+            let roms = hw.rom_words(&v.points);
+            let out = model.run_roms(roms);
+            Row { v, roms, out }
+        })
+        .collect();
+    let config = describe_config(hw.config());
+    let default = *hw.config() == Config::default();
+    let mut files = Vec::new();
+    let origin = if default {
+        format!("Generated by `{COMMAND}`; do not edit.")
+    } else {
+        "Generated by `normal-rtl vectors` with a configuration other than the default; do \
+         not edit."
+            .to_string()
+    };
+    for r in &rows {
+        for (axis, (rom, _, c)) in ROMS.iter().enumerate() {
+            let comments = vec![
+                format!(
+                    "{}: {rom} ({c} coordinates), ROM order 3*row+column",
+                    r.v.name
+                ),
+                r.v.description.clone(),
+                origin.clone(),
+            ];
+            files.push(GeneratedFile {
+                path: format!("mif/{}_{rom}.mif", r.v.name),
+                contents: mif(&r.roms[axis], width, &comments),
+            });
+            files.push(GeneratedFile {
+                path: format!("hex/{}_{rom}.hex", r.v.name),
+                contents: readmemh(&r.roms[axis], width),
+            });
+        }
+    }
+    files.push(GeneratedFile {
+        path: "index.txt".into(),
+        contents: rows.iter().map(|r| format!("{}\n", r.v.name)).collect(),
+    });
+    files.push(GeneratedFile {
+        path: "rom_vectors.vhd".into(),
+        contents: vhdl_package(&rows, width, &config, &origin),
+    });
+    files.push(GeneratedFile {
+        path: "expected.csv".into(),
+        contents: csv(&rows),
+    });
+    files.push(GeneratedFile {
+        path: "expected.json".into(),
+        contents: json_file(&rows, &config, &origin),
+    });
+    files.push(GeneratedFile {
+        path: "README.md".into(),
+        contents: readme(&rows, width, &config, &origin, default),
+    });
+    files
+}
+
+/// Writes generated files under `dir`, creating the subdirectories.
+pub fn write_files(dir: &Path, files: &[GeneratedFile]) -> io::Result<()> {
+    for f in files {
+        let p = dir.join(&f.path);
+        if let Some(parent) = p.parent() {
+            std::fs::create_dir_all(parent)?;
+        }
+        std::fs::write(&p, &f.contents)?;
+    }
+    Ok(())
+}
+
+fn vhdl_word(w: u32, width: u32) -> String {
+    let digits = (width / 4) as usize;
+    format!("x\"{w:0digits$X}\"")
+}
+
+/// The length of the names in `VECTOR_NAMES` (padded with spaces).
+const NAME_LEN: usize = 32;
+
+fn vhdl_package(rows: &[Row], width: u32, config: &[(String, String)], origin: &str) -> String {
+    let n = rows.len();
+    let top = width - 1;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "-- Test vectors of the normal-estimation unit: ROM contents and"
+    );
+    let _ = writeln!(s, "-- expected results.");
+    let _ = writeln!(s, "-- {origin}");
+    let _ = writeln!(s, "-- Configuration:");
+    for (k, v) in config {
+        let _ = writeln!(s, "--   {k} = {v}");
+    }
+    s.push_str(
+        "--\n\
+         -- X_ROM_<name>, Y_ROM_<name> and Z_ROM_<name> can replace the constants ROMx, ROMy\n\
+         -- and ROMz of the X_ROM, Y_ROM and Z_ROM components (thesis 4.3.1.5), e.g.\n\
+         --   constant ROMx : ROM_ARRAY := X_ROM_region_1;\n\
+         -- The tables at the end index every vector by its number (its line in index.txt).\n\n\
+         library ieee;\nuse ieee.std_logic_1164.all;\n\npackage rom_vectors is\n\n",
+    );
+    let _ = writeln!(
+        s,
+        "  -- 9 words of {width} bits, ROM order 3*row+column (thesis 4.3.1.5)."
+    );
+    let _ = writeln!(s, "  subtype ROM_WORD is std_logic_vector({top} downto 0);");
+    s.push_str(
+        "  type ROM_ARRAY is array (0 to 8) of ROM_WORD;\n\
+         \x20 type ROM_TABLE is array (natural range <>) of ROM_ARRAY;\n\
+         \x20 type WORD_TABLE is array (natural range <>) of ROM_WORD;\n\
+         \x20 type NATURAL_TABLE is array (natural range <>) of natural;\n",
+    );
+    let _ = writeln!(s, "  subtype VECTOR_NAME is string(1 to {NAME_LEN});");
+    s.push_str("  type NAME_TABLE is array (natural range <>) of VECTOR_NAME;\n\n");
+    let _ = writeln!(s, "  constant VECTOR_COUNT : natural := {n};\n");
+    for r in rows {
+        let name = &r.v.name;
+        let _ = writeln!(s, "  -- {name}: {}", r.v.description);
+        for (axis, (_, prefix, _)) in ROMS.iter().enumerate() {
+            let words: Vec<String> = r.roms[axis].iter().map(|&w| vhdl_word(w, width)).collect();
+            let _ = writeln!(
+                s,
+                "  constant {prefix}_{name} : ROM_ARRAY := (\n    {},\n    {},\n    {});",
+                words[..3].join(", "),
+                words[3..6].join(", "),
+                words[6..].join(", ")
+            );
+        }
+        for (i, c) in ["NX", "NY", "NZ"].iter().enumerate() {
+            let _ = writeln!(
+                s,
+                "  constant {c}_{name} : ROM_WORD := {};",
+                vhdl_word(r.out.normal_bits[i], width)
+            );
+        }
+        let _ = writeln!(s, "  constant K_{name} : natural := {};", r.out.k);
+        let _ = writeln!(
+            s,
+            "  constant ITERATIONS_{name} : natural := {};",
+            r.out.iterations
+        );
+        let _ = writeln!(
+            s,
+            "  constant CYCLES_{name} : natural := {};",
+            r.out.cycles.total
+        );
+        let _ = writeln!(
+            s,
+            "  constant STATUS_{name} : string := \"{}\";\n",
+            r.out.status.name()
+        );
+    }
+    let table = |s: &mut String, decl: &str, item: &dyn Fn(&Row) -> String| {
+        let _ = writeln!(s, "  constant {decl}(0 to {}) := (", n - 1);
+        for (i, r) in rows.iter().enumerate() {
+            let sep = if i + 1 == n { "" } else { "," };
+            let _ = writeln!(s, "    {i} => {}{sep}", item(r));
+        }
+        s.push_str("  );\n");
+    };
+    table(&mut s, "VECTOR_NAMES : NAME_TABLE", &|r| {
+        format!("\"{:<NAME_LEN$}\"", r.v.name)
+    });
+    for (_, prefix, c) in ROMS {
+        let upper = c.to_ascii_uppercase();
+        table(&mut s, &format!("{upper}_ROMS : ROM_TABLE"), &|r| {
+            format!("{prefix}_{}", r.v.name)
+        });
+    }
+    for c in ["NX", "NY", "NZ"] {
+        table(&mut s, &format!("EXPECTED_{c} : WORD_TABLE"), &|r| {
+            format!("{c}_{}", r.v.name)
+        });
+    }
+    for c in ["K", "ITERATIONS", "CYCLES"] {
+        table(&mut s, &format!("EXPECTED_{c} : NATURAL_TABLE"), &|r| {
+            format!("{c}_{}", r.v.name)
+        });
+    }
+    s.push_str("\nend package rom_vectors;\n");
+    s
+}
+
+fn csv(rows: &[Row]) -> String {
+    let mut s = String::from("name,status,k,iterations,NX,NY,NZ,NX_value,NY_value,NZ_value,cycles");
+    for p in Phase::ALL {
+        let _ = write!(s, ",cycles_{}", p.name());
+    }
+    s.push('\n');
+    for r in rows {
+        let o = &r.out;
+        let n = o.normal();
+        let _ = write!(
+            s,
+            "{},{},{},{},0x{:08x},0x{:08x},0x{:08x},{:e},{:e},{:e},{}",
+            r.v.name,
+            o.status.name(),
+            o.k,
+            o.iterations,
+            o.normal_bits[0],
+            o.normal_bits[1],
+            o.normal_bits[2],
+            n[0],
+            n[1],
+            n[2],
+            o.cycles.total
+        );
+        for p in Phase::ALL {
+            let _ = write!(s, ",{}", o.cycles.phase(p));
+        }
+        s.push('\n');
+    }
+    s
+}
+
+fn json_file(rows: &[Row], config: &[(String, String)], origin: &str) -> String {
+    let mut cfg = Map::new();
+    for (k, v) in config {
+        cfg.insert(k.clone(), json!(v));
+    }
+    let vectors: Vec<Value> = rows
+        .iter()
+        .map(|r| {
+            let mut m = crate::report::output_json(&r.out);
+            m.insert("name".into(), json!(r.v.name));
+            m.insert("description".into(), json!(r.v.description));
+            let mut roms = Map::new();
+            for (axis, (rom, _, _)) in ROMS.iter().enumerate() {
+                roms.insert(
+                    rom.to_string(),
+                    json!(
+                        r.roms[axis]
+                            .iter()
+                            .map(|w| format!("0x{w:08x}"))
+                            .collect::<Vec<_>>()
+                    ),
+                );
+            }
+            m.insert("roms".into(), Value::Object(roms));
+            Value::Object(m)
+        })
+        .collect();
+    let doc = json!({
+        "generated": origin,
+        "configuration": Value::Object(cfg),
+        "vectors": vectors,
+    });
+    let mut s = serde_json::to_string_pretty(&doc).expect("JSON of plain values");
+    s.push('\n');
+    s
+}
+
+fn readme(
+    rows: &[Row],
+    width: u32,
+    config: &[(String, String)],
+    origin: &str,
+    default: bool,
+) -> String {
+    let mut s = String::from("# Test vectors\n\n");
+    let _ = writeln!(s, "{origin} Regenerate with:\n\n    {COMMAND}\n");
+    s.push_str(
+        "`cargo test --release --test vectors` fails when these files differ from what the \
+         model produces.\n\n",
+    );
+    s.push_str(
+        "Each vector is one neighbourhood: nine points in ROM order (index `3 * row + \
+         column`, centre point at 4), loaded into the unit's ROMx, ROMy and ROMz (thesis \
+         4.3.1.5), with the result the unit gives for it. The results come from the untimed \
+         model, which is bit- and cycle-identical to the cycle-accurate one.\n\n",
+    );
+    s.push_str("## Configuration\n\n");
+    if default {
+        s.push_str(
+            "The default configuration: the thesis's parameters (3.4) and IP latencies \
+             (4.3.2), the stop rule as chapter 4 builds it (relative), binary32:\n\n",
+        );
+    } else {
+        s.push_str("Not the default configuration:\n\n");
+    }
+    for (k, v) in config {
+        let _ = writeln!(s, "- {k} = {v}");
+    }
+    let digits = width / 4;
+    let _ = write!(
+        s,
+        "\n## Files\n\n\
+         | file | contents |\n|---|---|\n\
+         | `index.txt` | the vector names, one per line; line n (from 0) is vector number n \
+         in the tables of `rom_vectors.vhd` |\n\
+         | `mif/<name>_ROMx.mif`, `_ROMy`, `_ROMz` | Intel Memory Initialization Files \
+         (WIDTH={width}, DEPTH=9, ADDRESS_RADIX=UNS, DATA_RADIX=HEX): the ROM contents for \
+         Quartus or a ModelSim memory |\n\
+         | `hex/<name>_ROMx.hex`, `_ROMy`, `_ROMz` | the same words, one per line, {digits} \
+         hexadecimal digits, address 0 first: for `$readmemh` or VHDL `hread` |\n\
+         | `rom_vectors.vhd` | VHDL package `rom_vectors`: `type ROM_ARRAY is array (0 to 8) \
+         of std_logic_vector({} downto 0)`, per vector `X_ROM_<name>`, `Y_ROM_<name>`, \
+         `Z_ROM_<name>`, `NX_<name>`, `NY_<name>`, `NZ_<name>`, `K_<name>`, \
+         `ITERATIONS_<name>`, `CYCLES_<name>`, `STATUS_<name>`, and tables indexed by vector \
+         number (`X_ROMS`, `EXPECTED_NX`, `EXPECTED_CYCLES`, `VECTOR_NAMES`, ...) |\n\
+         | `expected.csv` | one row per vector: status, k, iterations, NX, NY, NZ as bits \
+         and as numbers, total cycles from reset to DONE and the cycles of each phase |\n\
+         | `expected.json` | the same with the ROM words and this configuration, one object \
+         per vector as `normal-rtl neighbourhood --json` prints it plus `name`, \
+         `description` and `roms` |\n\n",
+        width - 1
+    );
+    s.push_str(
+        "Words are the raw bits of the points' coordinates (IEEE binary32 unless the \
+         configuration says otherwise), the coordinates computed in f64 from the formulas \
+         below and rounded once.\n\n",
+    );
+    s.push_str(
+        "## Using them in a test bench\n\n\
+         - VHDL, package: compile `rom_vectors.vhd` and set the ROM constants from it, e.g. \
+         `constant ROMx : ROM_ARRAY := X_ROM_region_1;` in X_ROM; after DONE compare NX with \
+         `NX_region_1`, and the cycles since reset with `CYCLES_region_1`.\n\
+         - VHDL, files: read `hex/<name>_ROMx.hex` with `std.textio` (`readline`) and \
+         `ieee.std_logic_textio` (`hread`) into a `ROM_ARRAY` signal; `../hdl/tb_rom_vectors.vhd` \
+         does this for every vector and checks each word against the package (run it with \
+         `bash hdl/run_ghdl.sh`).\n\
+         - Verilog/SystemVerilog: `reg [31:0] romx [0:8]; initial $readmemh(\"vectors/hex/\
+         region_1_ROMx.hex\", romx);`.\n\
+         - Quartus: point the ROM's memory initialization file at `mif/<name>_ROMx.mif`.\n\n",
+    );
+    s.push_str(
+        "Cycles count rising clock edges from the end of reset (S0) to the first cycle in \
+         DONE, at 5 ns per cycle (thesis 5.3: 200 MHz). Status is `ok` (converged), \
+         `too_few_points` (6 or fewer points passed the distance test: the unit outputs \
+         (0, 0, 0)), `not_converged` (N_MAX iterations: the last estimate) or `non_finite` \
+         (a NaN or an infinity in the input or the output).\n\n",
+    );
+    s.push_str("## Vectors\n\n| # | name | status | k | N | cycles | built from |\n|---|---|---|---|---|---|---|\n");
+    for (i, r) in rows.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "| {i} | `{}` | {} | {} | {} | {} | {} |",
+            r.v.name,
+            r.out.status.name(),
+            r.out.k,
+            r.out.iterations,
+            r.out.cycles.total,
+            r.v.description
+        );
+    }
+    s
+}

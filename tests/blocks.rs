@@ -3,8 +3,8 @@
 use normal_rtl::arith::Format;
 use normal_rtl::blocks::{
     CHANGE_K, CMP_0, CMP_1, CMP_1_D8BIT, CMP_2, CMP_7, CMP_8, CMP_9, CMP_10, CMP_16, CMP_255,
-    CMP_GT_6, Counter, Counter3, Counter4, Counter5, Counter8, CounterN, MUX_2TO1,
-    MUX_2TO1_1BIT, MUX_4TO1, RegN, Rom9, X_ROM, Y_ROM, Z_ROM,
+    CMP_GT_6, Counter, Counter3, Counter4, Counter5, Counter8, CounterN, MUX_2TO1, MUX_2TO1_1BIT,
+    MUX_4TO1, RegN, Rom9, X_ROM, Y_ROM, Z_ROM,
 };
 
 // --- RegN (4.3.1.1) ---

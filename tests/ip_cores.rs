@@ -188,7 +188,11 @@ fn enable_dropped(kind: OpKind, latency: u32) {
         } else {
             // Operands on the ports while `en` is low must not enter the pipeline.
             core.clock(&arith, false, 0x4120_0000, 0x4120_0000);
-            assert_eq!(core.q(), before, "{kind:?} L={latency}: q moved with en low");
+            assert_eq!(
+                core.q(),
+                before,
+                "{kind:?} L={latency}: q moved with en low"
+            );
         }
         let want = if enabled < latency {
             0

@@ -1,10 +1,14 @@
 #[test]
 fn probe() {
     use normal_rtl::unit::*;
-    let hw = Hardware::new(&Config::default()).unwrap();
-    for (hx, hy) in [(0.2f64, 0.003f64.sqrt()), (0.2, 0.05), (0.3, 0.06), (0.2083, 0.0548)] {
-        let p: [[f32;3];9] = std::array::from_fn(|i| [((i/3) as f64 * hx) as f32, ((i%3) as f64 * hy) as f32, 0.0]);
+    for rule in [StopRule::Relative, StopRule::Absolute] {
+    let mut c = Config::default(); c.params.stop_rule = rule;
+    let hw = Hardware::new(&c).unwrap();
+    for eps in [0.0, 0.002, 0.005, 0.01, 0.015, 0.02, 0.03] {
+        let hy = (3.0f64 * 0.001 * (1.0 + eps / 2.0)).sqrt();
+        let p: [[f32;3];9] = std::array::from_fn(|i| [(0.5 + (i/3) as f64 * 0.2) as f32, (0.5 + (i%3) as f64 * hy) as f32, 0.0]);
         let o = hw.untimed(&p);
-        println!("{hx} {hy}: {:?} {:?}", o.normal(), o);
+        println!("{rule:?} {eps}: {:?} {} {} {:?}", o.normal(), o.iterations, o.status, o.cycles.total);
+    }
     }
 }

@@ -1,11 +1,340 @@
-//! `normal-rtl cloud`.
+//! `normal-rtl cloud INPUT --out OUTPUT`: a normal for every point of a cloud.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use clap::ValueEnum;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde_json::json;
 
 use super::CliError;
+use super::options::{ModelKind, UnitArgs};
+use crate::cloud::{CloudOptions, Model, Summary, estimate_normals};
+use crate::io::cloud::{
+    Cloud, CloudFormat, PcdData, PlyEncoding, ReadOptions, WriteOptions, read_cloud, write_cloud,
+};
+use crate::io::depth_png::Intrinsics;
+use crate::unit::{Hardware, SigmaMode};
+
+/// The INPUT that names the thesis's 25 x 25 surface instead of a file.
+pub const THESIS_SURFACE: &str = "thesis:surface";
+
+/// How sigma is chosen, on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SigmaModeArg {
+    /// sigma is the shift itself (the thesis: CONSTANT_6 = 0.001).
+    Fixed,
+    /// The shift is sigma times the covariance's trace, computed in hardware.
+    Trace,
+}
+
+/// PCD data encodings on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PcdDataArg {
+    /// Text.
+    Ascii,
+    /// Little-endian records.
+    Binary,
+    /// LZF-compressed columns.
+    BinaryCompressed,
+}
+
+/// PLY encodings on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PlyFormatArg {
+    /// Text.
+    Ascii,
+    /// Little-endian binary.
+    Binary,
+}
 
 /// Options of `cloud`.
 #[derive(clap::Args, Debug)]
-pub struct Args {}
+pub struct Args {
+    /// The cloud: a .pcd, .ply, .csv/.xyz/.txt or 16-bit depth .png file, or
+    /// `thesis:surface` for the thesis's 25 x 25 surface (3.4).
+    #[arg(required_unless_present = "thesis_surface")]
+    pub input: Option<PathBuf>,
+    /// Use the thesis's 25 x 25 surface (3.4) as the input.
+    #[arg(long, conflicts_with = "input")]
+    pub thesis_surface: bool,
+    /// Output file: .pcd or .ply (x y z normal_x normal_y normal_z curvature) or .csv (the
+    /// same and a status word per point).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Which model runs the unit (bit-identical, same cycle counts).
+    #[arg(long, value_enum, default_value = "untimed")]
+    pub model: ModelKind,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Orient each normal towards the viewpoint, N . (vp - p) > 0 (thesis 5.4; the
+    /// thesis's hardware does not).
+    #[arg(long)]
+    pub orient: bool,
+    /// The viewpoint for --orient (default: the PCD file's VIEWPOINT, else 0,0,0).
+    #[arg(long, value_name = "X,Y,Z", requires = "orient", value_parser = parse_vec3,
+          allow_hyphen_values = true)]
+    pub viewpoint: Option<[f64; 3]>,
+    /// Write a normal map and a slope map side by side to this PNG (organized clouds).
+    #[arg(long, value_name = "FILE")]
+    pub png: Option<PathBuf>,
+    /// The vertical axis the slope map measures from (the thesis surface: z; a camera
+    /// frame with y down: 0,-1,0).
+    #[arg(long, value_name = "X,Y,Z", default_value = "0,0,1", value_parser = parse_vec3,
+          allow_hyphen_values = true)]
+    pub up: [f64; 3],
+    /// Print the summary as one JSON object.
+    #[arg(long)]
+    pub json_summary: bool,
+    /// Columns of an organized cloud for CSV, XYZ and PLY input.
+    #[arg(long)]
+    pub width: Option<usize>,
+    /// Depth PNG: focal length in pixels along u (default 525).
+    #[arg(long)]
+    pub fx: Option<f64>,
+    /// Depth PNG: focal length in pixels along v (default 525).
+    #[arg(long)]
+    pub fy: Option<f64>,
+    /// Depth PNG: principal point u (default (width - 1) / 2).
+    #[arg(long, allow_negative_numbers = true)]
+    pub cx: Option<f64>,
+    /// Depth PNG: principal point v (default (height - 1) / 2).
+    #[arg(long, allow_negative_numbers = true)]
+    pub cy: Option<f64>,
+    /// Depth PNG: metres per depth unit, z = d * scale (default 0.001).
+    #[arg(long)]
+    pub depth_scale: Option<f64>,
+    /// Encoding of .pcd output.
+    #[arg(long, value_enum, default_value = "binary")]
+    pub pcd_data: PcdDataArg,
+    /// Encoding of .ply output.
+    #[arg(long, value_enum, default_value = "binary")]
+    pub ply_format: PlyFormatArg,
+    /// Whether --sigma is the shift (fixed, the thesis) or its ratio to the covariance's
+    /// trace (trace; e.g. --sigma -0.017 for real sensor data).
+    #[arg(long, value_enum, default_value = "fixed")]
+    pub sigma_mode: SigmaModeArg,
+    #[command(flatten)]
+    pub unit: UnitArgs,
+}
 
-pub fn run(_a: Args) -> Result<(), CliError> {
-    Err(CliError::run("`cloud` is not available in this build"))
+/// Parses `X,Y,Z`.
+fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|t| t.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("{s:?} is not three numbers X,Y,Z"))?;
+    match v[..] {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok([x, y, z]),
+        _ => Err(format!("{s:?} is not three finite numbers X,Y,Z")),
+    }
+}
+
+fn check_output(path: &Path) -> Result<(), CliError> {
+    let csv = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    match CloudFormat::of(path) {
+        Some(CloudFormat::Pcd | CloudFormat::Ply) => Ok(()),
+        Some(CloudFormat::Text) if csv => Ok(()),
+        _ => Err(CliError::input(format!(
+            "{}: the output must end in .pcd, .ply or .csv",
+            path.display()
+        ))),
+    }
+}
+
+/// A progress bar on stderr when it is a terminal, drawn once a run has taken a second.
+struct Progress {
+    bar: Option<ProgressBar>,
+    shown: AtomicBool,
+}
+
+impl Progress {
+    fn new(len: usize) -> Self {
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let b = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::hidden());
+            if let Ok(style) = ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} points, {per_sec}, {eta} left",
+            ) {
+                b.set_style(style);
+            }
+            b
+        });
+        Self {
+            bar,
+            shown: AtomicBool::new(false),
+        }
+    }
+
+    fn inc(&self, n: usize) {
+        if let Some(b) = &self.bar {
+            b.inc(n as u64);
+            if b.elapsed() > Duration::from_secs(1) && !self.shown.swap(true, Ordering::Relaxed) {
+                b.set_draw_target(ProgressDrawTarget::stderr());
+            }
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+pub fn run(a: Args) -> Result<(), CliError> {
+    if let Some(out) = &a.out {
+        check_output(out)?;
+    }
+    let input = a
+        .input
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(THESIS_SURFACE));
+    let cloud = if a.thesis_surface || input.as_os_str() == THESIS_SURFACE {
+        let mut c = Cloud::thesis_surface();
+        if let Some(w) = a.width
+            && w != c.width
+        {
+            return Err(CliError::input(format!(
+                "the thesis surface is {} wide, not --width {w}",
+                c.width
+            )));
+        }
+        c.viewpoint = None;
+        c
+    } else {
+        let opts = ReadOptions {
+            width: a.width,
+            camera: Intrinsics {
+                fx: a.fx,
+                fy: a.fy,
+                cx: a.cx,
+                cy: a.cy,
+                depth_scale: a.depth_scale,
+            },
+        };
+        read_cloud(&input, &opts)?
+    };
+    if a.png.is_some() && !cloud.organized {
+        return Err(CliError::input(format!(
+            "{}: --png needs an organized cloud (this one has no grid; give --width for \
+             CSV, XYZ or PLY input)",
+            input.display()
+        )));
+    }
+    if a.threads == Some(0) {
+        return Err(CliError::input("--threads must be at least 1"));
+    }
+    let mut config = a.unit.config(None);
+    config.params.sigma_mode = match a.sigma_mode {
+        SigmaModeArg::Fixed => SigmaMode::Fixed,
+        SigmaModeArg::Trace => SigmaMode::Trace,
+    };
+    let hw = Hardware::new(&config)?;
+    let viewpoint = a.orient.then(|| {
+        a.viewpoint.unwrap_or_else(|| {
+            cloud
+                .viewpoint
+                .map(|v| v.translation)
+                .unwrap_or([0.0; 3])
+        })
+    });
+    let opts = CloudOptions {
+        model: match a.model {
+            ModelKind::Cycle => Model::Cycle,
+            ModelKind::Untimed => Model::Untimed,
+        },
+        orient: viewpoint,
+    };
+    let pool = {
+        let mut b = rayon::ThreadPoolBuilder::new();
+        if let Some(n) = a.threads {
+            b = b.num_threads(n);
+        }
+        b.build()
+            .map_err(|e| CliError::run(format!("cannot start worker threads: {e}")))?
+    };
+    let threads = pool.current_num_threads();
+    let progress = Progress::new(cloud.len());
+    let start = Instant::now();
+    let results = pool.install(|| estimate_normals(&hw, &cloud, &opts, &|n| progress.inc(n)));
+    progress.finish();
+    let results = results.map_err(|e| CliError::run(e.to_string()))?;
+    let wall = start.elapsed().as_secs_f64();
+    if let Some(out) = &a.out {
+        let w = WriteOptions {
+            pcd: match a.pcd_data {
+                PcdDataArg::Ascii => PcdData::Ascii,
+                PcdDataArg::Binary => PcdData::Binary,
+                PcdDataArg::BinaryCompressed => PcdData::BinaryCompressed,
+            },
+            ply: match a.ply_format {
+                PlyFormatArg::Ascii => PlyEncoding::Ascii,
+                PlyFormatArg::Binary => PlyEncoding::BinaryLittleEndian,
+            },
+        };
+        write_cloud(out, &cloud, &results, &w).map_err(|e| CliError::run(e.to_string()))?;
+    }
+    if let Some(png) = &a.png {
+        let normals: Vec<[f32; 3]> = results.iter().map(|r| r.normal).collect();
+        crate::picture::write_png(png, cloud.width, cloud.height, &normals, a.up)
+            .map_err(|e| CliError::run(e.to_string()))?;
+    }
+    let summary = Summary::of(&results);
+    let model = match a.model {
+        ModelKind::Cycle => "cycle",
+        ModelKind::Untimed => "untimed",
+    };
+    if a.json_summary {
+        let mut j = summary.to_json();
+        j["input"] = json!(input.display().to_string());
+        j["width"] = json!(cloud.width);
+        j["height"] = json!(cloud.height);
+        j["organized"] = json!(cloud.organized);
+        j["model"] = json!(model);
+        j["threads"] = json!(threads);
+        j["wall_seconds"] = json!(wall);
+        j["orient"] = json!(viewpoint);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&j).expect("JSON of plain values")
+        );
+    } else {
+        println!(
+            "{}: {} x {}{}",
+            input.display(),
+            cloud.width,
+            cloud.height,
+            if cloud.organized {
+                " (organized)"
+            } else {
+                " (unorganized)"
+            }
+        );
+        println!("{summary}");
+        println!("wall time {wall:.3} s ({model} model, {threads} threads)");
+        for p in a.out.iter().chain(a.png.iter()) {
+            println!("wrote {}", p.display());
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn vectors() {
+        assert_eq!(parse_vec3("0,-1, 2.5"), Ok([0.0, -1.0, 2.5]));
+        assert!(parse_vec3("1,2").is_err());
+        assert!(parse_vec3("1,2,x").is_err());
+        assert!(parse_vec3("1,2,inf").is_err());
+    }
 }

@@ -19,6 +19,9 @@ pub struct Args {
     /// neighbourhoods give a normal.
     #[arg(long)]
     pub surface: bool,
+    /// Print the controller's state table (Markdown, with each state's cost) and exit.
+    #[arg(long)]
+    pub states: bool,
     #[command(flatten)]
     pub unit: UnitArgs,
 }
@@ -28,6 +31,11 @@ fn to64(p: &[[f32; 3]; 9]) -> Vec<[f64; 3]> {
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
+    if a.states {
+        let hw = Hardware::new(&a.unit.config(None))?;
+        print!("{}", crate::unit::state_table_markdown(&hw));
+        return Ok(());
+    }
     let regions = thesis::regions();
     let rules: Vec<StopRule> = match a.unit.stop_rule {
         Some(StopRuleArg::Relative) => vec![StopRule::Relative],

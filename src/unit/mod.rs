@@ -326,6 +326,8 @@ impl Ids {
 #[derive(Clone, Debug)]
 pub struct Hardware {
     st: Arc<Static>,
+    /// The untimed model compiled from the same tables.
+    prog: Arc<engine::Program>,
     config: Config,
     arith: Arith,
     ids: Ids,
@@ -415,8 +417,12 @@ impl Hardware {
             children: vec![norm_cfg.clone(), norm_cfg],
         };
         let ids = Ids::of(&design);
+        let st = Static::new(design, cfg, arith);
+        // The untimed model records NORM_VEC_CHECK_LT_THR as P_DECIDE reads it.
+        let prog = Arc::new(engine::Program::new(&st, &[(ids.p_decide, ids.lt_thr)]));
         Ok(Self {
-            st: Static::new(design, cfg, arith),
+            st,
+            prog,
             config: config.clone(),
             arith,
             ids,
@@ -450,13 +456,10 @@ impl Hardware {
 
     /// An untimed model of this configuration.
     pub fn untimed_model(&self) -> UntimedModel {
-        let mut m = Machine::new(self.st.clone());
-        m.untimed = true;
-        for c in &mut m.children {
-            c.untimed = true;
-        }
         UntimedModel {
-            m,
+            s: self.prog.new_state(),
+            prog: self.prog.clone(),
+            arith: self.arith,
             format: self.arith.config().format,
             ids: self.ids,
         }
@@ -484,30 +487,46 @@ impl Hardware {
     }
 }
 
+/// The words a run's status is decided on, read from either model.
+struct Readout {
+    k: u32,
+    n: u32,
+    det: u32,
+    normal_bits: [u32; 3],
+    roms: [[u32; 9]; 3],
+}
+
+impl Readout {
+    fn of(m: &Machine, ids: &Ids) -> Self {
+        Self {
+            k: m.counters[ids.k_cnt].q(),
+            n: m.counters[ids.n_cnt].q(),
+            det: m.regs[ids.det].q(),
+            normal_bits: normal_bits_of(m, ids),
+            roms: m.roms.map(|r| r.words()),
+        }
+    }
+}
+
 fn status_of(
-    m: &Machine,
-    ids: &Ids,
+    r: &Readout,
     format: crate::arith::Format,
     converged: bool,
 ) -> (Status, u32, u32) {
-    let k = m.counters[ids.k_cnt].q();
-    let n = m.counters[ids.n_cnt].q();
+    let (k, n) = (r.k, r.n);
     let ran_iteration = crate::blocks::CMP_GT_6::gt(k);
     let iterations = if ran_iteration { n + 1 } else { 0 };
     let inf = crate::arith::from_f64(format, f64::INFINITY);
     let nonfinite = |b: u32| b & inf == inf;
-    let input_bad = m
-        .roms
-        .iter()
-        .any(|r| r.words().iter().any(|&w| nonfinite(w)));
+    let input_bad = r.roms.iter().any(|w| w.iter().any(|&w| nonfinite(w)));
     let sign = crate::arith::sign_bit(format);
     let status = if input_bad {
         Status::NonFinite
     } else if !ran_iteration {
         Status::TooFewPoints
-    } else if m.regs[ids.det].q() & !sign == 0 {
+    } else if r.det & !sign == 0 {
         Status::Singular
-    } else if normal_bits_of(m, ids).iter().any(|&b| nonfinite(b)) {
+    } else if r.normal_bits.iter().any(|&b| nonfinite(b)) {
         Status::NonFinite
     } else if converged {
         Status::Ok
@@ -554,6 +573,21 @@ impl Unit {
     }
 
     /// Loads ROMx, ROMy and ROMz with raw words (the neighbourhood in ROM order).
+    ///
+    /// ```
+    /// use normal_rtl::unit::{Config, Status, Unit};
+    /// let mut u = Unit::new(&Config::default()).unwrap();
+    /// // A horizontal 0.2 m grid at z = 0.5 as binary32 words.
+    /// let w = |v: f32| v.to_bits();
+    /// let x = [0.0, 0.0, 0.0, 0.2, 0.2, 0.2, 0.4, 0.4, 0.4].map(w);
+    /// let y = [0.0, 0.2, 0.4, 0.0, 0.2, 0.4, 0.0, 0.2, 0.4].map(w);
+    /// u.load_roms(x, y, [w(0.5); 9]);
+    /// let out = u.run(100_000).unwrap();
+    /// assert_eq!((out.status, out.k, out.iterations), (Status::Ok, 9, 3));
+    /// assert_eq!(out.cycles.total, 827 + 3 * 206); // L(N) = L0 + N L_iter
+    /// assert_eq!(u.normal_bits(), out.normal_bits);
+    /// assert!(f32::from_bits(out.normal_bits[2]) > 0.999);
+    /// ```
     pub fn load_roms(&mut self, x: [u32; 9], y: [u32; 9], z: [u32; 9]) {
         self.m.roms = [Rom9::new(x), Rom9::new(y), Rom9::new(z)];
     }
@@ -578,6 +612,21 @@ impl Unit {
     }
 
     /// One clock cycle.
+    ///
+    /// ```
+    /// use normal_rtl::unit::{Config, Unit};
+    /// let mut u = Unit::new(&Config::default()).unwrap();
+    /// u.reset();
+    /// assert_eq!(u.state_name(), "S0");
+    /// u.tick();
+    /// assert_eq!(u.state_name(), "C_FETCH");
+    /// assert!(u.signal("LOAD_XI").unwrap());
+    /// u.tick();
+    /// assert_eq!((u.state_name(), u.counter("OP1_CNT")), ("C_ADD", Some(0)));
+    /// u.tick();
+    /// assert_eq!(u.counter("OP1_CNT"), Some(1)); // INC_OP1 while the adders work
+    /// assert_eq!(u.cycles().total, 3);
+    /// ```
     #[inline]
     pub fn tick(&mut self) {
         if !self.m.is_done() {
@@ -637,7 +686,8 @@ impl Unit {
     pub fn output(&self) -> Output {
         // EV_CMP_THR's q holds the last comparison after the loop (its enable stays low).
         let converged = self.m.cores[self.ids.ev_cmp].q() & 1 == 1;
-        let (status, k, iterations) = status_of(&self.m, &self.ids, self.format, converged);
+        let (status, k, iterations) =
+            status_of(&Readout::of(&self.m, &self.ids), self.format, converged);
         Output {
             normal_bits: self.normal_bits(),
             k,
@@ -801,7 +851,9 @@ fn lookup<T>(m: &Machine, name: &str, f: &dyn Fn(&Machine, &str) -> Option<T>) -
 /// ```
 #[derive(Clone, Debug)]
 pub struct UntimedModel {
-    m: Machine,
+    prog: Arc<engine::Program>,
+    s: engine::UntimedState,
+    arith: Arith,
     format: crate::arith::Format,
     ids: Ids,
 }
@@ -809,7 +861,7 @@ pub struct UntimedModel {
 impl UntimedModel {
     /// One neighbourhood (nine points in ROM order).
     pub fn run(&mut self, points: &[[f32; 3]; 9]) -> Output {
-        let a = *self.m.arith();
+        let a = self.arith;
         let mut w = [[0u32; 9]; 3];
         for (i, p) in points.iter().enumerate() {
             for ax in 0..3 {
@@ -821,22 +873,24 @@ impl UntimedModel {
 
     /// One neighbourhood given as ROM words (ROMx, ROMy, ROMz).
     pub fn run_roms(&mut self, roms: [[u32; 9]; 3]) -> Output {
-        self.m.roms = roms.map(Rom9::new);
-        self.m.state = 0;
-        let mut cycles = Cycles::default();
-        let mut converged = false;
-        while !self.m.is_done() {
-            let phase = self.m.phase();
-            if self.m.state == self.ids.p_decide {
-                converged = self.m.status(self.ids.lt_thr);
-            }
-            let c = self.m.step_untimed();
-            cycles.total += c;
-            cycles.phases[phase as usize] += c;
-        }
-        let (status, k, iterations) = status_of(&self.m, &self.ids, self.format, converged);
+        let (prog, ids) = (&self.prog, &self.ids);
+        prog.set_roms(&mut self.s, &roms);
+        let phases = prog.run(&mut self.s);
+        let cycles = Cycles {
+            total: phases.iter().sum(),
+            phases,
+        };
+        let reg = |r: usize| prog.reg(&self.s, r as u16);
+        let readout = Readout {
+            k: prog.counter(&self.s, ids.k_cnt as u16),
+            n: prog.counter(&self.s, ids.n_cnt as u16),
+            det: reg(ids.det),
+            normal_bits: ids.nxyz.map(reg),
+            roms,
+        };
+        let (status, k, iterations) = status_of(&readout, self.format, prog.probe(&self.s, 0));
         Output {
-            normal_bits: normal_bits_of(&self.m, &self.ids),
+            normal_bits: readout.normal_bits,
             k,
             iterations,
             status,

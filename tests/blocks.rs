@@ -141,9 +141,12 @@ fn counter_n_behaves_like_the_fixed_counters() {
 
 // --- Comparators (4.3.1.3) ---
 
+/// A comparator's `D_EQS_K` output as a function of its input.
+type Eqs = fn(u32) -> bool;
+
 #[test]
 fn equality_comparators_at_and_around_their_constant() {
-    let cases: [(u32, fn(u32) -> bool); 9] = [
+    let cases: [(u32, Eqs); 9] = [
         (0, CMP_0::eqs),
         (1, CMP_1::eqs),
         (2, CMP_2::eqs),

@@ -29,7 +29,7 @@ proptest! {
     /// Translating a well-conditioned neighbourhood by up to 10 m, or rotating it, changes
     /// the normal by less than 0.1 degree (up to sign).
     #[test]
-    fn translation_and_rotation_move_the_normal_with_the_points(seed in any::<u64>(), t in proptest::array::uniform3(-10.0f64..10.0), angle in -3.14f64..3.14) {
+    fn translation_and_rotation_move_the_normal_with_the_points(seed in any::<u64>(), t in proptest::array::uniform3(-10.0f64..10.0), angle in -std::f64::consts::PI..std::f64::consts::PI) {
         let hw = Hardware::new(&Config::default()).unwrap();
         let mut rng = SplitMix64(seed);
         let g = neighbourhood(Kind::Plane, &mut rng);

@@ -16,9 +16,9 @@
 //!   `covariance`, `shift`, `inverse`, `eigenvector`, `output`: the `group` of each
 //!   register, core and counter) holding its registers (`XC1`, at their built width, so
 //!   `RESULT_1` is 1 bit), the `q` of its IP cores (`ADDx_q`, 32 bits; a comparator's
-//!   result, `CMP_THR_q`, 1 bit), its counters (`OP1_CNT`, at
-//!   the width [`Static::counter_bits`] built them with), the control signals that drive
-//!   them (`LOAD_XC1`, `EN_ADDER1`) and the status signals computed from them (`I_EQS_9`);
+//!   result, `CMP_THR_q`, 1 bit), its counters (`OP1_CNT`, at the width
+//!   [`Static::counter_bits`] built them with), the control signals that drive them
+//!   (`LOAD_XC1`, `EN_ADDER1`) and the status signals computed from them (`I_EQS_9`);
 //! - the scopes `NE1.NORM_COMPUTATION_EV0` and `NE1.NORM_COMPUTATION_VEC_CHECK`: the same
 //!   for each NORM_COMPUTATION instance, with its own `STATE`.
 //!
@@ -26,7 +26,8 @@
 //! use normal_rtl::trace::trace_neighbourhood;
 //! use normal_rtl::unit::{Config, Hardware, Status};
 //! let hw = Hardware::new(&Config::default()).unwrap();
-//! let pts: [[f32; 3]; 9] = std::array::from_fn(|i| [(i / 3) as f32 * 0.2, (i % 3) as f32 * 0.2, 0.0]);
+//! let pts: [[f32; 3]; 9] =
+//!     std::array::from_fn(|i| [(i / 3) as f32 * 0.2, (i % 3) as f32 * 0.2, 0.0]);
 //! let (out, vcd) = trace_neighbourhood(&hw, &pts, Vec::new()).unwrap();
 //! assert_eq!(out.status, Status::Ok);
 //! let text = String::from_utf8(vcd).unwrap();

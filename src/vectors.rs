@@ -83,10 +83,7 @@ pub fn vector_set() -> Vec<TestVector> {
     for (name, r) in names.iter().zip(thesis::regions()) {
         add(
             name,
-            format!(
-                "thesis {}: region {}, coordinates as printed",
-                r.section, r.id
-            ),
+            format!("thesis {}, region {}", r.section, r.id),
             r.points,
         );
     }
@@ -204,6 +201,15 @@ pub fn vector_set() -> Vec<TestVector> {
         midway(0.0),
     );
     add(
+        "shift_at_eigenvalue",
+        "flat grid, spacings 0.2 m (x) and sqrt(1.5 sigma) = 0.0387 m (y): the covariance \
+         eigenvalue along y is 2 hy^2 / 3 = sigma, the shifted matrix is nearly singular and \
+         the iteration finds y, the eigenvector whose eigenvalue is nearest sigma, not the \
+         normal z"
+            .into(),
+        grid(0.5, 0.5, 0.2, (1.5 * sigma).sqrt(), |_, _| 0.0),
+    );
+    add(
         "coincident",
         "all nine points at (1, 2, 3): zero covariance, the shifted matrix is -sigma I and \
          EV0 = (1, 1, 1) is already an eigenvector"
@@ -307,7 +313,26 @@ pub fn describe_config(c: &Config) -> Vec<(String, String)> {
         ("format".into(), format!("{:?}", a.format)),
         ("rounding".into(), format!("{:?}", a.rounding)),
         ("backend".into(), format!("{:?}", a.backend)),
-        ("conditioning".into(), format!("{:?}", a.conditioning)),
+        (
+            "conditioning".into(),
+            format!(
+                "subnormal inputs {}, subnormal outputs {}, NaN {}",
+                if a.conditioning.flush_subnormal_inputs {
+                    "flushed"
+                } else {
+                    "kept"
+                },
+                if a.conditioning.flush_subnormal_outputs {
+                    "flushed"
+                } else {
+                    "kept"
+                },
+                match a.conditioning.nan_bits {
+                    Some(b) => format!("0x{b:08X}"),
+                    None => "as computed".into(),
+                }
+            ),
+        ),
         (
             "latencies".into(),
             format!(
@@ -668,11 +693,12 @@ fn readme(
          - Quartus: point the ROM's memory initialization file at `mif/<name>_ROMx.mif`.\n\n",
     );
     s.push_str(
-        "Cycles count rising clock edges from the end of reset (S0) to the first cycle in \
-         DONE, at 5 ns per cycle (thesis 5.3: 200 MHz). Status is `ok` (converged), \
+        "Cycles count the rising clock edges from reset (state S0) until the controller is \
+         in DONE, at 5 ns per cycle (thesis 5.3: 200 MHz). Status is `ok` (converged), \
          `too_few_points` (6 or fewer points passed the distance test: the unit outputs \
          (0, 0, 0)), `not_converged` (N_MAX iterations: the last estimate) or `non_finite` \
-         (a NaN or an infinity in the input or the output).\n\n",
+         (a NaN or an infinity in the input or the output) or `singular` (the shifted \
+         covariance matrix has a zero determinant).\n\n",
     );
     s.push_str("## Vectors\n\n| # | name | status | k | N | cycles | built from |\n|---|---|---|---|---|---|---|\n");
     for (i, r) in rows.iter().enumerate() {

@@ -588,10 +588,7 @@ impl Summary {
 
     /// The count of one status.
     pub fn count(&self, s: PointStatus) -> usize {
-        self.counts
-            .iter()
-            .find(|(x, _)| *x == s)
-            .map_or(0, |c| c.1)
+        self.counts.iter().find(|(x, _)| *x == s).map_or(0, |c| c.1)
     }
 
     /// `{"points", "processed", "status": {word: count}, "cycles": {"min", "median",
@@ -626,7 +623,11 @@ impl Summary {
 
 impl std::fmt::Display for Summary {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        writeln!(f, "{} points, {} through the unit", self.points, self.processed)?;
+        writeln!(
+            f,
+            "{} points, {} through the unit",
+            self.points, self.processed
+        )?;
         for (s, c) in &self.counts {
             if *c > 0 {
                 writeln!(f, "  {:<22} {c:>9}", s.name())?;
@@ -699,7 +700,10 @@ mod tests {
         c.points[2 * 25 + 2] = [f32::NAN; 3];
         let hoods = Neighbourhoods::new(&c);
         assert_eq!(hoods.get(2 * 25 + 2), Err(PointStatus::InvalidPoint));
-        assert_eq!(hoods.get(3 * 25 + 3), Err(PointStatus::InvalidNeighbourhood));
+        assert_eq!(
+            hoods.get(3 * 25 + 3),
+            Err(PointStatus::InvalidNeighbourhood)
+        );
         assert!(hoods.get(4 * 25 + 4).is_ok());
     }
 
@@ -745,5 +749,19 @@ mod tests {
         let c = s.cycles.unwrap();
         assert_eq!((c.min, c.median, c.max, c.total), (10, 20, 30, 60));
         assert!((c.seconds_at_200mhz() - 300e-9).abs() < 1e-15);
+    }
+
+    #[test]
+    fn empty_and_duplicate_clouds() {
+        let none = Cloud::unorganized(vec![[f32::NAN; 3]; 3]);
+        let h = Neighbourhoods::new(&none);
+        assert_eq!(h.get(0), Err(PointStatus::InvalidPoint));
+        let same = Cloud::unorganized(vec![[1.0, 2.0, 3.0]; 40]);
+        let h = Neighbourhoods::new(&same);
+        assert_eq!(h.get(7).unwrap(), [[1.0, 2.0, 3.0]; 9]);
+        let knn = Knn::new(&same.points);
+        let n = knn.neighbourhood(&same.points, 7, 9).unwrap();
+        assert_eq!(n[0], 7);
+        assert_eq!(n.len(), 9);
     }
 }

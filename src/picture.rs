@@ -224,7 +224,7 @@ pub fn render(width: usize, height: usize, normals: &[[f32; 3]], up: [f64; 3]) -
     }
     let ty = by + bar_h + 4;
     for (deg, label) in [(0.0, "0°"), (45.0, "45°"), (90.0, "90°")] {
-        let cx = x1 + ((mw - 1) as f64 * deg / 90.0).round() as usize;
+        let cx = x1 + (mw.saturating_sub(1) as f64 * deg / 90.0).round() as usize;
         img.fill(cx, by + bar_h, 1, 3, INK);
         let w = text_width(label);
         let lx = cx.saturating_sub(w / 2).clamp(x1, x1 + mw - w.min(mw));

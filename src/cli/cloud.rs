@@ -159,9 +159,9 @@ impl Progress {
     fn new(len: usize) -> Self {
         let bar = std::io::stderr().is_terminal().then(|| {
             let b = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::hidden());
-            if let Ok(style) = ProgressStyle::with_template(
-                "{bar:40} {pos}/{len} points, {per_sec}, {eta} left",
-            ) {
+            if let Ok(style) =
+                ProgressStyle::with_template("{bar:30} {pos}/{len} points, {eta} left")
+            {
                 b.set_style(style);
             }
             b
@@ -221,6 +221,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
         };
         read_cloud(&input, &opts)?
     };
+    if a.png.is_some() && cloud.is_empty() {
+        return Err(CliError::input(format!(
+            "{}: no points to draw",
+            input.display()
+        )));
+    }
     if a.png.is_some() && !cloud.organized {
         return Err(CliError::input(format!(
             "{}: --png needs an organized cloud (this one has no grid; give --width for \
@@ -238,12 +244,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
     };
     let hw = Hardware::new(&config)?;
     let viewpoint = a.orient.then(|| {
-        a.viewpoint.unwrap_or_else(|| {
-            cloud
-                .viewpoint
-                .map(|v| v.translation)
-                .unwrap_or([0.0; 3])
-        })
+        a.viewpoint
+            .unwrap_or_else(|| cloud.viewpoint.map(|v| v.translation).unwrap_or([0.0; 3]))
     });
     let opts = CloudOptions {
         model: match a.model {
@@ -318,7 +320,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
             }
         );
         println!("{summary}");
-        println!("wall time {wall:.3} s ({model} model, {threads} threads)");
+        println!(
+            "wall time {wall:.3} s ({model} model, {threads} thread{})",
+            if threads == 1 { "" } else { "s" }
+        );
         for p in a.out.iter().chain(a.png.iter()) {
             println!("wrote {}", p.display());
         }

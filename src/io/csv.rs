@@ -123,16 +123,16 @@ pub fn parse_text(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
             return Err(InputError::new(
                 path,
                 at,
-                format!("expected {} fields like the first line, found {}", c.width, f.len()),
+                format!(
+                    "expected {} fields like the first line, found {}",
+                    c.width,
+                    f.len()
+                ),
             ));
         }
         let num = |k: usize, what: &str| -> Result<f32, InputError> {
             f[k].parse::<f32>().map_err(|_| {
-                InputError::new(
-                    path,
-                    at,
-                    format!("{what} value {:?} is not a number", f[k]),
-                )
+                InputError::new(path, at, format!("{what} value {:?} is not a number", f[k]))
             })
         };
         points.push([
@@ -151,9 +151,11 @@ pub fn parse_text(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
             curvature.push(num(k, "curvature")?);
         }
         if let Some(k) = c.status {
-            status.push(PointStatus::from_name(f[k]).ok_or_else(|| {
-                InputError::new(path, at, format!("unknown status {:?}", f[k]))
-            })?);
+            status.push(
+                PointStatus::from_name(f[k]).ok_or_else(|| {
+                    InputError::new(path, at, format!("unknown status {:?}", f[k]))
+                })?,
+            );
         }
     }
     if points.is_empty() {

@@ -81,7 +81,11 @@ fn decode_error(path: &Path, bytes: &[u8], e: png::DecodingError) -> InputError 
 }
 
 /// Parses a 16-bit depth PNG held in memory; `path` only names it in errors.
-pub fn parse_depth_png(path: &Path, bytes: &[u8], camera: &Intrinsics) -> Result<Cloud, InputError> {
+pub fn parse_depth_png(
+    path: &Path,
+    bytes: &[u8],
+    camera: &Intrinsics,
+) -> Result<Cloud, InputError> {
     if !bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
         return Err(InputError::new(
             path,
@@ -104,9 +108,9 @@ pub fn parse_depth_png(path: &Path, bytes: &[u8], camera: &Intrinsics) -> Result
             ),
         ));
     }
-    let size = reader.output_buffer_size().ok_or_else(|| {
-        InputError::new(path, Location::File, "the image is too large to decode")
-    })?;
+    let size = reader
+        .output_buffer_size()
+        .ok_or_else(|| InputError::new(path, Location::File, "the image is too large to decode"))?;
     let mut buf = vec![0u8; size];
     let out = reader
         .next_frame(&mut buf)
@@ -115,7 +119,8 @@ pub fn parse_depth_png(path: &Path, bytes: &[u8], camera: &Intrinsics) -> Result
     let depth: Vec<u16> = (0..h)
         .flat_map(|r| {
             let row = &buf[r * out.line_size..r * out.line_size + 2 * w];
-            row.chunks_exact(2).map(|c| u16::from_be_bytes([c[0], c[1]]))
+            row.chunks_exact(2)
+                .map(|c| u16::from_be_bytes([c[0], c[1]]))
         })
         .collect();
     let k = camera.resolve(w, h);
@@ -190,6 +195,9 @@ mod tests {
         let e = parse_depth_png(Path::new("d.png"), &png[..png.len() - 20], &k).unwrap_err();
         assert_eq!(e.at, Location::Byte(png.len() as u64 - 20), "{e}");
         let e = parse_depth_png(Path::new("d.png"), b"GIF89a", &k).unwrap_err();
-        assert_eq!(e.to_string(), "d.png: byte 0: not a PNG file (no PNG signature)");
+        assert_eq!(
+            e.to_string(),
+            "d.png: byte 0: not a PNG file (no PNG signature)"
+        );
     }
 }

@@ -118,7 +118,11 @@ pub fn parse_header(path: &Path, bytes: &[u8]) -> Result<PcdHeader, InputError> 
             continue;
         };
         let key = first.to_ascii_uppercase();
-        let key = if key == "COLUMNS" { "FIELDS".into() } else { key };
+        let key = if key == "COLUMNS" {
+            "FIELDS".into()
+        } else {
+            key
+        };
         let known = [
             "VERSION",
             "FIELDS",
@@ -240,11 +244,7 @@ pub fn parse_header(path: &Path, bytes: &[u8]) -> Result<PcdHeader, InputError> 
                     .collect::<Option<_>>()
                     .filter(|v: &Vec<f64>| v.len() == 7)
                     .ok_or_else(|| {
-                        err(
-                            path,
-                            at,
-                            "VIEWPOINT takes 7 numbers: tx ty tz qw qx qy qz",
-                        )
+                        err(path, at, "VIEWPOINT takes 7 numbers: tx ty tz qw qx qy qz")
                     })?;
                 viewpoint = Some(Viewpoint {
                     translation: [v[0], v[1], v[2]],
@@ -309,7 +309,10 @@ pub fn parse_header(path: &Path, bytes: &[u8]) -> Result<PcdHeader, InputError> 
             return Err(err(
                 path,
                 Location::Line(size_line),
-                format!("field {:?} is F of size {}: floats are 4 or 8 bytes", f.name, f.size),
+                format!(
+                    "field {:?} is F of size {}: floats are 4 or 8 bytes",
+                    f.name, f.size
+                ),
             ));
         }
     }
@@ -362,7 +365,9 @@ pub fn parse_header(path: &Path, bytes: &[u8]) -> Result<PcdHeader, InputError> 
     header
         .fields
         .iter()
-        .try_fold(0usize, |acc, f| acc.checked_add((f.size as usize).checked_mul(f.count)?))
+        .try_fold(0usize, |acc, f| {
+            acc.checked_add((f.size as usize).checked_mul(f.count)?)
+        })
         .and_then(|r| r.checked_mul(points))
         .ok_or_else(|| err(path, data_at, "the declared data size overflows"))?;
     Ok(header)
@@ -426,9 +431,7 @@ fn check_data_size(path: &Path, bytes: &[u8], h: &PcdHeader) -> Result<(), Input
                 return Err(err(
                     path,
                     Location::Byte(h.data_offset as u64),
-                    format!(
-                        "{compressed} LZF bytes cannot expand to {uncompressed} bytes"
-                    ),
+                    format!("{compressed} LZF bytes cannot expand to {uncompressed} bytes"),
                 ));
             }
             Ok(())
@@ -454,7 +457,11 @@ pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
             Location::Byte(h.data_offset as u64 + 8),
             format!("bad compressed data: {e}"),
         ),
-        _ => err(path, Location::File, format!("not a readable PCD file: {e}")),
+        _ => err(
+            path,
+            Location::File,
+            format!("not a readable PCD file: {e}"),
+        ),
     })?;
     let idx = |n: &str| h.value_index(n);
     let (ix, iy, iz) = (
@@ -518,17 +525,33 @@ pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
 fn record_error(path: &Path, bytes: &[u8], h: &PcdHeader, i: usize, what: &str) -> InputError {
     match h.data {
         PcdData::Ascii => {
-            let line = h.data_line + i;
-            let text = bytes[h.data_offset..]
-                .split(|&b| b == b'\n')
-                .nth(i)
-                .map(String::from_utf8_lossy)
-                .unwrap_or_default();
-            err(
-                path,
-                Location::Line(line),
-                ascii_detail(h, text.trim()).unwrap_or_else(|| what.to_string()),
-            )
+            let data = &bytes[h.data_offset..];
+            // Byte offset of line i of the data, if the data has one.
+            let start = (0..i).try_fold(0usize, |at, _| {
+                data[at..]
+                    .iter()
+                    .position(|&b| b == b'\n')
+                    .map(|p| at + p + 1)
+            });
+            match start.filter(|&s| s < data.len()) {
+                None => err(
+                    path,
+                    Location::Line(h.data_line + i),
+                    format!("the file ends after {i} of {} points", h.points),
+                ),
+                Some(s) => {
+                    let end = data[s..]
+                        .iter()
+                        .position(|&b| b == b'\n')
+                        .map_or(data.len(), |p| s + p);
+                    let text = String::from_utf8_lossy(&data[s..end]);
+                    err(
+                        path,
+                        Location::Line(h.data_line + i),
+                        ascii_detail(h, text.trim()).unwrap_or_else(|| what.to_string()),
+                    )
+                }
+            }
         }
         PcdData::Binary => err(
             path,
@@ -701,6 +724,14 @@ mod tests {
         assert_eq!(
             parse(format!("{bad}DATA ascii\n").as_bytes()).unwrap_err(),
             "c.pcd:3: no field \"z\": a cloud needs x, y and z"
+        );
+    }
+
+    #[test]
+    fn short_ascii_data_names_the_last_line() {
+        assert_eq!(
+            parse(format!("{HEAD}DATA ascii\n1 2 3\n").as_bytes()).unwrap_err(),
+            "c.pcd:13: the file ends after 1 of 2 points"
         );
     }
 

@@ -166,37 +166,11 @@ pub fn parse_ply(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
     if header.encoding != Encoding::Ascii {
         check_binary_size(path, bytes, header_end, &header)?;
     }
-    let skip = Parser::<Skip>::new();
-    let mut vertices = None;
-    for (name, def) in &header.elements {
-        let data_err = |e: parser::ParseError, pos: u64| {
-            let at = match (header.encoding, e.line()) {
-                (Encoding::Ascii, Some(l)) => Location::Line(l),
-                _ => Location::Byte(pos),
-            };
-            InputError::new(
-                path,
-                at,
-                format!("element {name:?}: {}", message(&e)).replace(":  ", ": "),
-            )
-        };
-        if name == "vertex" {
-            let v = vp
-                .read_payload_for_element(&mut reader, def, &header)
-                .map_err(|e| {
-                    let pos = reader.get_ref().position();
-                    data_err(e, pos)
-                })?;
-            vertices = Some(v);
-            break;
-        }
-        skip.read_payload_for_element(&mut reader, def, &header)
-            .map_err(|e| {
-                let pos = reader.get_ref().position();
-                data_err(e, pos)
-            })?;
-    }
-    let vertices = vertices.expect("the vertex element was found");
+    let vertices = if header.encoding == Encoding::Ascii {
+        read_ascii(path, bytes, header_end as usize, &header)?
+    } else {
+        read_binary(path, &mut reader, &vp, &header)?
+    };
     let n = vertices.len();
     let points: Vec<[f32; 3]> = vertices.iter().map(|v| [v.v[0], v.v[1], v.v[2]]).collect();
     let normals = (present[3] && present[4] && present[5])
@@ -224,6 +198,144 @@ pub fn parse_ply(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
         curvature,
         status: None,
     })
+}
+
+/// Binary data, through ply-rs-bw; errors at the byte where reading stopped.
+fn read_binary(
+    path: &Path,
+    reader: &mut parser::Reader<Cursor<&[u8]>>,
+    vp: &Parser<Vertex>,
+    header: &Header,
+) -> Result<Vec<Vertex>, InputError> {
+    let skip = Parser::<Skip>::new();
+    for (name, def) in &header.elements {
+        let r = if name == "vertex" {
+            vp.read_payload_for_element(reader, def, header).map(Some)
+        } else {
+            skip.read_payload_for_element(reader, def, header)
+                .map(|_| None)
+        };
+        match r {
+            Ok(Some(v)) => return Ok(v),
+            Ok(None) => {}
+            Err(e) => {
+                return Err(InputError::new(
+                    path,
+                    Location::Byte(reader.get_ref().position()),
+                    format!("element {name:?}: {}", message(&e)),
+                ));
+            }
+        }
+    }
+    unreachable!("the header has a vertex element")
+}
+
+/// Ascii data, one element a line. Read here rather than by ply-rs-bw, whose grammar
+/// has no NaN: points without a measurement are NaN.
+fn read_ascii(
+    path: &Path,
+    bytes: &[u8],
+    header_end: usize,
+    header: &Header,
+) -> Result<Vec<Vertex>, InputError> {
+    let first = 1 + bytes[..header_end].iter().filter(|&&b| b == b'\n').count();
+    let data = &bytes[header_end..];
+    let text = std::str::from_utf8(data).map_err(|e| {
+        let l = data[..e.valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        InputError::new(path, Location::Line(first + l), "not UTF-8 text")
+    })?;
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (first + i, l.trim()))
+        .filter(|(_, l)| !l.is_empty());
+    let mut last_line = first;
+    for (name, def) in &header.elements {
+        let is_vertex = name == "vertex";
+        // A dishonest count cannot make this allocate more than the file could hold.
+        let mut out = Vec::with_capacity(if is_vertex {
+            def.count.min(data.len() / 2 + 1)
+        } else {
+            0
+        });
+        for n in 0..def.count {
+            let Some((line, l)) = lines.next() else {
+                return Err(InputError::new(
+                    path,
+                    Location::Line(last_line),
+                    format!("the file ends after {n} of {} {name:?} elements", def.count),
+                ));
+            };
+            last_line = line;
+            if !is_vertex {
+                continue;
+            }
+            let at = Location::Line(line);
+            let mut tokens = l.split_ascii_whitespace();
+            let mut v = Vertex::default();
+            for (pname, p) in &def.properties {
+                let mut next = || {
+                    tokens.next().ok_or_else(|| {
+                        InputError::new(path, at, format!("no value for property {pname:?}"))
+                    })
+                };
+                match &p.data_type {
+                    PropertyType::Scalar(t) => {
+                        let tok = next()?;
+                        let ok = match t {
+                            ScalarType::Float | ScalarType::Double => tok
+                                .parse::<f64>()
+                                .map(|x| {
+                                    if let Some(i) = slot(pname) {
+                                        v.v[i] = x as f32;
+                                    }
+                                })
+                                .is_ok(),
+                            _ => tok.parse::<i64>().is_ok(),
+                        };
+                        if !ok {
+                            return Err(InputError::new(
+                                path,
+                                at,
+                                format!(
+                                    "property {pname:?} value {tok:?} is not a {}",
+                                    type_word(&p.data_type)
+                                ),
+                            ));
+                        }
+                    }
+                    PropertyType::List(..) => {
+                        let tok = next()?;
+                        let len: usize = tok.parse().map_err(|_| {
+                            InputError::new(
+                                path,
+                                at,
+                                format!("list {pname:?} length {tok:?} is not a count"),
+                            )
+                        })?;
+                        for _ in 0..len {
+                            next()?;
+                        }
+                    }
+                }
+            }
+            if let Some(extra) = tokens.next() {
+                return Err(InputError::new(
+                    path,
+                    at,
+                    format!("more values than properties (from {extra:?})"),
+                ));
+            }
+            out.push(v);
+        }
+        if is_vertex {
+            return Ok(out);
+        }
+    }
+    unreachable!("the header has a vertex element")
 }
 
 fn type_word(t: &PropertyType) -> String {
@@ -274,7 +386,9 @@ fn check_binary_size(
         return Err(InputError::new(
             path,
             Location::Byte(bytes.len() as u64),
-            format!("truncated: the elements up to vertex need {need} bytes of data, the file has {have}"),
+            format!(
+                "truncated: the elements up to vertex need {need} bytes of data, the file has {have}"
+            ),
         ));
     }
     Ok(())
@@ -356,8 +470,10 @@ mod tests {
         );
         let f = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n\
                  property float z\nend_header\n1 2 3\n1 2 x\n";
-        let e = parse(f.as_bytes()).unwrap_err();
-        assert!(e.starts_with("c.ply:9: element \"vertex\""), "{e}");
+        assert_eq!(
+            parse(f.as_bytes()).unwrap_err(),
+            "c.ply:9: property \"z\" value \"x\" is not a float"
+        );
         let mut f = b"ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\n\
                  property float y\nproperty float z\nend_header\n"
             .to_vec();

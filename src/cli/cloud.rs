@@ -16,19 +16,10 @@ use crate::io::cloud::{
     Cloud, CloudFormat, PcdData, PlyEncoding, ReadOptions, WriteOptions, read_cloud, write_cloud,
 };
 use crate::io::depth_png::Intrinsics;
-use crate::unit::{Hardware, SigmaMode};
+use crate::unit::Hardware;
 
 /// The INPUT that names the thesis's 25 x 25 surface instead of a file.
 pub const THESIS_SURFACE: &str = "thesis:surface";
-
-/// How sigma is chosen, on the command line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum SigmaModeArg {
-    /// sigma is the shift itself (the thesis: CONSTANT_6 = 0.001).
-    Fixed,
-    /// The shift is sigma times the covariance's trace, computed in hardware.
-    Trace,
-}
 
 /// PCD data encodings on the command line.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -113,10 +104,6 @@ pub struct Args {
     /// Encoding of .ply output.
     #[arg(long, value_enum, default_value = "binary")]
     pub ply_format: PlyFormatArg,
-    /// Whether --sigma is the shift (fixed, the thesis) or its ratio to the covariance's
-    /// trace (trace; e.g. --sigma -0.017 for real sensor data).
-    #[arg(long, value_enum, default_value = "fixed")]
-    pub sigma_mode: SigmaModeArg,
     #[command(flatten)]
     pub unit: UnitArgs,
 }
@@ -237,11 +224,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     if a.threads == Some(0) {
         return Err(CliError::input("--threads must be at least 1"));
     }
-    let mut config = a.unit.config(None);
-    config.params.sigma_mode = match a.sigma_mode {
-        SigmaModeArg::Fixed => SigmaMode::Fixed,
-        SigmaModeArg::Trace => SigmaMode::Trace,
-    };
+    let config = a.unit.config(None);
     let hw = Hardware::new(&config)?;
     let viewpoint = a.orient.then(|| {
         a.viewpoint

@@ -3,7 +3,7 @@
 use clap::{Args, ValueEnum};
 
 use crate::arith::{Backend, Format};
-use crate::unit::{Config, StopRule};
+use crate::unit::{Config, SigmaMode, StopRule};
 
 /// Which model runs the unit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]
@@ -22,6 +22,15 @@ pub enum StopRuleArg {
     Relative,
     /// ||VEC_CHECK|| <= delta (what the published numbers imply).
     Absolute,
+}
+
+/// How sigma is chosen, on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SigmaModeArg {
+    /// sigma is the shift itself (the thesis: CONSTANT_6 = 0.001).
+    Fixed,
+    /// The shift is sigma times the covariance's trace, computed in hardware.
+    Trace,
 }
 
 /// The arithmetic backend on the command line.
@@ -56,6 +65,10 @@ pub struct UnitArgs {
     /// The shift sigma (thesis 3.4: 0.001).
     #[arg(long, allow_negative_numbers = true)]
     pub sigma: Option<f64>,
+    /// Whether --sigma is the shift (fixed, the thesis) or its ratio to the covariance's
+    /// trace (trace, an option of the hardware; e.g. --sigma -0.017 for real sensor data).
+    #[arg(long, value_enum, default_value = "fixed")]
+    pub sigma_mode: SigmaModeArg,
     /// The stop threshold delta (thesis 3.4: 0.005).
     #[arg(long)]
     pub delta: Option<f64>,
@@ -86,6 +99,10 @@ impl UnitArgs {
         if let Some(v) = self.sigma {
             c.params.sigma = v;
         }
+        c.params.sigma_mode = match self.sigma_mode {
+            SigmaModeArg::Fixed => SigmaMode::Fixed,
+            SigmaModeArg::Trace => SigmaMode::Trace,
+        };
         if let Some(v) = self.delta {
             c.params.delta = v;
         }

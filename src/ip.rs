@@ -102,6 +102,31 @@ impl IpCore {
             self.pos = 0;
         }
     }
+    /// `n` rising edges with `en` high and the same operands `a`, `b` on each: exactly
+    /// what `n` calls of [`IpCore::clock_enabled`] do (one result enters the pipeline
+    /// `n` times), without the `n` calls.
+    #[inline]
+    pub fn clock_enabled_n(&mut self, arith: &Arith, a: u32, b: u32, n: u64) {
+        if n == 0 {
+            return;
+        }
+        self.clock_enabled(arith, a, b);
+        let r = self.ring[(self.pos + self.ring.len() - 1) % self.ring.len()];
+        let len = self.ring.len() as u64;
+        let rest = n - 1;
+        if rest >= len {
+            self.ring.fill(r);
+            self.pos = ((self.pos as u64 + rest) % len) as usize;
+        } else {
+            for _ in 0..rest {
+                self.ring[self.pos] = r;
+                self.pos += 1;
+                if self.pos == self.ring.len() {
+                    self.pos = 0;
+                }
+            }
+        }
+    }
     /// Rising edge with the enable as an input.
     #[inline]
     pub fn clock(&mut self, arith: &Arith, en: bool, a: u32, b: u32) {

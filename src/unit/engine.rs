@@ -16,7 +16,7 @@
 
 use std::sync::Arc;
 
-use crate::arith::{Arith, OpKind};
+use crate::arith::{Arith, Backend, Format, OpKind};
 use crate::blocks::{CHANGE_K, CMP_GT_6, CounterN, MUX_2TO1, RegN, Rom9};
 use crate::ip::IpCore;
 
@@ -317,7 +317,7 @@ impl Design {
 }
 
 /// A state's actions, resolved to indices once per machine.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 struct Plan {
     loads: Vec<(u16, Src)>,
     clears: Vec<u16>,
@@ -328,6 +328,17 @@ struct Plan {
     wait_target: u32,
     controls: [u64; 4],
     starts: Vec<u8>,
+    /// The enabled cores with their operands.
+    ops: Vec<(u16, Src, Src)>,
+    /// For a wait state whose every edge but the last repeats the same thing (no load,
+    /// no clear, only its own counter counting, operands that nothing in the state
+    /// changes): the counter, for [`Machine::advance_wait`].
+    repeat: Option<u16>,
+    /// For a state that only waits for a child it holds started (nothing loaded,
+    /// cleared, counted or enabled): the child, whose repeating wait edges can then run
+    /// at once.
+    waits_for: Option<u8>,
+    phase: Phase,
 }
 
 /// Per-configuration values of a machine.
@@ -378,7 +389,20 @@ impl Static {
     pub fn new(design: Arc<Design>, cfg: MachineConfig, arith: Arith) -> Arc<Self> {
         let mut plans = Vec::with_capacity(design.states.len());
         for st in &design.states {
-            let mut p = Plan::default();
+            let mut p = Plan {
+                loads: vec![],
+                clears: vec![],
+                incs: vec![],
+                counter_clears: vec![],
+                enables: vec![],
+                wait_target: 0,
+                controls: [0; 4],
+                starts: vec![],
+                ops: vec![],
+                repeat: None,
+                waits_for: None,
+                phase: st.phase,
+            };
             for &s in &st.asserts {
                 p.controls[(s / 64) as usize] |= 1 << (s % 64);
             }
@@ -407,6 +431,44 @@ impl Static {
                 if on(c.start) {
                     p.starts.push(i as u8);
                 }
+            }
+            p.ops = p
+                .enables
+                .iter()
+                .map(|&c| {
+                    let spec = &design.cores[c as usize];
+                    (c, spec.a, spec.b)
+                })
+                .collect();
+            p.phase = st.phase;
+            if let Next::Wait { counter, .. } = st.next {
+                // Operands that stay put while only `counter` counts.
+                let steady = |s: Src| match s {
+                    Src::Reg(_) | Src::Const(_) | Src::MuxConstReg { .. } | Src::CfgMux { .. } => {
+                        true
+                    }
+                    Src::Rom(_, c) | Src::ChangeK(c) => c != counter,
+                    Src::Core(_) | Src::Input(_) | Src::Child(..) => false,
+                };
+                let quiet = p.loads.is_empty()
+                    && p.clears.is_empty()
+                    && p.counter_clears.is_empty()
+                    && p.incs == [counter]
+                    && p.starts.is_empty()
+                    && p.ops.iter().all(|&(_, a, b)| steady(a) && steady(b));
+                if quiet {
+                    p.repeat = Some(counter);
+                }
+            }
+            if let Next::WaitChild { child, .. } = st.next
+                && p.loads.is_empty()
+                && p.clears.is_empty()
+                && p.counter_clears.is_empty()
+                && p.incs.is_empty()
+                && p.ops.is_empty()
+                && p.starts == [child]
+            {
+                p.waits_for = Some(child);
             }
             plans.push(p);
         }
@@ -580,7 +642,7 @@ impl Machine {
     /// The phase of the current state.
     #[inline]
     pub fn phase(&self) -> Phase {
-        self.st.design.states[self.state as usize].phase
+        self.st.plans[self.state as usize].phase
     }
 
     /// Whether control signal `s` is asserted in the current state.
@@ -625,7 +687,7 @@ impl Machine {
     }
 
     /// A source's value in the cycle-accurate model (cores give their `q`).
-    #[inline]
+    #[inline(always)]
     fn eval(&self, s: Src) -> u32 {
         let cfg = &self.st.cfg;
         match s {
@@ -727,16 +789,19 @@ impl Machine {
         for &(r, src) in &plan.loads {
             loads.push((r, self.eval(src)));
         }
-        for &c in &plan.enables {
-            let spec = &st.design.cores[c as usize];
-            ops.push((c, self.eval(spec.a), self.eval(spec.b)));
+        for &(c, a, b) in &plan.ops {
+            ops.push((c, self.eval(a), self.eval(b)));
         }
         for (ch, spec) in st.design.children.iter().enumerate() {
-            for (k, &src) in spec.inputs.iter().enumerate() {
-                let v = self.eval(src);
-                self.children[ch].inputs[k] = v;
+            let start = plan.starts.contains(&(ch as u8));
+            // An idle child that stays idle reads no input port on this edge.
+            if start || !self.children[ch].idle {
+                for (k, &src) in spec.inputs.iter().enumerate() {
+                    let v = self.eval(src);
+                    self.children[ch].inputs[k] = v;
+                }
             }
-            self.children[ch].start = plan.starts.contains(&(ch as u8));
+            self.children[ch].start = start;
         }
         // Edge.
         for &r in &plan.clears {
@@ -760,6 +825,84 @@ impl Machine {
         self.state = next;
         self.scratch_loads = loads;
         self.scratch_ops = ops;
+    }
+
+    /// Runs up to `max` clock edges of the current wait state at once, when they are
+    /// edges that repeat one another, and returns how many it ran (0 when the state is
+    /// not such a wait state, or its counter is already at the target).
+    ///
+    /// The result is exactly that of as many [`Machine::tick`]s: in such a state (see
+    /// `Plan::repeat`) every edge before the last sees the counter short of its target,
+    /// so the state stays; nothing is loaded or cleared, so the operands are the same on
+    /// every edge and each enabled core takes the same result every time; the counter
+    /// counts once per edge; the children, idle with START low, change nothing but
+    /// their input ports, which read registers that do not change. The last edge (the
+    /// one that leaves the state) is left to `tick`.
+    pub fn advance_wait(&mut self, max: u64) -> u64 {
+        let st: &Static = &self.st;
+        let plan = &st.plans[self.state as usize];
+        if st.design.gated && !self.start {
+            return 0;
+        }
+        if let Some(ch) = plan.waits_for {
+            // The child is not done while it waits, so this state stays too; the child
+            // keeps START high and its input ports read registers that do not change.
+            let c = ch as usize;
+            let others_idle = self
+                .children
+                .iter()
+                .enumerate()
+                .all(|(i, m)| i == c || (m.idle && m.state == 0 && !m.start));
+            if !others_idle || !self.children[c].start {
+                return 0;
+            }
+            let n = self.children[c].advance_wait(max);
+            if n > 0 {
+                self.refresh_inputs();
+            }
+            return n;
+        }
+        let Some(counter) = plan.repeat else {
+            return 0;
+        };
+        if !self
+            .children
+            .iter()
+            .all(|c| c.idle && c.state == 0 && !c.start)
+        {
+            return 0;
+        }
+        let cnt = &mut self.counters[counter as usize];
+        let bits = st.counter_bits[counter as usize];
+        let mask = counter_mask(bits) as u64;
+        let left = (plan.wait_target as u64).wrapping_sub(cnt.q() as u64) & mask;
+        let n = left.min(max);
+        if n == 0 {
+            return 0;
+        }
+        cnt.force(((cnt.q() as u64 + n) & mask) as u32);
+        let mut ops = std::mem::take(&mut self.scratch_ops);
+        ops.clear();
+        for &(c, a, b) in &plan.ops {
+            ops.push((c, self.eval(a), self.eval(b)));
+        }
+        for &(c, a, b) in &ops {
+            self.cores[c as usize].clock_enabled_n(&st.arith, a, b, n);
+        }
+        self.scratch_ops = ops;
+        self.refresh_inputs();
+        n
+    }
+
+    /// Sets every child's input ports from their sources.
+    fn refresh_inputs(&mut self) {
+        let st: &Static = &self.st;
+        for (ch, spec) in st.design.children.iter().enumerate() {
+            for (k, &src) in spec.inputs.iter().enumerate() {
+                let v = self.eval(src);
+                self.children[ch].inputs[k] = v;
+            }
+        }
     }
 
     /// Executes the current state as a whole in the untimed model and returns the clock
@@ -827,5 +970,1307 @@ impl Machine {
         self.scratch_loads = loads;
         self.state = next;
         cycles
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// The untimed model compiled.
+//
+// `Machine::step_untimed` interprets the design tables state by state, resolving every
+// `Src` on every visit. `Program` resolves them once: every register, counter, constant,
+// ROM word, input port and controller state of the machine and of its children gets a
+// slot in one flat word array, and each chain of states that the controller walks without
+// a data-dependent decision becomes one block of slot operations. Values the tables fix
+// (constants, multiplexer selects that a state asserts, counters a state clears, the
+// START a parent holds high) are propagated while compiling, so a wait state whose
+// counter is known on entry costs a constant number of cycles and no operation, and a
+// comparator on a known counter picks the next state at compile time. The operations
+// and their order are those of `step_untimed`; only the bookkeeping is done once.
+// ---------------------------------------------------------------------------------------
+
+/// Number of word slots of a compiled program (registers, counters, constants, ROMs,
+/// ports and temporaries of the machine and its children). A power of two, so that a
+/// masked index needs no bounds check.
+const SLOTS: usize = 1024;
+
+/// A slot index.
+type Slot = u16;
+
+#[inline(always)]
+fn ix(s: Slot) -> usize {
+    s as usize & (SLOTS - 1)
+}
+
+/// Where one machine's elements live in the slot array.
+#[derive(Clone, Debug)]
+struct Layout {
+    regs: Slot,
+    counters: Slot,
+    consts: Slot,
+    roms: Slot,
+    inputs: Slot,
+    state: Slot,
+    children: Vec<Layout>,
+}
+
+impl Layout {
+    fn of(st: &Static, m_inputs: usize, next: &mut usize) -> Self {
+        let d = &st.design;
+        let mut take = |n: usize| {
+            let s = *next as Slot;
+            *next += n;
+            s
+        };
+        let regs = take(d.regs.len());
+        let counters = take(d.counters.len());
+        let consts = take(d.constants.len());
+        let roms = take(27);
+        let inputs = take(m_inputs);
+        let state = take(1);
+        let children = st
+            .children
+            .iter()
+            .zip(&d.children)
+            .map(|(c, spec)| Layout::of(c, spec.inputs.len(), next))
+            .collect();
+        Self {
+            regs,
+            counters,
+            consts,
+            roms,
+            inputs,
+            state,
+            children,
+        }
+    }
+}
+
+/// A status signal resolved to slots.
+#[derive(Clone, Copy, Debug)]
+enum Test {
+    /// `v[slot] == k`.
+    Eq(Slot, u32),
+    /// CMP_GT_6 of `v[slot]`.
+    Gt6(Slot),
+    /// Bit 0 of `v[slot]`.
+    Bit0(Slot),
+    /// Bit 0 of a comparator core's result on two slots.
+    Core(OpKind, Slot, Slot),
+}
+
+/// One slot operation of a compiled block.
+#[derive(Clone, Copy, Debug)]
+enum Op {
+    Add(Slot, Slot, Slot),
+    Sub(Slot, Slot, Slot),
+    Mul(Slot, Slot, Slot),
+    Div(Slot, Slot, Slot),
+    Sqrt(Slot, Slot),
+    Abs(Slot, Slot),
+    Lt(Slot, Slot, Slot),
+    Le(Slot, Slot, Slot),
+    Copy(Slot, Slot),
+    Set(Slot, u32),
+    Mask(Slot, u32),
+    /// A counter of unknown value increments: `v = (v + 1) & mask`.
+    Inc(Slot, u32),
+    /// ROM word at the address a counter holds: (dst, first ROM slot, counter).
+    Rom(Slot, Slot, Slot),
+    /// CHANGE_K of a counter.
+    ChangeK(Slot, Slot),
+    /// A wait state entered with its counter unknown.
+    Wait {
+        counter: Slot,
+        target: u32,
+        forced: u32,
+        phase: u8,
+    },
+    /// Cycles known at compile time.
+    Cycles(u8, u32),
+    /// Runs a child from its current state to DONE (START held high); its cycles and one
+    /// more go to `phase`.
+    RunChild(u8, u8),
+    /// Records a status (as 0 or 1) in a slot.
+    Probe(Slot, Test),
+}
+
+/// The slot an operation writes, for the arithmetic and copy operations.
+fn op_dst(o: &Op) -> Option<Slot> {
+    match *o {
+        Op::Add(d, ..)
+        | Op::Sub(d, ..)
+        | Op::Mul(d, ..)
+        | Op::Div(d, ..)
+        | Op::Lt(d, ..)
+        | Op::Le(d, ..)
+        | Op::Sqrt(d, _)
+        | Op::Abs(d, _)
+        | Op::Copy(d, _)
+        | Op::Rom(d, ..)
+        | Op::ChangeK(d, _) => Some(d),
+        _ => None,
+    }
+}
+
+/// Sort key grouping independent operations by kind.
+fn op_rank(o: &Op) -> u8 {
+    match o {
+        Op::Copy(..) => 0,
+        Op::Add(..) => 1,
+        Op::Sub(..) => 2,
+        Op::Mul(..) => 3,
+        Op::Div(..) => 4,
+        Op::Sqrt(..) => 5,
+        Op::Abs(..) => 6,
+        Op::Lt(..) => 7,
+        Op::Le(..) => 8,
+        _ => 9,
+    }
+}
+
+/// A lowered operation: runs of one arithmetic kind, of copies or of stores become one
+/// instruction over a range of operand triples.
+#[derive(Clone, Copy, Debug)]
+enum Inst {
+    /// `v[d] = op(v[a], v[b])` for each triple of the range.
+    Bin(OpKind, u32, u32),
+    /// `v[d] = v[a]` for each triple of the range.
+    Copy(u32, u32),
+    /// `v[d] = k` for each pair of the range.
+    Set(u32, u32),
+    /// Anything else.
+    One(Op),
+}
+
+fn lower(ops: &[Op], args: &mut Vec<[Slot; 3]>, sets: &mut Vec<(Slot, u32)>) -> Vec<Inst> {
+    let mut out: Vec<Inst> = Vec::new();
+    for &o in ops {
+        let bin = match o {
+            Op::Add(d, a, b) => Some((OpKind::Add, [d, a, b])),
+            Op::Sub(d, a, b) => Some((OpKind::Sub, [d, a, b])),
+            Op::Mul(d, a, b) => Some((OpKind::Mul, [d, a, b])),
+            Op::Div(d, a, b) => Some((OpKind::Div, [d, a, b])),
+            Op::Lt(d, a, b) => Some((OpKind::Lt, [d, a, b])),
+            Op::Le(d, a, b) => Some((OpKind::Le, [d, a, b])),
+            Op::Sqrt(d, a) => Some((OpKind::Sqrt, [d, a, a])),
+            Op::Abs(d, a) => Some((OpKind::Abs, [d, a, a])),
+            _ => None,
+        };
+        let end = args.len() as u32;
+        match (bin, o, out.last_mut()) {
+            (Some((k, t)), _, Some(Inst::Bin(lk, _, e))) if *lk == k && *e == end => {
+                args.push(t);
+                *e += 1;
+            }
+            (Some((k, t)), _, _) => {
+                args.push(t);
+                out.push(Inst::Bin(k, end, end + 1));
+            }
+            (None, Op::Copy(d, a), Some(Inst::Copy(_, e))) if *e == end => {
+                args.push([d, a, a]);
+                *e += 1;
+            }
+            (None, Op::Copy(d, a), _) => {
+                args.push([d, a, a]);
+                out.push(Inst::Copy(end, end + 1));
+            }
+            (None, Op::Set(d, k), last) => {
+                let se = sets.len() as u32;
+                sets.push((d, k));
+                match last {
+                    Some(Inst::Set(_, e)) if *e == se => *e += 1,
+                    _ => out.push(Inst::Set(se, se + 1)),
+                }
+            }
+            (None, o, _) => out.push(Inst::One(o)),
+        }
+    }
+    out
+}
+
+/// The IP arithmetic as the compiled model calls it: [`Arith::op`] itself, or, for the
+/// thesis's configuration (binary32, native backend, Intel conditioning), the same
+/// operation with the configuration fixed at compile time so that it inlines into the
+/// model's loop (the unit tests check it against [`Arith::op`] bit for bit).
+trait Alu: Copy {
+    fn op(&self, kind: OpKind, a: u32, b: u32) -> u32;
+}
+
+impl Alu for Arith {
+    #[inline(always)]
+    fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
+        Arith::op(self, kind, a, b)
+    }
+}
+
+/// [`Arith::op`] for binary32 on the native backend (round to nearest even, the host's
+/// `f32`) with Intel's conditioning: subnormal operands and results flushed to a zero of
+/// their sign, every NaN result replaced by `self.0`.
+#[derive(Clone, Copy, Debug)]
+struct Binary32Intel(u32);
+
+impl Binary32Intel {
+    fn of(a: &Arith) -> Option<Self> {
+        let c = a.config();
+        let cd = c.conditioning;
+        (c.format == Format::Binary32
+            && c.backend == Backend::Native
+            && cd.flush_subnormal_inputs
+            && cd.flush_subnormal_outputs)
+            .then_some(())
+            .and(cd.nan_bits.map(Self))
+    }
+}
+
+/// A binary32 subnormal becomes a zero of its sign: with a zero exponent field, keeping
+/// only the sign is the identity on zeros, so no test of the fraction is needed.
+#[inline(always)]
+fn flush32(x: u32) -> u32 {
+    if x & 0x7F80_0000 == 0 {
+        x & 0x8000_0000
+    } else {
+        x
+    }
+}
+
+impl Alu for Binary32Intel {
+    #[inline(always)]
+    fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
+        let (a, b) = (flush32(a), flush32(b));
+        let (x, y) = (f32::from_bits(a), f32::from_bits(b));
+        let r = match kind {
+            OpKind::Add => x + y,
+            OpKind::Sub => x - y,
+            OpKind::Mul => x * y,
+            OpKind::Div => x / y,
+            OpKind::Sqrt => x.sqrt(),
+            OpKind::Abs => return a & 0x7FFF_FFFF,
+            OpKind::Lt => return u32::from(x < y),
+            OpKind::Le => return u32::from(x <= y),
+        }
+        .to_bits();
+        if r & 0x7FFF_FFFF > 0x7F80_0000 {
+            self.0
+        } else {
+            flush32(r)
+        }
+    }
+}
+
+/// How a block ends.
+#[derive(Clone, Debug)]
+enum Exit {
+    Goto(u32),
+    /// The first true test wins, else the default; evaluated before the last state's
+    /// operations, as the controller decides on the values before the edge.
+    Cond(Vec<(Test, u32)>, u32),
+    /// The DONE state is reached.
+    Done,
+}
+
+#[derive(Clone, Debug)]
+struct Block {
+    ops: Vec<Op>,
+    /// Index into `ops` where `Exit::Cond` is evaluated.
+    split: usize,
+    exit: Exit,
+    /// `ops[..split]` and `ops[split..]` lowered.
+    pre: Vec<Inst>,
+    post: Vec<Inst>,
+}
+
+/// The untimed model of a design compiled to blocks of slot operations (see the module
+/// source for how): the same results, the same counters and the same cycle counts as
+/// [`Machine::step_untimed`] run from S0 to DONE, with the bookkeeping done once.
+#[derive(Debug)]
+pub struct Program {
+    arith: Arith,
+    fast: Option<Binary32Intel>,
+    /// Operand triples and stores of the lowered blocks.
+    args: Vec<[Slot; 3]>,
+    sets: Vec<(Slot, u32)>,
+    blocks: Vec<Block>,
+    /// The block that starts at each state (`u32::MAX`: none).
+    state_block: Vec<u32>,
+    children: Vec<Program>,
+    layout: Layout,
+    /// Slot values of a fresh machine (its and its children's constants).
+    init: Vec<(Slot, u32)>,
+    probes: Vec<Slot>,
+}
+
+/// The words of one compiled untimed machine (see [`Program`]).
+#[derive(Clone, Debug)]
+pub struct UntimedState {
+    v: Box<[u32; SLOTS]>,
+}
+
+/// Most states a block unrolls before it jumps to a fresh one.
+const MAX_BLOCK_STATES: usize = 2048;
+
+struct Compiler<'a> {
+    st: &'a Static,
+    lay: &'a Layout,
+    /// Whether START is held high (a child run by its parent).
+    started: bool,
+    /// The value of each slot where compile-time knowledge fixes it, and whether the
+    /// slot still has to be written.
+    known: Vec<Option<(u32, bool)>>,
+    dirty: Vec<Slot>,
+    temp_base: usize,
+    temp_next: usize,
+    temp_max: usize,
+    blocks: Vec<Block>,
+    state_block: Vec<u32>,
+    work: Vec<(u16, u32)>,
+    probes: &'a [(u16, u16, Slot)],
+    cycles: [u64; 8],
+}
+
+/// A compiled source: a slot and, if known, its value.
+#[derive(Clone, Copy)]
+struct Val {
+    slot: Slot,
+    known: Option<u32>,
+}
+
+impl<'a> Compiler<'a> {
+    fn fresh_knowledge(&mut self) {
+        for k in self.known.iter_mut() {
+            *k = None;
+        }
+        self.dirty.clear();
+        self.mark_consts(self.lay.clone(), self.st);
+    }
+
+    fn mark_consts(&mut self, lay: Layout, st: &Static) {
+        for (i, &c) in st.cfg.constants.iter().enumerate() {
+            self.known[lay.consts as usize + i] = Some((c, false));
+        }
+        for (cl, cs) in lay.children.iter().zip(&st.children) {
+            self.mark_consts(cl.clone(), cs);
+        }
+    }
+
+    fn block_for(&mut self, state: u16) -> u32 {
+        let b = self.state_block[state as usize];
+        if b != u32::MAX {
+            return b;
+        }
+        let id = self.blocks.len() as u32;
+        self.blocks.push(Block {
+            ops: vec![],
+            split: 0,
+            exit: Exit::Done,
+            pre: vec![],
+            post: vec![],
+        });
+        self.state_block[state as usize] = id;
+        self.work.push((state, id));
+        id
+    }
+
+    fn temp(&mut self) -> Slot {
+        let s = self.temp_base + self.temp_next;
+        self.temp_next += 1;
+        self.temp_max = self.temp_max.max(self.temp_next);
+        assert!(s < SLOTS, "design too large for the compiled untimed model");
+        s as Slot
+    }
+
+    fn value(&self, s: Slot) -> Option<u32> {
+        self.known[s as usize].map(|(v, _)| v)
+    }
+
+    fn val(&self, s: Slot) -> Val {
+        Val {
+            slot: s,
+            known: self.value(s),
+        }
+    }
+
+    /// Records that `dst` holds `v` from here on, written at the block's end.
+    fn set_known(&mut self, dst: Slot, v: u32) {
+        if self.known[dst as usize] == Some((v, false)) {
+            return;
+        }
+        if !matches!(self.known[dst as usize], Some((_, true))) {
+            self.dirty.push(dst);
+        }
+        self.known[dst as usize] = Some((v, true));
+    }
+
+    /// A slot an operation reads from memory: a pending write of it goes first.
+    fn need(&mut self, ops: &mut Vec<Op>, s: Slot) -> Slot {
+        if let Some((v, true)) = self.known[s as usize] {
+            ops.push(Op::Set(s, v));
+            self.known[s as usize] = Some((v, false));
+        }
+        s
+    }
+
+    fn forget(&mut self, dst: Slot) {
+        self.known[dst as usize] = None;
+    }
+
+    fn flush(&mut self, ops: &mut Vec<Op>) {
+        for s in std::mem::take(&mut self.dirty) {
+            if let Some((v, true)) = self.known[s as usize] {
+                ops.push(Op::Set(s, v));
+                self.known[s as usize] = Some((v, false));
+            }
+        }
+    }
+
+    /// A source evaluated as the untimed model does, into `dst` (a fresh temporary when
+    /// `None`), in the state `state`.
+    fn src(&mut self, ops: &mut Vec<Op>, state: u16, s: Src, dst: Option<Slot>) -> Val {
+        let lay = self.lay;
+        let st = self.st;
+        // Sources that are plain slots.
+        let plain = match s {
+            Src::Reg(r) => Some(lay.regs + r),
+            Src::Const(k) => Some(lay.consts + k),
+            Src::Input(k) => Some(lay.inputs + k as Slot),
+            Src::Child(ch, r) => Some(lay.children[ch as usize].regs + r),
+            Src::MuxConstReg { sel, d1, d2 } => Some(MUX_2TO1::q(
+                st.asserts(state, sel),
+                (lay.consts + d1) as u32,
+                (lay.regs + d2) as u32,
+            ) as Slot),
+            Src::CfgMux {
+                bit,
+                konst_when,
+                konst,
+                reg,
+            } => Some(MUX_2TO1::q(
+                st.cfg.cfg_bits[bit as usize] == konst_when,
+                (lay.regs + reg) as u32,
+                (lay.consts + konst) as u32,
+            ) as Slot),
+            _ => None,
+        };
+        if let Some(p) = plain {
+            return match dst {
+                None => self.val(p),
+                Some(d) => {
+                    match self.value(p) {
+                        Some(v) => self.set_known(d, v),
+                        None => {
+                            ops.push(Op::Copy(d, p));
+                            self.forget(d);
+                        }
+                    }
+                    self.val(d)
+                }
+            };
+        }
+        let d = match dst {
+            Some(d) => d,
+            None => self.temp(),
+        };
+        match s {
+            Src::Rom(axis, cnt) => {
+                let c = lay.counters + cnt;
+                let base = lay.roms + 9 * axis as Slot;
+                match self.value(c) {
+                    Some(a) => {
+                        let a = a & 0xF;
+                        if a < 9 {
+                            return self.src_copy(ops, d, base + a as Slot);
+                        }
+                        self.set_known(d, 0);
+                    }
+                    None => {
+                        ops.push(Op::Rom(d, base, c));
+                        self.forget(d);
+                    }
+                }
+            }
+            Src::ChangeK(cnt) => {
+                let c = lay.counters + cnt;
+                match self.value(c) {
+                    Some(k) => self.set_known(d, CHANGE_K::q(st.arith.config().format, k)),
+                    None => {
+                        ops.push(Op::ChangeK(d, c));
+                        self.forget(d);
+                    }
+                }
+            }
+            Src::Core(c) => {
+                let spec = &st.design.cores[c as usize];
+                let a = self.src(ops, state, spec.a, None);
+                let b = self.src(ops, state, spec.b, None);
+                if let (Some(x), Some(y)) = (a.known, b.known) {
+                    self.set_known(d, st.arith.op(spec.kind, x, y));
+                } else {
+                    let (a, b) = (self.need(ops, a.slot), self.need(ops, b.slot));
+                    ops.push(match spec.kind {
+                        OpKind::Add => Op::Add(d, a, b),
+                        OpKind::Sub => Op::Sub(d, a, b),
+                        OpKind::Mul => Op::Mul(d, a, b),
+                        OpKind::Div => Op::Div(d, a, b),
+                        OpKind::Sqrt => Op::Sqrt(d, a),
+                        OpKind::Abs => Op::Abs(d, a),
+                        OpKind::Lt => Op::Lt(d, a, b),
+                        OpKind::Le => Op::Le(d, a, b),
+                    });
+                    self.forget(d);
+                }
+            }
+            _ => unreachable!("plain sources are handled above"),
+        }
+        self.val(d)
+    }
+
+    fn src_copy(&mut self, ops: &mut Vec<Op>, d: Slot, p: Slot) -> Val {
+        match self.value(p) {
+            Some(v) => self.set_known(d, v),
+            None => {
+                ops.push(Op::Copy(d, p));
+                self.forget(d);
+            }
+        }
+        self.val(d)
+    }
+
+    /// The slots a source reads (through cores), for the same-state hazard check.
+    fn reads(&self, s: Src, out: &mut Vec<Slot>) {
+        let lay = self.lay;
+        match s {
+            Src::Reg(r) => out.push(lay.regs + r),
+            Src::Core(c) => {
+                let spec = &self.st.design.cores[c as usize];
+                self.reads(spec.a, out);
+                self.reads(spec.b, out);
+            }
+            Src::Rom(axis, cnt) => {
+                out.push(lay.counters + cnt);
+                out.extend((0..9).map(|i| lay.roms + 9 * axis as Slot + i));
+            }
+            Src::ChangeK(cnt) => out.push(lay.counters + cnt),
+            Src::MuxConstReg { d2, .. } => out.push(lay.regs + d2),
+            Src::CfgMux { reg, .. } => out.push(lay.regs + reg),
+            Src::Input(k) => out.push(lay.inputs + k as Slot),
+            Src::Child(ch, r) => out.push(lay.children[ch as usize].regs + r),
+            Src::Const(_) => {}
+        }
+    }
+
+    /// A status as a test, or its value when compile-time knowledge fixes it.
+    fn test(&mut self, ops: &mut Vec<Op>, state: u16, i: u16) -> Result<Test, bool> {
+        let st = self.st;
+        let lay = self.lay;
+        let cfg = &st.cfg;
+        let counter_eq = |this: &Self, c: u16, k: u32| {
+            let s = lay.counters + c;
+            this.value(s).map_or(Ok(Test::Eq(s, k)), |v| Err(v == k))
+        };
+        match st.design.statuses[i as usize].expr {
+            StatusExpr::CounterEq(c, 255) => counter_eq(self, c, cfg.n_last),
+            StatusExpr::CounterEq(c, k) => counter_eq(self, c, k),
+            StatusExpr::CounterEqLatency(c, kind) => {
+                counter_eq(self, c, cfg.per_kind[kind_index(kind)])
+            }
+            StatusExpr::CounterGt6(c) => {
+                let s = lay.counters + c;
+                self.value(s)
+                    .map_or(Ok(Test::Gt6(s)), |v| Err(CMP_GT_6::gt(v)))
+            }
+            StatusExpr::RegIsOne(r) => {
+                let s = lay.regs + r;
+                self.value(s).map_or(Ok(Test::Bit0(s)), |v| Err(v & 1 == 1))
+            }
+            StatusExpr::CoreBit(c) => {
+                let spec = &st.design.cores[c as usize];
+                let a = self.src(ops, state, spec.a, None);
+                let b = self.src(ops, state, spec.b, None);
+                match (a.known, b.known) {
+                    (Some(x), Some(y)) => Err(st.arith.op(spec.kind, x, y) & 1 == 1),
+                    _ => {
+                        let (a, b) = (self.need(ops, a.slot), self.need(ops, b.slot));
+                        Ok(Test::Core(spec.kind, a, b))
+                    }
+                }
+            }
+            StatusExpr::ChildDone(ch) => {
+                let s = lay.children[ch as usize].state;
+                let done = st.children[ch as usize].design.done_state as u32;
+                self.value(s)
+                    .map_or(Ok(Test::Eq(s, done)), |v| Err(v == done))
+            }
+            StatusExpr::Start if self.started => Err(true),
+            // An ungated machine's START port is never set in the untimed model.
+            StatusExpr::Start => Err(false),
+            StatusExpr::CfgBit(b) => Err(cfg.cfg_bits[b as usize]),
+        }
+    }
+
+    /// The operations of state `s` after its transition is decided (`step_untimed`'s
+    /// loads, clears, counter updates and child resets).
+    fn state_ops(&mut self, ops: &mut Vec<Op>, s: u16, is_wait: bool) {
+        let st = self.st;
+        let lay = self.lay;
+        let plan = &st.plans[s as usize];
+        // Every load reads the values before the edge: when one load writes what another
+        // reads, all go through temporaries.
+        let dsts: Vec<Slot> = plan.loads.iter().map(|&(r, _)| lay.regs + r).collect();
+        let mut hazard = false;
+        for (j, &(_, src)) in plan.loads.iter().enumerate() {
+            let mut r = Vec::new();
+            self.reads(src, &mut r);
+            if dsts
+                .iter()
+                .enumerate()
+                .any(|(i, d)| i != j && r.contains(d))
+            {
+                hazard = true;
+            }
+        }
+        let mut staged = Vec::new();
+        let mark = ops.len();
+        for &(r, src) in &plan.loads {
+            let dst = lay.regs + r;
+            let into = if hazard { self.temp() } else { dst };
+            let v = self.src(ops, s, src, Some(into));
+            staged.push((dst, v));
+        }
+        if !hazard {
+            // The loads are independent: operations of one kind go together, so that the
+            // lowered block runs them as one batch. What writes a temporary or a pending
+            // value (read by the loads) goes first.
+            let temp_base = self.temp_base as Slot;
+            let mut tail = ops.split_off(mark);
+            let is_prep =
+                |o: &Op| matches!(o, Op::Set(..)) || op_dst(o).is_some_and(|d| d >= temp_base);
+            let (mut prep, mut fin): (Vec<Op>, Vec<Op>) = tail.drain(..).partition(is_prep);
+            fin.sort_by_key(op_rank);
+            ops.append(&mut prep);
+            ops.append(&mut fin);
+        }
+        for (i, &(dst, v)) in staged.iter().enumerate() {
+            let r = plan.loads[i].0 as usize;
+            let mask = st.design.regs[r].bits;
+            let mask = if mask == 32 {
+                u32::MAX
+            } else {
+                (1 << mask) - 1
+            };
+            match v.known {
+                Some(x) => self.set_known(dst, x & mask),
+                None => {
+                    if v.slot != dst {
+                        ops.push(Op::Copy(dst, v.slot));
+                    }
+                    if mask != u32::MAX {
+                        ops.push(Op::Mask(dst, mask));
+                    }
+                    self.forget(dst);
+                }
+            }
+        }
+        for &r in &plan.clears {
+            self.set_known(lay.regs + r, 0);
+        }
+        for &c in &plan.counter_clears {
+            self.set_known(lay.counters + c, 0);
+        }
+        if !is_wait {
+            for &c in &plan.incs {
+                let slot = lay.counters + c;
+                let mask = counter_mask(st.counter_bits[c as usize]);
+                match self.value(slot) {
+                    Some(v) => self.set_known(slot, (v + 1) & mask),
+                    None => ops.push(Op::Inc(slot, mask)),
+                }
+            }
+        }
+        for (i, cl) in lay.children.iter().enumerate() {
+            if !plan.starts.contains(&(i as u8)) {
+                self.set_known(cl.state, 0);
+            }
+        }
+        self.temp_next = 0;
+    }
+
+    fn build(&mut self, start: u16, id: u32) {
+        self.fresh_knowledge();
+        self.cycles = [0; 8];
+        let st = self.st;
+        let lay = self.lay;
+        let mut ops = Vec::new();
+        let mut cur = start;
+        let mut count = 0;
+        let (split, exit) = loop {
+            if cur == st.design.done_state {
+                self.set_known(lay.state, cur as u32);
+                break (usize::MAX, Exit::Done);
+            }
+            if count == MAX_BLOCK_STATES {
+                let b = self.block_for(cur);
+                break (usize::MAX, Exit::Goto(b));
+            }
+            count += 1;
+            let spec = &st.design.states[cur as usize];
+            let phase = spec.phase as usize;
+            for &(ps, status, slot) in self.probes {
+                if ps == cur {
+                    match self.test(&mut ops, cur, status) {
+                        Ok(t) => {
+                            ops.push(Op::Probe(slot, t));
+                            self.forget(slot);
+                        }
+                        Err(v) => self.set_known(slot, v as u32),
+                    }
+                }
+            }
+            match &spec.next {
+                Next::Go(n) => {
+                    self.cycles[phase] += 1;
+                    self.state_ops(&mut ops, cur, false);
+                    cur = *n;
+                }
+                Next::Wait { counter, then } => {
+                    let slot = lay.counters + counter;
+                    let target = st.plans[cur as usize].wait_target;
+                    let forced = target & counter_mask(st.counter_bits[*counter as usize]);
+                    match self.value(slot) {
+                        Some(v) => self.cycles[phase] += target.wrapping_sub(v) as u64 + 1,
+                        None => {
+                            ops.push(Op::Wait {
+                                counter: slot,
+                                target,
+                                forced,
+                                phase: phase as u8,
+                            });
+                            self.known[slot as usize] = Some((forced, false));
+                        }
+                    }
+                    self.set_known(slot, forced);
+                    self.state_ops(&mut ops, cur, true);
+                    cur = *then;
+                }
+                Next::WaitChild { child, then } => {
+                    let ch = *child as usize;
+                    let cl = &lay.children[ch];
+                    for (k, &src) in st.design.children[ch].inputs.iter().enumerate() {
+                        self.src(&mut ops, cur, src, Some(cl.inputs + k as Slot));
+                    }
+                    self.temp_next = 0;
+                    self.flush(&mut ops);
+                    ops.push(Op::RunChild(*child, phase as u8));
+                    for s in cl.regs as usize..=cl.state as usize {
+                        self.known[s] = None;
+                    }
+                    self.mark_consts(cl.clone(), &st.children[ch]);
+                    let done = st.children[ch].design.done_state as u32;
+                    self.known[cl.state as usize] = Some((done, false));
+                    self.state_ops(&mut ops, cur, false);
+                    cur = *then;
+                }
+                Next::Cond(list, default) => {
+                    let mut tests = Vec::new();
+                    let mut fallback = *default;
+                    for &(status, to) in list {
+                        match self.test(&mut ops, cur, status) {
+                            Ok(t) => tests.push((t, to)),
+                            Err(false) => {}
+                            Err(true) => {
+                                fallback = to;
+                                break;
+                            }
+                        }
+                    }
+                    self.temp_next = 0;
+                    self.cycles[phase] += 1;
+                    if tests.is_empty() {
+                        self.state_ops(&mut ops, cur, false);
+                        cur = fallback;
+                        continue;
+                    }
+                    // Pending writes go before the decision, which reads memory.
+                    self.flush(&mut ops);
+                    let split = ops.len();
+                    self.state_ops(&mut ops, cur, false);
+                    let tests = tests
+                        .into_iter()
+                        .map(|(t, to)| (t, self.block_for(to)))
+                        .collect();
+                    let d = self.block_for(fallback);
+                    break (split, Exit::Cond(tests, d));
+                }
+                Next::Halt => {
+                    self.cycles[phase] += 1;
+                    self.state_ops(&mut ops, cur, false);
+                    let b = self.block_for(cur);
+                    break (usize::MAX, Exit::Goto(b));
+                }
+            }
+        };
+        self.flush(&mut ops);
+        for (p, &c) in self.cycles.iter().enumerate() {
+            if c > 0 {
+                ops.push(Op::Cycles(p as u8, c as u32));
+            }
+        }
+        let split = split.min(ops.len());
+        self.blocks[id as usize] = Block {
+            ops,
+            split,
+            exit,
+            pre: vec![],
+            post: vec![],
+        };
+    }
+}
+
+fn counter_mask(bits: u32) -> u32 {
+    (1u32 << bits) - 1
+}
+
+impl Program {
+    /// Compiles a machine's design under its configuration. `probes` are (state, status)
+    /// pairs: each time the model enters the state, the status's value (as 0 or 1) is
+    /// recorded, readable with [`Program::probe`].
+    pub fn new(st: &Static, probes: &[(u16, u16)]) -> Self {
+        let mut next = 0;
+        let layout = Layout::of(st, 0, &mut next);
+        let probe_slots: Vec<Slot> = probes
+            .iter()
+            .map(|_| {
+                next += 1;
+                (next - 1) as Slot
+            })
+            .collect();
+        let mut temp_base = next;
+        let prog = Self::compile(st, &layout, false, probes, &probe_slots, &mut temp_base);
+        let mut init = Vec::new();
+        fn consts(st: &Static, lay: &Layout, init: &mut Vec<(Slot, u32)>) {
+            for (i, &c) in st.cfg.constants.iter().enumerate() {
+                init.push((lay.consts + i as Slot, c));
+            }
+            for (cs, cl) in st.children.iter().zip(&lay.children) {
+                consts(cs, cl, init);
+            }
+        }
+        consts(st, &layout, &mut init);
+        Self { init, ..prog }
+    }
+
+    fn compile(
+        st: &Static,
+        lay: &Layout,
+        started: bool,
+        probes: &[(u16, u16)],
+        probe_slots: &[Slot],
+        temp_base: &mut usize,
+    ) -> Self {
+        let children: Vec<Program> = st
+            .children
+            .iter()
+            .zip(&lay.children)
+            .map(|(cs, cl)| Self::compile(cs, cl, true, &[], &[], temp_base))
+            .collect();
+        let probes: Vec<(u16, u16, Slot)> = probes
+            .iter()
+            .zip(probe_slots)
+            .map(|(&(s, t), &slot)| (s, t, slot))
+            .collect();
+        let n = st.design.states.len();
+        let mut c = Compiler {
+            st,
+            lay,
+            started,
+            known: vec![None; SLOTS],
+            dirty: Vec::new(),
+            temp_base: *temp_base,
+            temp_next: 0,
+            temp_max: 0,
+            blocks: Vec::new(),
+            state_block: vec![u32::MAX; n],
+            work: Vec::new(),
+            probes: &probes,
+            cycles: [0; 8],
+        };
+        // A parent enters its children in whatever state they are in: every state of a
+        // child starts a block; a top-level machine starts in S0.
+        if started {
+            for s in 0..n as u16 {
+                c.block_for(s);
+            }
+        } else {
+            c.block_for(0);
+        }
+        while let Some((s, id)) = c.work.pop() {
+            c.build(s, id);
+        }
+        *temp_base += c.temp_max;
+        let (mut args, mut sets) = (Vec::new(), Vec::new());
+        let mut blocks = c.blocks;
+        for b in &mut blocks {
+            b.pre = lower(&b.ops[..b.split], &mut args, &mut sets);
+            b.post = lower(&b.ops[b.split..], &mut args, &mut sets);
+        }
+        Self {
+            arith: st.arith,
+            fast: Binary32Intel::of(&st.arith),
+            args,
+            sets,
+            blocks,
+            state_block: c.state_block,
+            children,
+            layout: lay.clone(),
+            init: Vec::new(),
+            probes: probe_slots.to_vec(),
+        }
+    }
+
+    /// A machine just after power-up: every register and counter 0, in S0.
+    pub fn new_state(&self) -> UntimedState {
+        let mut v = Box::new([0u32; SLOTS]);
+        for &(s, c) in &self.init {
+            v[ix(s)] = c;
+        }
+        UntimedState { v }
+    }
+
+    /// Loads ROMx, ROMy and ROMz.
+    pub fn set_roms(&self, s: &mut UntimedState, roms: &[[u32; 9]; 3]) {
+        for (a, rom) in roms.iter().enumerate() {
+            for (i, &w) in rom.iter().enumerate() {
+                s.v[ix(self.layout.roms + (9 * a + i) as Slot)] = w;
+            }
+        }
+    }
+
+    /// A register's word.
+    pub fn reg(&self, s: &UntimedState, r: u16) -> u32 {
+        s.v[ix(self.layout.regs + r)]
+    }
+
+    /// A counter's value.
+    pub fn counter(&self, s: &UntimedState, c: u16) -> u32 {
+        s.v[ix(self.layout.counters + c)]
+    }
+
+    /// The value probe `i` recorded last.
+    pub fn probe(&self, s: &UntimedState, i: usize) -> bool {
+        s.v[ix(self.probes[i])] & 1 == 1
+    }
+
+    /// Runs from S0 to DONE; returns the cycles the cycle-accurate model spends, per
+    /// phase (indexed like [`Phase::ALL`]).
+    pub fn run(&self, s: &mut UntimedState) -> [u64; 8] {
+        let mut cycles = [0u64; 8];
+        let b = self.state_block[0];
+        match self.fast {
+            Some(f) => self.exec(f, &mut s.v, b, &mut cycles),
+            None => self.exec(self.arith, &mut s.v, b, &mut cycles),
+        }
+        cycles
+    }
+
+    fn exec<A: Alu>(&self, alu: A, v: &mut [u32; SLOTS], mut b: u32, cycles: &mut [u64; 8]) {
+        loop {
+            let blk = &self.blocks[b as usize];
+            self.insts(alu, v, &blk.pre, cycles);
+            let next = match &blk.exit {
+                Exit::Goto(n) => *n,
+                Exit::Cond(tests, d) => tests
+                    .iter()
+                    .find(|(t, _)| eval_test(alu, v, *t))
+                    .map_or(*d, |&(_, n)| n),
+                Exit::Done => {
+                    self.insts(alu, v, &blk.post, cycles);
+                    return;
+                }
+            };
+            self.insts(alu, v, &blk.post, cycles);
+            b = next;
+        }
+    }
+
+    #[inline(always)]
+    fn insts<A: Alu>(&self, alu: A, v: &mut [u32; SLOTS], insts: &[Inst], cycles: &mut [u64; 8]) {
+        macro_rules! run {
+            ($k:expr, $s:expr, $e:expr) => {
+                for &[d, a, b] in &self.args[$s as usize..$e as usize] {
+                    v[ix(d)] = alu.op($k, v[ix(a)], v[ix(b)]);
+                }
+            };
+        }
+        for inst in insts {
+            match *inst {
+                Inst::Bin(k, s, e) => match k {
+                    OpKind::Add => run!(OpKind::Add, s, e),
+                    OpKind::Sub => run!(OpKind::Sub, s, e),
+                    OpKind::Mul => run!(OpKind::Mul, s, e),
+                    OpKind::Div => run!(OpKind::Div, s, e),
+                    OpKind::Sqrt => run!(OpKind::Sqrt, s, e),
+                    OpKind::Abs => run!(OpKind::Abs, s, e),
+                    OpKind::Lt => run!(OpKind::Lt, s, e),
+                    OpKind::Le => run!(OpKind::Le, s, e),
+                },
+                Inst::Copy(s, e) => {
+                    for &[d, a, _] in &self.args[s as usize..e as usize] {
+                        v[ix(d)] = v[ix(a)];
+                    }
+                }
+                Inst::Set(s, e) => {
+                    for &(d, k) in &self.sets[s as usize..e as usize] {
+                        v[ix(d)] = k;
+                    }
+                }
+                Inst::One(op) => self.one(alu, v, op, cycles),
+            }
+        }
+    }
+
+    fn one<A: Alu>(&self, alu: A, v: &mut [u32; SLOTS], op: Op, cycles: &mut [u64; 8]) {
+        let ar = &self.arith;
+        match op {
+            Op::Add(d, a, b) => v[ix(d)] = alu.op(OpKind::Add, v[ix(a)], v[ix(b)]),
+            Op::Sub(d, a, b) => v[ix(d)] = alu.op(OpKind::Sub, v[ix(a)], v[ix(b)]),
+            Op::Mul(d, a, b) => v[ix(d)] = alu.op(OpKind::Mul, v[ix(a)], v[ix(b)]),
+            Op::Div(d, a, b) => v[ix(d)] = alu.op(OpKind::Div, v[ix(a)], v[ix(b)]),
+            Op::Sqrt(d, a) => v[ix(d)] = alu.op(OpKind::Sqrt, v[ix(a)], v[ix(a)]),
+            Op::Abs(d, a) => v[ix(d)] = alu.op(OpKind::Abs, v[ix(a)], v[ix(a)]),
+            Op::Lt(d, a, b) => v[ix(d)] = alu.op(OpKind::Lt, v[ix(a)], v[ix(b)]),
+            Op::Le(d, a, b) => v[ix(d)] = alu.op(OpKind::Le, v[ix(a)], v[ix(b)]),
+            Op::Copy(d, a) => v[ix(d)] = v[ix(a)],
+            Op::Set(d, k) => v[ix(d)] = k,
+            Op::Mask(d, m) => v[ix(d)] &= m,
+            Op::Inc(d, m) => v[ix(d)] = v[ix(d)].wrapping_add(1) & m,
+            Op::Rom(d, base, c) => {
+                let a = v[ix(c)] & 0xF;
+                v[ix(d)] = if a < 9 { v[ix(base + a as Slot)] } else { 0 };
+            }
+            Op::ChangeK(d, c) => v[ix(d)] = CHANGE_K::q(ar.config().format, v[ix(c)]),
+            Op::Wait {
+                counter,
+                target,
+                forced,
+                phase,
+            } => {
+                cycles[phase as usize & 7] += target.wrapping_sub(v[ix(counter)]) as u64 + 1;
+                v[ix(counter)] = forced;
+            }
+            Op::Cycles(p, n) => cycles[p as usize & 7] += n as u64,
+            Op::RunChild(ch, phase) => {
+                let child = &self.children[ch as usize];
+                let mut c = [0u64; 8];
+                let at = v[ix(child.layout.state)] as usize;
+                child.exec(alu, v, child.state_block[at], &mut c);
+                cycles[phase as usize & 7] += c.iter().sum::<u64>() + 1;
+            }
+            Op::Probe(d, t) => v[ix(d)] = eval_test(alu, v, t) as u32,
+        }
+    }
+}
+
+#[inline(always)]
+fn eval_test<A: Alu>(alu: A, v: &[u32; SLOTS], t: Test) -> bool {
+    match t {
+        Test::Eq(s, k) => v[ix(s)] == k,
+        Test::Gt6(s) => CMP_GT_6::gt(v[ix(s)]),
+        Test::Bit0(s) => v[ix(s)] & 1 == 1,
+        Test::Core(kind, a, b) => alu.op(kind, v[ix(a)], v[ix(b)]) & 1 == 1,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generate::{Kind, SplitMix64, neighbourhood};
+    use crate::unit::{Config, Hardware};
+
+    /// Runs `step_untimed` from S0 to DONE; returns the cycles per phase.
+    fn interpret(m: &mut Machine) -> [u64; 8] {
+        m.state = 0;
+        let mut c = [0u64; 8];
+        while !m.is_done() {
+            let p = m.phase() as usize;
+            c[p] += m.step_untimed();
+        }
+        c
+    }
+
+    fn compare(hw: &Hardware, roms: [[u32; 9]; 3], prog: &Program, s: &mut UntimedState) {
+        let st = hw.statics();
+        let mut m = Machine::new(st.clone());
+        m.untimed = true;
+        for c in &mut m.children {
+            c.untimed = true;
+        }
+        m.roms = roms.map(Rom9::new);
+        let ci = interpret(&mut m);
+        prog.set_roms(s, &roms);
+        let cp = prog.run(s);
+        let d = &st.design;
+        for (i, r) in m.regs.iter().enumerate() {
+            assert_eq!(prog.reg(s, i as u16), r.q(), "register {}", d.regs[i].name);
+        }
+        for (i, c) in m.counters.iter().enumerate() {
+            assert_eq!(prog.counter(s, i as u16), c.q(), "{}", d.counters[i].name);
+        }
+        assert_eq!(cp, ci, "cycles per phase");
+    }
+
+    /// Ticks until DONE, one edge at a time.
+    fn tick_to_done(u: &mut crate::unit::Unit) -> crate::unit::Output {
+        u.reset();
+        while !u.is_done() {
+            u.tick();
+        }
+        u.output()
+    }
+
+    /// Running with repeated wait edges batched (`Unit::run`) ends in exactly the machine
+    /// state, outputs and cycle counts of ticking every edge, pipelines included.
+    #[test]
+    fn batched_wait_edges_equal_single_ticks() {
+        let other = crate::unit::Config {
+            latencies: crate::unit::Latencies {
+                add: 3,
+                sub: 1,
+                mul: 5,
+                div: 20,
+                cmp: 1,
+                sqrt: 12,
+                abs: 2,
+                overrides: vec![("DIV4_3".into(), 31)],
+            },
+            ..Config::default()
+        };
+        let mut rng = SplitMix64(5);
+        for cfg in [Config::default(), other] {
+            let hw = Hardware::new(&cfg).unwrap();
+            let (mut a, mut b) = (hw.unit(), hw.unit());
+            for i in 0..120 {
+                let g = neighbourhood(Kind::ALL[i % 4], &mut rng);
+                a.load_points(&g.points);
+                b.load_points(&g.points);
+                let oa = tick_to_done(&mut a);
+                let ob = b.run(1 << 30).unwrap();
+                assert_eq!(oa, ob);
+                assert_eq!(oa, hw.untimed(&g.points));
+                let (ma, mb) = (a.machine(), b.machine());
+                assert_eq!(ma.regs, mb.regs);
+                assert_eq!(ma.counters, mb.counters);
+                assert_eq!(format!("{:?}", ma.cores), format!("{:?}", mb.cores));
+                for (ca, cb) in ma.children.iter().zip(&mb.children) {
+                    assert_eq!(ca.regs, cb.regs);
+                    assert_eq!(ca.counters, cb.counters);
+                    assert_eq!(ca.state, cb.state);
+                    assert_eq!(format!("{:?}", ca.cores), format!("{:?}", cb.cores));
+                }
+            }
+        }
+    }
+
+    /// A budget that ends inside a batched wait gives the same timeout and state as
+    /// ticking.
+    #[test]
+    fn batched_run_stops_at_the_budget() {
+        let hw = Hardware::new(&Config::default()).unwrap();
+        let pts = neighbourhood(Kind::Plane, &mut SplitMix64(3)).points;
+        for budget in [5u64, 13, 104, 300, 777] {
+            let (mut a, mut b) = (hw.unit(), hw.unit());
+            a.load_points(&pts);
+            b.load_points(&pts);
+            a.reset();
+            for _ in 0..budget {
+                a.tick();
+            }
+            let t = b.run(budget).unwrap_err();
+            assert_eq!(t.cycles, budget);
+            assert_eq!(a.cycles(), b.cycles());
+            assert_eq!(a.state_name(), b.state_name());
+            assert_eq!(a.machine().regs, b.machine().regs);
+            assert_eq!(a.machine().counters, b.machine().counters);
+            let (ca, cb) = (&a.machine().cores, &b.machine().cores);
+            assert_eq!(format!("{ca:?}"), format!("{cb:?}"));
+        }
+    }
+
+    /// The inlined binary32 arithmetic equals `Arith::op` bit for bit, on special
+    /// values and random bits.
+    #[test]
+    fn binary32_intel_equals_arith_op() {
+        let ar = Arith::default();
+        let fast = Binary32Intel::of(&ar).expect("the default is the Intel configuration");
+        let special = [
+            0u32,
+            0x8000_0000,
+            1,
+            0x8000_0001,
+            0x007F_FFFF,
+            0x807F_FFFF,
+            0x0080_0000,
+            0x3F80_0000,
+            0xBF80_0000,
+            0x7F7F_FFFF,
+            0xFF7F_FFFF,
+            0x7F80_0000,
+            0xFF80_0000,
+            0x7FC0_0000,
+            0xFFC0_0000,
+            0x7F80_0001,
+            0x7FBF_FFFF,
+            0x0040_0000,
+            0x3400_0000,
+        ];
+        let kinds = [
+            OpKind::Add,
+            OpKind::Sub,
+            OpKind::Mul,
+            OpKind::Div,
+            OpKind::Sqrt,
+            OpKind::Abs,
+            OpKind::Lt,
+            OpKind::Le,
+        ];
+        let mut rng = SplitMix64(11);
+        let mut pairs: Vec<(u32, u32)> = special
+            .iter()
+            .flat_map(|&a| special.iter().map(move |&b| (a, b)))
+            .collect();
+        for _ in 0..200_000 {
+            let r = rng.next_u64();
+            // Small exponents too, so that results land among the subnormals.
+            let (a, b) = (r as u32, (r >> 32) as u32);
+            pairs.push((a, b));
+            pairs.push((a & 0x81FF_FFFF, b & 0x81FF_FFFF));
+            pairs.push((a & 0x81FF_FFFF, b | 0x3F00_0000));
+        }
+        for &(a, b) in &pairs {
+            for k in kinds {
+                assert_eq!(fast.op(k, a, b), ar.op(k, a, b), "{k:?} {a:#x} {b:#x}");
+            }
+        }
+        let mut c = crate::arith::ArithConfig::default();
+        c.conditioning.flush_subnormal_outputs = false;
+        assert!(Binary32Intel::of(&Arith::new(c).unwrap()).is_none());
+    }
+
+    /// The compiled program leaves every register and counter as the interpreter does and
+    /// counts the same cycles.
+    #[test]
+    fn compiled_untimed_model_equals_the_state_interpreter() {
+        let hw = Hardware::new(&Config::default()).unwrap();
+        let prog = Program::new(hw.statics(), &[]);
+        let mut s = prog.new_state();
+        let mut rng = SplitMix64(99);
+        for i in 0..400 {
+            let g = neighbourhood(Kind::ALL[i % 4], &mut rng);
+            compare(&hw, hw.rom_words(&g.points), &prog, &mut s);
+        }
+        for _ in 0..200 {
+            let mut roms = [[0u32; 9]; 3];
+            for w in roms.iter_mut().flatten() {
+                *w = rng.next_u64() as u32;
+            }
+            compare(&hw, roms, &prog, &mut s);
+        }
     }
 }

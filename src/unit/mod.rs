@@ -651,6 +651,16 @@ impl Unit {
                     cycles: self.cycles.total,
                 });
             }
+            // Edges of a wait state that repeat one another run at once, with the same
+            // result as ticking them (see `Machine::advance_wait`).
+            let phase = self.m.phase();
+            let k = self.m.advance_wait(max_cycles - n);
+            if k > 0 {
+                self.cycles.total += k;
+                self.cycles.phases[phase as usize] += k;
+                n += k;
+                continue;
+            }
             self.tick();
             n += 1;
         }

@@ -186,6 +186,73 @@ pub struct Arith {
     cfg: ArithConfig,
     /// True for the common binary32 / native / nearest-even case, checked once per op.
     fast: bool,
+    /// The thesis's configuration exactly, computed by [`Binary32Intel`].
+    intel32: Option<Binary32Intel>,
+}
+
+/// The thesis's arithmetic in one inlined step: binary32 on the native backend (round to
+/// nearest even, the host's `f32`) with Intel's conditioning: subnormal operands and
+/// results flushed to a zero of their sign, every NaN result replaced by one pattern.
+/// [`Arith::op`] uses it whenever the configuration is exactly this one, and the models'
+/// inner loops call it directly, so that the conditioning is written once.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Binary32Intel {
+    nan: u32,
+}
+
+impl Binary32Intel {
+    /// The kernel for `a`'s configuration, if it is binary32, native, flushing both ways
+    /// and emitting one NaN pattern.
+    pub fn of(a: &Arith) -> Option<Self> {
+        a.intel32
+    }
+
+    fn for_config(c: &ArithConfig) -> Option<Self> {
+        let cd = c.conditioning;
+        let exact = c.format == Format::Binary32
+            && c.backend == Backend::Native
+            && cd.flush_subnormal_inputs
+            && cd.flush_subnormal_outputs;
+        if exact {
+            cd.nan_bits.map(|nan| Self { nan })
+        } else {
+            None
+        }
+    }
+
+    /// One operation, as [`Arith::op`] computes it for this configuration.
+    #[inline(always)]
+    pub fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
+        let (a, b) = (flush32(a), flush32(b));
+        let (x, y) = (f32::from_bits(a), f32::from_bits(b));
+        let r = match kind {
+            OpKind::Add => x + y,
+            OpKind::Sub => x - y,
+            OpKind::Mul => x * y,
+            OpKind::Div => x / y,
+            OpKind::Sqrt => x.sqrt(),
+            OpKind::Abs => return a & 0x7FFF_FFFF,
+            OpKind::Lt => return u32::from(x < y),
+            OpKind::Le => return u32::from(x <= y),
+        }
+        .to_bits();
+        if r & 0x7FFF_FFFF > 0x7F80_0000 {
+            self.nan
+        } else {
+            flush32(r)
+        }
+    }
+}
+
+/// A binary32 subnormal becomes a zero of its sign: with a zero exponent field, keeping
+/// only the sign is the identity on zeros, so no test of the fraction is needed.
+#[inline(always)]
+fn flush32(x: u32) -> u32 {
+    if x & 0x7F80_0000 == 0 {
+        x & 0x8000_0000
+    } else {
+        x
+    }
 }
 
 impl Default for Arith {
@@ -212,7 +279,11 @@ impl Arith {
             ));
         }
         let fast = cfg.format == Format::Binary32 && cfg.backend == Backend::Native;
-        Ok(Self { cfg, fast })
+        Ok(Self {
+            cfg,
+            fast,
+            intel32: Binary32Intel::for_config(&cfg),
+        })
     }
 
     /// The configuration.
@@ -231,7 +302,16 @@ impl Arith {
 
     /// One IP operation and the IEEE flags it raised (see [`Flags`]; always clear for the
     /// native backend and for `Abs`).
+    #[inline]
     pub fn op_flags(&self, kind: OpKind, a: u32, b: u32) -> (u32, Flags) {
+        if let Some(k) = self.intel32 {
+            return (k.op(kind, a, b), Flags::default());
+        }
+        self.op_flags_general(kind, a, b)
+    }
+
+    /// [`Arith::op_flags`] for every configuration, step by step.
+    pub(crate) fn op_flags_general(&self, kind: OpKind, a: u32, b: u32) -> (u32, Flags) {
         let c = self.cfg.conditioning;
         let fmt = self.cfg.format;
         let (a, b) = if c.flush_subnormal_inputs {

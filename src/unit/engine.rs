@@ -16,7 +16,7 @@
 
 use std::sync::Arc;
 
-use crate::arith::{Arith, Backend, Format, OpKind};
+use crate::arith::{Arith, Binary32Intel, OpKind};
 use crate::blocks::{CHANGE_K, CMP_GT_6, CounterN, MUX_2TO1, RegN, Rom9};
 use crate::ip::IpCore;
 
@@ -1203,57 +1203,10 @@ impl Alu for Arith {
     }
 }
 
-/// [`Arith::op`] for binary32 on the native backend (round to nearest even, the host's
-/// `f32`) with Intel's conditioning: subnormal operands and results flushed to a zero of
-/// their sign, every NaN result replaced by `self.0`.
-#[derive(Clone, Copy, Debug)]
-struct Binary32Intel(u32);
-
-impl Binary32Intel {
-    fn of(a: &Arith) -> Option<Self> {
-        let c = a.config();
-        let cd = c.conditioning;
-        (c.format == Format::Binary32
-            && c.backend == Backend::Native
-            && cd.flush_subnormal_inputs
-            && cd.flush_subnormal_outputs)
-            .then_some(())
-            .and(cd.nan_bits.map(Self))
-    }
-}
-
-/// A binary32 subnormal becomes a zero of its sign: with a zero exponent field, keeping
-/// only the sign is the identity on zeros, so no test of the fraction is needed.
-#[inline(always)]
-fn flush32(x: u32) -> u32 {
-    if x & 0x7F80_0000 == 0 {
-        x & 0x8000_0000
-    } else {
-        x
-    }
-}
-
 impl Alu for Binary32Intel {
     #[inline(always)]
     fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
-        let (a, b) = (flush32(a), flush32(b));
-        let (x, y) = (f32::from_bits(a), f32::from_bits(b));
-        let r = match kind {
-            OpKind::Add => x + y,
-            OpKind::Sub => x - y,
-            OpKind::Mul => x * y,
-            OpKind::Div => x / y,
-            OpKind::Sqrt => x.sqrt(),
-            OpKind::Abs => return a & 0x7FFF_FFFF,
-            OpKind::Lt => return u32::from(x < y),
-            OpKind::Le => return u32::from(x <= y),
-        }
-        .to_bits();
-        if r & 0x7FFF_FFFF > 0x7F80_0000 {
-            self.0
-        } else {
-            flush32(r)
-        }
+        Binary32Intel::op(self, kind, a, b)
     }
 }
 
@@ -2193,8 +2146,8 @@ mod tests {
         }
     }
 
-    /// The inlined binary32 arithmetic equals `Arith::op` bit for bit, on special
-    /// values and random bits.
+    /// The inlined binary32 arithmetic equals the general conditioning path bit for bit,
+    /// on special values and random bits.
     #[test]
     fn binary32_intel_equals_arith_op() {
         let ar = Arith::default();
@@ -2245,7 +2198,10 @@ mod tests {
         }
         for &(a, b) in &pairs {
             for k in kinds {
-                assert_eq!(fast.op(k, a, b), ar.op(k, a, b), "{k:?} {a:#x} {b:#x}");
+                // Against the step-by-step conditioning, which `Arith::op` skips for this
+                // configuration.
+                let general = ar.op_flags_general(k, a, b).0;
+                assert_eq!(fast.op(k, a, b), general, "{k:?} {a:#x} {b:#x}");
             }
         }
         let mut c = crate::arith::ArithConfig::default();

@@ -1,4 +1,43 @@
-//! normal-rtl
+//! normal-rtl: a clock-by-clock, bit-by-bit model of the FPGA normal-estimation unit of the
+//! thesis *Hardware acceleration for robotic perception* (Politecnico di Torino).
+//!
+//! For one point of an organized cloud and its eight grid neighbours, the unit computes the
+//! centroid, drops points farther than d_THR from it, builds the 3 x 3 covariance, inverts
+//! it with a small shift and runs inverse power iteration for the eigenvector of the
+//! smallest eigenvalue: the normal. It is built from registers, counters, comparators,
+//! multiplexers, three 9-word ROMs and pipelined Intel floating-point cores, sequenced by a
+//! controller state machine.
+//!
+//! # Clocking discipline
+//!
+//! Every block, from a [`blocks::RegN`] to the whole [`unit::Unit`], follows one rule: its
+//! outputs are functions of its current state (and, for combinational blocks, of its
+//! inputs), and its `clock`/`tick` method is the rising edge, the only place state changes.
+//! A cycle is two phases:
+//!
+//! 1. **settle**: the controller state's control signals, every status signal (comparator
+//!    outputs, NORM_COMPUTATION's DONE), every register's `D` input and every enabled IP
+//!    core's operands are read from the state before the edge;
+//! 2. **edge**: registers, counters, IP pipelines, the child NORM_COMPUTATION blocks and
+//!    the controller state all commit at once.
+//!
+//! No block sees another's next state within a cycle, so a register loaded from a core's
+//! `q` in the same edge that the core advances takes the old `q`, as in the VHDL.
+//!
+//! # Map
+//!
+//! | module | thesis |
+//! |---|---|
+//! | [`arith`] | the IP cores' arithmetic (4.3.2), Intel's conditioning, binary32 / binary16 / bfloat16, Native or SoftFloat |
+//! | [`blocks`] | the basic blocks of 4.3.1 |
+//! | [`ip`] | the pipelined IP cores of 4.3.2 |
+//! | [`norm`] | NORM_COMPUTATION (4.3.3.5) as a standalone block |
+//! | [`unit`] | the datapath and controller of 4.3.3, the cycle-accurate and untimed models, the latency formula |
+//! | [`reference`] | the f64 reference (nalgebra) |
+//! | [`thesis`] | the test neighbourhoods of 5.2 and the surface of 3.4 |
+//! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
+//! | [`io`], [`cloud`], [`picture`] | whole clouds (5.4 future work): readers, writers, normal and slope maps |
+//! | [`generate`] | seeded neighbourhood generators for tests and benchmarks |
 pub mod arith;
 pub mod blocks;
 pub mod cli;

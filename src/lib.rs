@@ -32,8 +32,8 @@
 //! | [`blocks`] | the basic blocks of 4.3.1 |
 //! | [`ip`] | the pipelined IP cores of 4.3.2 |
 //! | [`norm`] | NORM_COMPUTATION (4.3.3.5) as a standalone block |
-//! | [`unit`] | the datapath and controller of 4.3.3, the cycle-accurate and untimed models, the latency formula |
-//! | [`reference`] | the f64 reference (nalgebra) |
+//! | [`unit`](mod@unit) | the datapath and controller of 4.3.3, the cycle-accurate and untimed models, the latency formula |
+//! | [`reference`](mod@reference) | the f64 reference (nalgebra) |
 //! | [`thesis`] | the test neighbourhoods of 5.2 and the surface of 3.4 |
 //! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
 //! | [`io`], [`cloud`], [`picture`] | whole clouds (5.4 future work): readers, writers, normal and slope maps |

@@ -508,11 +508,7 @@ impl Readout {
     }
 }
 
-fn status_of(
-    r: &Readout,
-    format: crate::arith::Format,
-    converged: bool,
-) -> (Status, u32, u32) {
+fn status_of(r: &Readout, format: crate::arith::Format, converged: bool) -> (Status, u32, u32) {
     let (k, n) = (r.k, r.n);
     let ran_iteration = crate::blocks::CMP_GT_6::gt(k);
     let iterations = if ran_iteration { n + 1 } else { 0 };

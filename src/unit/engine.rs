@@ -991,10 +991,10 @@ impl Machine {
 /// Number of word slots of a compiled program (registers, counters, constants, ROMs,
 /// ports and temporaries of the machine and its children). A power of two, so that a
 /// masked index needs no bounds check.
-const SLOTS: usize = 1024;
+pub(crate) const SLOTS: usize = 1024;
 
 /// A slot index.
-type Slot = u16;
+pub(crate) type Slot = u16;
 
 #[inline(always)]
 fn ix(s: Slot) -> usize {
@@ -1003,13 +1003,13 @@ fn ix(s: Slot) -> usize {
 
 /// Where one machine's elements live in the slot array.
 #[derive(Clone, Debug)]
-struct Layout {
+pub(crate) struct Layout {
     regs: Slot,
     counters: Slot,
     consts: Slot,
     roms: Slot,
     inputs: Slot,
-    state: Slot,
+    pub(crate) state: Slot,
     children: Vec<Layout>,
 }
 
@@ -1047,7 +1047,7 @@ impl Layout {
 
 /// A status signal resolved to slots.
 #[derive(Clone, Copy, Debug)]
-enum Test {
+pub(crate) enum Test {
     /// `v[slot] == k`.
     Eq(Slot, u32),
     /// CMP_GT_6 of `v[slot]`.
@@ -1060,7 +1060,7 @@ enum Test {
 
 /// One slot operation of a compiled block.
 #[derive(Clone, Copy, Debug)]
-enum Op {
+pub(crate) enum Op {
     Add(Slot, Slot, Slot),
     Sub(Slot, Slot, Slot),
     Mul(Slot, Slot, Slot),
@@ -1212,7 +1212,7 @@ impl Alu for Binary32Intel {
 
 /// How a block ends.
 #[derive(Clone, Debug)]
-enum Exit {
+pub(crate) enum Exit {
     Goto(u32),
     /// The first true test wins, else the default; evaluated before the last state's
     /// operations, as the controller decides on the values before the edge.
@@ -1222,11 +1222,11 @@ enum Exit {
 }
 
 #[derive(Clone, Debug)]
-struct Block {
-    ops: Vec<Op>,
+pub(crate) struct Block {
+    pub(crate) ops: Vec<Op>,
     /// Index into `ops` where `Exit::Cond` is evaluated.
-    split: usize,
-    exit: Exit,
+    pub(crate) split: usize,
+    pub(crate) exit: Exit,
     /// `ops[..split]` and `ops[split..]` lowered.
     pre: Vec<Inst>,
     post: Vec<Inst>,
@@ -1238,24 +1238,40 @@ struct Block {
 #[derive(Debug)]
 pub struct Program {
     arith: Arith,
-    fast: Option<Binary32Intel>,
+    pub(crate) fast: Option<Binary32Intel>,
     /// Operand triples and stores of the lowered blocks.
     args: Vec<[Slot; 3]>,
     sets: Vec<(Slot, u32)>,
-    blocks: Vec<Block>,
+    pub(crate) blocks: Vec<Block>,
     /// The block that starts at each state (`u32::MAX`: none).
-    state_block: Vec<u32>,
-    children: Vec<Program>,
-    layout: Layout,
+    pub(crate) state_block: Vec<u32>,
+    pub(crate) children: Vec<Program>,
+    pub(crate) layout: Layout,
     /// Slot values of a fresh machine (its and its children's constants).
     init: Vec<(Slot, u32)>,
     probes: Vec<Slot>,
+    /// The generated kernel's parameters, when this program has its structure.
+    pub(crate) kernel: Option<(usize, Box<[u32]>)>,
 }
 
 /// The words of one compiled untimed machine (see [`Program`]).
 #[derive(Clone, Debug)]
 pub struct UntimedState {
     v: Box<[u32; SLOTS]>,
+}
+
+impl UntimedState {
+    /// Every slot word, to compare two runs whole.
+    #[cfg(test)]
+    pub(crate) fn words(&self) -> &[u32; SLOTS] {
+        &self.v
+    }
+
+    /// Every slot word, to run a kernel on directly.
+    #[cfg(test)]
+    pub(crate) fn words_mut(&mut self) -> &mut [u32; SLOTS] {
+        &mut self.v
+    }
 }
 
 /// Most states a block unrolls before it jumps to a fresh one.
@@ -1807,7 +1823,9 @@ impl Program {
             }
         }
         consts(st, &layout, &mut init);
-        Self { init, ..prog }
+        let mut prog = Self { init, ..prog };
+        prog.kernel = super::kernel_gen::kernel_params(&prog);
+        prog
     }
 
     fn compile(
@@ -1875,6 +1893,7 @@ impl Program {
             layout: lay.clone(),
             init: Vec::new(),
             probes: probe_slots.to_vec(),
+            kernel: None,
         }
     }
 
@@ -1912,8 +1931,26 @@ impl Program {
     }
 
     /// Runs from S0 to DONE; returns the cycles the cycle-accurate model spends, per
-    /// phase (indexed like [`Phase::ALL`]).
+    /// phase (indexed like [`Phase::ALL`]). Uses the generated straight-line kernel when
+    /// it applies (see [`Program::uses_generated_kernel`]), the interpreter otherwise.
     pub fn run(&self, s: &mut UntimedState) -> [u64; 8] {
+        if let (Some(f), Some((i, p))) = (self.fast, &self.kernel) {
+            let mut cycles = [0u64; 8];
+            if super::generated::run(*i, f, p, &mut s.v, &mut cycles) {
+                return cycles;
+            }
+        }
+        self.run_interpreted(s)
+    }
+
+    /// Whether [`Program::run`] uses the generated straight-line kernel (the program has
+    /// its structure and the binary32 native Intel-conditioned arithmetic).
+    pub fn uses_generated_kernel(&self) -> bool {
+        self.fast.is_some() && self.kernel.is_some()
+    }
+
+    /// [`Program::run`] on the interpreter, whether or not the generated kernel applies.
+    pub fn run_interpreted(&self, s: &mut UntimedState) -> [u64; 8] {
         let mut cycles = [0u64; 8];
         let b = self.state_block[0];
         match self.fast {

@@ -25,6 +25,8 @@
 
 pub mod design;
 pub mod engine;
+mod generated;
+mod kernel_gen;
 
 use std::fmt;
 use std::sync::Arc;

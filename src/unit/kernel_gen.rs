@@ -1,0 +1,523 @@
+//! Straight-line Rust derived from a compiled untimed [`Program`].
+//!
+//! The interpreter of [`Program`] dispatches on every slot operation; for the thesis's
+//! arithmetic (binary32, native, Intel conditioning) the same blocks are emitted as Rust
+//! (one `match` arm per block, constant slot indices, the comparator exits as `if`s) into
+//! `src/unit/generated.rs`, which the crate compiles. Only the structure is fixed there:
+//! every number the configuration chooses (stored words, counter masks, wait targets, the
+//! cycles a block costs per phase) is read from a parameter table extracted at run time
+//! from the program being run, so any latencies and parameters whose compiled program has
+//! the generated structure use it. A hash of the emitted code identifies that structure;
+//! a program with another structure (or another arithmetic) keeps the interpreter.
+//!
+//! Regenerate after changing the design tables or the compiler:
+//! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.
+
+use std::fmt::Write;
+
+use super::engine::{Exit, Op, Program, SLOTS, Slot, Test};
+use crate::arith::OpKind;
+
+/// The emitted body of a kernel and the parameters it reads, in order.
+pub(crate) struct Emitted {
+    /// Rust source of the kernel's functions.
+    pub(crate) body: String,
+    /// The parameter table (`p[i]` in the body).
+    pub(crate) params: Vec<u32>,
+}
+
+fn slot(s: Slot) -> usize {
+    s as usize & (SLOTS - 1)
+}
+
+fn kind_name(k: OpKind) -> &'static str {
+    match k {
+        OpKind::Add => "Add",
+        OpKind::Sub => "Sub",
+        OpKind::Mul => "Mul",
+        OpKind::Div => "Div",
+        OpKind::Sqrt => "Sqrt",
+        OpKind::Abs => "Abs",
+        OpKind::Lt => "Lt",
+        OpKind::Le => "Le",
+    }
+}
+
+struct Emitter {
+    out: String,
+    params: Vec<u32>,
+    /// A per-block cycle sum does not fit a parameter word.
+    overflow: bool,
+}
+
+impl Emitter {
+    fn param(&mut self, v: u32) -> String {
+        self.params.push(v);
+        format!("p[{}]", self.params.len() - 1)
+    }
+
+    fn test(&mut self, t: Test) -> String {
+        match t {
+            Test::Eq(s, k) => {
+                let k = self.param(k);
+                format!("v[{}] == {k}", slot(s))
+            }
+            Test::Gt6(s) => format!("CMP_GT_6::gt(v[{}])", slot(s)),
+            Test::Bit0(s) => format!("v[{}] & 1 == 1", slot(s)),
+            Test::Core(kind, a, b) => format!(
+                "k.op(OpKind::{}, v[{}], v[{}]) & 1 == 1",
+                kind_name(kind),
+                slot(a),
+                slot(b)
+            ),
+        }
+    }
+
+    fn op(&mut self, o: Op, name: &str) {
+        let bin = |k: OpKind, d: Slot, a: Slot, b: Slot| {
+            format!(
+                "v[{}] = k.op(OpKind::{}, v[{}], v[{}]);",
+                slot(d),
+                kind_name(k),
+                slot(a),
+                slot(b)
+            )
+        };
+        let line = match o {
+            Op::Add(d, a, b) => bin(OpKind::Add, d, a, b),
+            Op::Sub(d, a, b) => bin(OpKind::Sub, d, a, b),
+            Op::Mul(d, a, b) => bin(OpKind::Mul, d, a, b),
+            Op::Div(d, a, b) => bin(OpKind::Div, d, a, b),
+            Op::Lt(d, a, b) => bin(OpKind::Lt, d, a, b),
+            Op::Le(d, a, b) => bin(OpKind::Le, d, a, b),
+            Op::Sqrt(d, a) => bin(OpKind::Sqrt, d, a, a),
+            Op::Abs(d, a) => bin(OpKind::Abs, d, a, a),
+            Op::Copy(d, a) => format!("v[{}] = v[{}];", slot(d), slot(a)),
+            Op::Set(d, k) => {
+                let k = self.param(k);
+                format!("v[{}] = {k};", slot(d))
+            }
+            Op::Mask(d, m) => {
+                let m = self.param(m);
+                format!("v[{}] &= {m};", slot(d))
+            }
+            Op::Inc(d, m) => {
+                let m = self.param(m);
+                let d = slot(d);
+                format!("v[{d}] = v[{d}].wrapping_add(1) & {m};")
+            }
+            Op::Rom(d, base, c) => format!(
+                "v[{}] = rom(v, {}, v[{}]);",
+                slot(d),
+                base as usize,
+                slot(c)
+            ),
+            Op::ChangeK(d, c) => format!(
+                "v[{}] = CHANGE_K::q(Format::Binary32, v[{}]);",
+                slot(d),
+                slot(c)
+            ),
+            Op::Wait {
+                counter,
+                target,
+                forced,
+                phase,
+            } => {
+                let t = self.param(target);
+                let f = self.param(forced);
+                let c = slot(counter);
+                format!(
+                    "c[{}] += u64::from({t}.wrapping_sub(v[{c}])) + 1; v[{c}] = {f};",
+                    phase as usize & 7
+                )
+            }
+            // Folded into the block's per-phase sums.
+            Op::Cycles(..) => return,
+            Op::RunChild(ch, phase) => {
+                format!("c[{}] += {name}_{ch}(k, p, v) + 1;", phase as usize & 7)
+            }
+            Op::Probe(d, t) => {
+                let t = self.test(t);
+                format!("v[{}] = u32::from({t});", slot(d))
+            }
+        };
+        let _ = writeln!(self.out, "                {line}");
+    }
+
+    /// One program as a function; a child's function starts where its state slot says
+    /// and returns its total cycles.
+    fn program(&mut self, prog: &Program, name: &str, child: bool) {
+        for (i, ch) in prog.children.iter().enumerate() {
+            self.program(ch, &format!("{name}_{i}"), true);
+        }
+        let entry: Vec<String> = prog.state_block.iter().map(|b| b.to_string()).collect();
+        let _ = writeln!(
+            self.out,
+            "const {}_ENTRY: [u32; {}] = [{}];\n",
+            name.to_uppercase(),
+            entry.len(),
+            entry.join(", ")
+        );
+        let loops = prog.blocks.iter().any(|b| !matches!(b.exit, Exit::Done));
+        let mut_b = if loops { "let mut b" } else { "let b" };
+        if child {
+            let _ = writeln!(
+                self.out,
+                "fn {name}(k: Binary32Intel, p: &[u32; PARAMS], v: &mut [u32; SLOTS]) -> u64 {{\n    \
+                 let mut cycles = [0u64; 8];\n    \
+                 let c = &mut cycles;\n    \
+                 {mut_b} = {}_ENTRY[v[{}] as usize];",
+                name.to_uppercase(),
+                slot(prog.layout.state)
+            );
+        } else {
+            let _ = writeln!(
+                self.out,
+                "pub(super) fn {name}(k: Binary32Intel, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {{\n    \
+                 {mut_b} = {}_ENTRY[0];",
+                name.to_uppercase()
+            );
+        }
+        let done = if child {
+            "return cycles.iter().sum();"
+        } else {
+            "return;"
+        };
+        let _ = writeln!(self.out, "    loop {{\n        match b {{");
+        for (bi, blk) in prog.blocks.iter().enumerate() {
+            let _ = writeln!(self.out, "            {bi} => {{");
+            let mut sums = [None::<u64>; 8];
+            for o in &blk.ops {
+                if let Op::Cycles(ph, n) = *o {
+                    let s = sums[ph as usize & 7].get_or_insert(0);
+                    *s += u64::from(n);
+                }
+            }
+            for (ph, s) in sums.iter().enumerate() {
+                if let Some(s) = *s {
+                    let w = u32::try_from(s).unwrap_or_else(|_| {
+                        self.overflow = true;
+                        0
+                    });
+                    let w = self.param(w);
+                    let _ = writeln!(self.out, "                c[{ph}] += u64::from({w});");
+                }
+            }
+            for &o in &blk.ops[..blk.split] {
+                self.op(o, name);
+            }
+            let next = match &blk.exit {
+                Exit::Goto(n) => format!("b = {n};"),
+                Exit::Cond(tests, d) => {
+                    let mut s = String::from("b = ");
+                    for &(t, n) in tests {
+                        let t = self.test(t);
+                        let _ = write!(s, "if {t} {{ {n} }} else ");
+                    }
+                    let _ = write!(s, "{{ {d} }};");
+                    s
+                }
+                Exit::Done => String::new(),
+            };
+            if !next.is_empty() {
+                let _ = writeln!(self.out, "                {next}");
+            }
+            for &o in &blk.ops[blk.split..] {
+                self.op(o, name);
+            }
+            if matches!(blk.exit, Exit::Done) {
+                let _ = writeln!(self.out, "                {done}");
+            }
+            let _ = writeln!(self.out, "            }}");
+        }
+        let _ = writeln!(
+            self.out,
+            "            _ => unreachable!(\"no block {{b}}\"),\n        }}\n    }}\n}}\n"
+        );
+    }
+}
+
+/// The kernel of `prog`'s structure and its parameters.
+pub(crate) fn emit(prog: &Program) -> Option<Emitted> {
+    let mut e = Emitter {
+        out: String::new(),
+        params: Vec::new(),
+        overflow: false,
+    };
+    e.program(prog, "m", false);
+    let body = format!(
+        "/// Parameter words the kernel reads.\npub(crate) const PARAMS: usize = {};\n\n{}",
+        e.params.len(),
+        e.out
+    );
+    (!e.overflow).then_some(Emitted {
+        body,
+        params: e.params,
+    })
+}
+
+/// FNV-1a, to name a kernel structure by its code.
+pub(crate) fn shape_hash(body: &str) -> u64 {
+    body.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// The whole text of `src/unit/generated.rs`: one kernel module per program of `progs`
+/// (structures that the stop rule and the shift option select).
+#[cfg(test)]
+pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
+    let mut mods = String::new();
+    let mut shapes = Vec::new();
+    let mut arms = String::new();
+    for (i, prog) in progs.iter().enumerate() {
+        let e = emit(prog)?;
+        let h = shape_hash(&e.body);
+        shapes.push(format!("k{i}::SHAPE"));
+        let _ = writeln!(
+            arms,
+            "        {i} => match p.try_into() {{\n            \
+             Ok(p) => {{ k{i}::m(k, p, v, c); true }}\n            \
+             Err(_) => false,\n        }},"
+        );
+        let body = e.body.replace('\n', "\n    ").replace("    \n", "\n");
+        let _ = write!(
+            mods,
+            "/// Kernel {i}.\n\
+             pub(crate) mod k{i} {{\n    \
+             use super::*;\n\n    \
+             /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).\n    \
+             pub(crate) const SHAPE: u64 = {h:#018x};\n\n    \
+             {}\n}}\n\n",
+            body.trim_end()
+        );
+    }
+    Some(format!(
+        "//! The thesis design's untimed model as straight-line Rust, for the binary32 native\n\
+         //! Intel-conditioned arithmetic (see `kernel_gen.rs`).\n\
+         //!\n\
+         //! Generated from the design tables: do not edit. Regenerate with\n\
+         //! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.\n\
+         #![cfg_attr(rustfmt, rustfmt::skip)]\n\
+         #![allow(clippy::all)]\n\n\
+         use crate::arith::{{Binary32Intel, Format, OpKind}};\n\
+         use crate::blocks::{{CHANGE_K, CMP_GT_6}};\n\
+         use super::engine::SLOTS;\n\n\
+         /// The structure of each kernel.\n\
+         pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
+         /// ROM word at the address a counter holds (0 past the nine words).\n\
+         #[inline(always)]\n\
+         fn rom(v: &[u32; SLOTS], base: usize, c: u32) -> u32 {{\n    \
+         let a = c & 0xF;\n    \
+         if a < 9 {{ v[(base + a as usize) & (SLOTS - 1)] }} else {{ 0 }}\n\
+         }}\n\n\
+         /// Runs kernel `kernel` from S0 to DONE, adding its cycles per phase to `c`; false\n\
+         /// (and nothing run) when `p` is not that kernel's parameter table.\n\
+         #[inline(never)]\n\
+         pub(crate) fn run(kernel: usize, k: Binary32Intel, p: &[u32], v: &mut [u32; SLOTS], c: &mut [u64; 8]) -> bool {{\n    \
+         match kernel {{\n{arms}        _ => false,\n    }}\n\
+         }}\n\n{mods}",
+        n = progs.len(),
+        shapes = shapes.join(", "),
+    ).trim_end().to_string() + "\n")
+}
+
+/// The generated kernel that runs `prog` exactly and its parameter table, or `None`
+/// when `prog` has another structure or another arithmetic.
+pub(crate) fn kernel_params(prog: &Program) -> Option<(usize, Box<[u32]>)> {
+    prog.fast?;
+    let e = emit(prog)?;
+    let h = shape_hash(&e.body);
+    let i = super::generated::SHAPES.iter().position(|&s| s == h)?;
+    Some((i, e.params.into_boxed_slice()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::arith::{ArithConfig, Backend, Format};
+    use crate::generate::{Kind, SplitMix64, neighbourhood};
+    use crate::unit::{Config, Hardware, Latencies, SigmaMode, StopRule};
+
+    /// The thesis's configuration under each stop rule and shift option, which select
+    /// different structures; latencies and the other parameters do not.
+    fn variants() -> [Config; 4] {
+        [
+            (StopRule::Relative, SigmaMode::Fixed),
+            (StopRule::Absolute, SigmaMode::Fixed),
+            (StopRule::Relative, SigmaMode::Trace),
+            (StopRule::Absolute, SigmaMode::Trace),
+        ]
+        .map(|(stop_rule, sigma_mode)| {
+            let mut c = Config::default();
+            c.params.stop_rule = stop_rule;
+            c.params.sigma_mode = sigma_mode;
+            c
+        })
+    }
+
+    #[test]
+    fn generated_kernel_is_current() {
+        let hws = variants().map(|c| Hardware::new(&c).unwrap());
+        let progs: Vec<&Program> = hws.iter().map(|h| &*h.prog).collect();
+        let now = file_text(&progs).expect("the thesis programs have kernels");
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/unit/generated.rs");
+        if std::env::var_os("NORMAL_RTL_REGENERATE").is_some() {
+            std::fs::write(path, &now).unwrap();
+        }
+        let file = std::fs::read_to_string(path).unwrap();
+        assert!(
+            file == now,
+            "src/unit/generated.rs is stale: regenerate with \
+             `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`"
+        );
+    }
+
+    /// Configurations of the binary32 native Intel arithmetic that differ in every
+    /// runtime value the kernel reads from its parameters.
+    fn intel_configs() -> Vec<Config> {
+        let mut slow = Config {
+            latencies: Latencies {
+                add: 3,
+                sub: 1,
+                mul: 5,
+                div: 20,
+                cmp: 1,
+                sqrt: 12,
+                abs: 2,
+                overrides: vec![("DIV4_3".into(), 31)],
+            },
+            ..Config::default()
+        };
+        slow.params.n_max = 3;
+        slow.params.stop_rule = StopRule::Absolute;
+        let mut trace = Config::default();
+        trace.params.sigma_mode = SigmaMode::Trace;
+        trace.params.d_thr = 0.05;
+        trace.params.delta = 1e-3;
+        trace.params.n_max = 256;
+        let mut fast = Config {
+            latencies: Latencies {
+                add: 1,
+                sub: 1,
+                mul: 1,
+                div: 1,
+                cmp: 1,
+                sqrt: 1,
+                abs: 1,
+                overrides: vec![],
+            },
+            ..Config::default()
+        };
+        fast.params.ev0 = [0.0, 1.0, 0.0];
+        vec![Config::default(), slow, trace, fast]
+    }
+
+    /// Runs both on the same sequence of inputs, each keeping its state between runs as
+    /// an `UntimedModel` does, and compares every slot and the cycles per phase.
+    fn compare_on(prog: &Program, inputs: impl Iterator<Item = [[u32; 9]; 3]>) -> usize {
+        let (mut g, mut i) = (prog.new_state(), prog.new_state());
+        let mut n = 0;
+        for roms in inputs {
+            prog.set_roms(&mut g, &roms);
+            prog.set_roms(&mut i, &roms);
+            let (kernel, p) = prog.kernel.as_ref().expect("a generated kernel applies");
+            let mut cg = [0u64; 8];
+            let fast = prog.fast.expect("binary32 native Intel");
+            assert!(super::super::generated::run(
+                *kernel,
+                fast,
+                p,
+                g.words_mut(),
+                &mut cg
+            ));
+            let ci = prog.run_interpreted(&mut i);
+            assert_eq!(cg, ci, "cycles per phase on {roms:08x?}");
+            assert!(g.words() == i.words(), "slots differ on {roms:08x?}");
+            n += 1;
+        }
+        n
+    }
+
+    fn words(points: &[[f32; 3]; 9]) -> [[u32; 9]; 3] {
+        let mut w = [[0u32; 9]; 3];
+        for (i, p) in points.iter().enumerate() {
+            for ax in 0..3 {
+                w[ax][i] = p[ax].to_bits();
+            }
+        }
+        w
+    }
+
+    /// The generated kernel and the interpreter agree bit for bit, cycle for cycle, on
+    /// generated neighbourhoods and on arbitrary bit patterns (NaNs, infinities,
+    /// subnormals), under latencies and parameters other than the thesis's.
+    #[test]
+    fn generated_kernel_equals_interpreter() {
+        for (ci, cfg) in intel_configs().iter().enumerate() {
+            let hw = Hardware::new(cfg).unwrap();
+            assert!(
+                hw.prog.uses_generated_kernel(),
+                "config {ci} keeps the interpreter"
+            );
+            let count = if ci == 0 { 10_000 } else { 2_000 };
+            let mut rng = SplitMix64(17 + ci as u64);
+            let hoods: Vec<_> = (0..count)
+                .map(|i| words(&neighbourhood(Kind::ALL[i % 4], &mut rng).points))
+                .collect();
+            assert_eq!(compare_on(&hw.prog, hoods.into_iter()), count);
+            let mut rng = SplitMix64(99 + ci as u64);
+            let special = [
+                0u32,
+                0x8000_0000,
+                1,
+                0x807F_FFFF,
+                0x7F80_0000,
+                0xFF80_0000,
+                0x7FC0_0001,
+            ];
+            let bits: Vec<[[u32; 9]; 3]> = (0..2_000)
+                .map(|_| {
+                    [(); 3].map(|_| {
+                        [(); 9].map(|_| {
+                            let r = rng.next_u64();
+                            match r % 4 {
+                                0 => special[(r >> 8) as usize % special.len()],
+                                // Small exponents reach subnormal sums and products.
+                                1 => {
+                                    ((r >> 32) as u32 & 0x807F_FFFF)
+                                        | (0x0080_0000 * ((r >> 20) as u32 % 3))
+                                }
+                                _ => (r >> 32) as u32,
+                            }
+                        })
+                    })
+                })
+                .collect();
+            assert_eq!(compare_on(&hw.prog, bits.into_iter()), 2_000);
+        }
+    }
+
+    /// Another arithmetic keeps the interpreter.
+    #[test]
+    fn other_arithmetic_keeps_the_interpreter() {
+        let soft = Config {
+            arith: ArithConfig {
+                backend: Backend::SoftFloat,
+                ..ArithConfig::default()
+            },
+            ..Config::default()
+        };
+        let half = Config {
+            arith: ArithConfig {
+                format: Format::Binary16,
+                ..ArithConfig::default()
+            },
+            ..Config::default()
+        };
+        for cfg in [soft, half] {
+            let hw = Hardware::new(&cfg).unwrap();
+            assert!(!hw.prog.uses_generated_kernel());
+        }
+    }
+}

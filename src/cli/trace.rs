@@ -1,7 +1,5 @@
 //! `normal-rtl trace`: a VCD waveform of one neighbourhood's run on the cycle-accurate unit.
 
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::PathBuf;
 
 use clap::ValueEnum;
@@ -89,16 +87,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
         (None, None) => return Err(CliError::input("give --region or --input")),
     };
     let hw = Hardware::new(&a.unit.config(None))?;
-    let file = File::create(&a.vcd)
-        .map_err(|e| CliError::run(format!("{}: cannot create: {e}", a.vcd.display())))?;
-    let write_err = |e: std::io::Error| CliError::run(format!("{}: {e}", a.vcd.display()));
-    let (out, w) =
-        crate::trace::trace_neighbourhood(&hw, &points, BufWriter::new(file)).map_err(write_err)?;
-    w.into_inner()
-        .map_err(|e| write_err(e.into_error()))?
-        .sync_all()
-        .map_err(write_err)?;
-    let bytes = std::fs::metadata(&a.vcd).map(|m| m.len()).unwrap_or(0);
+    // The waveform is built in memory and renamed into place, so a failed run leaves no
+    // partial VCD behind.
+    let (out, vcd) = crate::trace::trace_neighbourhood(&hw, &points, Vec::new())
+        .map_err(|e| CliError::run(format!("{}: {e}", a.vcd.display())))?;
+    crate::io::cloud::write_atomically(&a.vcd, &vcd).map_err(|e| CliError::run(e.to_string()))?;
+    let bytes = vcd.len();
     let n = out.normal();
     println!(
         "{label}: {} cycles ({} ns), k = {}, N = {}, status {}, normal ({:e}, {:e}, {:e})",

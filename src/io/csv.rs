@@ -5,8 +5,8 @@
 //! columns: then `x`, `y` and `z` are found by name, as are `normal_x normal_y normal_z`
 //! (or `nx ny nz`), `curvature` and `status` (this crate's CSV output). Without a header
 //! the first three columns are x, y and z and further columns are ignored. Every line
-//! must have as many fields as the first. The cloud is unorganized unless the user gives
-//! a width.
+//! must have as many fields as the first. A finite number beyond binary32's range is an
+//! error, not infinity. The cloud is unorganized unless the user gives a width.
 //!
 //! The CSV writer writes `x,y,z,normal_x,normal_y,normal_z,curvature,status`, one row
 //! per point in input order, each float in the shortest form that reads back to the same
@@ -16,7 +16,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::cloud::Cloud;
-use super::{InputError, Location};
+use super::{InputError, Location, NumberError, OUT_OF_RANGE, parse_f32};
 use crate::cloud::{PointNormal, PointStatus};
 
 fn fields(line: &str) -> Vec<&str> {
@@ -131,8 +131,12 @@ pub fn parse_text(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
             ));
         }
         let num = |k: usize, what: &str| -> Result<f32, InputError> {
-            f[k].parse::<f32>().map_err(|_| {
-                InputError::new(path, at, format!("{what} value {:?} is not a number", f[k]))
+            parse_f32(f[k]).map_err(|e| {
+                let why = match e {
+                    NumberError::NotANumber => "is not a number",
+                    NumberError::OutOfRange => OUT_OF_RANGE,
+                };
+                InputError::new(path, at, format!("{what} value {:?} {why}", f[k]))
             })
         };
         points.push([

@@ -4,6 +4,11 @@
 //! `z = d * depth_scale`, `x = (u - cx) z / fx`, `y = (v - cy) z / fy` of a pinhole camera
 //! (x right, y down, z forward); `d = 0` means no measurement and becomes a NaN point.
 //! The cloud is organized, one point per pixel in row-major order.
+//!
+//! The chunks are walked before decoding, so that a truncated chunk, a CRC mismatch or a
+//! first chunk other than IHDR is reported at its byte; an image of more than
+//! [`MAX_PIXELS`] pixels, or of more samples than its compressed data can expand to, is
+//! refused before its buffer is allocated.
 
 use std::io::Cursor;
 use std::path::Path;
@@ -67,6 +72,137 @@ pub fn depth_to_points(width: usize, depth: &[u16], k: [f64; 5]) -> Vec<[f32; 3]
         .collect()
 }
 
+/// The most pixels a depth image may have (8192 x 8192): its points take 12 bytes each.
+pub const MAX_PIXELS: u64 = 1 << 26;
+
+/// Deflate turns at most 1032 bytes into one compressed byte; an image whose pixels
+/// would need more than that ratio of its IDAT bytes cannot be honest.
+const DEFLATE_MAX_RATIO: u64 = 1032;
+
+const PNG_SIGNATURE: &[u8; 8] = b"\x89PNG\r\n\x1a\n";
+
+/// CRC-32 (ISO 3309, as PNG uses it) of `data`.
+fn crc32(data: &[u8]) -> u32 {
+    const TABLE: [u32; 256] = {
+        let mut t = [0u32; 256];
+        let mut i = 0;
+        while i < 256 {
+            let mut c = i as u32;
+            let mut k = 0;
+            while k < 8 {
+                c = if c & 1 != 0 {
+                    0xEDB8_8320 ^ (c >> 1)
+                } else {
+                    c >> 1
+                };
+                k += 1;
+            }
+            t[i] = c;
+            i += 1;
+        }
+        t
+    };
+    !data.iter().fold(!0u32, |c, &b| {
+        TABLE[((c ^ b as u32) & 0xFF) as usize] ^ (c >> 8)
+    })
+}
+
+/// What the chunk walk learns: the declared size and the IDAT bytes.
+struct Chunks {
+    width: u32,
+    height: u32,
+    idat_bytes: u64,
+}
+
+/// Walks the chunks before decoding, so that damage is reported at its byte: a chunk that
+/// runs past the end of the file, a CRC mismatch, a first chunk that is not IHDR, an
+/// empty image.
+fn walk_chunks(path: &Path, bytes: &[u8]) -> Result<Chunks, InputError> {
+    let len = bytes.len();
+    let mut pos = PNG_SIGNATURE.len();
+    let mut chunks = Chunks {
+        width: 0,
+        height: 0,
+        idat_bytes: 0,
+    };
+    while pos < len {
+        if len - pos < 12 {
+            return Err(InputError::new(
+                path,
+                Location::Byte(len as u64),
+                format!("truncated PNG: the file ends inside the chunk at byte {pos}"),
+            ));
+        }
+        let n = u32::from_be_bytes([bytes[pos], bytes[pos + 1], bytes[pos + 2], bytes[pos + 3]]);
+        let kind = &bytes[pos + 4..pos + 8];
+        let name = String::from_utf8_lossy(kind);
+        if n > i32::MAX as u32 {
+            return Err(InputError::new(
+                path,
+                Location::Byte(pos as u64),
+                format!("chunk {name:?} declares {n} bytes, more than PNG allows"),
+            ));
+        }
+        let n = n as usize;
+        if len - pos - 12 < n {
+            return Err(InputError::new(
+                path,
+                Location::Byte(len as u64),
+                format!(
+                    "truncated PNG: chunk {name:?} at byte {pos} declares {n} bytes, the file \
+                     has {} after its header",
+                    len - pos - 8
+                ),
+            ));
+        }
+        if pos == PNG_SIGNATURE.len() && kind != b"IHDR" {
+            return Err(InputError::new(
+                path,
+                Location::Byte(pos as u64),
+                format!("the first chunk is {name:?}, not IHDR"),
+            ));
+        }
+        let body = &bytes[pos + 4..pos + 8 + n];
+        let crc = &bytes[pos + 8 + n..pos + 12 + n];
+        if crc32(body).to_be_bytes() != crc {
+            return Err(InputError::new(
+                path,
+                Location::Byte(pos as u64),
+                format!("chunk {name:?}: CRC mismatch (the file is damaged)"),
+            ));
+        }
+        let data = &body[4..];
+        match kind {
+            b"IHDR" if pos == PNG_SIGNATURE.len() => {
+                if n != 13 {
+                    return Err(InputError::new(
+                        path,
+                        Location::Byte(pos as u64),
+                        format!("IHDR has {n} bytes, not 13"),
+                    ));
+                }
+                chunks.width = u32::from_be_bytes([data[0], data[1], data[2], data[3]]);
+                chunks.height = u32::from_be_bytes([data[4], data[5], data[6], data[7]]);
+                if chunks.width == 0 || chunks.height == 0 {
+                    return Err(InputError::new(
+                        path,
+                        Location::Byte(pos as u64 + 8),
+                        format!(
+                            "the image declares {} x {} pixels: an image needs at least one",
+                            chunks.width, chunks.height
+                        ),
+                    ));
+                }
+            }
+            b"IDAT" => chunks.idat_bytes += n as u64,
+            b"IEND" => break,
+            _ => {}
+        }
+        pos += 12 + n;
+    }
+    Ok(chunks)
+}
+
 fn decode_error(path: &Path, bytes: &[u8], e: png::DecodingError) -> InputError {
     match e {
         png::DecodingError::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
@@ -86,13 +222,17 @@ pub fn parse_depth_png(
     bytes: &[u8],
     camera: &Intrinsics,
 ) -> Result<Cloud, InputError> {
-    if !bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
+    if bytes.is_empty() {
+        return Err(InputError::new(path, Location::File, "the file is empty"));
+    }
+    if !bytes.starts_with(PNG_SIGNATURE) {
         return Err(InputError::new(
             path,
             Location::Byte(0),
             "not a PNG file (no PNG signature)",
         ));
     }
+    let chunks = walk_chunks(path, bytes)?;
     let mut dec = Decoder::new(Cursor::new(bytes));
     dec.set_transformations(Transformations::IDENTITY);
     let mut reader = dec.read_info().map_err(|e| decode_error(path, bytes, e))?;
@@ -107,6 +247,28 @@ pub fn parse_depth_png(
                 depth as u8
             ),
         ));
+    }
+    // The size is checked against the file before the image buffer is allocated.
+    let (w, h) = (chunks.width as u64, chunks.height as u64);
+    let pixels = w * h;
+    let raw = h * (1 + 2 * w);
+    let size_error = |why: String| {
+        InputError::new(
+            path,
+            Location::Byte(PNG_SIGNATURE.len() as u64 + 8),
+            format!("the image declares {w} x {h} pixels: {why}"),
+        )
+    };
+    if pixels > MAX_PIXELS {
+        return Err(size_error(format!(
+            "more than the {MAX_PIXELS} this reader takes"
+        )));
+    }
+    if raw > chunks.idat_bytes.saturating_mul(DEFLATE_MAX_RATIO) + 1024 {
+        return Err(size_error(format!(
+            "{raw} bytes of samples cannot come from {} bytes of image data",
+            chunks.idat_bytes
+        )));
     }
     let size = reader
         .output_buffer_size()

@@ -5,7 +5,9 @@
 //! (`ascii`, `binary` and `binary_compressed`) is decoded by pcd-rs. Fields `x y z` of
 //! type `F` (size 4 or 8, count 1) are required; `normal_x normal_y normal_z` and
 //! `curvature` are read when present; other fields are skipped. `POINTS` must equal
-//! `WIDTH * HEIGHT`; a cloud is organized when `HEIGHT > 1`.
+//! `WIDTH * HEIGHT`; a cloud is organized when `HEIGHT > 1`. Ascii data must have no
+//! line beyond the `POINTS` declared; binary data may be followed by padding. A finite
+//! `F 8` value beyond binary32's range is refused rather than read as infinity.
 //!
 //! The writer writes `x y z normal_x normal_y normal_z curvature` as `F 4`, with the
 //! cloud's width, height and viewpoint, through pcd-rs. Its ascii output prints each
@@ -16,7 +18,7 @@ use std::path::Path;
 use pcd_rs::{DataKind, DynReader, DynRecord, Field, ValueKind};
 
 use super::cloud::{Cloud, PcdData, Viewpoint};
-use super::{InputError, Location};
+use super::{InputError, Location, NumberError, OUT_OF_RANGE, narrow_f64, parse_f32};
 use crate::cloud::PointNormal;
 
 /// LZF turns at most 3 input bytes into 264 output bytes; a declared expansion beyond
@@ -82,6 +84,9 @@ fn err(path: &Path, at: Location, msg: impl Into<String>) -> InputError {
 
 /// Parses and checks the header of a PCD file.
 pub fn parse_header(path: &Path, bytes: &[u8]) -> Result<PcdHeader, InputError> {
+    if bytes.is_empty() {
+        return Err(err(path, Location::File, "the file is empty"));
+    }
     let mut version = None;
     let mut fields: Option<(Vec<String>, usize)> = None;
     let mut size: Option<(Vec<u8>, usize)> = None;
@@ -96,6 +101,13 @@ pub fn parse_header(path: &Path, bytes: &[u8]) -> Result<PcdHeader, InputError> 
     let mut line_no = 0usize;
     let (data, data_line_no) = loop {
         if offset >= bytes.len() {
+            if seen.is_empty() {
+                return Err(err(
+                    path,
+                    Location::File,
+                    "not a PCD file: no header line (VERSION, FIELDS, ..., DATA) in it",
+                ));
+            }
             return Err(err(
                 path,
                 Location::Line(line_no.max(1)),
@@ -110,8 +122,13 @@ pub fn parse_header(path: &Path, bytes: &[u8]) -> Result<PcdHeader, InputError> 
         let at = Location::Line(line_no);
         let raw = &bytes[offset..end];
         offset = end;
-        let text = std::str::from_utf8(raw)
-            .map_err(|_| err(path, at, "not a PCD header line (binary data before DATA?)"))?;
+        let text = std::str::from_utf8(raw).map_err(|_| {
+            err(
+                path,
+                at,
+                "not UTF-8 text in the header (binary data before DATA?)",
+            )
+        })?;
         let body = text.split('#').next().unwrap_or("");
         let tokens: Vec<&str> = body.split_ascii_whitespace().collect();
         let Some(first) = tokens.first() else {
@@ -337,9 +354,13 @@ pub fn parse_header(path: &Path, bytes: &[u8]) -> Result<PcdHeader, InputError> 
         }
     }
     if width.checked_mul(height) != Some(points) {
+        let points_line = seen
+            .iter()
+            .find(|(k, _)| k == "POINTS")
+            .map_or(data_line_no, |(_, l)| *l);
         return Err(err(
             path,
-            data_at,
+            Location::Line(points_line),
             format!("POINTS {points} is not WIDTH {width} x HEIGHT {height}"),
         ));
     }
@@ -439,10 +460,11 @@ fn check_data_size(path: &Path, bytes: &[u8], h: &PcdHeader) -> Result<(), Input
     }
 }
 
-fn value(f: &Field) -> Option<f32> {
+/// A single float value as binary32: `Err(v)` for a finite binary64 `v` beyond its range.
+fn value(f: &Field) -> Option<Result<f32, f64>> {
     match f {
-        Field::F32(v) if v.len() == 1 => Some(v[0]),
-        Field::F64(v) if v.len() == 1 => Some(v[0] as f32),
+        Field::F32(v) if v.len() == 1 => Some(Ok(v[0])),
+        Field::F64(v) if v.len() == 1 => Some(narrow_f64(v[0]).ok_or(v[0])),
         _ => None,
     }
 }
@@ -455,12 +477,12 @@ pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
         PcdData::BinaryCompressed => err(
             path,
             Location::Byte(h.data_offset as u64 + 8),
-            format!("bad compressed data: {e}"),
+            format!("bad compressed data: {}", pcd_rs_message(&e)),
         ),
         _ => err(
             path,
             Location::File,
-            format!("not a readable PCD file: {e}"),
+            format!("not a readable PCD file: {}", pcd_rs_message(&e)),
         ),
     })?;
     let idx = |n: &str| h.value_index(n);
@@ -486,13 +508,55 @@ pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
     let mut points = Vec::with_capacity(cap);
     let mut normals = normal_idx.map(|_| Vec::with_capacity(cap));
     let mut curvature = curv_idx.map(|_| Vec::with_capacity(cap));
+    // Byte offsets of the ascii data lines, built only if a value needs its text.
+    let line_starts = std::cell::OnceCell::<Vec<usize>>::new();
     for (i, rec) in reader.enumerate() {
-        let rec: DynRecord = rec.map_err(|e| record_error(path, bytes, &h, i, &e.to_string()))?;
-        let get = |k: usize| {
-            rec.0
-                .get(k)
-                .and_then(value)
-                .ok_or_else(|| record_error(path, bytes, &h, i, "a coordinate is missing"))
+        let rec: DynRecord =
+            rec.map_err(|e| record_error(path, bytes, &h, i, &pcd_rs_message(&e)))?;
+        let name = |k: usize| {
+            h.fields
+                .iter()
+                .filter(|f| f.name != "_")
+                .nth(k)
+                .map_or("?", |f| f.name.as_str())
+        };
+        let get = |k: usize| match rec.0.get(k).and_then(value) {
+            // pcd-rs reads an ascii `F 4` "1e40" as infinity: look at what was written.
+            Some(Ok(v)) if v.is_infinite() && h.data == PcdData::Ascii => {
+                let starts = line_starts.get_or_init(|| {
+                    let data = &bytes[h.data_offset..];
+                    std::iter::once(0)
+                        .chain(
+                            data.iter()
+                                .enumerate()
+                                .filter(|b| *b.1 == b'\n')
+                                .map(|b| b.0 + 1),
+                        )
+                        .collect()
+                });
+                match ascii_token(bytes, &h, starts, i, k) {
+                    Some(t) if parse_f32(&t) == Err(NumberError::OutOfRange) => Err(record_error(
+                        path,
+                        bytes,
+                        &h,
+                        i,
+                        &format!("field {:?} value {t:?} {OUT_OF_RANGE}", name(k)),
+                    )),
+                    _ => Ok(v),
+                }
+            }
+            Some(Ok(v)) => Ok(v),
+            Some(Err(v)) => {
+                let name = name(k);
+                Err(record_error(
+                    path,
+                    bytes,
+                    &h,
+                    i,
+                    &format!("field {name:?} value {v:e} {OUT_OF_RANGE}"),
+                ))
+            }
+            None => Err(record_error(path, bytes, &h, i, "a coordinate is missing")),
         };
         points.push([get(ix)?, get(iy)?, get(iz)?]);
         if let (Some(n), Some(v)) = (normal_idx, normals.as_mut()) {
@@ -509,6 +573,9 @@ pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
             format!("POINTS {} but {} records were read", h.points, points.len()),
         ));
     }
+    if h.data == PcdData::Ascii {
+        check_no_more_lines(path, bytes, &h)?;
+    }
     Ok(Cloud {
         points,
         width: h.width,
@@ -519,6 +586,68 @@ pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
         curvature,
         status: None,
     })
+}
+
+/// The text of value `k` (among non-padding fields) on ascii data line `i`.
+fn ascii_token(
+    bytes: &[u8],
+    h: &PcdHeader,
+    starts: &[usize],
+    i: usize,
+    k: usize,
+) -> Option<String> {
+    let data = &bytes[h.data_offset..];
+    let s = *starts.get(i)?;
+    let e = starts.get(i + 1).map_or(data.len(), |e| e - 1);
+    let line = std::str::from_utf8(&data[s..e]).ok()?;
+    // Tokens before the field: the counts of every field before it, padding included.
+    let mut seen = 0;
+    let mut token = 0;
+    for f in &h.fields {
+        if f.name != "_" {
+            if seen == k {
+                break;
+            }
+            seen += 1;
+        }
+        token += f.count;
+    }
+    line.split_ascii_whitespace().nth(token).map(str::to_string)
+}
+
+/// A pcd-rs error without its "parsing error at line N: " prefix: pcd-rs counts lines of
+/// the data section only, and the caller names the place itself.
+fn pcd_rs_message(e: &pcd_rs::Error) -> String {
+    let s = e.to_string();
+    match s.strip_prefix("parsing error at line ") {
+        Some(rest) => rest
+            .split_once(": ")
+            .map_or(s.clone(), |(_, m)| m.to_string()),
+        None => s,
+    }
+}
+
+/// Ascii data has one line per point: a non-blank line after the last declared point
+/// means the header disagrees with the data.
+fn check_no_more_lines(path: &Path, bytes: &[u8], h: &PcdHeader) -> Result<(), InputError> {
+    let data = &bytes[h.data_offset..];
+    let extra = data
+        .split(|&b| b == b'\n')
+        .enumerate()
+        .skip(h.points)
+        .find(|(_, l)| l.iter().any(|b| !b.is_ascii_whitespace()));
+    match extra {
+        None => Ok(()),
+        Some((k, _)) => Err(err(
+            path,
+            Location::Line(h.data_line + k),
+            format!(
+                "more data than POINTS {} declares: this line would be point {}",
+                h.points,
+                k + 1
+            ),
+        )),
+    }
 }
 
 /// An error in record `i`, at its line (ascii) or byte offset (binary).
@@ -714,7 +843,7 @@ mod tests {
         let bad = HEAD.replace("POINTS 2", "POINTS 3");
         assert_eq!(
             parse(format!("{bad}DATA ascii\n").as_bytes()).unwrap_err(),
-            "c.pcd:11: POINTS 3 is not WIDTH 2 x HEIGHT 1"
+            "c.pcd:10: POINTS 3 is not WIDTH 2 x HEIGHT 1"
         );
         assert_eq!(
             parse(HEAD.as_bytes()).unwrap_err(),

@@ -7,7 +7,8 @@
 //! lines (which [`encode_ply`] writes) or the user gives a width.
 //!
 //! Errors name the header line, the data line (ascii) or the byte offset where reading
-//! stopped (binary).
+//! stopped (binary). Ascii data must end with the last element the header declares; a
+//! finite `double` beyond binary32's range is refused rather than read as infinity.
 
 use std::io::Cursor;
 use std::path::Path;
@@ -20,7 +21,7 @@ use ply_rs_bw::ply::{
 use ply_rs_bw::writer::Writer;
 
 use super::cloud::{Cloud, PlyEncoding};
-use super::{InputError, Location};
+use super::{InputError, Location, OUT_OF_RANGE, narrow_f64};
 use crate::cloud::PointNormal;
 
 /// Property slots: x y z, normal x y z, curvature.
@@ -34,10 +35,12 @@ const NAMES: [&[&str]; 7] = [
     &["curvature"],
 ];
 
-/// One vertex as read: the seven slots and which of them were set.
+/// One vertex as read: the seven slots, and the first double beyond binary32's range
+/// (its slot and value), which the reader refuses rather than store as infinity.
 #[derive(Clone, Copy, Debug, Default)]
 struct Vertex {
     v: [f32; 7],
+    overflow: Option<(usize, f64)>,
 }
 
 fn slot(name: &str) -> Option<usize> {
@@ -58,6 +61,12 @@ impl PropertyAccess for Vertex {
         }
     }
     fn set_double(&mut self, name: &str, value: f64) -> PropertyAccessResult {
+        if narrow_f64(value).is_none()
+            && self.overflow.is_none()
+            && let Some(i) = slot(name)
+        {
+            self.overflow = Some((i, value));
+        }
         self.set_float(name, value as f32)
     }
     fn get_float(&self, name: &str) -> Option<f32> {
@@ -115,6 +124,9 @@ fn header_line(bytes: &[u8], prefix: &str) -> Option<usize> {
 
 /// Parses a PLY file held in memory; `path` only names it in errors.
 pub fn parse_ply(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
+    if bytes.is_empty() {
+        return Err(InputError::new(path, Location::File, "the file is empty"));
+    }
     if !bytes.starts_with(b"ply") {
         return Err(InputError::new(
             path,
@@ -125,10 +137,18 @@ pub fn parse_ply(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
     let mut reader = parser::Reader::new(Cursor::new(bytes));
     let vp = Parser::<Vertex>::new();
     let header = vp.read_header(&mut reader).map_err(|e| {
+        let mut m = message(&e);
+        // ply-rs-bw's "Couldn't parse line." is followed by the line on its next line.
+        if let (true, Some(l)) = (m.starts_with("Couldn't parse line"), e.line()) {
+            let text = bytes.split(|&b| b == b'\n').nth(l.saturating_sub(1));
+            let text = String::from_utf8_lossy(text.unwrap_or_default());
+            let text: String = text.trim().chars().take(80).collect();
+            m = format!("cannot parse {text:?}");
+        }
         InputError::new(
             path,
             e.line().map_or(Location::File, Location::Line),
-            format!("bad PLY header: {}", message(&e)),
+            format!("bad PLY header: {m}"),
         )
     })?;
     let header_end = reader.get_ref().position();
@@ -169,7 +189,22 @@ pub fn parse_ply(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
     let vertices = if header.encoding == Encoding::Ascii {
         read_ascii(path, bytes, header_end as usize, &header)?
     } else {
-        read_binary(path, &mut reader, &vp, &header)?
+        let v = read_binary(path, &mut reader, &vp, &header)?;
+        if let Some((i, (k, value))) = v
+            .iter()
+            .enumerate()
+            .find_map(|(i, v)| v.overflow.map(|o| (i, o)))
+        {
+            return Err(InputError::new(
+                path,
+                vertex_offset(&header, header_end, i).map_or(Location::File, Location::Byte),
+                format!(
+                    "vertex {i}: property {:?} value {value:e} {OUT_OF_RANGE}",
+                    NAMES[k][0]
+                ),
+            ));
+        }
+        v
     };
     let n = vertices.len();
     let points: Vec<[f32; 3]> = vertices.iter().map(|v| [v.v[0], v.v[1], v.v[2]]).collect();
@@ -211,6 +246,9 @@ fn read_binary(
     for (name, def) in &header.elements {
         let r = if name == "vertex" {
             vp.read_payload_for_element(reader, def, header).map(Some)
+        } else if def.properties.is_empty() {
+            // No properties, no bytes: nothing to read however large the count.
+            Ok(None)
         } else {
             skip.read_payload_for_element(reader, def, header)
                 .map(|_| None)
@@ -253,8 +291,12 @@ fn read_ascii(
         .map(|(i, l)| (first + i, l.trim()))
         .filter(|(_, l)| !l.is_empty());
     let mut last_line = first;
+    let mut vertices = None;
     for (name, def) in &header.elements {
         let is_vertex = name == "vertex";
+        if def.properties.is_empty() {
+            continue;
+        }
         // A dishonest count cannot make this allocate more than the file could hold.
         let mut out = Vec::with_capacity(if is_vertex {
             def.count.min(data.len() / 2 + 1)
@@ -286,14 +328,24 @@ fn read_ascii(
                     PropertyType::Scalar(t) => {
                         let tok = next()?;
                         let ok = match t {
-                            ScalarType::Float | ScalarType::Double => tok
-                                .parse::<f64>()
-                                .map(|x| {
+                            ScalarType::Float | ScalarType::Double => match tok.parse::<f64>() {
+                                Ok(x) => {
+                                    let Some(n) = narrow_f64(x) else {
+                                        return Err(InputError::new(
+                                            path,
+                                            at,
+                                            format!(
+                                                "property {pname:?} value {tok:?} {OUT_OF_RANGE}"
+                                            ),
+                                        ));
+                                    };
                                     if let Some(i) = slot(pname) {
-                                        v.v[i] = x as f32;
+                                        v.v[i] = n;
                                     }
-                                })
-                                .is_ok(),
+                                    true
+                                }
+                                Err(_) => false,
+                            },
                             _ => tok.parse::<i64>().is_ok(),
                         };
                         if !ok {
@@ -332,10 +384,36 @@ fn read_ascii(
             out.push(v);
         }
         if is_vertex {
-            return Ok(out);
+            vertices = Some(out);
         }
     }
-    unreachable!("the header has a vertex element")
+    if let Some((line, _)) = lines.next() {
+        return Err(InputError::new(
+            path,
+            Location::Line(line),
+            format!("more data than the header declares: its elements end on line {last_line}"),
+        ));
+    }
+    Ok(vertices.expect("the header has a vertex element"))
+}
+
+/// Byte offset of vertex `i` when every element up to `vertex` has a fixed size.
+fn vertex_offset(header: &Header, header_end: u64, i: usize) -> Option<u64> {
+    let mut at = header_end;
+    for (name, def) in &header.elements {
+        let mut rec = 0u64;
+        for (_, p) in &def.properties {
+            match &p.data_type {
+                PropertyType::Scalar(t) => rec += scalar_size(t) as u64,
+                PropertyType::List(..) => return None,
+            }
+        }
+        if name == "vertex" {
+            return at.checked_add(rec.checked_mul(i as u64)?);
+        }
+        at = at.checked_add(rec.checked_mul(def.count as u64)?)?;
+    }
+    None
 }
 
 fn type_word(t: &PropertyType) -> String {
@@ -430,6 +508,7 @@ pub fn encode_ply(
         let r = super::cloud::record(n);
         let v = Vertex {
             v: [p[0], p[1], p[2], r[0], r[1], r[2], r[3]],
+            overflow: None,
         };
         match encoding {
             PlyEncoding::Ascii => w.write_ascii_element(&mut out, &v, &el),

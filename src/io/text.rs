@@ -1,10 +1,11 @@
 //! The neighbourhood text format: one point `x y z` per line (separated by spaces, tabs or
 //! commas; `#` starts a comment; blank lines are ignored). Each consecutive nine points form
-//! one neighbourhood in ROM order (index 3 * row + column, centre at 4).
+//! one neighbourhood in ROM order (index 3 * row + column, centre at 4). `nan` and `inf`
+//! are read as written; a finite number beyond binary32's range is an error.
 
 use std::path::Path;
 
-use super::{InputError, Location};
+use super::{InputError, Location, NumberError, OUT_OF_RANGE, parse_f32};
 
 /// Nine points in ROM order.
 pub type Neighbourhood = [[f32; 3]; 9];
@@ -34,11 +35,15 @@ pub fn parse_neighbourhoods(path: &Path, text: &str) -> Result<Vec<Neighbourhood
         }
         let mut p = [0f32; 3];
         for (k, f) in fields.iter().enumerate() {
-            p[k] = f.parse::<f32>().map_err(|_| {
+            p[k] = parse_f32(f).map_err(|e| {
+                let why = match e {
+                    NumberError::NotANumber => "is not a number",
+                    NumberError::OutOfRange => OUT_OF_RANGE,
+                };
                 InputError::new(
                     path,
                     Location::Line(line),
-                    format!("{} coordinate {f:?} is not a number", ["x", "y", "z"][k]),
+                    format!("{} coordinate {f:?} {why}", ["x", "y", "z"][k]),
                 )
             })?;
         }

@@ -9,7 +9,7 @@
 use crate::arith::{Arith, OpKind};
 use crate::unit::Latencies;
 use crate::unit::design::norm_design;
-use crate::unit::engine::{Machine, MachineConfig, Static, kind_index};
+use crate::unit::engine::{Machine, MachineConfig, Static};
 
 /// The NORM_COMPUTATION block of thesis 4.3.3.5: `NORM = sqrt((X^2 + Y^2) + Z^2)`, each
 /// operation rounded by its IP core (MULT1..3, ADDER1, ADDER2, SQR_ROOT1).
@@ -81,18 +81,7 @@ impl NORM_COMPUTATION {
     /// stage; [`crate::unit::Hardware::new`] rejects such a configuration with an error).
     pub fn new(arith: Arith, latencies: &Latencies) -> Self {
         let design = norm_design();
-        let mut per_kind = [0u32; 8];
-        for op in [
-            OpKind::Add,
-            OpKind::Sub,
-            OpKind::Mul,
-            OpKind::Div,
-            OpKind::Lt,
-            OpKind::Sqrt,
-            OpKind::Abs,
-        ] {
-            per_kind[kind_index(op)] = latencies.of(op);
-        }
+        let per_kind = latencies.per_kind();
         // The same configuration the unit gives its NORM_COMPUTATION children.
         let cfg = MachineConfig {
             constants: vec![0; design.constants.len()],

@@ -224,22 +224,12 @@ impl Binary32Intel {
     #[inline(always)]
     pub fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
         let (a, b) = (flush32(a), flush32(b));
-        let (x, y) = (f32::from_bits(a), f32::from_bits(b));
-        let r = match kind {
-            OpKind::Add => x + y,
-            OpKind::Sub => x - y,
-            OpKind::Mul => x * y,
-            OpKind::Div => x / y,
-            OpKind::Sqrt => x.sqrt(),
-            OpKind::Abs => return a & 0x7FFF_FFFF,
-            OpKind::Lt => return u32::from(x < y),
-            OpKind::Le => return u32::from(x <= y),
-        }
-        .to_bits();
-        if r & 0x7FFF_FFFF > 0x7F80_0000 {
-            self.nan
-        } else {
-            flush32(r)
+        let r = native::op_f32(kind, a, b);
+        match kind {
+            // A sign-bit operation and the comparator's 1 or 0 take no output conditioning.
+            OpKind::Abs | OpKind::Lt | OpKind::Le => r,
+            _ if r & 0x7FFF_FFFF > 0x7F80_0000 => self.nan,
+            _ => flush32(r),
         }
     }
 }

@@ -153,7 +153,8 @@ impl Latencies {
             OpKind::Abs => self.abs,
         }
     }
-    fn per_kind(&self) -> [u32; 8] {
+    /// The latencies indexed by [`engine::kind_index`].
+    pub(crate) fn per_kind(&self) -> [u32; 8] {
         let mut k = [0; 8];
         for op in [
             OpKind::Add,

@@ -584,6 +584,9 @@ impl Unit {
     /// let out = u.run(100_000).unwrap();
     /// assert_eq!((out.status, out.k, out.iterations), (Status::Ok, 9, 3));
     /// assert_eq!(out.cycles.total, 827 + 3 * 206); // L(N) = L0 + N L_iter
+    /// use normal_rtl::unit::engine::Phase;
+    /// assert_eq!(out.cycles.phase(Phase::Centroid), 104); // thesis 5.3
+    /// assert_eq!(out.cycles.phase(Phase::Norm), 2 * 3 * 43); // two norms per iteration
     /// assert_eq!(u.normal_bits(), out.normal_bits);
     /// assert!(f32::from_bits(out.normal_bits[2]) > 0.999);
     /// ```

@@ -184,3 +184,27 @@ fn oscillating_iteration_stops_at_n_max() {
         "N_EQS_255 rises on the last iteration (thesis 4.3.3.4)"
     );
 }
+
+/// The inverse iteration always starts from EV0 = (1, 1, 1). For a square grid the two
+/// in-plane eigenvalues are equal, so the whole plane is one eigenspace; a normal exactly
+/// perpendicular to (1, 1, 1) leaves EV0 inside that eigenspace, VEC_CHECK is zero at once,
+/// and the unit reports a tangent after one iteration with status ok. The thesis's regions
+/// never meet this (their normals are near z); a cloud of arbitrary orientation can.
+#[test]
+fn a_normal_perpendicular_to_the_start_vector_is_missed() {
+    let n = [1.0f64 / 2f64.sqrt(), -1.0 / 2f64.sqrt(), 0.0];
+    let u = [1.0 / 6f64.sqrt(), 1.0 / 6f64.sqrt(), -2.0 / 6f64.sqrt()];
+    let v = [1.0 / 3f64.sqrt(); 3]; // in the plane: EV0's direction
+    let p: [[f32; 3]; 9] = std::array::from_fn(|i| {
+        let (r, c) = ((i / 3) as f64 - 1.0, (i % 3) as f64 - 1.0);
+        std::array::from_fn(|a| (0.2 * (r * u[a] + c * v[a])) as f32)
+    });
+    let o = run(&hw(Config::default()), &p);
+    assert_eq!(o.status, Status::Ok);
+    assert_eq!(o.iterations, 1);
+    let ang = angle_deg(o.normal().map(|x| x as f64), n);
+    assert!(
+        ang > 89.0,
+        "the unit returns a tangent: {ang} deg from the normal"
+    );
+}

@@ -724,53 +724,43 @@ impl Unit {
         None
     }
 
+    /// Looks `name` up with `f`: a scoped name (`CHILD.NAME`) in that child, an unscoped one
+    /// at the top level, then in the first child that has it.
+    fn find<T>(&self, name: &str, f: impl Fn(&Machine, &str) -> Option<T>) -> Option<T> {
+        lookup(&self.m, name, &f).or_else(|| self.scoped(name).and_then(|(m, n)| f(m, &n)))
+    }
+
     /// A register's word by thesis name (`"XC"`, or `"NORM_COMPUTATION_EV0.NORM"` inside a
     /// NORM_COMPUTATION; an unscoped name not found at the top is looked up in the first).
     pub fn reg(&self, name: &str) -> Option<u32> {
-        lookup(&self.m, name, &|m, n| {
+        self.find(name, |m, n| {
             m.design().reg_id(n).map(|i| m.regs[i as usize].q())
-        })
-        .or_else(|| {
-            self.scoped(name)
-                .and_then(|(m, n)| m.design().reg_id(&n).map(|i| m.regs[i as usize].q()))
         })
     }
 
     /// A counter's value by name (`"I_CNT"`, `"OP1_CNT"`, ...).
     pub fn counter(&self, name: &str) -> Option<u32> {
-        lookup(&self.m, name, &|m, n| {
+        self.find(name, |m, n| {
             m.design().counter_id(n).map(|i| m.counters[i as usize].q())
-        })
-        .or_else(|| {
-            self.scoped(name).and_then(|(m, n)| {
-                m.design()
-                    .counter_id(&n)
-                    .map(|i| m.counters[i as usize].q())
-            })
         })
     }
 
     /// An IP core's `q` by instance name (`"ADDx"`, `"EV_CMP_THR"`, ...).
     pub fn core_q(&self, name: &str) -> Option<u32> {
-        lookup(&self.m, name, &|m, n| {
+        self.find(name, |m, n| {
             m.design().core_id(n).map(|i| m.cores[i as usize].q())
-        })
-        .or_else(|| {
-            self.scoped(name)
-                .and_then(|(m, n)| m.design().core_id(&n).map(|i| m.cores[i as usize].q()))
         })
     }
 
     /// A control or status signal's value now, by thesis name (`"LOAD_XC"`, `"I_EQS_9"`,
     /// `"NORM_COMPUTATION_EV0.EN_MULT1"`, ...).
     pub fn signal(&self, name: &str) -> Option<bool> {
-        let f = |m: &Machine, n: &str| {
+        self.find(name, |m, n| {
             let d = m.design();
             d.status_id(n)
                 .map(|i| m.status(i))
                 .or_else(|| d.signal_id(n).map(|s| m.control(s)))
-        };
-        lookup(&self.m, name, &f).or_else(|| self.scoped(name).and_then(|(m, n)| f(m, &n)))
+        })
     }
 }
 

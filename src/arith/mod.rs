@@ -58,6 +58,17 @@ pub enum Rounding {
     TowardNegative,
 }
 
+impl Rounding {
+    /// Every rounding direction.
+    pub const ALL: [Rounding; 5] = [
+        Rounding::NearestEven,
+        Rounding::NearestAway,
+        Rounding::TowardZero,
+        Rounding::TowardPositive,
+        Rounding::TowardNegative,
+    ];
+}
+
 /// Which library computes the IEEE results.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Backend {

@@ -147,13 +147,7 @@ pub(super) fn narrow(f: Format, x: u64, sticky: bool, rnd: Rounding) -> (u32, Fl
 mod tests {
     use super::*;
 
-    const ALL: [Rounding; 5] = [
-        Rounding::NearestEven,
-        Rounding::NearestAway,
-        Rounding::TowardZero,
-        Rounding::TowardPositive,
-        Rounding::TowardNegative,
-    ];
+    const ALL: [Rounding; 5] = Rounding::ALL;
 
     #[test]
     fn widen_is_exact_for_every_16_bit_value() {

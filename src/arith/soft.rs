@@ -145,13 +145,7 @@ pub fn via_f64(format: Format, rounding: Rounding, kind: OpKind, a: u32, b: u32)
 mod tests {
     use super::*;
 
-    const ALL: [Rounding; 5] = [
-        Rounding::NearestEven,
-        Rounding::NearestAway,
-        Rounding::TowardZero,
-        Rounding::TowardPositive,
-        Rounding::TowardNegative,
-    ];
+    const ALL: [Rounding; 5] = Rounding::ALL;
 
     /// splitmix64.
     struct Rng(u64);

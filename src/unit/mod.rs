@@ -140,6 +140,17 @@ impl Default for Latencies {
     }
 }
 
+/// One operation kind per IP core type (Le is the comparator, like Lt).
+const LATENCY_KINDS: [OpKind; 7] = [
+    OpKind::Add,
+    OpKind::Sub,
+    OpKind::Mul,
+    OpKind::Div,
+    OpKind::Lt,
+    OpKind::Sqrt,
+    OpKind::Abs,
+];
+
 impl Latencies {
     /// The latency of a kind.
     pub fn of(&self, kind: OpKind) -> u32 {
@@ -156,15 +167,7 @@ impl Latencies {
     /// The latencies indexed by [`engine::kind_index`].
     pub(crate) fn per_kind(&self) -> [u32; 8] {
         let mut k = [0; 8];
-        for op in [
-            OpKind::Add,
-            OpKind::Sub,
-            OpKind::Mul,
-            OpKind::Div,
-            OpKind::Lt,
-            OpKind::Sqrt,
-            OpKind::Abs,
-        ] {
+        for op in LATENCY_KINDS {
             k[kind_index(op)] = self.of(op);
         }
         k
@@ -349,15 +352,7 @@ impl Hardware {
             )));
         }
         let lat = &config.latencies;
-        for op in [
-            OpKind::Add,
-            OpKind::Sub,
-            OpKind::Mul,
-            OpKind::Div,
-            OpKind::Lt,
-            OpKind::Sqrt,
-            OpKind::Abs,
-        ] {
+        for op in LATENCY_KINDS {
             if lat.of(op) == 0 || lat.of(op) > 1000 {
                 return Err(ConfigError(format!(
                     "latency of {op:?} must be 1..=1000, not {}",

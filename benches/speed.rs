@@ -80,14 +80,23 @@ fn models(c: &mut Criterion, name: &str, hoods: &[[[f32; 3]; 9]]) {
     g.throughput(Throughput::Elements(hoods.len() as u64));
     for (bname, hw) in [("untimed native", &native), ("untimed softfloat", &soft)] {
         let mut m = hw.untimed_model();
+        let mut out = m.run_batch(hoods);
         g.bench_function(BenchmarkId::new(bname, "normals"), |b| {
             b.iter(|| {
-                for h in hoods {
-                    std::hint::black_box(m.run(h));
-                }
+                m.run_batch_into(hoods, &mut out);
+                std::hint::black_box(&out);
             })
         });
     }
+    // The same model one neighbourhood at a time (`run`), for the lanes' share.
+    let mut m = native.untimed_model();
+    g.bench_function(BenchmarkId::new("untimed native one at a time", "normals"), |b| {
+        b.iter(|| {
+            for h in hoods {
+                std::hint::black_box(m.run(h));
+            }
+        })
+    });
     let d_thr = native.config().params.d_thr;
     g.bench_function(BenchmarkId::new("nalgebra f64 reference", "normals"), |b| {
         b.iter(|| {
@@ -117,13 +126,21 @@ fn speed(c: &mut Criterion) {
             .num_threads(threads)
             .build()
             .unwrap();
-        let opts = CloudOptions {
-            model: Model::Untimed,
-            orient: None,
-        };
-        g.bench_function(BenchmarkId::new("threads", threads), |b| {
-            b.iter(|| pool.install(|| estimate_normals(&hw, &cloud, &opts, &|_| {}).unwrap()))
-        });
+        for no_reference in [false, true] {
+            let opts = CloudOptions {
+                model: Model::Untimed,
+                orient: None,
+                no_reference,
+            };
+            let what = if no_reference {
+                "unit alone"
+            } else {
+                "with f64 reference"
+            };
+            g.bench_function(BenchmarkId::new(what, format!("{threads} threads")), |b| {
+                b.iter(|| pool.install(|| estimate_normals(&hw, &cloud, &opts, &|_| {}).unwrap()))
+            });
+        }
     }
     g.finish();
 }

@@ -177,6 +177,9 @@ pub struct CloudOptions {
     /// Orient normals towards this viewpoint (`N . (vp - p) > 0`); `None` leaves them as
     /// the unit gives them.
     pub orient: Option<[f64; 3]>,
+    /// Skip the f64 reference: curvature, reference angle and eigenvalue ratio stay NaN,
+    /// and only the unit's work is done.
+    pub no_reference: bool,
 }
 
 /// Nearest-neighbour search over the finite points of a cloud.
@@ -390,6 +393,17 @@ fn point(
     let out = engine
         .run(&hood)
         .map_err(|e| CloudError(format!("point {i}: {e}")))?;
+    Ok(finish(&out, &hood, d_thr, opts))
+}
+
+/// A point's result from the unit's output for its neighbourhood: orientation, and the
+/// f64 reference's curvature and angle.
+fn finish(
+    out: &crate::unit::Output,
+    hood: &[[f32; 3]; 9],
+    d_thr: f64,
+    opts: &CloudOptions,
+) -> PointNormal {
     let status = PointStatus::Unit(out.status);
     let mut r = PointNormal {
         status,
@@ -404,14 +418,44 @@ fn point(
             n = orient_towards(n, hood[4], vp);
         }
         r.normal = n;
-        let pts: Vec<[f64; 3]> = hood.iter().map(|p| p.map(f64::from)).collect();
+        if opts.no_reference {
+            return r;
+        }
+        let pts: [[f64; 3]; 9] = hood.map(|p| p.map(f64::from));
         if let Some(re) = reference_normal(&pts, Some(d_thr)) {
             r.curvature = re.curvature as f32;
             r.reference_angle = angle_deg(n.map(f64::from), re.normal) as f32;
             r.eigen_ratio = (re.eigenvalues[1] / re.eigenvalues[0]) as f32;
         }
     }
-    Ok(r)
+    r
+}
+
+/// One chunk of points through the untimed model, all its neighbourhoods in one batch
+/// (several in flight at once, see [`UntimedModel::run_batch`]).
+fn untimed_chunk(
+    hoods: &Neighbourhoods<'_>,
+    m: &mut UntimedModel,
+    d_thr: f64,
+    opts: &CloudOptions,
+    first: usize,
+    chunk: &mut [PointNormal],
+) {
+    let mut at = Vec::with_capacity(chunk.len());
+    let mut batch = Vec::with_capacity(chunk.len());
+    for (j, r) in chunk.iter_mut().enumerate() {
+        match hoods.get(first + j) {
+            Ok(h) => {
+                at.push(j);
+                batch.push(h);
+            }
+            Err(s) => *r = PointNormal::skipped(s),
+        }
+    }
+    let outs = m.run_batch(&batch);
+    for ((&j, h), o) in at.iter().zip(&batch).zip(&outs) {
+        chunk[j] = finish(o, h, d_thr, opts);
+    }
 }
 
 /// Runs the unit over every point of a cloud on the current rayon pool (see
@@ -440,8 +484,12 @@ pub fn estimate_normals(
         .try_for_each_init(
             || Engine::new(hw, opts.model),
             |engine, (c, chunk)| {
-                for (j, r) in chunk.iter_mut().enumerate() {
-                    *r = point(&hoods, engine, d_thr, opts, c * CHUNK + j)?;
+                if let Engine::Untimed(m) = engine {
+                    untimed_chunk(&hoods, m, d_thr, opts, c * CHUNK, chunk);
+                } else {
+                    for (j, r) in chunk.iter_mut().enumerate() {
+                        *r = point(&hoods, engine, d_thr, opts, c * CHUNK + j)?;
+                    }
                 }
                 progress(chunk.len());
                 Ok(())

@@ -231,6 +231,11 @@ impl Binary32Intel {
         }
     }
 
+    /// The NaN pattern every result that is a NaN takes.
+    pub fn nan(&self) -> u32 {
+        self.nan
+    }
+
     /// One operation, as [`Arith::op`] computes it for this configuration.
     #[inline(always)]
     pub fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {

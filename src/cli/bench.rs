@@ -120,10 +120,11 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
     });
     let untimed_run = |hw: &Hardware| {
         let mut m = hw.untimed_model();
+        let mut out = m.run_batch(&hoods[..1]);
+        out.resize(hoods.len(), out[0]);
         move || {
-            for h in hoods {
-                black_box(m.run(h));
-            }
+            m.run_batch_into(hoods, &mut out);
+            black_box(&out);
             n
         }
     };

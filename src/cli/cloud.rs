@@ -69,6 +69,10 @@ pub struct Args {
     #[arg(long, value_name = "X,Y,Z", requires = "orient", value_parser = parse_vec3,
           allow_hyphen_values = true)]
     pub viewpoint: Option<[f64; 3]>,
+    /// Skip the f64 reference comparison (and so the curvature column, left NaN): the
+    /// unit's work alone.
+    #[arg(long)]
+    pub no_reference: bool,
     /// Write a normal map and a slope map side by side to this PNG (organized clouds).
     #[arg(long, value_name = "FILE")]
     pub png: Option<PathBuf>,
@@ -236,6 +240,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             ModelKind::Untimed => Model::Untimed,
         },
         orient: viewpoint,
+        no_reference: a.no_reference,
     };
     let pool = {
         let mut b = rayon::ThreadPoolBuilder::new();

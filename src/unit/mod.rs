@@ -27,6 +27,7 @@ pub mod design;
 pub mod engine;
 mod generated;
 mod kernel_gen;
+mod lanes;
 
 use std::fmt;
 use std::sync::Arc;
@@ -334,6 +335,8 @@ pub struct Hardware {
     st: Arc<Static>,
     /// The untimed model compiled from the same tables.
     prog: Arc<engine::Program>,
+    /// The same, eight neighbourhoods at a time, where the generated kernel applies.
+    lanes: Option<lanes::LaneKernel>,
     config: Config,
     arith: Arith,
     ids: Ids,
@@ -418,9 +421,41 @@ impl Hardware {
         let st = Static::new(design, cfg, arith);
         // The untimed model records NORM_VEC_CHECK_LT_THR as P_DECIDE reads it.
         let prog = Arc::new(engine::Program::new(&st, &[(ids.p_decide, ids.lt_thr)]));
+        let lanes = prog.kernel.as_ref().map(|&(kernel, _)| {
+            let c = &st.cfg.constants;
+            use design::konst as k;
+            let words = [
+                k::INV9,
+                k::DTHR2,
+                k::DELTA,
+                k::SIGMA,
+                k::EV0_X,
+                k::EV0_Y,
+                k::EV0_Z,
+                k::TWO,
+                k::ZERO,
+            ]
+            .map(|i| c[i as usize]);
+            // The generated kernels are numbered by stop rule, then shift option.
+            debug_assert_eq!(
+                kernel,
+                usize::from(p.stop_rule == StopRule::Absolute)
+                    + 2 * usize::from(p.sigma_mode == SigmaMode::Trace)
+            );
+            let nan = crate::arith::Binary32Intel::of(&arith).map_or(0, |k| k.nan());
+            lanes::LaneKernel::new(
+                words,
+                p.stop_rule,
+                p.sigma_mode,
+                p.n_max - 1,
+                nan,
+                PhaseCosts::of(&st),
+            )
+        });
         Ok(Self {
             st,
             prog,
+            lanes,
             config: config.clone(),
             arith,
             ids,
@@ -457,6 +492,8 @@ impl Hardware {
         UntimedModel {
             s: self.prog.new_state(),
             prog: self.prog.clone(),
+            lanes: self.lanes,
+            prepared: Vec::new(),
             arith: self.arith,
             format: self.arith.config().format,
             ids: self.ids,
@@ -850,6 +887,8 @@ fn lookup<T>(m: &Machine, name: &str, f: &dyn Fn(&Machine, &str) -> Option<T>) -
 pub struct UntimedModel {
     prog: Arc<engine::Program>,
     s: engine::UntimedState,
+    lanes: Option<lanes::LaneKernel>,
+    prepared: Vec<lanes::Prepared>,
     arith: Arith,
     format: crate::arith::Format,
     ids: Ids,
@@ -866,6 +905,60 @@ impl UntimedModel {
             }
         }
         self.run_roms(w)
+    }
+
+    /// Many neighbourhoods, `out[i]` for `hoods[i]`: the same outputs as [`Self::run`] on
+    /// each, faster (several neighbourhoods in flight at once) where the configuration
+    /// is the thesis's arithmetic (binary32, native, Intel conditioning).
+    ///
+    /// ```
+    /// use normal_rtl::unit::{Config, Hardware};
+    /// let hw = Hardware::new(&Config::default()).unwrap();
+    /// let mut model = hw.untimed_model();
+    /// let plane: [[f32; 3]; 9] = std::array::from_fn(|i| {
+    ///     [0.1 * (i % 3) as f32, 0.1 * (i / 3) as f32, 0.5]
+    /// });
+    /// let hoods = vec![plane; 20];
+    /// let outs = model.run_batch(&hoods);
+    /// assert!(outs.iter().all(|o| *o == model.run(&plane)));
+    /// ```
+    pub fn run_batch(&mut self, hoods: &[[[f32; 3]; 9]]) -> Vec<Output> {
+        let mut out = vec![self.zero_output(); hoods.len()];
+        self.run_batch_into(hoods, &mut out);
+        out
+    }
+
+    /// [`Self::run_batch`] into `out` (as long as `hoods`).
+    ///
+    /// # Panics
+    /// When `out` is not as long as `hoods`.
+    pub fn run_batch_into(&mut self, hoods: &[[[f32; 3]; 9]], out: &mut [Output]) {
+        assert_eq!(hoods.len(), out.len(), "one output per neighbourhood");
+        match &self.lanes {
+            Some(k) => k.run(hoods, out, &mut self.prepared),
+            None => {
+                for (h, o) in hoods.iter().zip(out) {
+                    *o = self.run(h);
+                }
+            }
+        }
+    }
+
+    /// Neighbourhoods [`Self::run_batch`] has in flight at once: 8 with the thesis's
+    /// arithmetic, 1 otherwise.
+    pub fn lanes(&self) -> usize {
+        if self.lanes.is_some() { lanes::LANES } else { 1 }
+    }
+
+    fn zero_output(&self) -> Output {
+        Output {
+            normal_bits: [0; 3],
+            k: 0,
+            iterations: 0,
+            status: Status::TooFewPoints,
+            cycles: Cycles::default(),
+            format: self.format,
+        }
     }
 
     /// One neighbourhood given as ROM words (ROMx, ROMy, ROMz).
@@ -897,38 +990,27 @@ impl UntimedModel {
     }
 }
 
-/// The unit's latency in clock cycles as a function of k (points inside the threshold) and
-/// N (iterations), summed from the state table:
-/// `L(k, N) = fixed + 9 * point + k * inside + N * iteration` when k > 6, and
-/// `fixed_few + 9 * point + k * inside` otherwise.
+/// The terms of [`LatencyFormula`] per phase (indexed like [`Phase::ALL`]): the untimed
+/// models charge each state's cycles to its phase, and so do these sums.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct LatencyFormula {
-    /// From reset to XC, YC, ZC registered (thesis 5.3: 104).
-    pub centroid: u64,
-    /// Distance test of one point, discarded or not.
-    pub point: u64,
-    /// Extra covariance accumulation of a point inside the threshold.
-    pub inside: u64,
-    /// Loop exit, k test, covariance division, shift, inverse and output, when k > 6.
-    pub setup_and_output: u64,
-    /// Loop exit, k test and the zero output, when k <= 6.
-    pub too_few_tail: u64,
-    /// One iteration of the inverse power method.
-    pub iteration: u64,
-    /// The trace-following shift option's extra cycles (0 when off), part of
-    /// `setup_and_output`.
-    pub sigma_trace: u64,
-    /// Cycles the controller waits for a NORM_COMPUTATION (its 42 cycles to DONE with the
-    /// thesis's latencies, plus the cycle in which DONE is seen).
-    pub norm_wait: u64,
+pub(crate) struct PhaseCosts {
+    centroid: [i64; 8],
+    point: [i64; 8],
+    inside: [i64; 8],
+    setup_and_output: [i64; 8],
+    too_few_tail: [i64; 8],
+    iteration: [i64; 8],
+    sigma_trace: [i64; 8],
+    norm_wait: [i64; 8],
 }
 
-impl LatencyFormula {
-    fn of(st: &Static) -> Self {
+impl PhaseCosts {
+    pub(crate) fn of(st: &Static) -> Self {
         let d = &st.design;
-        let cost = |name: &str| -> u64 {
+        // A state's cycles, all charged to the state's phase.
+        let cost = |name: &str| -> Pv {
             let s = d.state_id(name).unwrap_or_else(|| panic!("state {name}"));
-            match &d.states[s as usize].next {
+            let cycles = match &d.states[s as usize].next {
                 Next::Wait { .. } => st.wait_target(s) as u64 + 1,
                 Next::WaitChild { child, .. } => {
                     let ch = &st.children()[*child as usize];
@@ -946,11 +1028,14 @@ impl LatencyFormula {
                     c + 1
                 }
                 _ => 1,
-            }
+            };
+            let mut v = [0; 8];
+            v[d.states[s as usize].phase as usize] = cycles as i64;
+            Pv(v)
         };
-        let sum = |names: &[&str]| names.iter().map(|n| cost(n)).sum::<u64>();
+        let sum = |names: &[&str]| names.iter().fold(Pv([0; 8]), |a, n| a + cost(n));
         let centroid = sum(&["S0"])
-            + 9 * sum(&["C_FETCH", "C_ADD", "C_ACC"])
+            + sum(&["C_FETCH", "C_ADD", "C_ACC"]) * 9
             + sum(&["C_FETCH", "C_MUL_SETUP", "C_MUL", "C_STORE"]);
         let common = sum(&[
             "D_FETCH", "D_SUB", "D_SUB_ST", "D_SQ", "D_SQ_ST", "D_XY", "D_XY_ST", "D_XYZ",
@@ -1020,18 +1105,103 @@ impl LatencyFormula {
                 "TR_MUL_ST",
             ])
         } else {
-            0
+            Pv([0; 8])
         };
         Self {
-            centroid,
-            point,
-            inside,
-            setup_and_output: exit + setup + sigma_trace + output + sum(&["E_START"])
-                - sum(&["E_NEXT"]),
-            too_few_tail: exit + sum(&["Z_OUT"]),
-            iteration,
-            sigma_trace,
-            norm_wait: cost("E_NORM"),
+            centroid: centroid.0,
+            point: point.0,
+            inside: inside.0,
+            setup_and_output: (exit + setup + sigma_trace + output + sum(&["E_START"])
+                - sum(&["E_NEXT"]))
+            .0,
+            too_few_tail: (exit + sum(&["Z_OUT"])).0,
+            iteration: iteration.0,
+            sigma_trace: sigma_trace.0,
+            norm_wait: cost("E_NORM").0,
+        }
+    }
+
+    /// Cycles per phase of a run with `k` points inside and `iterations` iterations: what
+    /// [`LatencyFormula::cycles`] sums.
+    pub(crate) fn phases(&self, k: u32, iterations: u32) -> [u64; 8] {
+        let (k, n) = (k as i64, iterations as i64);
+        std::array::from_fn(|p| {
+            let base = self.centroid[p] + 9 * self.point[p] + k * self.inside[p];
+            let c = if k > 6 {
+                base + self.setup_and_output[p] + n * self.iteration[p]
+            } else {
+                base + self.too_few_tail[p]
+            };
+            c as u64
+        })
+    }
+}
+
+/// Per-phase cycle counts, summed like vectors.
+#[derive(Clone, Copy)]
+struct Pv([i64; 8]);
+
+impl std::ops::Add for Pv {
+    type Output = Pv;
+    fn add(self, o: Pv) -> Pv {
+        Pv(std::array::from_fn(|i| self.0[i] + o.0[i]))
+    }
+}
+
+impl std::ops::Sub for Pv {
+    type Output = Pv;
+    fn sub(self, o: Pv) -> Pv {
+        Pv(std::array::from_fn(|i| self.0[i] - o.0[i]))
+    }
+}
+
+impl std::ops::Mul<i64> for Pv {
+    type Output = Pv;
+    fn mul(self, k: i64) -> Pv {
+        Pv(self.0.map(|v| v * k))
+    }
+}
+
+
+/// The unit's latency in clock cycles as a function of k (points inside the threshold) and
+/// N (iterations), summed from the state table:
+/// `L(k, N) = fixed + 9 * point + k * inside + N * iteration` when k > 6, and
+/// `fixed_few + 9 * point + k * inside` otherwise.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LatencyFormula {
+    /// From reset to XC, YC, ZC registered (thesis 5.3: 104).
+    pub centroid: u64,
+    /// Distance test of one point, discarded or not.
+    pub point: u64,
+    /// Extra covariance accumulation of a point inside the threshold.
+    pub inside: u64,
+    /// Loop exit, k test, covariance division, shift, inverse and output, when k > 6.
+    pub setup_and_output: u64,
+    /// Loop exit, k test and the zero output, when k <= 6.
+    pub too_few_tail: u64,
+    /// One iteration of the inverse power method.
+    pub iteration: u64,
+    /// The trace-following shift option's extra cycles (0 when off), part of
+    /// `setup_and_output`.
+    pub sigma_trace: u64,
+    /// Cycles the controller waits for a NORM_COMPUTATION (its 42 cycles to DONE with the
+    /// thesis's latencies, plus the cycle in which DONE is seen).
+    pub norm_wait: u64,
+}
+
+impl LatencyFormula {
+    fn of(st: &Static) -> Self {
+        let g = PhaseCosts::of(st);
+        let total = |v: [i64; 8]| v.iter().sum::<i64>() as u64;
+        Self {
+            centroid: total(g.centroid),
+            point: total(g.point),
+            inside: total(g.inside),
+            setup_and_output: total(g.setup_and_output),
+            too_few_tail: total(g.too_few_tail),
+            iteration: total(g.iteration),
+            sigma_trace: total(g.sigma_trace),
+            norm_wait: total(g.norm_wait),
         }
     }
 

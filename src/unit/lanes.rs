@@ -1,0 +1,418 @@
+//! The untimed model of the thesis design, eight neighbourhoods at a time.
+//!
+//! It runs the operations the controller sequences, on the same operands in the same
+//! order as the state machine (and `generated.rs`, one neighbourhood at a time), on eight
+//! lanes at once, so that the compiler can keep each IP core's work in vector registers.
+//! It applies where the generated kernel does: binary32, native, Intel conditioning, one
+//! of the four structures of the thesis design; `tests/unit_models.rs` checks it against
+//! the state-by-state model bit for bit and cycle for cycle.
+//!
+//! Data-dependent control becomes lane masks: the distance test selects whether a point's
+//! products enter the covariance sums, and the inverse power iteration runs every lane
+//! until it stops, then refills the lane with the next neighbourhood, so lanes that need
+//! many iterations do not hold the others back.
+//!
+//! Conditioning. Every operand of every core is either a core's result or a constant or
+//! ROM word, so flushing each result and each constant once (rather than both operands of
+//! every operation) gives the same bits. The NaN pattern is never observed inside the
+//! unit: a core's result is a NaN whatever NaN came in, comparators answer false for any
+//! NaN, and ABSTHETA only clears the sign. So the canonical NaN is written into NX, NY and
+//! NZ alone, and the lanes may carry whatever NaN the processor makes.
+
+use super::{Cycles, Output, PhaseCosts, SigmaMode, Status, StopRule};
+use crate::arith::Format;
+
+/// Neighbourhoods in flight.
+pub(crate) const LANES: usize = 8;
+
+/// One binary32 word per lane: a bus the width of the lanes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct V([f32; LANES]);
+
+/// A binary32 subnormal becomes a zero of its sign (the Intel cores' flush).
+/// (Written as a magnitude compare, false for NaNs, and a mask: four vector operations.)
+#[inline(always)]
+fn flush(x: f32) -> f32 {
+    let tiny: u32 = if x.abs() < f32::MIN_POSITIVE { !0 } else { 0 };
+    f32::from_bits(x.to_bits() & !(tiny & 0x7FFF_FFFF))
+}
+
+impl V {
+    #[inline(always)]
+    fn splat(x: f32) -> V {
+        V([x; LANES])
+    }
+
+    #[inline(always)]
+    fn zip(self, o: V, f: impl Fn(f32, f32) -> f32) -> V {
+        V(std::array::from_fn(|i| flush(f(self.0[i], o.0[i]))))
+    }
+
+    /// ALT_FP_SQRT: the root of a normal number is normal, so nothing to flush.
+    #[inline(always)]
+    fn sqrt(self) -> V {
+        V(self.0.map(f32::sqrt))
+    }
+
+    /// ALT_FP_ABS: the sign bit cleared (a flushed operand stays flushed).
+    #[inline(always)]
+    fn abs(self) -> V {
+        V(self.0.map(f32::abs))
+    }
+
+    /// ALT_FP_COMPARE's `<`.
+    #[inline(always)]
+    fn lt(self, o: V) -> M {
+        std::array::from_fn(|i| if self.0[i] < o.0[i] { !0 } else { 0 })
+    }
+
+    /// ALT_FP_COMPARE's `<=`.
+    #[inline(always)]
+    fn le(self, o: V) -> M {
+        std::array::from_fn(|i| if self.0[i] <= o.0[i] { !0 } else { 0 })
+    }
+
+    /// A register that loads `new` where `m` is set and keeps its value elsewhere.
+    #[inline(always)]
+    fn select(m: M, new: V, old: V) -> V {
+        V(std::array::from_fn(|i| {
+            f32::from_bits(new.0[i].to_bits() & m[i] | old.0[i].to_bits() & !m[i])
+        }))
+    }
+}
+
+/// One bit per lane, as all ones or all zeros (how vector compares answer).
+type M = [u32; LANES];
+
+impl std::ops::Add for V {
+    type Output = V;
+    #[inline(always)]
+    fn add(self, o: V) -> V {
+        self.zip(o, |a, b| a + b)
+    }
+}
+
+impl std::ops::Sub for V {
+    type Output = V;
+    #[inline(always)]
+    fn sub(self, o: V) -> V {
+        self.zip(o, |a, b| a - b)
+    }
+}
+
+impl std::ops::Mul for V {
+    type Output = V;
+    #[inline(always)]
+    fn mul(self, o: V) -> V {
+        self.zip(o, |a, b| a * b)
+    }
+}
+
+impl std::ops::Div for V {
+    type Output = V;
+    #[inline(always)]
+    fn div(self, o: V) -> V {
+        self.zip(o, |a, b| a / b)
+    }
+}
+
+/// The configuration words the kernel reads, flushed like every core operand.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LaneKernel {
+    /// CONSTANT_1.
+    inv9: f32,
+    /// CONSTANT_2 (d_THR squared).
+    dthr2: f32,
+    /// CONSTANT_5.
+    delta: f32,
+    /// CONSTANT_6.
+    sigma: f32,
+    /// EV0.
+    ev0: [f32; 3],
+    /// The constant 2 of MULT7_1's second operand.
+    two: f32,
+    absolute: bool,
+    trace: bool,
+    /// The N_CNT value at which the iteration stops regardless (N_MAX - 1).
+    n_last: u32,
+    /// Canonical NaN of the output registers.
+    nan: u32,
+    /// Cycles per phase of a run with k points inside and no iteration, by k.
+    base: [[u64; 8]; 10],
+    /// Cycles per phase of one iteration.
+    iteration: [u64; 8],
+}
+
+/// What the setup phases leave for the iteration: the inverse of the shifted covariance
+/// (DIV4_1..6: its six distinct entries) and the words the status is read from.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Prepared {
+    inv: [f32; 6],
+    det: u32,
+    k: u32,
+    /// A ROM word is a NaN or an infinity.
+    bad: bool,
+}
+
+/// A point of a neighbourhood is NaN or infinite (the status test of the ROM words).
+fn input_bad(h: &[[f32; 3]; 9]) -> bool {
+    h.iter().flatten().any(|v| !v.is_finite())
+}
+
+impl LaneKernel {
+    /// The kernel for a configuration whose words are given in binary32 bits.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn new(
+        words: [u32; 9],
+        stop_rule: StopRule,
+        sigma_mode: SigmaMode,
+        n_last: u32,
+        nan: u32,
+        costs: PhaseCosts,
+    ) -> Self {
+        let f = |b: u32| flush(f32::from_bits(b));
+        Self {
+            inv9: f(words[0]),
+            dthr2: f(words[1]),
+            delta: f(words[2]),
+            sigma: f(words[3]),
+            ev0: [f(words[4]), f(words[5]), f(words[6])],
+            two: f(words[7]),
+            absolute: stop_rule == StopRule::Absolute,
+            trace: sigma_mode == SigmaMode::Trace,
+            n_last,
+            nan,
+            base: std::array::from_fn(|k| costs.phases(k as u32, 0)),
+            iteration: std::array::from_fn(|q| costs.phases(9, 1)[q] - costs.phases(9, 0)[q]),
+        }
+        .check_zero(words[8])
+    }
+
+    /// The design's ZERO constant must be zero: the sums start from it.
+    fn check_zero(self, zero: u32) -> Self {
+        assert_eq!(zero, 0, "CONSTANT ZERO is 0");
+        self
+    }
+
+    /// Runs every neighbourhood of `hoods`, writing `out[i]` for `hoods[i]`.
+    pub(crate) fn run(&self, hoods: &[[[f32; 3]; 9]], out: &mut [Output], prep: &mut Vec<Prepared>) {
+        assert_eq!(hoods.len(), out.len());
+        prep.clear();
+        prep.resize(hoods.len(), Prepared::default());
+        for (chunk, p) in hoods.chunks(LANES).zip(prep.chunks_mut(LANES)) {
+            self.setup(chunk, p);
+        }
+        for (p, o) in prep.iter().zip(out.iter_mut()) {
+            if p.k <= 6 {
+                // Z_OUT: the zero normal, no iteration.
+                *o = self.output(p, 0, [0; 3], false);
+            }
+        }
+        let mut queue = (0..hoods.len()).filter(|&i| prep[i].k > 6);
+        self.iterate(prep, out, &mut queue);
+    }
+
+    /// Centroid, distance test, covariance, shift and inverse of up to eight
+    /// neighbourhoods (a short chunk repeats its first neighbourhood in the idle lanes).
+    fn setup(&self, chunk: &[[[f32; 3]; 9]], prep: &mut [Prepared]) {
+        // ROMx, ROMy, ROMz, flushed as every core flushes its operands.
+        let mut rom = [[V::splat(0.0); 9]; 3];
+        for l in 0..LANES {
+            let h = chunk.get(l).unwrap_or(&chunk[0]);
+            for (i, p) in h.iter().enumerate() {
+                for (a, &w) in p.iter().enumerate() {
+                    rom[a][i].0[l] = flush(w);
+                }
+            }
+        }
+        // 4.3.3.1: ADDx accumulates the nine words from ZERO, MULTx scales by CONSTANT_1.
+        let zero = V::splat(0.0);
+        let mut acc = [zero; 3];
+        for i in 0..9 {
+            for a in 0..3 {
+                acc[a] = rom[a][i] + acc[a];
+            }
+        }
+        let inv9 = V::splat(self.inv9);
+        let c = [acc[0] * inv9, acc[1] * inv9, acc[2] * inv9];
+        // 4.3.3.2 and 4.3.3.3: distances, and the sums of the points inside.
+        let dthr2 = V::splat(self.dthr2);
+        let mut s = [zero; 6];
+        let mut k = [0u32; LANES];
+        for i in 0..9 {
+            let d = [rom[0][i] - c[0], rom[1][i] - c[1], rom[2][i] - c[2]];
+            let sq = [d[0] * d[0], d[1] * d[1], d[2] * d[2]];
+            let dist2 = (sq[0] + sq[1]) + sq[2];
+            let inside = dist2.lt(dthr2);
+            let cross = [d[0] * d[1], d[0] * d[2], d[1] * d[2]];
+            let terms = [sq[0], sq[1], sq[2], cross[0], cross[1], cross[2]];
+            for (sum, t) in s.iter_mut().zip(terms) {
+                *sum = V::select(inside, *sum + t, *sum);
+            }
+            for l in 0..LANES {
+                k[l] = k[l].wrapping_sub(inside[l]);
+            }
+        }
+        // CHANGE_K: 7, 8 or 9 as binary32, anything else 0.
+        let kf = V(k.map(|k| if (7..=9).contains(&k) { k as f32 } else { 0.0 }));
+        let cov = [s[0] / kf, s[1] / kf, s[2] / kf, s[3] / kf, s[4] / kf, s[5] / kf];
+        // 4.3.3.4: the shifted covariance matrix [[a d e] [d b f] [e f c]].
+        let sigma = if self.trace {
+            ((cov[0] + cov[1]) + cov[2]) * V::splat(self.sigma)
+        } else {
+            V::splat(self.sigma)
+        };
+        let (a, b, cc) = (cov[0] - sigma, cov[1] - sigma, cov[2] - sigma);
+        let (d, e, f) = (cov[3], cov[4], cov[5]);
+        // Appendix A: cofactors (MULT6_x, SUB3_x) and the determinant (MULT7_x, ADDER9_x,
+        // ADDER10, SUB3_7).
+        let bc = b * cc;
+        let ff = f * f;
+        let ac = a * cc;
+        let ee = e * e;
+        let ab = a * b;
+        let dd = d * d;
+        let ef = e * f;
+        let dc = d * cc;
+        let df = d * f;
+        let eb = e * b;
+        let ed = e * d;
+        let af = a * f;
+        let e2 = e * V::splat(self.two);
+        let abc = ab * cc;
+        let dfe2 = df * e2;
+        let eeb = ee * b;
+        let ffa = ff * a;
+        let ddc = dd * cc;
+        let det = (abc + dfe2) - ((eeb + ffa) + ddc);
+        let inv = [
+            (bc - ff) / det,
+            (ac - ee) / det,
+            (ab - dd) / det,
+            (ef - dc) / det,
+            (df - eb) / det,
+            (ed - af) / det,
+        ];
+        for (l, (p, h)) in prep.iter_mut().zip(chunk).enumerate() {
+            *p = Prepared {
+                inv: inv.map(|v| v.0[l]),
+                det: det.0[l].to_bits(),
+                k: k[l],
+                bad: input_bad(h),
+            };
+        }
+    }
+
+    /// The inverse power iteration (4.3.3.4, 4.3.3.5) of every neighbourhood `queue`
+    /// yields, eight at a time, each lane taking the next one as its own stops.
+    fn iterate(
+        &self,
+        prep: &[Prepared],
+        out: &mut [Output],
+        queue: &mut impl Iterator<Item = usize>,
+    ) {
+        // Per lane: the neighbourhood (none when idle), INV, the estimate, N_CNT.
+        let mut who = [usize::MAX; LANES];
+        let mut inv = [V::splat(0.0); 6];
+        let mut x = [V::splat(0.0); 3];
+        let mut n = [0u32; LANES];
+        let mut load = |l: usize, inv: &mut [V; 6], x: &mut [V; 3], n: &mut [u32; LANES]| {
+            let Some(i) = queue.next() else {
+                return usize::MAX;
+            };
+            for (m, v) in inv.iter_mut().zip(prep[i].inv) {
+                m.0[l] = v;
+            }
+            for (xa, v) in x.iter_mut().zip(self.ev0) {
+                xa.0[l] = v;
+            }
+            n[l] = 0;
+            i
+        };
+        for l in 0..LANES {
+            who[l] = load(l, &mut inv, &mut x, &mut n);
+        }
+        let delta = V::splat(self.delta);
+        let n_last = [self.n_last; LANES];
+        while who.iter().any(|&w| w != usize::MAX) {
+            // NORM_COMPUTATION of the estimate, then DIVx: the unit vector.
+            let norm = ((x[0] * x[0] + x[1] * x[1]) + x[2] * x[2]).sqrt();
+            let u = [x[0] / norm, x[1] / norm, x[2] / norm];
+            // Y = INV * u.
+            let y = [
+                (inv[0] * u[0] + inv[3] * u[1]) + inv[4] * u[2],
+                (inv[3] * u[0] + inv[1] * u[1]) + inv[5] * u[2],
+                (inv[4] * u[0] + inv[5] * u[1]) + inv[2] * u[2],
+            ];
+            // THETA = u . Y, and the residual VEC_CHECK = Y - THETA u.
+            let theta = (y[0] * u[0] + y[1] * u[1]) + y[2] * u[2];
+            let r = [
+                y[0] - theta * u[0],
+                y[1] - theta * u[1],
+                y[2] - theta * u[2],
+            ];
+            let rnorm = ((r[0] * r[0] + r[1] * r[1]) + r[2] * r[2]).sqrt();
+            let thr = if self.absolute {
+                delta
+            } else {
+                theta.abs() * delta
+            };
+            let stop = rnorm.le(thr);
+            let done: M = std::array::from_fn(|l| stop[l] | if n[l] == n_last[l] { !0 } else { 0 });
+            // Lanes going on: the next estimate is Y, N_CNT counts.
+            x = y;
+            n = std::array::from_fn(|l| n[l].wrapping_add(1));
+            if done.iter().all(|&d| d == 0) {
+                continue;
+            }
+            for l in 0..LANES {
+                let i = who[l];
+                if done[l] == 0 || i == usize::MAX {
+                    continue;
+                }
+                // O_DIV: N = Y / THETA.
+                let t = theta.0[l];
+                let nb = [y[0].0[l], y[1].0[l], y[2].0[l]].map(|c| {
+                    let q = flush(c / t);
+                    if q.is_nan() { self.nan } else { q.to_bits() }
+                });
+                out[i] = self.output(&prep[i], n[l], nb, stop[l] != 0);
+                who[l] = load(l, &mut inv, &mut x, &mut n);
+            }
+        }
+    }
+
+    /// The output of one neighbourhood after `iterations` iterations (0: too few
+    /// points), with its status read as the unit's registers give it.
+    #[inline]
+    fn output(&self, p: &Prepared, iterations: u32, normal_bits: [u32; 3], converged: bool) -> Output {
+        let nonfinite = |b: u32| b & 0x7F80_0000 == 0x7F80_0000;
+        let status = if p.bad {
+            Status::NonFinite
+        } else if p.k <= 6 {
+            Status::TooFewPoints
+        } else if p.det & 0x7FFF_FFFF == 0 {
+            Status::Singular
+        } else if normal_bits.iter().any(|&b| nonfinite(b)) {
+            Status::NonFinite
+        } else if converged {
+            Status::Ok
+        } else {
+            Status::NotConverged
+        };
+        let base = &self.base[p.k.min(9) as usize];
+        let phases: [u64; 8] =
+            std::array::from_fn(|q| base[q] + iterations as u64 * self.iteration[q]);
+        Output {
+            normal_bits,
+            k: p.k,
+            iterations,
+            status,
+            cycles: Cycles {
+                total: phases.iter().sum(),
+                phases,
+            },
+            format: Format::Binary32,
+        }
+    }
+}

@@ -303,7 +303,12 @@ impl Arith {
     /// operand is a NaN) and skip output conditioning.
     #[inline]
     pub fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
-        self.op_flags(kind, a, b).0
+        if let Some(k) = self.intel32 {
+            return k.op(kind, a, b);
+        }
+        // Nobody reads the flags: SoftFloat's flag register is neither cleared nor read,
+        // which halves its cost per operation.
+        self.op_general::<false>(kind, a, b).0
     }
 
     /// One IP operation and the IEEE flags it raised (see [`Flags`]; always clear for the
@@ -318,6 +323,12 @@ impl Arith {
 
     /// [`Arith::op_flags`] for every configuration, step by step.
     pub(crate) fn op_flags_general(&self, kind: OpKind, a: u32, b: u32) -> (u32, Flags) {
+        self.op_general::<true>(kind, a, b)
+    }
+
+    /// One operation, step by step; the flags only when `FLAGS` (else clear).
+    #[inline]
+    fn op_general<const FLAGS: bool>(&self, kind: OpKind, a: u32, b: u32) -> (u32, Flags) {
         let c = self.cfg.conditioning;
         let fmt = self.cfg.format;
         let (a, b) = if c.flush_subnormal_inputs {
@@ -332,7 +343,7 @@ impl Arith {
         let (r, flags) = if self.fast {
             (native::op_f32(kind, a, b), Flags::default())
         } else {
-            self.backend_op(kind, a, b)
+            self.backend_op::<FLAGS>(kind, a, b)
         };
         if matches!(kind, OpKind::Lt | OpKind::Le) {
             return (r, flags);
@@ -349,11 +360,18 @@ impl Arith {
         (r, flags)
     }
 
-    fn backend_op(&self, kind: OpKind, a: u32, b: u32) -> (u32, Flags) {
+    fn backend_op<const FLAGS: bool>(&self, kind: OpKind, a: u32, b: u32) -> (u32, Flags) {
         match self.cfg.backend {
             Backend::Native => (native::op(self.cfg.format, kind, a, b), Flags::default()),
             #[cfg(feature = "softfloat")]
-            Backend::SoftFloat => soft::op(self.cfg.format, self.cfg.rounding, kind, a, b),
+            Backend::SoftFloat if FLAGS => {
+                soft::op(self.cfg.format, self.cfg.rounding, kind, a, b)
+            }
+            #[cfg(feature = "softfloat")]
+            Backend::SoftFloat => (
+                soft::op_quiet(self.cfg.format, self.cfg.rounding, kind, a, b),
+                Flags::default(),
+            ),
             #[cfg(not(feature = "softfloat"))]
             Backend::SoftFloat => unreachable!("rejected by Arith::new"),
         }

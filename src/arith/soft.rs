@@ -90,6 +90,32 @@ pub fn op(format: Format, rounding: Rounding, kind: OpKind, a: u32, b: u32) -> (
     }
 }
 
+/// [`op`]'s result alone: binary32 and binary16 skip clearing and reading SoftFloat's
+/// exception flags; bfloat16 needs its inexact flag as a sticky bit and goes through
+/// [`op`].
+pub fn op_quiet(format: Format, rounding: Rounding, kind: OpKind, a: u32, b: u32) -> u32 {
+    let rnd = mode(rounding);
+    let bits = |o: Out<u32>| match o {
+        Out::Float(v) => v,
+        Out::Bool(c) => u32::from(c),
+    };
+    match format {
+        Format::Binary32 => bits(
+            match apply(kind, F32::from_bits(a), F32::from_bits(b), rnd) {
+                Out::Float(v) => Out::Float(v.to_bits()),
+                Out::Bool(c) => Out::Bool(c),
+            },
+        ),
+        Format::Binary16 => bits(
+            match apply(kind, F16::from_bits(a as u16), F16::from_bits(b as u16), rnd) {
+                Out::Float(v) => Out::Float(u32::from(v.to_bits())),
+                Out::Bool(c) => Out::Bool(c),
+            },
+        ),
+        Format::Bfloat16 => op(format, rounding, kind, a, b).0,
+    }
+}
+
 /// A 16-bit format's operation through SoftFloat's binary64, rounded once.
 ///
 /// The operands are exact in binary64. The binary64 operation rounds toward zero and its

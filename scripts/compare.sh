@@ -39,6 +39,10 @@ printf '%-52s %12s %8s\n' "what" "wall (m:ss)" "peak"
 for t in 1 2; do
     measure "normal-rtl untimed, $t thread(s)" \
         "$bin" cloud "$frame" --out "$out/rtl.pcd" --model untimed --threads "$t"
+    echo "    $(grep '^wall time' "$out/stdout.txt") (normals and f64 reference)"
+    measure "normal-rtl untimed --no-reference, $t thread(s)" \
+        "$bin" cloud "$frame" --out "$out/rtl.pcd" --model untimed --threads "$t" --no-reference
+    echo "    $(grep '^wall time' "$out/stdout.txt") (normals alone)"
 done
 measure "normal-rtl cycle-accurate, 2 threads" \
     "$bin" cloud "$frame" --out "$out/rtl_cycle.pcd" --model cycle --threads 2
@@ -47,6 +51,7 @@ if command -v pcl_normal_estimation >/dev/null; then
     # An organized input makes the tool use IntegralImageNormalEstimation, not k-NN PCA.
     measure "PCL pcl_normal_estimation -k 9" \
         pcl_normal_estimation "$frame" "$out/pcl.pcd" -k 9
+    echo "    $(grep -o 'Computed normals in .*' "$out/stdout.txt" "$out/stderr.txt" | head -1)"
 else
     echo "pcl_normal_estimation not installed (apt-get install pcl-tools)"
 fi

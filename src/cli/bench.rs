@@ -81,6 +81,7 @@ struct Figures {
     cycle_soft: f64,
     cycle_normals: f64,
     untimed_native: f64,
+    untimed_native_single: f64,
     untimed_soft: f64,
     reference: f64,
     cycles_per_normal: f64,
@@ -129,6 +130,14 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
         }
     };
     let untimed_native = rate(budget, untimed_run(&native));
+    // The same model one neighbourhood at a time, to show what the lanes add.
+    let mut m = native.untimed_model();
+    let untimed_native_single = rate(budget, || {
+        for h in hoods {
+            black_box(m.run(h));
+        }
+        n
+    });
     let untimed_soft = rate(budget, untimed_run(&soft));
     let d_thr = native.config().params.d_thr;
     let reference = rate(budget, || {
@@ -147,6 +156,7 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
         cycle_soft,
         cycle_normals: cycle_native / cycles_per_normal,
         untimed_native,
+        untimed_native_single,
         untimed_soft,
         reference,
         cycles_per_normal,
@@ -156,8 +166,8 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
 /// Runs `bench`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let total = if a.quick { 1.0 } else { a.seconds };
-    // Seven measurements share the time.
-    let budget = Duration::from_secs_f64(total / 7.0);
+    // Eight measurements share the time.
+    let budget = Duration::from_secs_f64(total / 8.0);
     let hoods = workload();
     let f = measure(&hoods, budget)?;
     let ratio = |x: f64, y: f64| if y > 0.0 { x / y } else { 0.0 };
@@ -172,12 +182,16 @@ pub fn run(a: Args) -> Result<(), CliError> {
             "cycle_model_softfloat_cycles_per_s": f.cycle_soft,
             "cycle_model_normals_per_s": f.cycle_normals,
             "untimed_native_normals_per_s": f.untimed_native,
+            "untimed_native_one_at_a_time_normals_per_s": f.untimed_native_single,
+            "untimed_lanes": hardware(Backend::Native)?.untimed_model().lanes(),
             "untimed_softfloat_normals_per_s": f.untimed_soft,
             "reference_normals_per_s": f.reference,
             "ratios": {
                 "untimed_native_over_reference": ratio(f.untimed_native, f.reference),
                 "untimed_native_over_cycle_model": ratio(f.untimed_native, f.cycle_normals),
                 "untimed_native_over_softfloat": ratio(f.untimed_native, f.untimed_soft),
+                "untimed_native_batch_over_one_at_a_time":
+                    ratio(f.untimed_native, f.untimed_native_single),
                 "cycle_model_native_over_softfloat": ratio(f.cycle_native, f.cycle_soft),
                 "cycle_model_batched_over_ticked": ratio(f.cycle_native, f.cycle_native_ticked),
             },
@@ -202,8 +216,13 @@ pub fn run(a: Args) -> Result<(), CliError> {
         ("cycle model, SoftFloat", f.cycle_soft / 1e6, "M cycles/s"),
         ("cycle model, native", f.cycle_normals / 1e3, "k normals/s"),
         (
-            "untimed model, native",
+            "untimed model, native (run_batch)",
             f.untimed_native / 1e3,
+            "k normals/s",
+        ),
+        (
+            "untimed model, native, one at a time",
+            f.untimed_native_single / 1e3,
             "k normals/s",
         ),
         (

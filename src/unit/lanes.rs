@@ -48,6 +48,14 @@ impl V {
         V(std::array::from_fn(|i| flush(f(self.0[i], o.0[i]))))
     }
 
+    /// ALT_FP_ADD on two operands that are zero, normal and not negative (squares and
+    /// their sums): the sum is zero or at least the larger operand, so never subnormal,
+    /// and the flush has nothing to do.
+    #[inline(always)]
+    fn add_nonneg(self, o: V) -> V {
+        V(std::array::from_fn(|i| self.0[i] + o.0[i]))
+    }
+
     /// ALT_FP_SQRT: the root of a normal number is normal, so nothing to flush.
     #[inline(always)]
     fn sqrt(self) -> V {
@@ -242,12 +250,14 @@ impl LaneKernel {
         for i in 0..9 {
             let d = [rom[0][i] - c[0], rom[1][i] - c[1], rom[2][i] - c[2]];
             let sq = [d[0] * d[0], d[1] * d[1], d[2] * d[2]];
-            let dist2 = (sq[0] + sq[1]) + sq[2];
+            let dist2 = sq[0].add_nonneg(sq[1]).add_nonneg(sq[2]);
             let inside = dist2.lt(dthr2);
             let cross = [d[0] * d[1], d[0] * d[2], d[1] * d[2]];
             let terms = [sq[0], sq[1], sq[2], cross[0], cross[1], cross[2]];
-            for (sum, t) in s.iter_mut().zip(terms) {
-                *sum = V::select(inside, *sum + t, *sum);
+            for (j, (sum, t)) in s.iter_mut().zip(terms).enumerate() {
+                // The three diagonal sums add squares.
+                let next = if j < 3 { sum.add_nonneg(t) } else { *sum + t };
+                *sum = V::select(inside, next, *sum);
             }
             for l in 0..LANES {
                 k[l] = k[l].wrapping_sub(inside[l]);
@@ -336,7 +346,7 @@ impl LaneKernel {
         let n_last = [self.n_last; LANES];
         while who.iter().any(|&w| w != usize::MAX) {
             // NORM_COMPUTATION of the estimate, then DIVx: the unit vector.
-            let norm = ((x[0] * x[0] + x[1] * x[1]) + x[2] * x[2]).sqrt();
+            let norm = (x[0] * x[0]).add_nonneg(x[1] * x[1]).add_nonneg(x[2] * x[2]).sqrt();
             let u = [x[0] / norm, x[1] / norm, x[2] / norm];
             // Y = INV * u.
             let y = [
@@ -351,7 +361,7 @@ impl LaneKernel {
                 y[1] - theta * u[1],
                 y[2] - theta * u[2],
             ];
-            let rnorm = ((r[0] * r[0] + r[1] * r[1]) + r[2] * r[2]).sqrt();
+            let rnorm = (r[0] * r[0]).add_nonneg(r[1] * r[1]).add_nonneg(r[2] * r[2]).sqrt();
             let thr = if self.absolute {
                 delta
             } else {

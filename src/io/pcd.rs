@@ -1,8 +1,10 @@
 //! PCD files (the Point Cloud Library's format, version 0.7 and older).
 //!
 //! The header is parsed here, line by line, so that every error names its line and so
-//! that sizes can be checked against the file before anything is allocated; the data
-//! (`ascii`, `binary` and `binary_compressed`) is decoded by pcd-rs. Fields `x y z` of
+//! that sizes can be checked against the file before anything is allocated. `binary` and
+//! `binary_compressed` data is then decoded straight from the bytes, giving what pcd-rs
+//! gives; `ascii` data, and any binary data that path declines (it leaves every failure to
+//! pcd-rs, for its error messages), is decoded by pcd-rs. Fields `x y z` of
 //! type `F` (size 4 or 8, count 1) are required; `normal_x normal_y normal_z` and
 //! `curvature` are read when present; other fields are skipped. `POINTS` must equal
 //! `WIDTH * HEIGHT`; a cloud is organized when `HEIGHT > 1`. Ascii data must have no
@@ -10,8 +12,9 @@
 //! `F 8` value beyond binary32's range is refused rather than read as infinity.
 //!
 //! The writer writes `x y z normal_x normal_y normal_z curvature` as `F 4`, with the
-//! cloud's width, height and viewpoint, through pcd-rs. Its ascii output prints each
-//! float in the shortest form that reads back to the same bits.
+//! cloud's width, height and viewpoint: binary output directly, byte for byte what
+//! pcd-rs's writer makes (its header, its LZF), ascii output through pcd-rs. Its ascii
+//! output prints each float in the shortest form that reads back to the same bits.
 
 use std::path::Path;
 
@@ -473,6 +476,119 @@ fn value(f: &Field) -> Option<Result<f32, f64>> {
 pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
     let h = parse_header(path, bytes)?;
     check_data_size(path, bytes, &h)?;
+    if let Some(cloud) = decode_binary(bytes, &h) {
+        return Ok(cloud);
+    }
+    parse_with_pcd_rs(path, bytes, &h)
+}
+
+/// A float field the reader takes, count 1: record `i`'s value is the `size` bytes at
+/// `base + i * stride` of the (decompressed) data.
+#[derive(Clone, Copy)]
+struct Column {
+    size: usize,
+    base: usize,
+    stride: usize,
+}
+
+impl Column {
+    /// Record `i`'s value as binary32; `None` for an `F 8` value beyond its range.
+    fn get(self, buf: &[u8], i: usize) -> Option<f32> {
+        let at = self.base + i * self.stride;
+        match self.size {
+            4 => Some(f32::from_le_bytes(buf.get(at..at + 4)?.try_into().ok()?)),
+            _ => narrow_f64(f64::from_le_bytes(buf.get(at..at + 8)?.try_into().ok()?)),
+        }
+    }
+}
+
+/// Binary data decoded straight from its bytes, with none of pcd-rs's per-record work; the
+/// same cloud as [`parse_with_pcd_rs`] gives. `None` wherever pcd-rs might see the file
+/// otherwise or fail (ascii data, a non-ASCII header, bad LZF, a value out of range), so
+/// that pcd-rs reads it and its error messages stay as they are.
+fn decode_binary(bytes: &[u8], h: &PcdHeader) -> Option<Cloud> {
+    // pcd-rs upper-cases header keys by Unicode rules ("ſize" is SIZE to it), this parser
+    // by ASCII ones: the two read the same header only when it is ASCII.
+    if !bytes[..h.data_offset].is_ascii() {
+        return None;
+    }
+    let n = h.points;
+    let record = h.record_size();
+    let data = &bytes[h.data_offset..];
+    let decompressed;
+    let (buf, by_field) = match h.data {
+        PcdData::Ascii => return None,
+        PcdData::Binary => (data, false),
+        PcdData::BinaryCompressed => {
+            // check_data_size has checked both sizes against the header and the file.
+            let word =
+                |k: usize| u32::from_le_bytes([data[k], data[k + 1], data[k + 2], data[k + 3]]);
+            let (compressed, uncompressed) = (word(0) as usize, word(4) as usize);
+            decompressed = if compressed == 0 && uncompressed == 0 {
+                Vec::new()
+            } else {
+                lzf_decompress(data.get(8..8 + compressed)?, uncompressed)?
+            };
+            (&decompressed[..], true)
+        }
+    };
+    let column = |name: &str| -> Option<Column> {
+        let mut offset = 0;
+        for f in &h.fields {
+            if f.name == name {
+                if f.kind != b'F' || f.count != 1 {
+                    return None;
+                }
+                let size = f.size as usize;
+                // binary_compressed stores field after field, each for every point in turn.
+                return Some(match by_field {
+                    false => Column {
+                        size,
+                        base: offset,
+                        stride: record,
+                    },
+                    true => Column {
+                        size,
+                        base: offset * n,
+                        stride: size,
+                    },
+                });
+            }
+            offset += f.size as usize * f.count;
+        }
+        None
+    };
+    let (x, y, z) = (column("x")?, column("y")?, column("z")?);
+    let mut points = Vec::with_capacity(n);
+    for i in 0..n {
+        points.push([x.get(buf, i)?, y.get(buf, i)?, z.get(buf, i)?]);
+    }
+    let normals = match (column("normal_x"), column("normal_y"), column("normal_z")) {
+        (Some(a), Some(b), Some(c)) => Some(
+            (0..n)
+                .map(|i| Some([a.get(buf, i)?, b.get(buf, i)?, c.get(buf, i)?]))
+                .collect::<Option<Vec<_>>>()?,
+        ),
+        _ => None,
+    };
+    let curvature = match column("curvature") {
+        Some(c) => Some((0..n).map(|i| c.get(buf, i)).collect::<Option<Vec<_>>>()?),
+        None => None,
+    };
+    Some(Cloud {
+        points,
+        width: h.width,
+        height: h.height,
+        organized: h.height > 1,
+        viewpoint: h.viewpoint,
+        normals,
+        curvature,
+        status: None,
+    })
+}
+
+/// Reads the data through pcd-rs, record by record, naming the place of any error.
+fn parse_with_pcd_rs(path: &Path, bytes: &[u8], h: &PcdHeader) -> Result<Cloud, InputError> {
     let reader = DynReader::from_bytes(bytes).map_err(|e| match h.data {
         PcdData::BinaryCompressed => err(
             path,
@@ -512,7 +628,7 @@ pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
     let line_starts = std::cell::OnceCell::<Vec<usize>>::new();
     for (i, rec) in reader.enumerate() {
         let rec: DynRecord =
-            rec.map_err(|e| record_error(path, bytes, &h, i, &pcd_rs_message(&e)))?;
+            rec.map_err(|e| record_error(path, bytes, h, i, &pcd_rs_message(&e)))?;
         let name = |k: usize| {
             h.fields
                 .iter()
@@ -534,11 +650,11 @@ pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
                         )
                         .collect()
                 });
-                match ascii_token(bytes, &h, starts, i, k) {
+                match ascii_token(bytes, h, starts, i, k) {
                     Some(t) if parse_f32(&t) == Err(NumberError::OutOfRange) => Err(record_error(
                         path,
                         bytes,
-                        &h,
+                        h,
                         i,
                         &format!("field {:?} value {t:?} {OUT_OF_RANGE}", name(k)),
                     )),
@@ -551,12 +667,12 @@ pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
                 Err(record_error(
                     path,
                     bytes,
-                    &h,
+                    h,
                     i,
                     &format!("field {name:?} value {v:e} {OUT_OF_RANGE}"),
                 ))
             }
-            None => Err(record_error(path, bytes, &h, i, "a coordinate is missing")),
+            None => Err(record_error(path, bytes, h, i, "a coordinate is missing")),
         };
         points.push([get(ix)?, get(iy)?, get(iz)?]);
         if let (Some(n), Some(v)) = (normal_idx, normals.as_mut()) {
@@ -574,7 +690,7 @@ pub fn parse_pcd(path: &Path, bytes: &[u8]) -> Result<Cloud, InputError> {
         ));
     }
     if h.data == PcdData::Ascii {
-        check_no_more_lines(path, bytes, &h)?;
+        check_no_more_lines(path, bytes, h)?;
     }
     Ok(Cloud {
         points,
@@ -739,6 +855,17 @@ fn ascii_detail(h: &PcdHeader, line: &str) -> Option<String> {
     None
 }
 
+/// The fields the writer writes, all `F 4`.
+const OUT_FIELDS: [&str; 7] = [
+    "x",
+    "y",
+    "z",
+    "normal_x",
+    "normal_y",
+    "normal_z",
+    "curvature",
+];
+
 /// The PCD file of a cloud with normals: fields `x y z normal_x normal_y normal_z
 /// curvature`, all `F 4`.
 pub fn encode_pcd(
@@ -746,18 +873,188 @@ pub fn encode_pcd(
     normals: &[PointNormal],
     data: PcdData,
 ) -> Result<Vec<u8>, String> {
-    let schema = pcd_rs::Schema::from_iter(
-        [
-            "x",
-            "y",
-            "z",
-            "normal_x",
-            "normal_y",
-            "normal_z",
-            "curvature",
-        ]
-        .map(|n| (n, ValueKind::F32, 1)),
-    );
+    match data {
+        PcdData::Ascii => encode_with_pcd_rs(cloud, normals, data),
+        PcdData::Binary => Ok(encode_binary(cloud, normals, false)),
+        PcdData::BinaryCompressed => Ok(encode_binary(cloud, normals, true)),
+    }
+}
+
+/// Binary or binary_compressed output written straight into one buffer, byte for byte
+/// what pcd-rs's writer makes of it (its header, its LZF).
+fn encode_binary(cloud: &Cloud, normals: &[PointNormal], compressed: bool) -> Vec<u8> {
+    // pcd-rs writes as many records as the two lists have in common.
+    let n = cloud.points.len().min(normals.len());
+    let vp = cloud.viewpoint.unwrap_or_default();
+    let viewpoint = [vp.translation.as_slice(), vp.rotation.as_slice()]
+        .concat()
+        .iter()
+        .map(|v| v.to_string())
+        .collect::<Vec<_>>()
+        .join(" ");
+    // pcd-rs pads POINTS to the digits of usize::MAX, the widest count it may patch in.
+    let mut out = format!(
+        "# .PCD v.7 - Point Cloud Data file format\nVERSION .7\nFIELDS {}\n\
+         SIZE 4 4 4 4 4 4 4\nTYPE F F F F F F F\nCOUNT 1 1 1 1 1 1 1\nWIDTH {}\nHEIGHT {}\n\
+         VIEWPOINT {viewpoint}\nPOINTS {n:<20}\nDATA {}\n",
+        OUT_FIELDS.join(" "),
+        cloud.width,
+        cloud.height,
+        if compressed {
+            "binary_compressed"
+        } else {
+            "binary"
+        },
+    )
+    .into_bytes();
+    let records = cloud.points.iter().zip(normals).map(|(p, n)| {
+        let r = super::cloud::record(n);
+        [p[0], p[1], p[2], r[0], r[1], r[2], r[3]]
+    });
+    let record = 4 * OUT_FIELDS.len();
+    if !compressed {
+        out.reserve(n * record);
+        for r in records {
+            for v in r {
+                out.extend_from_slice(&v.to_le_bytes());
+            }
+        }
+    } else if n == 0 {
+        // pcd-rs: no data, sizes 0 and 0.
+        out.extend_from_slice(&[0; 8]);
+    } else {
+        // Field after field, each for every point in turn (PCL's layout), then LZF.
+        let mut columns = vec![0u8; n * record];
+        for (i, r) in records.enumerate() {
+            for (f, v) in r.iter().enumerate() {
+                let at = 4 * (f * n + i);
+                columns[at..at + 4].copy_from_slice(&v.to_le_bytes());
+            }
+        }
+        let lzf = lzf_compress(&columns);
+        out.extend_from_slice(&(lzf.len() as u32).to_le_bytes());
+        out.extend_from_slice(&(columns.len() as u32).to_le_bytes());
+        out.extend_from_slice(&lzf);
+    }
+    out
+}
+
+/// LZF decompression as pcd-rs's (private) `lzf::decompress` does it, failing where it
+/// fails: `input` must expand to exactly `len` bytes.
+fn lzf_decompress(input: &[u8], len: usize) -> Option<Vec<u8>> {
+    let mut out = vec![0u8; len];
+    let (mut i, mut o) = (0usize, 0usize);
+    while i < input.len() {
+        let ctrl = input[i] as usize;
+        i += 1;
+        if ctrl < 32 {
+            // A literal run of ctrl + 1 bytes.
+            let run = ctrl + 1;
+            if i + run > input.len() || o + run > len {
+                return None;
+            }
+            out[o..o + run].copy_from_slice(&input[i..i + run]);
+            i += run;
+            o += run;
+        } else {
+            // A back reference: length in the top 3 bits (7: one more byte), offset in
+            // the low 5 and the next byte.
+            let mut run = ctrl >> 5;
+            if run == 7 {
+                run += *input.get(i)? as usize;
+                i += 1;
+            }
+            run += 2;
+            let back = ((ctrl & 0x1f) << 8) + *input.get(i)? as usize + 1;
+            i += 1;
+            if back > o || o + run > len {
+                return None;
+            }
+            let from = o - back;
+            if back >= run {
+                out.copy_within(from..from + run, o);
+            } else {
+                // Overlapping: each byte may be one this copy wrote.
+                for k in 0..run {
+                    out[o + k] = out[from + k];
+                }
+            }
+            o += run;
+        }
+    }
+    (o == len).then_some(out)
+}
+
+/// LZF compression exactly as pcd-rs's (private) `lzf::compress` does it, so that the
+/// output stays byte for byte what pcd-rs wrote.
+fn lzf_compress(input: &[u8]) -> Vec<u8> {
+    const HLOG: usize = 14;
+    const HSIZE: usize = 1 << HLOG;
+    const MAX_LIT: usize = 32;
+    const MAX_OFF: usize = 8192;
+    const MAX_REF: usize = 264;
+    let hash = |d: &[u8]| {
+        let v = ((d[0] as usize) << 16) | ((d[1] as usize) << 8) | d[2] as usize;
+        ((v >> (24 - HLOG)) ^ v) & (HSIZE - 1)
+    };
+    let mut out = Vec::with_capacity(input.len() + input.len() / 16 + 64);
+    let mut htab = vec![0usize; HSIZE];
+    let (mut pos, mut lit, mut lit_pos) = (0usize, 0usize, 0usize);
+    while pos < input.len() {
+        if pos + 4 <= input.len() {
+            let hv = hash(&input[pos..pos + 3]);
+            let r = htab[hv];
+            htab[hv] = pos;
+            // Position 0 is never a match: pcd-rs's table starts zeroed.
+            if r != 0 && pos > r && pos - r <= MAX_OFF && input[r..r + 3] == input[pos..pos + 3] {
+                let max_len = MAX_REF.min(input.len() - pos);
+                let mut m = 3;
+                while m < max_len && r + m < input.len() && input[r + m] == input[pos + m] {
+                    m += 1;
+                }
+                if lit > 0 {
+                    out[lit_pos] = (lit - 1) as u8;
+                    lit = 0;
+                }
+                let off = pos - r - 1;
+                let len = m - 2;
+                if len < 7 {
+                    out.push(((off >> 8) as u8) | ((len as u8) << 5));
+                } else {
+                    out.push(((off >> 8) as u8) | 0xe0);
+                    out.push((len - 7) as u8);
+                }
+                out.push((off & 0xff) as u8);
+                pos += m;
+                continue;
+            }
+        }
+        if lit == 0 {
+            lit_pos = out.len();
+            out.push(0);
+        }
+        out.push(input[pos]);
+        lit += 1;
+        pos += 1;
+        if lit == MAX_LIT {
+            out[lit_pos] = (MAX_LIT - 1) as u8;
+            lit = 0;
+        }
+    }
+    if lit > 0 {
+        out[lit_pos] = (lit - 1) as u8;
+    }
+    out
+}
+
+/// Any output through pcd-rs's writer (the ascii output, and the reference the fast
+/// binary writer is tested against).
+fn encode_with_pcd_rs(
+    cloud: &Cloud,
+    normals: &[PointNormal],
+    data: PcdData,
+) -> Result<Vec<u8>, String> {
+    let schema = pcd_rs::Schema::from_iter(OUT_FIELDS.map(|n| (n, ValueKind::F32, 1)));
     let vp = cloud.viewpoint.unwrap_or_default();
     let init = pcd_rs::WriterInit {
         width: cloud.width as u64,
@@ -878,5 +1175,321 @@ mod tests {
                 start + 20
             )
         );
+    }
+
+    /// A small xorshift generator: the same files every run.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+
+        fn below(&mut self, n: usize) -> usize {
+            (self.next() % n as u64) as usize
+        }
+
+        fn pick<T: Copy>(&mut self, v: &[T]) -> T {
+            v[self.below(v.len())]
+        }
+    }
+
+    /// A cloud with its floats as bits, so that NaNs compare by payload.
+    type Bits = (
+        Vec<u32>,
+        Option<Vec<u32>>,
+        Option<Vec<u32>>,
+        usize,
+        usize,
+        bool,
+        Option<Viewpoint>,
+    );
+
+    fn bits(c: &Cloud) -> Bits {
+        let b = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert!(c.status.is_none());
+        (
+            b(c.points.as_flattened()),
+            c.normals.as_ref().map(|n| b(n.as_flattened())),
+            c.curvature.as_ref().map(|c| b(c)),
+            c.width,
+            c.height,
+            c.organized,
+            c.viewpoint,
+        )
+    }
+
+    /// Reads `bytes` by both paths and checks that they agree: the fast one, when it
+    /// answers, with pcd-rs's cloud; parse_pcd with pcd-rs's cloud or error. Returns
+    /// whether the fast path answered.
+    fn agree(what: &str, bytes: &[u8]) -> bool {
+        agree_or_refused(what, bytes).0
+    }
+
+    /// [`agree`], and whether the file was refused.
+    fn agree_or_refused(what: &str, bytes: &[u8]) -> (bool, bool) {
+        let path = Path::new("g.pcd");
+        let Ok(h) = parse_header(path, bytes) else {
+            return (false, true);
+        };
+        if check_data_size(path, bytes, &h).is_err() {
+            return (false, true);
+        }
+        let slow = parse_with_pcd_rs(path, bytes, &h).map(|c| bits(&c));
+        let slow = slow.map_err(|e| e.to_string());
+        let fast = decode_binary(bytes, &h).map(|c| bits(&c));
+        if let Some(f) = &fast {
+            assert_eq!(Ok(f), slow.as_ref(), "{what}: the fast path differs");
+        }
+        let all = parse_pcd(path, bytes)
+            .map(|c| bits(&c))
+            .map_err(|e| e.to_string());
+        assert_eq!(all, slow, "{what}: parse_pcd differs from pcd-rs");
+        (fast.is_some(), slow.is_err())
+    }
+
+    /// Float values worth a look: NaNs with payloads, infinities, zeros, subnormals.
+    const F4: [u32; 10] = [
+        0x7fc0_0000,
+        0xffc0_0001,
+        0x7f80_0001,
+        0x7f80_0000,
+        0xff80_0000,
+        0x8000_0000,
+        0x0000_0001,
+        0x3f80_0000,
+        0x4049_0fdb,
+        0xc2f6_e979,
+    ];
+    const F8: [u64; 8] = [
+        0x7ff8_0000_0000_0000,
+        0xfff8_0000_0000_0001,
+        0x7ff0_0000_0000_0000,
+        0x8000_0000_0000_0000,
+        0x0000_0000_0000_0001,
+        0x3ff0_0000_0000_0000,
+        0x400921fb54442d18,
+        0x47ef_ffff_e000_0000,
+    ];
+    /// A finite binary64 beyond binary32's range: pcd-rs's path refuses it.
+    const F8_TOO_BIG: u64 = 0x47f0_0000_0000_0000;
+
+    /// A field of a generated file: name, type, size, count.
+    type Spec = (&'static str, u8, u8, usize);
+
+    /// A generated binary or binary_compressed file: x y z (F 4 or 8) among fields the
+    /// reader skips or takes (padding, integers, counts above 1, normals, curvature).
+    fn generated(r: &mut Rng, compressed: bool) -> Vec<u8> {
+        let mut fields: Vec<Spec> = ["x", "y", "z"]
+            .iter()
+            .map(|n| (*n, b'F', r.pick(&[4u8, 4, 8]), 1))
+            .collect();
+        let extras: [Spec; 8] = [
+            ("_", b'U', 1, 3),
+            ("_", b'I', 4, 1),
+            ("rgb", b'F', 4, 1),
+            ("intensity", b'U', 2, 1),
+            ("label", b'I', 8, 2),
+            ("curvature", r.pick(b"FFU"), 4, 1),
+            (
+                "normal_y",
+                b'F',
+                r.pick(&[4u8, 8]),
+                r.pick(&[1usize, 1, 1, 2]),
+            ),
+            ("gap", b'U', 1, r.pick(&[1usize, 5])),
+        ];
+        for e in extras {
+            if r.below(2) == 0 {
+                let at = r.below(fields.len() + 1);
+                fields.insert(at, e);
+            }
+        }
+        if fields.iter().any(|f| f.0 == "normal_y") && r.below(4) != 0 {
+            for n in ["normal_x", "normal_z"] {
+                let at = r.below(fields.len() + 1);
+                fields.insert(at, (n, b'F', r.pick(&[4u8, 8]), 1));
+            }
+        }
+        let (width, height) = r.pick(&[(0, 1), (1, 1), (2, 1), (5, 1), (17, 1), (4, 3), (40, 25)]);
+        let n = width * height;
+        let list = |f: &dyn Fn(&Spec) -> String| fields.iter().map(f).collect::<Vec<_>>().join(" ");
+        let mut out = format!(
+            "# generated\nVERSION 0.7\nFIELDS {}\nSIZE {}\nTYPE {}\nCOUNT {}\nWIDTH {width}\n\
+             HEIGHT {height}\nVIEWPOINT 0.5 0 -2 1 0 0 0\nPOINTS {n}\nDATA {}\n",
+            list(&|f| f.0.to_string()),
+            list(&|f| f.2.to_string()),
+            list(&|f| (f.1 as char).to_string()),
+            list(&|f| f.3.to_string()),
+            if compressed {
+                "binary_compressed"
+            } else {
+                "binary"
+            }
+        )
+        .into_bytes();
+        // Few distinct values, so that LZF finds matches.
+        let too_big = r.below(8) == 0;
+        let value = |r: &mut Rng, kind: u8, size: u8| -> Vec<u8> {
+            match (kind, size) {
+                (b'F', 4) => r.pick(&F4).to_le_bytes().to_vec(),
+                (b'F', _) if too_big && r.below(50) == 0 => F8_TOO_BIG.to_le_bytes().to_vec(),
+                (b'F', _) => r.pick(&F8).to_le_bytes().to_vec(),
+                _ => (0..size).map(|_| r.pick(&[0u8, 1, 0xff])).collect(),
+            }
+        };
+        let records: Vec<Vec<Vec<u8>>> = (0..n)
+            .map(|_| {
+                fields
+                    .iter()
+                    .map(|f| (0..f.3).flat_map(|_| value(r, f.1, f.2)).collect())
+                    .collect()
+            })
+            .collect();
+        if !compressed {
+            for rec in &records {
+                out.extend(rec.concat());
+            }
+            // Padding after the data is allowed.
+            out.extend(vec![0xab; r.pick(&[0, 0, 3])]);
+            return out;
+        }
+        let columns: Vec<u8> = (0..fields.len())
+            .flat_map(|f| records.iter().flat_map(move |rec| rec[f].clone()))
+            .collect();
+        let mut lzf = lzf_compress(&columns);
+        if !lzf.is_empty() && r.below(6) == 0 {
+            // Damaged LZF: pcd-rs may refuse it or read other values.
+            let at = r.below(lzf.len());
+            lzf[at] ^= 1 << r.below(8);
+        }
+        out.extend((lzf.len() as u32).to_le_bytes());
+        out.extend((columns.len() as u32).to_le_bytes());
+        out.extend(lzf);
+        out
+    }
+
+    #[test]
+    fn fast_reader_agrees_with_pcd_rs_on_generated_files() {
+        let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+        for compressed in [false, true] {
+            let (mut fast, mut refused) = (0, 0);
+            for k in 0..400 {
+                let f = generated(&mut r, compressed);
+                let what = format!("file {k} (compressed: {compressed})");
+                let (a, b) = agree_or_refused(&what, &f);
+                // With an ASCII header the fast path leaves to pcd-rs only what it refuses.
+                assert!(a != b, "{what}: fast {a}, refused {b}");
+                (fast, refused) = (fast + a as usize, refused + b as usize);
+            }
+            // Most files take the fast path; the rest check the fallback's errors.
+            assert!((250..400).contains(&fast), "{fast} of 400 fast");
+            assert!(refused >= 5, "{refused} of 400 refused");
+        }
+    }
+
+    #[test]
+    fn a_non_ascii_header_is_read_by_pcd_rs() {
+        let mut f = format!("# caf\u{e9}\n{HEAD}DATA binary\n").into_bytes();
+        f.extend(
+            [1.0f32, 2.0, 3.0, 4.0, 5.0, 6.0]
+                .iter()
+                .flat_map(|v| v.to_le_bytes()),
+        );
+        assert!(!agree("non-ASCII comment", &f));
+        assert_eq!(parse(&f).unwrap().points[1], [4.0, 5.0, 6.0]);
+    }
+
+    #[test]
+    fn fast_reader_agrees_with_pcd_rs_on_every_stored_file() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let mut files = Vec::new();
+        for (dir, prefix) in [
+            ("tests/bad_input", "p_"),
+            ("tests/fuzz_corpus", "pcd_"),
+            ("../shared/data", ""),
+        ] {
+            let Ok(entries) = std::fs::read_dir(root.join(dir)) else {
+                continue;
+            };
+            for e in entries {
+                let p = e.unwrap().path();
+                let name = p.file_name().unwrap().to_string_lossy().to_string();
+                if name.starts_with(prefix) && name.ends_with(".pcd") {
+                    files.push(p);
+                }
+            }
+        }
+        assert!(files.len() > 40, "{} files", files.len());
+        let mut fast = 0;
+        for p in &files {
+            fast += agree(&p.display().to_string(), &std::fs::read(p).unwrap()) as usize;
+        }
+        assert!(fast > 0);
+    }
+
+    /// A cloud and normals of `n` and `m` points, with awkward values and viewpoints.
+    fn written(r: &mut Rng, n: usize, m: usize) -> (Cloud, Vec<PointNormal>) {
+        let v = |r: &mut Rng| f32::from_bits(r.pick(&F4));
+        let points = (0..n).map(|_| [v(r), v(r), v(r)]).collect();
+        let mut cloud = Cloud::unorganized(points);
+        if n > 6 && n.is_multiple_of(2) {
+            (cloud.width, cloud.height, cloud.organized) = (n / 2, 2, true);
+        }
+        let vp = [0.0, -0.0, 0.1, 1e-7, 123456789.125, -2.5e300, 1.0];
+        cloud.viewpoint = (r.below(4) != 0).then(|| Viewpoint {
+            translation: [r.pick(&vp), r.pick(&vp), r.pick(&vp)],
+            rotation: [r.pick(&vp), r.pick(&vp), r.pick(&vp), r.pick(&vp)],
+        });
+        let normals = (0..m)
+            .map(|_| PointNormal {
+                normal: [v(r), v(r), v(r)],
+                curvature: v(r),
+                ..PointNormal::skipped(crate::cloud::PointStatus::Border)
+            })
+            .collect();
+        (cloud, normals)
+    }
+
+    #[test]
+    fn fast_writer_writes_pcd_rs_bytes() {
+        let mut r = Rng(0x2545_f491_4f6c_dd1d);
+        let mut sizes = vec![(0, 0), (1, 1), (3, 2), (2, 3), (300, 300), (3000, 3000)];
+        sizes.extend((0..40).map(|_| {
+            let n = r.below(200);
+            (n, n)
+        }));
+        for (n, m) in sizes {
+            let (cloud, normals) = written(&mut r, n, m);
+            for data in [PcdData::Binary, PcdData::BinaryCompressed] {
+                let fast = encode_pcd(&cloud, &normals, data).unwrap();
+                let slow = encode_with_pcd_rs(&cloud, &normals, data).unwrap();
+                assert!(fast == slow, "{n} points, {m} normals, {data:?}");
+                // Fewer normals than points: POINTS is not WIDTH x HEIGHT (pcd-rs did the same).
+                let read = agree(&format!("written {n} {data:?}"), &fast);
+                assert_eq!(read, m >= n, "{n} points, {m} normals, {data:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn lzf_round_trips_and_fails_like_pcd_rs() {
+        let mut r = Rng(7);
+        for len in [0, 1, 2, 3, 4, 31, 32, 33, 264, 265, 5000, 20000] {
+            let data: Vec<u8> = (0..len).map(|_| r.pick(&[0u8, 0, 0, 1, 2, 0x7f])).collect();
+            let z = lzf_compress(&data);
+            assert_eq!(lzf_decompress(&z, len).as_deref(), Some(&data[..]), "{len}");
+            assert_eq!(lzf_decompress(&z, len + 1), None);
+            if len > 0 {
+                assert_eq!(lzf_decompress(&z, len - 1), None);
+                assert_eq!(lzf_decompress(&z[..z.len() - 1], len), None);
+            }
+        }
+        // A back reference before the start; a literal run past the input's end.
+        assert_eq!(lzf_decompress(&[0x80, 0x10], 10), None);
+        assert_eq!(lzf_decompress(&[31, 1, 2], 32), None);
     }
 }

@@ -237,8 +237,8 @@ impl LaneKernel {
         let zero = V::splat(0.0);
         let mut acc = [zero; 3];
         for i in 0..9 {
-            for a in 0..3 {
-                acc[a] = rom[a][i] + acc[a];
+            for (sum, r) in acc.iter_mut().zip(&rom) {
+                *sum = r[i] + *sum;
             }
         }
         let inv9 = V::splat(self.inv9);
@@ -247,8 +247,8 @@ impl LaneKernel {
         let dthr2 = V::splat(self.dthr2);
         let mut s = [zero; 6];
         let mut k = [0u32; LANES];
-        for i in 0..9 {
-            let d = [rom[0][i] - c[0], rom[1][i] - c[1], rom[2][i] - c[2]];
+        for (px, (py, pz)) in rom[0].iter().zip(rom[1].iter().zip(&rom[2])) {
+            let d = [*px - c[0], *py - c[1], *pz - c[2]];
             let sq = [d[0] * d[0], d[1] * d[1], d[2] * d[2]];
             let dist2 = sq[0].add_nonneg(sq[1]).add_nonneg(sq[2]);
             let inside = dist2.lt(dthr2);
@@ -339,8 +339,8 @@ impl LaneKernel {
             n[l] = 0;
             i
         };
-        for l in 0..LANES {
-            who[l] = load(l, &mut inv, &mut x, &mut n);
+        for (l, w) in who.iter_mut().enumerate() {
+            *w = load(l, &mut inv, &mut x, &mut n);
         }
         let delta = V::splat(self.delta);
         let n_last = [self.n_last; LANES];

@@ -168,8 +168,9 @@ fn input_bad(h: &[[f32; 3]; 9]) -> bool {
 }
 
 impl LaneKernel {
-    /// The kernel for a configuration whose words are given in binary32 bits.
-    #[allow(clippy::too_many_arguments)]
+    /// The kernel for a configuration whose words are given in binary32 bits (INV9,
+    /// DTHR2, DELTA, SIGMA, EV0_X, EV0_Y, EV0_Z, TWO, ZERO); `None` if the sums would not
+    /// start from zero, which the kernel assumes.
     pub(crate) fn new(
         words: [u32; 9],
         stop_rule: StopRule,
@@ -177,9 +178,12 @@ impl LaneKernel {
         n_last: u32,
         nan: u32,
         costs: PhaseCosts,
-    ) -> Self {
+    ) -> Option<Self> {
+        if words[8] != 0 {
+            return None;
+        }
         let f = |b: u32| flush(f32::from_bits(b));
-        Self {
+        Some(Self {
             inv9: f(words[0]),
             dthr2: f(words[1]),
             delta: f(words[2]),
@@ -192,14 +196,7 @@ impl LaneKernel {
             nan,
             base: std::array::from_fn(|k| costs.phases(k as u32, 0)),
             iteration: std::array::from_fn(|q| costs.phases(9, 1)[q] - costs.phases(9, 0)[q]),
-        }
-        .check_zero(words[8])
-    }
-
-    /// The design's ZERO constant must be zero: the sums start from it.
-    fn check_zero(self, zero: u32) -> Self {
-        assert_eq!(zero, 0, "CONSTANT ZERO is 0");
-        self
+        })
     }
 
     /// Runs every neighbourhood of `hoods`, writing `out[i]` for `hoods[i]`.
@@ -394,7 +391,6 @@ impl LaneKernel {
 
     /// The output of one neighbourhood after `iterations` iterations (0: too few
     /// points), with its status read as the unit's registers give it.
-    #[inline]
     fn output(&self, p: &Prepared, iterations: u32, normal_bits: [u32; 3], converged: bool) -> Output {
         let nonfinite = |b: u32| b & 0x7F80_0000 == 0x7F80_0000;
         let status = if p.bad {

@@ -421,7 +421,7 @@ impl Hardware {
         let st = Static::new(design, cfg, arith);
         // The untimed model records NORM_VEC_CHECK_LT_THR as P_DECIDE reads it.
         let prog = Arc::new(engine::Program::new(&st, &[(ids.p_decide, ids.lt_thr)]));
-        let lanes = prog.kernel.as_ref().map(|&(kernel, _)| {
+        let lanes = prog.kernel.as_ref().and_then(|&(kernel, _)| {
             let c = &st.cfg.constants;
             use design::konst as k;
             let words = [

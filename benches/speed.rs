@@ -90,13 +90,16 @@ fn models(c: &mut Criterion, name: &str, hoods: &[[[f32; 3]; 9]]) {
     }
     // The same model one neighbourhood at a time (`run`), for the lanes' share.
     let mut m = native.untimed_model();
-    g.bench_function(BenchmarkId::new("untimed native one at a time", "normals"), |b| {
-        b.iter(|| {
-            for h in hoods {
-                std::hint::black_box(m.run(h));
-            }
-        })
-    });
+    g.bench_function(
+        BenchmarkId::new("untimed native one at a time", "normals"),
+        |b| {
+            b.iter(|| {
+                for h in hoods {
+                    std::hint::black_box(m.run(h));
+                }
+            })
+        },
+    );
     let d_thr = native.config().params.d_thr;
     g.bench_function(BenchmarkId::new("nalgebra f64 reference", "normals"), |b| {
         b.iter(|| {

@@ -42,17 +42,33 @@ pub fn thesis_latency(kind: OpKind) -> u32 {
 }
 
 /// One pipelined floating-point IP core instance.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct IpCore {
     kind: OpKind,
-    /// Ring of in-flight results; `ring[pos]` is the oldest, which is `q`.
+    /// Ring of in-flight results; `ring[pos]` is the oldest, which is `q` (unless
+    /// `uniform` is set).
     ring: Vec<u32>,
     pos: usize,
-    /// The last operands computed, the arithmetic they were computed with, and their
-    /// result: a core fed the same operands on consecutive enabled edges (every wait
-    /// state) computes them once. The arithmetic is part of the key because it is an
-    /// argument of every edge, and the same bits mean different numbers in other formats.
-    memo: Option<(Arith, u32, u32, u32)>,
+    /// Set when every stage holds this word (after at least `latency` edges that all
+    /// computed it); `ring` is then stale until the next single edge writes it back, so
+    /// that a whole wait state costs no more than one edge.
+    uniform: Option<u32>,
+    /// While `uniform` is set, the edges since it was set (the oldest stage is then at
+    /// `(pos + skew) % latency`), so that those edges need no division.
+    skew: u64,
+}
+
+impl std::fmt::Debug for IpCore {
+    /// The stages as the hardware holds them, however the ring is stored.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let mut c = self.clone();
+        c.settle();
+        f.debug_struct("IpCore")
+            .field("kind", &c.kind)
+            .field("ring", &c.ring)
+            .field("pos", &c.pos)
+            .finish()
+    }
 }
 
 impl IpCore {
@@ -63,7 +79,8 @@ impl IpCore {
             kind,
             ring: vec![0; latency as usize],
             pos: 0,
-            memo: None,
+            uniform: None,
+            skew: 0,
         }
     }
     /// The operation.
@@ -77,54 +94,40 @@ impl IpCore {
     /// The result port `q`.
     #[inline]
     pub fn q(&self) -> u32 {
-        self.ring[self.pos]
+        match self.uniform {
+            Some(v) => v,
+            None => self.ring[self.pos],
+        }
     }
     /// Asynchronous reset: empties the pipeline immediately.
     pub fn areset(&mut self) {
         self.ring.fill(0);
         self.pos = 0;
+        self.uniform = None;
+        self.skew = 0;
+    }
+    /// Writes a uniform pipeline back into the ring.
+    #[inline]
+    fn settle(&mut self) {
+        if let Some(v) = self.uniform.take() {
+            self.ring.fill(v);
+            self.pos = ((self.pos as u64 + self.skew) % self.ring.len() as u64) as usize;
+            self.skew = 0;
+        }
     }
     /// Rising edge with `en` high and operands `a`, `b` (call nothing when `en` is low:
     /// the core holds).
     #[inline]
     pub fn clock_enabled(&mut self, arith: &Arith, a: u32, b: u32) {
-        let r = match self.memo {
-            Some((ref m, ma, mb, r)) if ma == a && mb == b && m == arith => r,
-            _ => {
-                let r = arith.op(self.kind, a, b);
-                self.memo = Some((*arith, a, b, r));
-                r
-            }
-        };
-        self.ring[self.pos] = r;
-        self.pos += 1;
-        if self.pos == self.ring.len() {
-            self.pos = 0;
-        }
+        self.push(arith.op(self.kind, a, b));
     }
     /// `n` rising edges with `en` high and the same operands `a`, `b` on each: exactly
     /// what `n` calls of [`IpCore::clock_enabled`] do (one result enters the pipeline
     /// `n` times), without the `n` calls.
     #[inline]
     pub fn clock_enabled_n(&mut self, arith: &Arith, a: u32, b: u32, n: u64) {
-        if n == 0 {
-            return;
-        }
-        self.clock_enabled(arith, a, b);
-        let r = self.ring[(self.pos + self.ring.len() - 1) % self.ring.len()];
-        let len = self.ring.len() as u64;
-        let rest = n - 1;
-        if rest >= len {
-            self.ring.fill(r);
-            self.pos = ((self.pos as u64 + rest) % len) as usize;
-        } else {
-            for _ in 0..rest {
-                self.ring[self.pos] = r;
-                self.pos += 1;
-                if self.pos == self.ring.len() {
-                    self.pos = 0;
-                }
-            }
+        if n > 0 {
+            self.push_n(arith.op(self.kind, a, b), n);
         }
     }
     /// Rising edge with the enable as an input.
@@ -132,6 +135,78 @@ impl IpCore {
     pub fn clock(&mut self, arith: &Arith, en: bool, a: u32, b: u32) {
         if en {
             self.clock_enabled(arith, a, b);
+        }
+    }
+    /// An enabled edge whose result `r` (this core's operation on the edge's operands)
+    /// the caller has computed: a simulator that knows the operands repeat computes them
+    /// once.
+    #[inline]
+    pub fn push(&mut self, r: u32) {
+        if self.uniform.is_some() {
+            self.settle();
+        }
+        self.ring[self.pos] = r;
+        self.pos += 1;
+        if self.pos == self.ring.len() {
+            self.pos = 0;
+        }
+    }
+    /// `n` enabled edges that all compute `r`: what `n` calls of [`IpCore::push`] do.
+    #[inline]
+    pub fn push_n(&mut self, r: u32, n: u64) {
+        if n >= self.ring.len() as u64 {
+            // Every stage holds `r`; only where the ring starts still depends on `n`.
+            self.uniform = Some(r);
+            self.skew += n;
+        } else {
+            for _ in 0..n {
+                self.push(r);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generate::SplitMix64;
+
+    /// Runs of pushes, single pushes and resets leave the core exactly as pushing one
+    /// result at a time into a plain ring does: the same `q` after every step and the
+    /// same stages and position.
+    #[test]
+    fn runs_of_pushes_equal_single_pushes() {
+        let mut rng = SplitMix64(3);
+        for latency in 1..=17u32 {
+            let mut core = IpCore::new(OpKind::Add, latency);
+            let (mut ring, mut pos) = (vec![0u32; latency as usize], 0usize);
+            for step in 0..400 {
+                let r = rng.next_u64();
+                let w = (r >> 32) as u32 % 4;
+                match r % 8 {
+                    0 => {
+                        core.areset();
+                        ring.fill(0);
+                        pos = 0;
+                    }
+                    1..=3 => {
+                        core.push(w);
+                        ring[pos] = w;
+                        pos = (pos + 1) % ring.len();
+                    }
+                    _ => {
+                        let n = (r >> 8) % 40;
+                        core.push_n(w, n);
+                        for _ in 0..n {
+                            ring[pos] = w;
+                            pos = (pos + 1) % ring.len();
+                        }
+                    }
+                }
+                assert_eq!(core.q(), ring[pos], "latency {latency}, step {step}");
+                let want = format!("IpCore {{ kind: Add, ring: {ring:?}, pos: {pos} }}");
+                assert_eq!(format!("{core:?}"), want, "latency {latency}, step {step}");
+            }
         }
     }
 }

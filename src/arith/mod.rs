@@ -364,9 +364,7 @@ impl Arith {
         match self.cfg.backend {
             Backend::Native => (native::op(self.cfg.format, kind, a, b), Flags::default()),
             #[cfg(feature = "softfloat")]
-            Backend::SoftFloat if FLAGS => {
-                soft::op(self.cfg.format, self.cfg.rounding, kind, a, b)
-            }
+            Backend::SoftFloat if FLAGS => soft::op(self.cfg.format, self.cfg.rounding, kind, a, b),
             #[cfg(feature = "softfloat")]
             Backend::SoftFloat => (
                 soft::op_quiet(self.cfg.format, self.cfg.rounding, kind, a, b),

@@ -107,7 +107,12 @@ pub fn op_quiet(format: Format, rounding: Rounding, kind: OpKind, a: u32, b: u32
             },
         ),
         Format::Binary16 => bits(
-            match apply(kind, F16::from_bits(a as u16), F16::from_bits(b as u16), rnd) {
+            match apply(
+                kind,
+                F16::from_bits(a as u16),
+                F16::from_bits(b as u16),
+                rnd,
+            ) {
                 Out::Float(v) => Out::Float(u32::from(v.to_bits())),
                 Out::Bool(c) => Out::Bool(c),
             },

@@ -332,7 +332,7 @@ struct Plan {
     ops: Vec<(u16, Src, Src)>,
     /// For a wait state whose every edge but the last repeats the same thing (no load,
     /// no clear, only its own counter counting, operands that nothing in the state
-    /// changes): the counter, for [`Machine::advance_wait`].
+    /// changes): the counter, for [`Machine::advance`] and [`Machine::advance_wait`].
     repeat: Option<u16>,
     /// For a state that only waits for a child it holds started (nothing loaded,
     /// cleared, counted or enabled): the child, whose repeating wait edges can then run
@@ -341,8 +341,117 @@ struct Plan {
     phase: Phase,
 }
 
-/// Per-configuration values of a machine.
+/// A state's actions as the cycle model runs them: sources and statuses resolved, each
+/// kind of action in a list of its own (a loop without a dispatch per action). Kept
+/// apart from the plans, in a few cache lines per state.
+#[derive(Debug)]
+struct Fast {
+    /// How [`Machine::advance`] runs a visit.
+    visit: Visit,
+    /// The transition.
+    step: Step,
+    /// Whether the edge may update registers, cores and counters one after another
+    /// (no load or operand reads a register this state loads or clears, nor the `q` of
+    /// a core it clocks) rather than settling every input first.
+    in_place: bool,
+    /// The children this state starts, one bit each.
+    start_mask: u64,
+    /// The loads by source: (register, core) for a core's `q`, then the rest.
+    core_loads: Box<[(u16, u16)]>,
+    other_loads: Box<[(u16, Opnd)]>,
+    clears: Box<[u16]>,
+    /// The enabled cores by operands: two registers, a register and a word, the rest.
+    reg_reg_ops: Box<[(u16, OpKind, u16, u16)]>,
+    reg_word_ops: Box<[(u16, OpKind, u16, u32)]>,
+    other_ops: Box<[CoreOp]>,
+    counter_clears: Box<[u16]>,
+    incs: Box<[u16]>,
+    /// Every load and every enabled core, for an edge that settles its inputs first.
+    rloads: Box<[(u16, Opnd)]>,
+    rops: Box<[CoreOp]>,
+    /// Each child's input ports' sources.
+    child_inputs: Box<[Box<[Opnd]>]>,
+}
+
+/// A status signal resolved for the cycle model: configured constants are read and
+/// configuration bits are fixed, once per machine.
+#[derive(Clone, Copy, Debug)]
+enum StatusTest {
+    CounterEq(u16, u32),
+    CounterGt6(u16),
+    RegIsOne(u16),
+    CoreBit(u16),
+    ChildDone(u8),
+    Start,
+    Fixed(bool),
+}
+
+/// [`Next`] resolved for the cycle model.
 #[derive(Clone, Debug)]
+enum Step {
+    Go(u16),
+    Wait {
+        counter: u16,
+        target: u32,
+        then: u16,
+    },
+    Cond(Box<[(StatusTest, u16)]>, u16),
+    WaitChild {
+        child: u8,
+        then: u16,
+    },
+    Halt,
+}
+
+/// A source resolved for one state: the multiplexer selects that the state or the
+/// configuration fix are chosen and constants are read, once per machine.
+#[derive(Clone, Copy, Debug)]
+enum Opnd {
+    Reg(u16),
+    Core(u16),
+    Word(u32),
+    Rom(u8, u16),
+    ChangeK(u16),
+    Input(u8),
+    Child(u8, u16),
+}
+
+/// An enabled core of a state with its resolved operands.
+#[derive(Clone, Copy, Debug)]
+struct CoreOp {
+    core: u16,
+    kind: OpKind,
+    a: Opnd,
+    b: Opnd,
+}
+
+/// How a visit of a state can run.
+#[derive(Clone, Copy, Debug)]
+enum Visit {
+    /// Edge by edge.
+    Edges,
+    /// One edge that starts no child and updates in place (`Fast::in_place`): with the
+    /// children idle, nothing but this machine's own registers, cores and counters.
+    Plain,
+    /// A wait state whose edges all repeat one another (`Plan::repeat`): the whole
+    /// visit at once, its last edge included.
+    Repeat {
+        counter: u16,
+        then: u16,
+        target: u32,
+        /// The counter's mask.
+        mask: u32,
+        /// Whether `then` is a [`Visit::Plain`] state of the same phase, whose edge the
+        /// visit then runs too.
+        fuse: bool,
+    },
+    /// A state that only holds a child started (`Plan::waits_for`): the child's run at
+    /// once, then the edge that sees its DONE.
+    Child { child: u8, then: u16 },
+}
+
+/// Per-configuration values of a machine.
+#[derive(Clone, Debug, PartialEq)]
 pub struct MachineConfig {
     /// Constant words, indexed like [`Design::constants`].
     pub constants: Vec<u32>,
@@ -382,6 +491,173 @@ pub struct Static {
     counter_bits: Vec<u32>,
     children: Vec<Arc<Static>>,
     arith: Arith,
+    /// CHANGE_K of every 4-bit count.
+    change_k: [u32; 16],
+    /// The cycle model's view of each state, indexed like `plans`.
+    fast: Vec<Fast>,
+    /// Each state's phase and [`Visit`], apart from the plans so that a run's dispatch
+    /// reads a few cache lines.
+    visits: Vec<(Visit, Phase)>,
+}
+
+/// `s` as the cycle model reads it in a state asserting `controls`.
+fn resolve(s: Src, controls: &[u64; 4], cfg: &MachineConfig) -> Opnd {
+    match s {
+        Src::Reg(r) => Opnd::Reg(r),
+        Src::Core(c) => Opnd::Core(c),
+        Src::Const(k) => Opnd::Word(cfg.constants[k as usize]),
+        Src::Rom(axis, c) => Opnd::Rom(axis, c),
+        Src::ChangeK(c) => Opnd::ChangeK(c),
+        Src::MuxConstReg { sel, d1, d2 } => {
+            if controls[(sel / 64) as usize] >> (sel % 64) & 1 == 1 {
+                Opnd::Reg(d2)
+            } else {
+                Opnd::Word(cfg.constants[d1 as usize])
+            }
+        }
+        Src::CfgMux {
+            bit,
+            konst_when,
+            konst,
+            reg,
+        } => {
+            if cfg.cfg_bits[bit as usize] == konst_when {
+                Opnd::Word(cfg.constants[konst as usize])
+            } else {
+                Opnd::Reg(reg)
+            }
+        }
+        Src::Input(k) => Opnd::Input(k),
+        Src::Child(ch, r) => Opnd::Child(ch, r),
+    }
+}
+
+/// The cycle model's view of state `spec` with plan `p`.
+fn fast_of(
+    design: &Design,
+    cfg: &MachineConfig,
+    spec: &StateSpec,
+    p: &Plan,
+    counter_bits: &[u32],
+) -> Fast {
+    assert!(design.children.len() <= 64, "at most 64 children");
+    let test = |e: StatusExpr| match e {
+        // N_CMP_255 follows the configured N_MAX.
+        StatusExpr::CounterEq(c, 255) => StatusTest::CounterEq(c, cfg.n_last),
+        StatusExpr::CounterEq(c, k) => StatusTest::CounterEq(c, k),
+        StatusExpr::CounterEqLatency(c, kind) => {
+            StatusTest::CounterEq(c, cfg.per_kind[kind_index(kind)])
+        }
+        StatusExpr::CounterGt6(c) => StatusTest::CounterGt6(c),
+        StatusExpr::RegIsOne(r) => StatusTest::RegIsOne(r),
+        StatusExpr::CoreBit(c) => StatusTest::CoreBit(c),
+        StatusExpr::ChildDone(ch) => StatusTest::ChildDone(ch),
+        StatusExpr::Start => StatusTest::Start,
+        StatusExpr::CfgBit(b) => StatusTest::Fixed(cfg.cfg_bits[b as usize]),
+    };
+    let step = match &spec.next {
+        &Next::Go(s) => Step::Go(s),
+        &Next::Wait { counter, then } => Step::Wait {
+            counter,
+            target: p.wait_target,
+            then,
+        },
+        Next::Cond(list, default) => Step::Cond(
+            list.iter()
+                .map(|&(stat, to)| (test(design.statuses[stat as usize].expr), to))
+                .collect(),
+            *default,
+        ),
+        &Next::WaitChild { child, then } => Step::WaitChild { child, then },
+        Next::Halt => Step::Halt,
+    };
+    let resolve = |s: Src| resolve(s, &p.controls, cfg);
+    let rloads: Box<[(u16, Opnd)]> = p.loads.iter().map(|&(r, d)| (r, resolve(d))).collect();
+    let rops: Box<[CoreOp]> = p
+        .ops
+        .iter()
+        .map(|&(c, a, b)| CoreOp {
+            core: c,
+            kind: design.cores[c as usize].kind,
+            a: resolve(a),
+            b: resolve(b),
+        })
+        .collect();
+    let written = |o: Opnd| match o {
+        Opnd::Reg(r) => p.loads.iter().any(|l| l.0 == r) || p.clears.contains(&r),
+        _ => false,
+    };
+    let clocked = |o: Opnd| matches!(o, Opnd::Core(c) if p.enables.contains(&c));
+    let in_place = !rloads.iter().any(|&(_, o)| written(o))
+        && !rops
+            .iter()
+            .any(|op| written(op.a) || written(op.b) || clocked(op.a) || clocked(op.b));
+    let start_mask = p.starts.iter().fold(0u64, |m, &c| m | 1 << c);
+    let visit = match (p.repeat, p.waits_for, &spec.next) {
+        (Some(counter), _, &Next::Wait { then, .. }) => Visit::Repeat {
+            counter,
+            then,
+            target: p.wait_target,
+            mask: counter_mask(counter_bits[counter as usize]),
+            fuse: false,
+        },
+        (_, Some(child), &Next::WaitChild { then, .. }) => Visit::Child { child, then },
+        _ if in_place && start_mask == 0 => Visit::Plain,
+        _ => Visit::Edges,
+    };
+    let core_loads = rloads
+        .iter()
+        .filter_map(|&(r, o)| match o {
+            Opnd::Core(c) => Some((r, c)),
+            _ => None,
+        })
+        .collect();
+    let other_loads = rloads
+        .iter()
+        .filter(|l| !matches!(l.1, Opnd::Core(_)))
+        .copied()
+        .collect();
+    let reg_reg_ops = rops
+        .iter()
+        .filter_map(|op| match (op.a, op.b) {
+            (Opnd::Reg(a), Opnd::Reg(b)) => Some((op.core, op.kind, a, b)),
+            _ => None,
+        })
+        .collect();
+    let reg_word_ops = rops
+        .iter()
+        .filter_map(|op| match (op.a, op.b) {
+            (Opnd::Reg(a), Opnd::Word(b)) => Some((op.core, op.kind, a, b)),
+            _ => None,
+        })
+        .collect();
+    let other_ops = rops
+        .iter()
+        .filter(|op| !matches!((op.a, op.b), (Opnd::Reg(_), Opnd::Reg(_) | Opnd::Word(_))))
+        .copied()
+        .collect();
+    let child_inputs = design
+        .children
+        .iter()
+        .map(|c| c.inputs.iter().map(|&s| resolve(s)).collect())
+        .collect();
+    Fast {
+        visit,
+        step,
+        in_place,
+        start_mask,
+        core_loads,
+        other_loads,
+        clears: p.clears.clone().into(),
+        reg_reg_ops,
+        reg_word_ops,
+        other_ops,
+        counter_clears: p.counter_clears.clone().into(),
+        incs: p.incs.clone().into(),
+        rloads,
+        rops,
+        child_inputs,
+    }
 }
 
 impl Static {
@@ -480,18 +756,43 @@ impl Static {
                 *m = (*m).max(p.wait_target);
             }
         }
-        let counter_bits = design
+        let counter_bits: Vec<u32> = design
             .counters
             .iter()
             .zip(&max_target)
             .map(|(c, &m)| counter_bits_for(c.bits, m))
             .collect();
-        let children = design
-            .children
+        let mut fast: Vec<Fast> = design
+            .states
             .iter()
-            .zip(&cfg.children)
-            .map(|(c, cc)| Static::new(c.design.clone(), cc.clone(), arith))
+            .zip(&plans)
+            .map(|(spec, p)| fast_of(&design, &cfg, spec, p, &counter_bits))
             .collect();
+        for i in 0..fast.len() {
+            if let Visit::Repeat { then, .. } = fast[i].visit {
+                let store = matches!(fast[then as usize].visit, Visit::Plain)
+                    && plans[then as usize].phase == plans[i].phase;
+                if let Visit::Repeat { fuse, .. } = &mut fast[i].visit {
+                    *fuse = store;
+                }
+            }
+        }
+        let visits = fast
+            .iter()
+            .zip(&plans)
+            .map(|(f, p)| (f.visit, p.phase))
+            .collect();
+        // Children of one design and configuration share their static part.
+        let mut children: Vec<Arc<Static>> = Vec::new();
+        for (c, cc) in design.children.iter().zip(&cfg.children) {
+            let same = children
+                .iter()
+                .find(|s| Arc::ptr_eq(&s.design, &c.design) && s.cfg == *cc)
+                .cloned();
+            children.push(same.unwrap_or_else(|| Static::new(c.design.clone(), cc.clone(), arith)));
+        }
+        let format = arith.config().format;
+        let change_k = std::array::from_fn(|k| CHANGE_K::q(format, k as u32));
         Arc::new(Self {
             design,
             cfg,
@@ -499,6 +800,9 @@ impl Static {
             counter_bits,
             children,
             arith,
+            change_k,
+            fast,
+            visits,
         })
     }
 
@@ -555,6 +859,21 @@ pub struct Machine {
     pub untimed: bool,
     scratch_loads: Vec<(u16, u32)>,
     scratch_ops: Vec<(u16, u32, u32)>,
+    /// Each core's last operands and their result: a wait state feeds a core the same
+    /// operands on every edge, which then compute once. The arithmetic is the machine's
+    /// and never changes, so it is no part of the key.
+    memo: Vec<(u32, u32, u32)>,
+}
+
+/// `kind` on `a`, `b`, computed unless `memo` holds these operands already.
+#[inline(always)]
+fn remembered(memo: &mut (u32, u32, u32), arith: &Arith, kind: OpKind, a: u32, b: u32) -> u32 {
+    if memo.0 == a && memo.1 == b {
+        return memo.2;
+    }
+    let r = arith.op(kind, a, b);
+    *memo = (a, b, r);
+    r
 }
 
 fn counter_bits_for(base: u32, max_target: u32) -> u32 {
@@ -588,6 +907,12 @@ impl Machine {
             })
             .max()
             .unwrap_or(0);
+        // Operands 0 and 0 with their true result: a valid entry from the start.
+        let memo = design
+            .cores
+            .iter()
+            .map(|c| (0, 0, st.arith.op(c.kind, 0, 0)))
+            .collect();
         Self {
             st,
             regs,
@@ -602,6 +927,7 @@ impl Machine {
             untimed: false,
             scratch_loads: Vec::with_capacity(32),
             scratch_ops: Vec::with_capacity(32),
+            memo,
         }
     }
 
@@ -642,7 +968,7 @@ impl Machine {
     /// The phase of the current state.
     #[inline]
     pub fn phase(&self) -> Phase {
-        self.st.plans[self.state as usize].phase
+        self.st.visits[self.state as usize].1
     }
 
     /// Whether control signal `s` is asserted in the current state.
@@ -771,6 +1097,88 @@ impl Machine {
         }
     }
 
+    /// [`Machine::next_state`] from the resolved transition.
+    #[inline(always)]
+    fn next_timed(&self, f: &Fast) -> u16 {
+        if self.st.design.gated && !self.start {
+            return 0;
+        }
+        match &f.step {
+            &Step::Go(s) => s,
+            &Step::Wait {
+                counter,
+                target,
+                then,
+            } => {
+                if self.counters[counter as usize].q() == target {
+                    then
+                } else {
+                    self.state
+                }
+            }
+            Step::Cond(list, default) => {
+                for &(t, to) in list.iter() {
+                    if self.test(t) {
+                        return to;
+                    }
+                }
+                *default
+            }
+            &Step::WaitChild { child, then } => {
+                if self.children[child as usize].is_done() {
+                    then
+                } else {
+                    self.state
+                }
+            }
+            Step::Halt => self.state,
+        }
+    }
+
+    /// A resolved status signal's value now.
+    #[inline]
+    fn test(&self, t: StatusTest) -> bool {
+        match t {
+            StatusTest::CounterEq(c, k) => self.counters[c as usize].q() == k,
+            StatusTest::CounterGt6(c) => CMP_GT_6::gt(self.counters[c as usize].q()),
+            StatusTest::RegIsOne(r) => self.regs[r as usize].q() & 1 == 1,
+            StatusTest::CoreBit(c) if self.untimed => self.eval_untimed(Src::Core(c)) & 1 == 1,
+            StatusTest::CoreBit(c) => self.cores[c as usize].q() & 1 == 1,
+            StatusTest::ChildDone(ch) => self.children[ch as usize].is_done(),
+            StatusTest::Start => self.start,
+            StatusTest::Fixed(b) => b,
+        }
+    }
+
+    /// A resolved source's value in the cycle-accurate model.
+    #[inline(always)]
+    fn opnd(&self, o: Opnd) -> u32 {
+        match o {
+            Opnd::Reg(r) => self.regs[r as usize].q(),
+            Opnd::Core(c) => self.cores[c as usize].q(),
+            Opnd::Word(w) => w,
+            Opnd::Rom(axis, cnt) => self.roms[axis as usize].q(self.counters[cnt as usize].q()),
+            Opnd::ChangeK(cnt) => {
+                self.st.change_k[(self.counters[cnt as usize].q() & 0xF) as usize]
+            }
+            Opnd::Input(k) => self.inputs[k as usize],
+            Opnd::Child(ch, r) => self.children[ch as usize].regs[r as usize].q(),
+        }
+    }
+
+    /// Whether the controller follows its state table: it is not gated, or its START
+    /// is high (a gated machine with START low is held in S0).
+    #[inline]
+    fn running(&self) -> bool {
+        !self.st.design.gated || self.start
+    }
+
+    /// Whether further edges with START low change nothing: a gated machine idle in S0.
+    #[inline]
+    fn quiescent(&self) -> bool {
+        self.idle && !self.start && self.state == 0
+    }
+
     /// One rising clock edge of the cycle-accurate model.
     pub fn tick(&mut self) {
         let gated_idle = self.st.design.gated && !self.start && self.state == 0;
@@ -778,53 +1186,334 @@ impl Machine {
             return;
         }
         self.idle = gated_idle;
+        let running = self.running();
         let st: &Static = &self.st;
-        let plan = &st.plans[self.state as usize];
+        let f = &st.fast[self.state as usize];
         // Settle: every value below is read from the state before the edge.
-        let next = self.next_state();
+        let next = self.next_timed(f);
+        match f.visit {
+            // Only the child moves (this state does nothing else), reading the ports it
+            // holds.
+            Visit::Child { child, .. } if running && self.others_quiescent(child as usize) => {
+                let c = child as usize;
+                self.drive_inputs(c);
+                self.children[c].start = true;
+                self.children[c].tick();
+            }
+            // Children that are not started and stay idle read no input port on this
+            // edge and change nothing on it.
+            _ if f.start_mask == 0 && self.children_quiescent() => self.edge(),
+            _ => {
+                self.drive_children();
+                self.edge();
+                for ch in &mut self.children {
+                    ch.tick();
+                }
+            }
+        }
+        self.state = next;
+    }
+
+    /// This machine's registers, cores and counters on the current state's edge.
+    #[inline(always)]
+    fn edge(&mut self) {
+        if self.st.fast[self.state as usize].in_place {
+            self.edge_in_place();
+        } else {
+            self.edge_settled();
+        }
+        self.edge_counters();
+    }
+
+    /// The counters on the current state's edge: clears, then increments.
+    #[inline(always)]
+    fn edge_counters(&mut self) {
+        let st: &Static = &self.st;
+        let f = &st.fast[self.state as usize];
+        for &c in &f.counter_clears {
+            self.counters[c as usize].clock(true, false);
+        }
+        for &c in &f.incs {
+            self.counters[c as usize].clock(false, true);
+        }
+    }
+
+    /// The registers and cores of an edge that is not `in_place`: every input settled
+    /// first, then clocked.
+    #[inline(never)]
+    fn edge_settled(&mut self) {
+        let st: &Static = &self.st;
+        let f = &st.fast[self.state as usize];
         let mut loads = std::mem::take(&mut self.scratch_loads);
         let mut ops = std::mem::take(&mut self.scratch_ops);
         loads.clear();
         ops.clear();
-        for &(r, src) in &plan.loads {
-            loads.push((r, self.eval(src)));
+        for &(r, o) in &f.rloads {
+            loads.push((r, self.opnd(o)));
         }
-        for &(c, a, b) in &plan.ops {
-            ops.push((c, self.eval(a), self.eval(b)));
+        for (i, op) in f.rops.iter().enumerate() {
+            ops.push((i as u16, self.opnd(op.a), self.opnd(op.b)));
         }
-        for (ch, spec) in st.design.children.iter().enumerate() {
-            let start = plan.starts.contains(&(ch as u8));
-            // An idle child that stays idle reads no input port on this edge.
-            if start || !self.children[ch].idle {
-                for (k, &src) in spec.inputs.iter().enumerate() {
-                    let v = self.eval(src);
-                    self.children[ch].inputs[k] = v;
-                }
-            }
-            self.children[ch].start = start;
-        }
-        // Edge.
-        for &r in &plan.clears {
+        for &r in &f.clears {
             self.regs[r as usize].clock(true, false, 0);
         }
         for &(r, v) in &loads {
             self.regs[r as usize].clock(false, true, v);
         }
-        for &c in &plan.counter_clears {
-            self.counters[c as usize].clock(true, false);
+        for &(i, a, b) in &ops {
+            let op = &f.rops[i as usize];
+            let r = st.arith.op(op.kind, a, b);
+            self.memo[op.core as usize] = (a, b, r);
+            self.cores[op.core as usize].push(r);
         }
-        for &c in &plan.incs {
-            self.counters[c as usize].clock(false, true);
-        }
-        for &(c, a, b) in &ops {
-            self.cores[c as usize].clock_enabled(&st.arith, a, b);
-        }
-        for ch in &mut self.children {
-            ch.tick();
-        }
-        self.state = next;
         self.scratch_loads = loads;
         self.scratch_ops = ops;
+    }
+
+    /// Whether every child but `except` is idle with START low.
+    #[inline(always)]
+    fn others_quiescent(&self, except: usize) -> bool {
+        let settled = |(i, c): (usize, &Machine)| i == except || c.quiescent();
+        self.children.iter().enumerate().all(settled)
+    }
+
+    /// Whether every child is idle with START low.
+    #[inline(always)]
+    fn children_quiescent(&self) -> bool {
+        self.children.iter().all(|c| c.quiescent())
+    }
+
+    /// Sets the children's START and input ports as the current state drives them
+    /// (before the edge).
+    #[inline(never)]
+    fn drive_children(&mut self) {
+        let mask = self.st.fast[self.state as usize].start_mask;
+        for ch in 0..self.children.len() {
+            let start = mask >> ch & 1 == 1;
+            if start || !self.children[ch].idle {
+                self.drive_inputs(ch);
+            }
+            self.children[ch].start = start;
+        }
+    }
+
+    /// One edge of a [`Visit::Plain`] state whose children are idle and whose START (if
+    /// gated) is high: [`Machine::tick`] without the children.
+    #[inline(always)]
+    fn plain_edge(&mut self) {
+        let st: &Static = &self.st;
+        let next = self.next_timed(&st.fast[self.state as usize]);
+        self.edge_in_place();
+        self.edge_counters();
+        self.idle = false;
+        self.state = next;
+    }
+
+    /// The registers and cores of an `in_place` state's edge, one after another: loads
+    /// read the cores before they move and the counters before they count, and no core
+    /// reads a register this edge writes. The counters are left to the caller.
+    #[inline(always)]
+    fn edge_in_place(&mut self) {
+        let st: &Static = &self.st;
+        let f = &st.fast[self.state as usize];
+        for &(r, c) in &f.core_loads {
+            let v = self.cores[c as usize].q();
+            self.regs[r as usize].clock(false, true, v);
+        }
+        for &(r, o) in &f.other_loads {
+            let v = self.opnd(o);
+            self.regs[r as usize].clock(false, true, v);
+        }
+        for &r in &f.clears {
+            self.regs[r as usize].clock(true, false, 0);
+        }
+        let ar = &st.arith;
+        for &(c, kind, a, b) in &f.reg_reg_ops {
+            let (a, b) = (self.regs[a as usize].q(), self.regs[b as usize].q());
+            let r = remembered(&mut self.memo[c as usize], ar, kind, a, b);
+            self.cores[c as usize].push(r);
+        }
+        for &(c, kind, a, b) in &f.reg_word_ops {
+            let a = self.regs[a as usize].q();
+            let r = remembered(&mut self.memo[c as usize], ar, kind, a, b);
+            self.cores[c as usize].push(r);
+        }
+        for op in &f.other_ops {
+            let (a, b) = (self.opnd(op.a), self.opnd(op.b));
+            let r = remembered(&mut self.memo[op.core as usize], ar, op.kind, a, b);
+            self.cores[op.core as usize].push(r);
+        }
+    }
+
+    /// Runs the next edges of the current state, as many as can run at once: at least
+    /// one and at most `max` (>= 1), every one with the controller in this state before
+    /// it, or in the state after it if that has the same phase. Returns how many; the
+    /// machine is then exactly as after that many [`Machine::tick`]s (registers,
+    /// counters, pipelines, children).
+    ///
+    /// A wait state whose edges repeat one another (see `Plan::repeat`) runs its whole
+    /// visit, the edge that leaves it included: every edge sees the same operands, so
+    /// each enabled core takes one result as many times as there are edges, and the
+    /// counter counts once per edge. A state that only holds a child started (see
+    /// `Plan::waits_for`) runs the child up to its DONE at once, then the edge that sees
+    /// it. Idle children change nothing on these edges; a child that is still settling
+    /// after its START dropped ticks through its own few edges. A wait's visit also runs
+    /// the edge of the state it goes to when that is a plain store of the same phase.
+    #[inline(always)]
+    pub fn advance(&mut self, max: u64) -> u64 {
+        debug_assert!(max >= 1);
+        let running = self.running();
+        match self.st.visits[self.state as usize].0 {
+            Visit::Repeat {
+                counter,
+                then,
+                target,
+                mask,
+                fuse,
+            } if running => self.run_repeat(counter, then, target, mask, fuse, max),
+            Visit::Child { child, then } if running => {
+                self.run_child_wait(child as usize, then, max)
+            }
+            Visit::Plain if running && self.children_quiescent() => {
+                self.plain_edge();
+                1
+            }
+            _ => {
+                self.tick();
+                1
+            }
+        }
+    }
+
+    /// Runs until DONE or `max` edges with [`Machine::advance`], adding each edge to
+    /// `phases` (indexed like [`Phase::ALL`]) by the phase of the state it ran in;
+    /// returns how many ran.
+    pub fn run_phased(&mut self, max: u64, phases: &mut [u64; 8]) -> u64 {
+        let done = self.st.design.done_state;
+        let mut n = 0;
+        while n < max && self.state != done {
+            let p = self.st.visits[self.state as usize].1 as usize;
+            let k = self.advance(max - n);
+            phases[p] += k;
+            n += k;
+        }
+        n
+    }
+
+    /// Runs until DONE or `max` edges; returns how many ran.
+    #[inline(never)]
+    fn run_edges(&mut self, max: u64) -> u64 {
+        self.run_phased(max, &mut [0; 8])
+    }
+
+    /// [`Machine::advance`] in a repeating wait state.
+    #[inline(always)]
+    fn run_repeat(
+        &mut self,
+        counter: u16,
+        then: u16,
+        target: u32,
+        mask: u32,
+        fuse: bool,
+        max: u64,
+    ) -> u64 {
+        let st: &Static = &self.st;
+        let f = &st.fast[self.state as usize];
+        let mask = mask as u64;
+        let cnt = &mut self.counters[counter as usize];
+        // The edges up to and including the one that sees the target.
+        let visit = ((target as u64).wrapping_sub(cnt.q() as u64) & mask) + 1;
+        let n = visit.min(max);
+        // No operand reads this counter.
+        cnt.force(((cnt.q() as u64 + n) & mask) as u32);
+        let ar = &st.arith;
+        for &(c, kind, a, b) in &f.reg_reg_ops {
+            let (a, b) = (self.regs[a as usize].q(), self.regs[b as usize].q());
+            let r = remembered(&mut self.memo[c as usize], ar, kind, a, b);
+            self.cores[c as usize].push_n(r, n);
+        }
+        for &(c, kind, a, b) in &f.reg_word_ops {
+            let a = self.regs[a as usize].q();
+            let r = remembered(&mut self.memo[c as usize], ar, kind, a, b);
+            self.cores[c as usize].push_n(r, n);
+        }
+        for op in &f.other_ops {
+            let (a, b) = (self.opnd(op.a), self.opnd(op.b));
+            let r = remembered(&mut self.memo[op.core as usize], ar, op.kind, a, b);
+            self.cores[op.core as usize].push_n(r, n);
+        }
+        self.idle = false;
+        self.settle_children(n, usize::MAX);
+        if n < visit {
+            return n;
+        }
+        self.state = then;
+        // The state after a wait usually stores what it waited for: its edge runs here
+        // when nothing but this machine takes part in it.
+        if fuse && n < max && self.children_quiescent() {
+            self.plain_edge();
+            return n + 1;
+        }
+        n
+    }
+
+    /// [`Machine::advance`] in a state that only holds child `c` started.
+    fn run_child_wait(&mut self, c: usize, then: u16, max: u64) -> u64 {
+        // The parent drives the same ports on every edge: its registers hold while it
+        // waits.
+        self.drive_inputs(c);
+        self.children[c].start = true;
+        self.idle = false;
+        let n = self.children[c].run_edges(max);
+        if n == max {
+            self.settle_children(n, c);
+            return n;
+        }
+        // The child is DONE: the edge on which this state sees it, and on which the child,
+        // START still high, holds in DONE.
+        self.children[c].advance(1);
+        self.settle_children(n + 1, c);
+        self.state = then;
+        n + 1
+    }
+
+    /// Sets child `ch`'s input ports from their sources as the current state reads them.
+    #[inline]
+    fn drive_inputs(&mut self, ch: usize) {
+        let st: &Static = &self.st;
+        let ports = &st.fast[self.state as usize].child_inputs[ch];
+        for (k, &o) in ports.iter().enumerate() {
+            let v = self.opnd(o);
+            self.children[ch].inputs[k] = v;
+        }
+    }
+
+    /// `n` edges of the children other than `except`, whose START this state holds
+    /// low: each ticks (reading its ports) until it is idle, after which its edges
+    /// change nothing.
+    #[inline(always)]
+    fn settle_children(&mut self, n: u64, except: usize) {
+        if !self.others_quiescent(except) {
+            self.settle_busy_children(n, except);
+        }
+    }
+
+    #[inline(never)]
+    fn settle_busy_children(&mut self, n: u64, except: usize) {
+        for ch in 0..self.children.len() {
+            if ch == except {
+                continue;
+            }
+            self.children[ch].start = false;
+            let mut k = 0;
+            while k < n && !self.children[ch].quiescent() {
+                if !self.children[ch].idle {
+                    self.drive_inputs(ch);
+                }
+                self.children[ch].tick();
+                k += 1;
+            }
+        }
     }
 
     /// Runs up to `max` clock edges of the current wait state at once, when they are
@@ -838,6 +1527,9 @@ impl Machine {
     /// counts once per edge; the children, idle with START low, change nothing but
     /// their input ports, which read registers that do not change. The last edge (the
     /// one that leaves the state) is left to `tick`.
+    ///
+    /// [`Machine::advance`] does more at once (the last edge, the store after it, a
+    /// child's whole run) and is what `Unit::run` uses.
     pub fn advance_wait(&mut self, max: u64) -> u64 {
         let st: &Static = &self.st;
         let plan = &st.plans[self.state as usize];
@@ -2180,6 +2872,166 @@ mod tests {
             assert_eq!(a.machine().counters, b.machine().counters);
             let (ca, cb) = (&a.machine().cores, &b.machine().cores);
             assert_eq!(format!("{ca:?}"), format!("{cb:?}"));
+        }
+    }
+
+    /// Two machines are in the same state: controller, registers, counters, pipelines,
+    /// ports and flags, children included.
+    fn assert_same(a: &Machine, b: &Machine, at: &str) {
+        assert_eq!(a.state, b.state, "{at}: state");
+        assert_eq!(a.regs, b.regs, "{at}: registers");
+        assert_eq!(a.counters, b.counters, "{at}: counters");
+        let cores = |m: &Machine| format!("{:?}", m.cores);
+        assert_eq!(cores(a), cores(b), "{at}: cores");
+        assert_eq!(a.inputs, b.inputs, "{at}: input ports");
+        assert_eq!((a.start, a.idle), (b.start, b.idle), "{at}: START, idle");
+        for (i, (ca, cb)) in a.children.iter().zip(&b.children).enumerate() {
+            assert_same(ca, cb, &format!("{at}: child {i}"));
+        }
+    }
+
+    /// Configurations that move the batching's corners: other latencies (a wait
+    /// counting to a core slower than the others, one-cycle cores, a counter widened
+    /// for a latency), the trace-following shift, the absolute stop rule, and
+    /// arithmetics other than the inlined binary32 one.
+    fn corner_configs() -> Vec<Config> {
+        use crate::unit::{Latencies, SigmaMode, StopRule};
+        let other = Latencies {
+            add: 3,
+            sub: 1,
+            mul: 5,
+            div: 20,
+            cmp: 1,
+            sqrt: 12,
+            abs: 2,
+            overrides: vec![("DIV4_3".into(), 31), ("ADDx".into(), 1)],
+        };
+        let mut cs = vec![
+            Config::default(),
+            Config {
+                latencies: other.clone(),
+                ..Config::default()
+            },
+        ];
+        let mut c = Config::default();
+        c.params.sigma_mode = SigmaMode::Trace;
+        c.params.sigma = 0.05;
+        cs.push(c.clone());
+        c.latencies = other;
+        cs.push(c);
+        let mut c = Config::default();
+        c.params.stop_rule = StopRule::Absolute;
+        c.params.n_max = 12;
+        cs.push(c);
+        let mut c = Config::default();
+        c.arith.format = crate::arith::Format::Binary16;
+        cs.push(c);
+        #[cfg(feature = "softfloat")]
+        {
+            let mut c = Config::default();
+            c.arith.backend = crate::arith::Backend::SoftFloat;
+            cs.push(c);
+        }
+        cs
+    }
+
+    /// Generated neighbourhoods of every kind, then arbitrary bits (NaNs, infinities,
+    /// subnormals), as ROM words.
+    fn corner_roms(hw: &Hardware, rng: &mut SplitMix64, n: usize) -> Vec<[[u32; 9]; 3]> {
+        let mut v: Vec<_> = (0..n)
+            .map(|i| hw.rom_words(&neighbourhood(Kind::ALL[i % 4], rng).points))
+            .collect();
+        for _ in 0..n / 8 {
+            let mut roms = [[0u32; 9]; 3];
+            for w in roms.iter_mut().flatten() {
+                *w = rng.next_u64() as u32;
+            }
+            v.push(roms);
+        }
+        v
+    }
+
+    /// `Unit::run` (whole visits through `Machine::advance`) ends in exactly the state
+    /// of ticking every edge, with the same output and per-phase cycles, in every
+    /// corner configuration.
+    #[test]
+    fn advance_equals_ticking_in_corner_configurations() {
+        let mut rng = SplitMix64(0xC0FFEE);
+        for (ci, cfg) in corner_configs().iter().enumerate() {
+            let hw = Hardware::new(cfg).unwrap();
+            let bound = 2 * hw.latency().cycles(9, cfg.params.n_max) + 1000;
+            let (mut a, mut b) = (hw.unit(), hw.unit());
+            for (i, roms) in corner_roms(&hw, &mut rng, 80).into_iter().enumerate() {
+                let [x, y, z] = roms;
+                a.load_roms(x, y, z);
+                b.load_roms(x, y, z);
+                a.reset();
+                while !a.is_done() && a.cycles().total < bound {
+                    a.tick();
+                }
+                let ob = b.run(bound).unwrap();
+                let at = format!("config {ci}, neighbourhood {i}");
+                assert_eq!(a.output(), ob, "{at}");
+                assert_same(a.machine(), b.machine(), &at);
+            }
+        }
+    }
+
+    /// A run stopped by its budget, then resumed in short random steps, is at every
+    /// stop exactly where ticking is: inside a wait, inside a child's run, on the edge
+    /// after either.
+    #[test]
+    fn advance_stops_and_resumes_anywhere() {
+        let mut rng = SplitMix64(77);
+        for (ci, cfg) in corner_configs().iter().enumerate() {
+            let hw = Hardware::new(cfg).unwrap();
+            let (mut a, mut b) = (hw.unit(), hw.unit());
+            for (i, roms) in corner_roms(&hw, &mut rng, 8).into_iter().enumerate() {
+                let [x, y, z] = roms;
+                a.load_roms(x, y, z);
+                b.load_roms(x, y, z);
+                a.reset();
+                b.reset();
+                let mut step = 0;
+                loop {
+                    let k = 1 + rng.next_u64() % if step % 2 == 0 { 3 } else { 60 };
+                    step += 1;
+                    let mut ticked = 0;
+                    while ticked < k && !a.is_done() {
+                        a.tick();
+                        ticked += 1;
+                    }
+                    let r = b.run_to_done(k);
+                    let at = format!("config {ci}, neighbourhood {i}, step {step}");
+                    assert_eq!(a.cycles(), b.cycles(), "{at}");
+                    assert_same(a.machine(), b.machine(), &at);
+                    if a.is_done() {
+                        assert_eq!(r.unwrap(), a.output(), "{at}");
+                        break;
+                    }
+                    assert_eq!(r.unwrap_err().cycles, a.cycles().total, "{at}");
+                }
+            }
+        }
+    }
+
+    /// `Unit::run` with every budget up to a whole run stops where that many ticks do.
+    #[test]
+    fn advance_stops_at_every_budget() {
+        let hw = Hardware::new(&Config::default()).unwrap();
+        let pts = neighbourhood(Kind::NoisyPlane, &mut SplitMix64(12)).points;
+        let (mut a, mut b) = (hw.unit(), hw.unit());
+        a.load_points(&pts);
+        b.load_points(&pts);
+        a.reset();
+        let total = hw.untimed(&pts).cycles.total;
+        for budget in 0..=total {
+            let r = b.run(budget);
+            let at = format!("budget {budget}");
+            assert_eq!(a.cycles(), b.cycles(), "{at}");
+            assert_same(a.machine(), b.machine(), &at);
+            assert_eq!(r.is_ok(), budget == total, "{at}");
+            a.tick();
         }
     }
 

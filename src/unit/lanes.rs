@@ -200,7 +200,12 @@ impl LaneKernel {
     }
 
     /// Runs every neighbourhood of `hoods`, writing `out[i]` for `hoods[i]`.
-    pub(crate) fn run(&self, hoods: &[[[f32; 3]; 9]], out: &mut [Output], prep: &mut Vec<Prepared>) {
+    pub(crate) fn run(
+        &self,
+        hoods: &[[[f32; 3]; 9]],
+        out: &mut [Output],
+        prep: &mut Vec<Prepared>,
+    ) {
         assert_eq!(hoods.len(), out.len());
         prep.clear();
         prep.resize(hoods.len(), Prepared::default());
@@ -262,7 +267,14 @@ impl LaneKernel {
         }
         // CHANGE_K: 7, 8 or 9 as binary32, anything else 0.
         let kf = V(k.map(|k| if (7..=9).contains(&k) { k as f32 } else { 0.0 }));
-        let cov = [s[0] / kf, s[1] / kf, s[2] / kf, s[3] / kf, s[4] / kf, s[5] / kf];
+        let cov = [
+            s[0] / kf,
+            s[1] / kf,
+            s[2] / kf,
+            s[3] / kf,
+            s[4] / kf,
+            s[5] / kf,
+        ];
         // 4.3.3.4: the shifted covariance matrix [[a d e] [d b f] [e f c]].
         let sigma = if self.trace {
             ((cov[0] + cov[1]) + cov[2]) * V::splat(self.sigma)
@@ -343,7 +355,10 @@ impl LaneKernel {
         let n_last = [self.n_last; LANES];
         while who.iter().any(|&w| w != usize::MAX) {
             // NORM_COMPUTATION of the estimate, then DIVx: the unit vector.
-            let norm = (x[0] * x[0]).add_nonneg(x[1] * x[1]).add_nonneg(x[2] * x[2]).sqrt();
+            let norm = (x[0] * x[0])
+                .add_nonneg(x[1] * x[1])
+                .add_nonneg(x[2] * x[2])
+                .sqrt();
             let u = [x[0] / norm, x[1] / norm, x[2] / norm];
             // Y = INV * u.
             let y = [
@@ -358,7 +373,10 @@ impl LaneKernel {
                 y[1] - theta * u[1],
                 y[2] - theta * u[2],
             ];
-            let rnorm = (r[0] * r[0]).add_nonneg(r[1] * r[1]).add_nonneg(r[2] * r[2]).sqrt();
+            let rnorm = (r[0] * r[0])
+                .add_nonneg(r[1] * r[1])
+                .add_nonneg(r[2] * r[2])
+                .sqrt();
             let thr = if self.absolute {
                 delta
             } else {
@@ -391,7 +409,13 @@ impl LaneKernel {
 
     /// The output of one neighbourhood after `iterations` iterations (0: too few
     /// points), with its status read as the unit's registers give it.
-    fn output(&self, p: &Prepared, iterations: u32, normal_bits: [u32; 3], converged: bool) -> Output {
+    fn output(
+        &self,
+        p: &Prepared,
+        iterations: u32,
+        normal_bits: [u32; 3],
+        converged: bool,
+    ) -> Output {
         let nonfinite = |b: u32| b & 0x7F80_0000 == 0x7F80_0000;
         let status = if p.bad {
             Status::NonFinite

@@ -678,25 +678,14 @@ impl Unit {
 
     /// Ticks from the current state until DONE, at most `max_cycles` more cycles.
     pub fn run_to_done(&mut self, max_cycles: u64) -> Result<Output, Timeout> {
-        let mut n = 0;
-        while !self.m.is_done() {
-            if n == max_cycles {
-                return Err(Timeout {
-                    cycles: self.cycles.total,
-                });
-            }
-            // Edges of a wait state that repeat one another run at once, with the same
-            // result as ticking them (see `Machine::advance_wait`).
-            let phase = self.m.phase();
-            let k = self.m.advance_wait(max_cycles - n);
-            if k > 0 {
-                self.cycles.total += k;
-                self.cycles.phases[phase as usize] += k;
-                n += k;
-                continue;
-            }
-            self.tick();
-            n += 1;
+        // Edges that repeat one another (a wait state's, a child's whole run) run at
+        // once, with the same result as ticking them (see `Machine::advance`).
+        let n = self.m.run_phased(max_cycles, &mut self.cycles.phases);
+        self.cycles.total += n;
+        if !self.m.is_done() {
+            return Err(Timeout {
+                cycles: self.cycles.total,
+            });
         }
         Ok(self.output())
     }
@@ -947,7 +936,11 @@ impl UntimedModel {
     /// Neighbourhoods [`Self::run_batch`] has in flight at once: 8 with the thesis's
     /// arithmetic, 1 otherwise.
     pub fn lanes(&self) -> usize {
-        if self.lanes.is_some() { lanes::LANES } else { 1 }
+        if self.lanes.is_some() {
+            lanes::LANES
+        } else {
+            1
+        }
     }
 
     fn zero_output(&self) -> Output {
@@ -1161,7 +1154,6 @@ impl std::ops::Mul<i64> for Pv {
         Pv(self.0.map(|v| v * k))
     }
 }
-
 
 /// The unit's latency in clock cycles as a function of k (points inside the threshold) and
 /// N (iterations), summed from the state table:

@@ -940,7 +940,8 @@ fn encode_binary(cloud: &Cloud, normals: &[PointNormal], compressed: bool) -> Ve
 }
 
 /// LZF decompression as pcd-rs's (private) `lzf::decompress` does it, failing where it
-/// fails: `input` must expand to exactly `len` bytes.
+/// fails: `input` must expand to exactly `len` bytes. This and [`lzf_compress`] follow
+/// pcd-rs's `lzf` module (MIT licence).
 fn lzf_decompress(input: &[u8], len: usize) -> Option<Vec<u8>> {
     let mut out = vec![0u8; len];
     let (mut i, mut o) = (0usize, 0usize);

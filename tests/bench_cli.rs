@@ -52,3 +52,57 @@ fn bench_rejects_a_bad_duration() {
         .expect("run normal-rtl");
     assert_eq!(out.status.code(), Some(2));
 }
+
+const FRAME: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../shared/data/capture0001.pcd"
+);
+
+#[test]
+fn quick_bench_measures_a_frame_too() {
+    let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
+        .args(["bench", "--json", "--quick", "--frame", FRAME])
+        .output()
+        .expect("run normal-rtl");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    let f = &j["frame"];
+    // Every 100th point of the frame whose 3 x 3 neighbourhood is complete.
+    let cloud = normal_rtl::io::cloud::read_cloud(
+        std::path::Path::new(FRAME),
+        &normal_rtl::io::cloud::ReadOptions::default(),
+    )
+    .unwrap();
+    let n = normal_rtl::cloud::Neighbourhoods::new(&cloud);
+    let expected = (0..cloud.points.len())
+        .step_by(100)
+        .filter(|&i| n.get(i).is_ok())
+        .count();
+    assert_eq!(f["neighbourhoods"], expected);
+    for key in [
+        "cycle_model_cycles_per_s",
+        "untimed_native_normals_per_s",
+        "untimed_softfloat_normals_per_s",
+        "reference_normals_per_s",
+    ] {
+        let v = f[key].as_f64().unwrap_or_else(|| panic!("{key}: {f}"));
+        assert!(v > 0.0 && v.is_finite(), "{key} = {v}");
+    }
+    // The frame's points iterate longer than the mixed set's (thesis constants).
+    assert!(f["cycles_per_normal"].as_f64() > j["cycles_per_normal"].as_f64());
+}
+
+#[test]
+fn bench_names_a_frame_it_cannot_read() {
+    let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
+        .args(["bench", "--quick", "--frame", "no/such/frame.pcd"])
+        .output()
+        .expect("run normal-rtl");
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no/such/frame.pcd"), "{err}");
+}

@@ -8,7 +8,9 @@ use serde_json::json;
 
 use super::CliError;
 use crate::arith::Backend;
+use crate::cloud::Neighbourhoods;
 use crate::generate::{Kind, SplitMix64, neighbourhood};
+use crate::io::cloud::{ReadOptions, read_cloud};
 use crate::reference::reference_normal;
 use crate::unit::{Config, Hardware};
 
@@ -24,6 +26,10 @@ pub struct Args {
     /// Seconds for the whole comparison (split evenly between the measurements).
     #[arg(long, default_value_t = 20.0, value_parser = parse_seconds)]
     seconds: f64,
+    /// Also measure every 100th neighbourhood of this cloud (e.g. the real frame
+    /// ../shared/data/capture0001.pcd), whose points iterate longer.
+    #[arg(long, value_name = "FILE")]
+    frame: Option<std::path::PathBuf>,
 }
 
 fn parse_seconds(s: &str) -> Result<f64, String> {
@@ -163,39 +169,127 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
     })
 }
 
+fn ratio(x: f64, y: f64) -> f64 {
+    if y > 0.0 { x / y } else { 0.0 }
+}
+
+impl Figures {
+    /// The figures as JSON (the keys scripts read).
+    fn to_json(&self, neighbourhoods: usize, budget: Duration) -> serde_json::Value {
+        json!({
+            "neighbourhoods": neighbourhoods,
+            "cycles_per_normal": self.cycles_per_normal,
+            "seconds_per_measurement": budget.as_secs_f64(),
+            "threads": 1,
+            "cycle_model_cycles_per_s": self.cycle_native,
+            "cycle_model_ticked_cycles_per_s": self.cycle_native_ticked,
+            "cycle_model_softfloat_cycles_per_s": self.cycle_soft,
+            "cycle_model_normals_per_s": self.cycle_normals,
+            "untimed_native_normals_per_s": self.untimed_native,
+            "untimed_native_one_at_a_time_normals_per_s": self.untimed_native_single,
+            "untimed_softfloat_normals_per_s": self.untimed_soft,
+            "reference_normals_per_s": self.reference,
+            "ratios": {
+                "untimed_native_over_reference": ratio(self.untimed_native, self.reference),
+                "untimed_native_over_cycle_model": ratio(self.untimed_native, self.cycle_normals),
+                "untimed_native_over_softfloat": ratio(self.untimed_native, self.untimed_soft),
+                "untimed_native_batch_over_one_at_a_time":
+                    ratio(self.untimed_native, self.untimed_native_single),
+                "cycle_model_native_over_softfloat": ratio(self.cycle_native, self.cycle_soft),
+                "cycle_model_batched_over_ticked":
+                    ratio(self.cycle_native, self.cycle_native_ticked),
+            },
+        })
+    }
+
+    /// The figures as a table.
+    fn print(&self) {
+        let rows = [
+            ("cycle model, native", self.cycle_native / 1e6, "M cycles/s"),
+            (
+                "cycle model, native, every edge ticked",
+                self.cycle_native_ticked / 1e6,
+                "M cycles/s",
+            ),
+            (
+                "cycle model, SoftFloat",
+                self.cycle_soft / 1e6,
+                "M cycles/s",
+            ),
+            (
+                "cycle model, native",
+                self.cycle_normals / 1e3,
+                "k normals/s",
+            ),
+            (
+                "untimed model, native (run_batch)",
+                self.untimed_native / 1e3,
+                "k normals/s",
+            ),
+            (
+                "untimed model, native, one at a time",
+                self.untimed_native_single / 1e3,
+                "k normals/s",
+            ),
+            (
+                "untimed model, SoftFloat",
+                self.untimed_soft / 1e3,
+                "k normals/s",
+            ),
+            (
+                "nalgebra f64 reference",
+                self.reference / 1e3,
+                "k normals/s",
+            ),
+        ];
+        for (name, v, unit) in rows {
+            println!("  {name:<40} {v:>10.2} {unit}");
+        }
+        println!(
+            "  untimed native / reference {:.2}, untimed / cycle model {:.1}, native / \
+             SoftFloat {:.2} (untimed) {:.2} (cycle)",
+            ratio(self.untimed_native, self.reference),
+            ratio(self.untimed_native, self.cycle_normals),
+            ratio(self.untimed_native, self.untimed_soft),
+            ratio(self.cycle_native, self.cycle_soft),
+        );
+    }
+}
+
+/// Every 100th neighbourhood of a cloud file that the unit runs on.
+fn frame_workload(path: &std::path::Path) -> Result<Vec<[[f32; 3]; 9]>, CliError> {
+    let cloud = read_cloud(path, &ReadOptions::default())?;
+    let n = Neighbourhoods::new(&cloud);
+    let hoods: Vec<_> = (0..cloud.points.len())
+        .step_by(100)
+        .filter_map(|i| n.get(i).ok())
+        .collect();
+    if hoods.is_empty() {
+        return Err(CliError::input(format!(
+            "{}: no point of every 100th has a full neighbourhood",
+            path.display()
+        )));
+    }
+    Ok(hoods)
+}
+
 /// Runs `bench`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let total = if a.quick { 1.0 } else { a.seconds };
-    // Eight measurements share the time.
-    let budget = Duration::from_secs_f64(total / 8.0);
+    let frame = a.frame.as_deref().map(frame_workload).transpose()?;
+    // Eight measurements per workload share the time.
+    let sets = if frame.is_some() { 2.0 } else { 1.0 };
+    let budget = Duration::from_secs_f64(total / 8.0 / sets);
     let hoods = workload();
     let f = measure(&hoods, budget)?;
-    let ratio = |x: f64, y: f64| if y > 0.0 { x / y } else { 0.0 };
+    let ff = frame.as_ref().map(|h| measure(h, budget)).transpose()?;
     if a.json {
-        let j = json!({
-            "neighbourhoods": hoods.len(),
-            "cycles_per_normal": f.cycles_per_normal,
-            "seconds_per_measurement": budget.as_secs_f64(),
-            "threads": 1,
-            "cycle_model_cycles_per_s": f.cycle_native,
-            "cycle_model_ticked_cycles_per_s": f.cycle_native_ticked,
-            "cycle_model_softfloat_cycles_per_s": f.cycle_soft,
-            "cycle_model_normals_per_s": f.cycle_normals,
-            "untimed_native_normals_per_s": f.untimed_native,
-            "untimed_native_one_at_a_time_normals_per_s": f.untimed_native_single,
-            "untimed_lanes": hardware(Backend::Native)?.untimed_model().lanes(),
-            "untimed_softfloat_normals_per_s": f.untimed_soft,
-            "reference_normals_per_s": f.reference,
-            "ratios": {
-                "untimed_native_over_reference": ratio(f.untimed_native, f.reference),
-                "untimed_native_over_cycle_model": ratio(f.untimed_native, f.cycle_normals),
-                "untimed_native_over_softfloat": ratio(f.untimed_native, f.untimed_soft),
-                "untimed_native_batch_over_one_at_a_time":
-                    ratio(f.untimed_native, f.untimed_native_single),
-                "cycle_model_native_over_softfloat": ratio(f.cycle_native, f.cycle_soft),
-                "cycle_model_batched_over_ticked": ratio(f.cycle_native, f.cycle_native_ticked),
-            },
-        });
+        let mut j = f.to_json(hoods.len(), budget);
+        j["untimed_lanes"] = json!(hardware(Backend::Native)?.untimed_model().lanes());
+        if let (Some(ff), Some(h), Some(p)) = (&ff, &frame, &a.frame) {
+            j["frame"] = ff.to_json(h.len(), budget);
+            j["frame"]["input"] = json!(p.display().to_string());
+        }
         println!("{j:#}");
         return Ok(());
     }
@@ -206,42 +300,15 @@ pub fn run(a: Args) -> Result<(), CliError> {
         f.cycles_per_normal,
         budget.as_secs_f64()
     );
-    let rows = [
-        ("cycle model, native", f.cycle_native / 1e6, "M cycles/s"),
-        (
-            "cycle model, native, every edge ticked",
-            f.cycle_native_ticked / 1e6,
-            "M cycles/s",
-        ),
-        ("cycle model, SoftFloat", f.cycle_soft / 1e6, "M cycles/s"),
-        ("cycle model, native", f.cycle_normals / 1e3, "k normals/s"),
-        (
-            "untimed model, native (run_batch)",
-            f.untimed_native / 1e3,
-            "k normals/s",
-        ),
-        (
-            "untimed model, native, one at a time",
-            f.untimed_native_single / 1e3,
-            "k normals/s",
-        ),
-        (
-            "untimed model, SoftFloat",
-            f.untimed_soft / 1e3,
-            "k normals/s",
-        ),
-        ("nalgebra f64 reference", f.reference / 1e3, "k normals/s"),
-    ];
-    for (name, v, unit) in rows {
-        println!("  {name:<40} {v:>10.2} {unit}");
+    f.print();
+    if let (Some(ff), Some(h), Some(p)) = (&ff, &frame, &a.frame) {
+        println!(
+            "{}: every 100th point, {} neighbourhoods, {:.0} cycles each on average",
+            p.display(),
+            h.len(),
+            ff.cycles_per_normal
+        );
+        ff.print();
     }
-    println!(
-        "  untimed native / reference {:.2}, untimed / cycle model {:.1}, native / SoftFloat \
-         {:.2} (untimed) {:.2} (cycle)",
-        ratio(f.untimed_native, f.reference),
-        ratio(f.untimed_native, f.cycle_normals),
-        ratio(f.untimed_native, f.untimed_soft),
-        ratio(f.cycle_native, f.cycle_soft),
-    );
     Ok(())
 }

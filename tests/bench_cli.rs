@@ -1,13 +1,18 @@
 //! `normal-rtl bench --json --quick` reports every figure, each a positive rate.
 
-use std::process::Command;
+use std::process::{Command, Output};
+
+/// Runs the `normal-rtl` binary with `args`.
+fn normal_rtl_cli(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
+        .args(args)
+        .output()
+        .expect("run normal-rtl")
+}
 
 #[test]
 fn quick_bench_reports_every_figure() {
-    let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
-        .args(["bench", "--json", "--quick"])
-        .output()
-        .expect("run normal-rtl");
+    let out = normal_rtl_cli(&["bench", "--json", "--quick"]);
     assert!(
         out.status.success(),
         "{}",
@@ -46,10 +51,7 @@ fn quick_bench_reports_every_figure() {
 
 #[test]
 fn bench_rejects_a_bad_duration() {
-    let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
-        .args(["bench", "--seconds", "-3"])
-        .output()
-        .expect("run normal-rtl");
+    let out = normal_rtl_cli(&["bench", "--seconds", "-3"]);
     assert_eq!(out.status.code(), Some(2));
 }
 
@@ -60,10 +62,7 @@ const FRAME: &str = concat!(
 
 #[test]
 fn quick_bench_measures_a_frame_too() {
-    let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
-        .args(["bench", "--json", "--quick", "--frame", FRAME])
-        .output()
-        .expect("run normal-rtl");
+    let out = normal_rtl_cli(&["bench", "--json", "--quick", "--frame", FRAME]);
     assert!(
         out.status.success(),
         "{}",
@@ -98,10 +97,7 @@ fn quick_bench_measures_a_frame_too() {
 
 #[test]
 fn bench_names_a_frame_it_cannot_read() {
-    let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
-        .args(["bench", "--quick", "--frame", "no/such/frame.pcd"])
-        .output()
-        .expect("run normal-rtl");
+    let out = normal_rtl_cli(&["bench", "--quick", "--frame", "no/such/frame.pcd"]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("no/such/frame.pcd"), "{err}");

@@ -65,27 +65,10 @@ fn apply<T: Float>(kind: OpKind, x: T, y: T, rnd: RoundingMode) -> Out<T> {
 /// One operation under SoftFloat: the result bits (a comparison gives 1 or 0) and the
 /// flags it raised. `Abs` is not an arithmetic operation and is handled by the caller.
 pub fn op(format: Format, rounding: Rounding, kind: OpKind, a: u32, b: u32) -> (u32, Flags) {
-    let rnd = mode(rounding);
     match format {
-        Format::Binary32 => {
-            with_flags(
-                || match apply(kind, F32::from_bits(a), F32::from_bits(b), rnd) {
-                    Out::Float(v) => v.to_bits(),
-                    Out::Bool(c) => u32::from(c),
-                },
-            )
+        Format::Binary32 | Format::Binary16 => {
+            with_flags(|| op_quiet(format, rounding, kind, a, b))
         }
-        Format::Binary16 => with_flags(|| {
-            match apply(
-                kind,
-                F16::from_bits(a as u16),
-                F16::from_bits(b as u16),
-                rnd,
-            ) {
-                Out::Float(v) => u32::from(v.to_bits()),
-                Out::Bool(c) => u32::from(c),
-            }
-        }),
         Format::Bfloat16 => via_f64(format, rounding, kind, a, b),
     }
 }
@@ -95,29 +78,25 @@ pub fn op(format: Format, rounding: Rounding, kind: OpKind, a: u32, b: u32) -> (
 /// [`op`].
 pub fn op_quiet(format: Format, rounding: Rounding, kind: OpKind, a: u32, b: u32) -> u32 {
     let rnd = mode(rounding);
-    let bits = |o: Out<u32>| match o {
+    let out = match format {
+        Format::Binary32 => match apply(kind, F32::from_bits(a), F32::from_bits(b), rnd) {
+            Out::Float(v) => Out::Float(v.to_bits()),
+            Out::Bool(c) => Out::Bool(c),
+        },
+        Format::Binary16 => match apply(
+            kind,
+            F16::from_bits(a as u16),
+            F16::from_bits(b as u16),
+            rnd,
+        ) {
+            Out::Float(v) => Out::Float(u32::from(v.to_bits())),
+            Out::Bool(c) => Out::Bool(c),
+        },
+        Format::Bfloat16 => return op(format, rounding, kind, a, b).0,
+    };
+    match out {
         Out::Float(v) => v,
         Out::Bool(c) => u32::from(c),
-    };
-    match format {
-        Format::Binary32 => bits(
-            match apply(kind, F32::from_bits(a), F32::from_bits(b), rnd) {
-                Out::Float(v) => Out::Float(v.to_bits()),
-                Out::Bool(c) => Out::Bool(c),
-            },
-        ),
-        Format::Binary16 => bits(
-            match apply(
-                kind,
-                F16::from_bits(a as u16),
-                F16::from_bits(b as u16),
-                rnd,
-            ) {
-                Out::Float(v) => Out::Float(u32::from(v.to_bits())),
-                Out::Bool(c) => Out::Bool(c),
-            },
-        ),
-        Format::Bfloat16 => op(format, rounding, kind, a, b).0,
     }
 }
 

@@ -91,6 +91,8 @@ struct Figures {
     untimed_soft: f64,
     reference: f64,
     cycles_per_normal: f64,
+    /// Neighbourhoods the native untimed model has in flight.
+    lanes: usize,
 }
 
 fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliError> {
@@ -166,6 +168,7 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
         untimed_soft,
         reference,
         cycles_per_normal,
+        lanes: native.untimed_model().lanes(),
     })
 }
 
@@ -187,6 +190,7 @@ impl Figures {
             "cycle_model_normals_per_s": self.cycle_normals,
             "untimed_native_normals_per_s": self.untimed_native,
             "untimed_native_one_at_a_time_normals_per_s": self.untimed_native_single,
+            "untimed_lanes": self.lanes,
             "untimed_softfloat_normals_per_s": self.untimed_soft,
             "reference_normals_per_s": self.reference,
             "ratios": {
@@ -285,7 +289,6 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let ff = frame.as_ref().map(|h| measure(h, budget)).transpose()?;
     if a.json {
         let mut j = f.to_json(hoods.len(), budget);
-        j["untimed_lanes"] = json!(hardware(Backend::Native)?.untimed_model().lanes());
         if let (Some(ff), Some(h), Some(p)) = (&ff, &frame, &a.frame) {
             j["frame"] = ff.to_json(h.len(), budget);
             j["frame"]["input"] = json!(p.display().to_string());

@@ -72,6 +72,25 @@ impl PcdHeader {
         self.fields.iter().map(|f| f.size as usize * f.count).sum()
     }
 
+    /// The cloud this header describes, holding the values read from its data.
+    fn cloud(
+        &self,
+        points: Vec<[f32; 3]>,
+        normals: Option<Vec<[f32; 3]>>,
+        curvature: Option<Vec<f32>>,
+    ) -> Cloud {
+        Cloud {
+            points,
+            width: self.width,
+            height: self.height,
+            organized: self.height > 1,
+            viewpoint: self.viewpoint,
+            normals,
+            curvature,
+            status: None,
+        }
+    }
+
     /// The index of a field among the non-padding fields (pcd-rs's record order).
     fn value_index(&self, name: &str) -> Option<usize> {
         self.fields
@@ -575,16 +594,7 @@ fn decode_binary(bytes: &[u8], h: &PcdHeader) -> Option<Cloud> {
         Some(c) => Some((0..n).map(|i| c.get(buf, i)).collect::<Option<Vec<_>>>()?),
         None => None,
     };
-    Some(Cloud {
-        points,
-        width: h.width,
-        height: h.height,
-        organized: h.height > 1,
-        viewpoint: h.viewpoint,
-        normals,
-        curvature,
-        status: None,
-    })
+    Some(h.cloud(points, normals, curvature))
 }
 
 /// Reads the data through pcd-rs, record by record, naming the place of any error.
@@ -692,16 +702,7 @@ fn parse_with_pcd_rs(path: &Path, bytes: &[u8], h: &PcdHeader) -> Result<Cloud, 
     if h.data == PcdData::Ascii {
         check_no_more_lines(path, bytes, h)?;
     }
-    Ok(Cloud {
-        points,
-        width: h.width,
-        height: h.height,
-        organized: h.height > 1,
-        viewpoint: h.viewpoint,
-        normals,
-        curvature,
-        status: None,
-    })
+    Ok(h.cloud(points, normals, curvature))
 }
 
 /// The text of value `k` (among non-padding fields) on ascii data line `i`.

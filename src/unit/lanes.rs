@@ -19,8 +19,9 @@
 //! NaN, and ABSTHETA only clears the sign. So the canonical NaN is written into NX, NY and
 //! NZ alone, and the lanes may carry whatever NaN the processor makes.
 
-use super::{Cycles, Output, PhaseCosts, SigmaMode, Status, StopRule};
+use super::{Cycles, Output, PhaseCosts, SigmaMode, StopRule, decide_status};
 use crate::arith::Format;
+use crate::blocks::CMP_GT_6;
 
 /// Neighbourhoods in flight.
 pub(crate) const LANES: usize = 8;
@@ -164,7 +165,9 @@ pub(crate) struct Prepared {
 
 /// A point of a neighbourhood is NaN or infinite (the status test of the ROM words).
 fn input_bad(h: &[[f32; 3]; 9]) -> bool {
-    h.iter().flatten().any(|v| !v.is_finite())
+    h.iter()
+        .flatten()
+        .any(|v| super::non_finite(Format::Binary32, v.to_bits()))
 }
 
 impl LaneKernel {
@@ -213,12 +216,12 @@ impl LaneKernel {
             self.setup(chunk, p);
         }
         for (p, o) in prep.iter().zip(out.iter_mut()) {
-            if p.k <= 6 {
+            if !CMP_GT_6::gt(p.k) {
                 // Z_OUT: the zero normal, no iteration.
                 *o = self.output(p, 0, [0; 3], false);
             }
         }
-        let mut queue = (0..hoods.len()).filter(|&i| prep[i].k > 6);
+        let mut queue = (0..hoods.len()).filter(|&i| CMP_GT_6::gt(prep[i].k));
         self.iterate(prep, out, &mut queue);
     }
 
@@ -416,20 +419,7 @@ impl LaneKernel {
         normal_bits: [u32; 3],
         converged: bool,
     ) -> Output {
-        let nonfinite = |b: u32| b & 0x7F80_0000 == 0x7F80_0000;
-        let status = if p.bad {
-            Status::NonFinite
-        } else if p.k <= 6 {
-            Status::TooFewPoints
-        } else if p.det & 0x7FFF_FFFF == 0 {
-            Status::Singular
-        } else if normal_bits.iter().any(|&b| nonfinite(b)) {
-            Status::NonFinite
-        } else if converged {
-            Status::Ok
-        } else {
-            Status::NotConverged
-        };
+        let status = decide_status(Format::Binary32, p.bad, p.k, p.det, normal_bits, converged);
         let base = &self.base[p.k.min(9) as usize];
         let phases: [u64; 8] =
             std::array::from_fn(|q| base[q] + iterations as u64 * self.iteration[q]);

@@ -547,24 +547,42 @@ fn status_of(r: &Readout, format: crate::arith::Format, converged: bool) -> (Sta
     let (k, n) = (r.k, r.n);
     let ran_iteration = crate::blocks::CMP_GT_6::gt(k);
     let iterations = if ran_iteration { n + 1 } else { 0 };
+    let input_bad = r.roms.iter().flatten().any(|&w| non_finite(format, w));
+    let status = decide_status(format, input_bad, k, r.det, r.normal_bits, converged);
+    (status, k, iterations)
+}
+
+/// Whether `bits` is a NaN or an infinity of `format`.
+#[inline]
+fn non_finite(format: crate::arith::Format, bits: u32) -> bool {
     let inf = crate::arith::from_f64(format, f64::INFINITY);
-    let nonfinite = |b: u32| b & inf == inf;
-    let input_bad = r.roms.iter().any(|w| w.iter().any(|&w| nonfinite(w)));
-    let sign = crate::arith::sign_bit(format);
-    let status = if input_bad {
+    bits & inf == inf
+}
+
+/// A run's status from the words it is decided on: whether a ROM word is non-finite,
+/// K_CNT, the determinant register, NX..NZ and the last stop decision.
+#[inline]
+fn decide_status(
+    format: crate::arith::Format,
+    input_bad: bool,
+    k: u32,
+    det: u32,
+    normal_bits: [u32; 3],
+    converged: bool,
+) -> Status {
+    if input_bad {
         Status::NonFinite
-    } else if !ran_iteration {
+    } else if !crate::blocks::CMP_GT_6::gt(k) {
         Status::TooFewPoints
-    } else if r.det & !sign == 0 {
+    } else if det & !crate::arith::sign_bit(format) == 0 {
         Status::Singular
-    } else if r.normal_bits.iter().any(|&b| nonfinite(b)) {
+    } else if normal_bits.iter().any(|&b| non_finite(format, b)) {
         Status::NonFinite
     } else if converged {
         Status::Ok
     } else {
         Status::NotConverged
-    };
-    (status, k, iterations)
+    }
 }
 
 fn normal_bits_of(m: &Machine, ids: &Ids) -> [u32; 3] {

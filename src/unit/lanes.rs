@@ -57,6 +57,34 @@ impl V {
         V(std::array::from_fn(|i| self.0[i] + o.0[i]))
     }
 
+    /// `f` lane by lane in plain IEEE arithmetic, without the cores' flush.
+    #[inline(always)]
+    fn plain(self, o: V, f: impl Fn(f32, f32) -> f32) -> V {
+        V(std::array::from_fn(|i| f(self.0[i], o.0[i])))
+    }
+
+    /// The lesser of `least` and this word's magnitude, lane by lane (a NaN leaves
+    /// `least` as it was).
+    #[inline(always)]
+    fn least(self, least: V) -> V {
+        V(std::array::from_fn(|i| {
+            let a = self.0[i].abs();
+            if a < least.0[i] { a } else { least.0[i] }
+        }))
+    }
+
+    /// The lesser of the two, lane by lane (a NaN in `self` gives `o`).
+    #[inline(always)]
+    fn min(self, o: V) -> V {
+        V(std::array::from_fn(|i| {
+            if self.0[i] < o.0[i] {
+                self.0[i]
+            } else {
+                o.0[i]
+            }
+        }))
+    }
+
     /// ALT_FP_SQRT: the root of a normal number is normal, so nothing to flush.
     #[inline(always)]
     fn sqrt(self) -> V {
@@ -92,6 +120,52 @@ impl V {
 
 /// One bit per lane, as all ones or all zeros (how vector compares answer).
 type M = [u32; LANES];
+
+/// 2^-102: every product an iteration forms at least this large (or zero, NaN or
+/// infinite) keeps the iteration clear of subnormals.
+///
+/// An iteration in plain IEEE arithmetic gives the cores' flushed bits whenever none of
+/// its results is subnormal, since flushing then changes nothing. Bounding the operands'
+/// magnitudes from below bounds the rounded products (rounding is monotonic), so it is
+/// enough that the least magnitudes of the estimate X, the unit vector U, Y, THETA, the
+/// residual, the non-zero INV entries and CONSTANT_5 multiply, pair by pair as the
+/// iteration multiplies them, to at least 2^-102, and that U is normal:
+/// - every binary32 number of at least 2^-102 is a multiple of 2^-125, and a sum or
+///   difference of two multiples of 2^-125 is zero or a multiple of 2^-125 that is exactly
+///   representable or rounds to one (a multiple below 2^-101 has at most 24 significant
+///   bits); so the sums Y, THETA and the residual are zero or at least 2^-125, and not
+///   subnormal;
+/// - the quotients U are checked themselves; squares' sums and square roots are never
+///   flushed (see [`V::add_nonneg`], [`V::sqrt`]).
+///
+/// A zero among the checked words sends the iteration to the flushing arithmetic too,
+/// which costs time, not exactness: the check is a running minimum of magnitudes.
+const PLAIN_FLOOR: f32 = f32::from_bits((127 - 102) << 23);
+
+/// 2^24: U is normal when U's least magnitude times this reaches [`PLAIN_FLOOR`].
+const NORMAL_SCALE: f32 = 16_777_216.0;
+
+/// The least non-zero magnitude among `words`, infinity when there is none (NaNs
+/// ignored).
+fn least_nonzero(words: impl IntoIterator<Item = f32>) -> f32 {
+    words
+        .into_iter()
+        .map(f32::abs)
+        .filter(|&a| a > 0.0)
+        .fold(f32::INFINITY, f32::min)
+}
+
+/// What one iteration of every lane gives.
+struct Step {
+    /// Y = INV * U.
+    y: [V; 3],
+    /// THETA = U . Y.
+    theta: V,
+    /// The stop test's answer.
+    stop: M,
+    /// The least product [`PLAIN_FLOOR`] bounds.
+    least: V,
+}
 
 impl std::ops::Add for V {
     type Output = V;
@@ -142,6 +216,9 @@ pub(crate) struct LaneKernel {
     two: f32,
     absolute: bool,
     trace: bool,
+    /// The least magnitude of CONSTANT_5 as the stop test multiplies it (infinity when it
+    /// does not, or when it is zero; see [`PLAIN_FLOOR`]).
+    least_delta: f32,
     /// The N_CNT value at which the iteration stops regardless (N_MAX - 1).
     n_last: u32,
     /// Canonical NaN of the output registers.
@@ -161,6 +238,8 @@ pub(crate) struct Prepared {
     k: u32,
     /// A ROM word is a NaN or an infinity.
     bad: bool,
+    /// The least non-zero magnitude of INV's entries (see [`PLAIN_FLOOR`]).
+    least_inv: f32,
 }
 
 /// A point of a neighbourhood is NaN or infinite (the status test of the ROM words).
@@ -193,6 +272,10 @@ impl LaneKernel {
             sigma: f(words[3]),
             ev0: [f(words[4]), f(words[5]), f(words[6])],
             two: f(words[7]),
+            least_delta: match stop_rule {
+                StopRule::Absolute => f32::INFINITY,
+                StopRule::Relative => least_nonzero([f(words[2])]),
+            },
             absolute: stop_rule == StopRule::Absolute,
             trace: sigma_mode == SigmaMode::Trace,
             n_last,
@@ -321,6 +404,7 @@ impl LaneKernel {
                 det: det.0[l].to_bits(),
                 k: k[l],
                 bad: input_bad(h),
+                least_inv: least_nonzero(inv.map(|v| v.0[l])),
             };
         }
     }
@@ -351,41 +435,29 @@ impl LaneKernel {
             n[l] = 0;
             i
         };
+        // Per lane, the least product a plain iteration needs: none for an idle lane,
+        // whose words are nobody's.
+        let floor_of = |w: usize| match w {
+            usize::MAX => f32::NEG_INFINITY,
+            _ => PLAIN_FLOOR,
+        };
+        let mut floor = V::splat(0.0);
+        let mut least_inv = V::splat(0.0);
         for (l, w) in who.iter_mut().enumerate() {
             *w = load(l, &mut inv, &mut x, &mut n);
+            floor.0[l] = floor_of(*w);
+            least_inv.0[l] = prep.get(*w).map_or(0.0, |p| p.least_inv);
         }
-        let delta = V::splat(self.delta);
         let n_last = [self.n_last; LANES];
-        while who.iter().any(|&w| w != usize::MAX) {
-            // NORM_COMPUTATION of the estimate, then DIVx: the unit vector.
-            let norm = (x[0] * x[0])
-                .add_nonneg(x[1] * x[1])
-                .add_nonneg(x[2] * x[2])
-                .sqrt();
-            let u = [x[0] / norm, x[1] / norm, x[2] / norm];
-            // Y = INV * u.
-            let y = [
-                (inv[0] * u[0] + inv[3] * u[1]) + inv[4] * u[2],
-                (inv[3] * u[0] + inv[1] * u[1]) + inv[5] * u[2],
-                (inv[4] * u[0] + inv[5] * u[1]) + inv[2] * u[2],
-            ];
-            // THETA = u . Y, and the residual VEC_CHECK = Y - THETA u.
-            let theta = (y[0] * u[0] + y[1] * u[1]) + y[2] * u[2];
-            let r = [
-                y[0] - theta * u[0],
-                y[1] - theta * u[1],
-                y[2] - theta * u[2],
-            ];
-            let rnorm = (r[0] * r[0])
-                .add_nonneg(r[1] * r[1])
-                .add_nonneg(r[2] * r[2])
-                .sqrt();
-            let thr = if self.absolute {
-                delta
-            } else {
-                theta.abs() * delta
-            };
-            let stop = rnorm.le(thr);
+        let mut busy = who.iter().filter(|&&w| w != usize::MAX).count();
+        while busy > 0 {
+            // Plain IEEE arithmetic first; where it may have met a subnormal, the cores'
+            // flushing arithmetic instead (see `PLAIN_FLOOR`).
+            let mut st = self.step::<false>(&x, &inv, least_inv);
+            if !(0..LANES).all(|l| st.least.0[l] >= floor.0[l]) {
+                st = self.step_flushing(&x, &inv);
+            }
+            let Step { y, theta, stop, .. } = st;
             let done: M = std::array::from_fn(|l| stop[l] | if n[l] == n_last[l] { !0 } else { 0 });
             // Lanes going on: the next estimate is Y, N_CNT counts.
             x = y;
@@ -406,8 +478,108 @@ impl LaneKernel {
                 });
                 out[i] = self.output(&prep[i], n[l], nb, stop[l] != 0);
                 who[l] = load(l, &mut inv, &mut x, &mut n);
+                if who[l] == usize::MAX {
+                    busy -= 1;
+                }
+                floor.0[l] = floor_of(who[l]);
+                least_inv.0[l] = prep.get(who[l]).map_or(0.0, |p| p.least_inv);
             }
         }
+    }
+
+    /// One iteration of every lane (4.3.3.4, 4.3.3.5): with the cores' flush when `FLUSH`,
+    /// in plain IEEE arithmetic otherwise (exact only as [`PLAIN_FLOOR`] says).
+    #[inline(always)]
+    fn step<const FLUSH: bool>(&self, x: &[V; 3], inv: &[V; 6], least_inv: V) -> Step {
+        let add = |a: V, b: V| {
+            if FLUSH {
+                a + b
+            } else {
+                a.plain(b, |p, q| p + q)
+            }
+        };
+        let sub = |a: V, b: V| {
+            if FLUSH {
+                a - b
+            } else {
+                a.plain(b, |p, q| p - q)
+            }
+        };
+        let mul = |a: V, b: V| {
+            if FLUSH {
+                a * b
+            } else {
+                a.plain(b, |p, q| p * q)
+            }
+        };
+        let div = |a: V, b: V| {
+            if FLUSH {
+                a / b
+            } else {
+                a.plain(b, |p, q| p / q)
+            }
+        };
+        // NORM_COMPUTATION of the estimate, then DIVx: the unit vector.
+        let sx = [mul(x[0], x[0]), mul(x[1], x[1]), mul(x[2], x[2])];
+        let norm = sx[0].add_nonneg(sx[1]).add_nonneg(sx[2]).sqrt();
+        let u = [div(x[0], norm), div(x[1], norm), div(x[2], norm)];
+        // Y = INV * U.
+        let y = [
+            add(add(mul(inv[0], u[0]), mul(inv[3], u[1])), mul(inv[4], u[2])),
+            add(add(mul(inv[3], u[0]), mul(inv[1], u[1])), mul(inv[5], u[2])),
+            add(add(mul(inv[4], u[0]), mul(inv[5], u[1])), mul(inv[2], u[2])),
+        ];
+        // THETA = U . Y, and the residual VEC_CHECK = Y - THETA U.
+        let theta = add(add(mul(y[0], u[0]), mul(y[1], u[1])), mul(y[2], u[2]));
+        let r = [
+            sub(y[0], mul(theta, u[0])),
+            sub(y[1], mul(theta, u[1])),
+            sub(y[2], mul(theta, u[2])),
+        ];
+        let sr = [mul(r[0], r[0]), mul(r[1], r[1]), mul(r[2], r[2])];
+        let rnorm = sr[0].add_nonneg(sr[1]).add_nonneg(sr[2]).sqrt();
+        let delta = V::splat(self.delta);
+        let thr = if self.absolute {
+            delta
+        } else {
+            mul(theta.abs(), delta)
+        };
+        let stop = rnorm.le(thr);
+        let least = if FLUSH {
+            V::splat(0.0)
+        } else {
+            // The least product of each pair of factors the iteration multiplies: the
+            // squares as computed, U's factors through their least magnitude.
+            let lt = theta.abs();
+            let lu = u[0].least(u[1].least(u[2].abs()));
+            let factor = y[0].least(y[1].least(y[2].least(lt.min(least_inv))));
+            let p = |a: V, b: V| a.plain(b, |p, q| p * q);
+            let products = [
+                p(lu, factor.min(V::splat(NORMAL_SCALE))),
+                p(lt, V::splat(self.least_delta)),
+                sr[0].min(sr[1]).min(sr[2]),
+            ];
+            sx[0]
+                .min(sx[1])
+                .min(sx[2])
+                .min(products[0])
+                .min(products[1])
+                .min(products[2])
+        };
+        Step {
+            y,
+            theta,
+            stop,
+            least,
+        }
+    }
+
+    /// [`Self::step`] with the cores' flush: out of line, so that the plain arithmetic
+    /// it rarely replaces keeps its registers.
+    #[cold]
+    #[inline(never)]
+    fn step_flushing(&self, x: &[V; 3], inv: &[V; 6]) -> Step {
+        self.step::<true>(x, inv, V::splat(0.0))
     }
 
     /// The output of one neighbourhood after `iterations` iterations (0: too few
@@ -434,5 +606,94 @@ impl LaneKernel {
             },
             format: Format::Binary32,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generate::SplitMix64;
+    use crate::unit::{Config, Hardware};
+
+    fn kernel(stop_rule: StopRule) -> LaneKernel {
+        let mut c = Config::default();
+        c.params.stop_rule = stop_rule;
+        Hardware::new(&c).unwrap().untimed_model().lanes.unwrap()
+    }
+
+    /// A flushed binary32 word of random sign and mantissa whose magnitude lies between
+    /// 2^lo and 2^hi, or (one time in `zeros`) zero.
+    fn word(rng: &mut SplitMix64, (lo, hi): (i32, i32), zeros: u64) -> f32 {
+        let r = rng.next_u64();
+        if r.is_multiple_of(zeros) {
+            return 0.0;
+        }
+        let e = lo + ((r >> 8) % (hi - lo + 1) as u64) as i32;
+        let m = 1.0 + (r >> 32) as f32 / 2f32.powi(32);
+        let v = m * 2f32.powi(e.max(-126)) * 2f32.powi((e + 126).min(0));
+        flush(if r & 16 == 0 { v } else { -v })
+    }
+
+    /// Every lane whose plain iteration differs from the flushing one is one the guard
+    /// rejects, and the guard accepts the lanes that stay clear of the subnormal range.
+    /// The words span magnitudes from 2^-90 to 2^100, so that some iterations meet
+    /// subnormals and some only come near them.
+    #[test]
+    fn plain_iterations_the_guard_accepts_match_the_flushing_ones() {
+        let mut rng = SplitMix64(31);
+        let (mut accepted, mut differing, mut rejected) = (0, 0, 0);
+        for stop_rule in [StopRule::Relative, StopRule::Absolute] {
+            let k = kernel(stop_rule);
+            for trial in 0..20_000 {
+                // Narrow ranges now and then, so that whole lanes are either safe or not;
+                // and estimates so lopsided that the unit vector has subnormal entries.
+                let (xs, invs, zeros) = match trial % 5 {
+                    0 => ((-90, 40), (-90, 40), 8),
+                    1 => ((-60, -20), (-60, -20), 8),
+                    2 => ((-10, 10), (-10, 10), 8),
+                    3 => ((-45, -35), (-45, -35), 8),
+                    _ => ((-51, 100), (30, 100), 2),
+                };
+                let x = [(); 3].map(|_| V(std::array::from_fn(|_| word(&mut rng, xs, zeros))));
+                let inv = [(); 6].map(|_| V(std::array::from_fn(|_| word(&mut rng, invs, zeros))));
+                let least_inv = V(std::array::from_fn(|l| least_nonzero(inv.map(|v| v.0[l]))));
+                let plain = k.step::<false>(&x, &inv, least_inv);
+                let flushed = k.step::<true>(&x, &inv, least_inv);
+                for l in 0..LANES {
+                    let bits = |s: &Step| {
+                        (
+                            s.y.map(|v| v.0[l].to_bits()),
+                            s.theta.0[l].to_bits(),
+                            s.stop[l],
+                        )
+                    };
+                    let same = bits(&plain) == bits(&flushed);
+                    if plain.least.0[l] >= PLAIN_FLOOR {
+                        accepted += 1;
+                        assert!(
+                            same,
+                            "{stop_rule:?} trial {trial} lane {l}: x {x:?} inv {inv:?}"
+                        );
+                    } else {
+                        rejected += 1;
+                        differing += usize::from(!same);
+                    }
+                }
+            }
+        }
+        // The test reaches both sides of the guard, and plain arithmetic really differs
+        // from the cores' on some of what it rejects.
+        assert!(accepted > 100_000, "{accepted} accepted");
+        assert!(rejected > 50_000, "{rejected} rejected");
+        assert!(differing > 1_000, "{differing} of the rejected differ");
+    }
+
+    /// The zero-tolerant least: zeros and NaNs are ignored, the least non-zero magnitude
+    /// decides.
+    #[test]
+    fn least_nonzero_ignores_zeros_and_nans() {
+        assert_eq!(least_nonzero([0.0, -3.0, f32::NAN, 2.0, -0.0]), 2.0);
+        assert_eq!(least_nonzero([0.0, -0.0]), f32::INFINITY);
+        assert_eq!(least_nonzero([f32::from_bits(1), 1.0]), f32::from_bits(1));
     }
 }

@@ -26,9 +26,14 @@ use crate::blocks::CMP_GT_6;
 /// Neighbourhoods in flight.
 pub(crate) const LANES: usize = 8;
 
+/// Neighbourhoods set up at once: fewer than in the iteration, whose dependent chain of
+/// square root and divisions needs more lanes to hide, while the setup's six running sums
+/// and centroid fill the vector registers already at four.
+const SETUP_LANES: usize = 4;
+
 /// One binary32 word per lane: a bus the width of the lanes.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct V([f32; LANES]);
+struct V<const N: usize = LANES>([f32; N]);
 
 /// A binary32 subnormal becomes a zero of its sign (the Intel cores' flush).
 /// (Written as a magnitude compare, false for NaNs, and a mask: four vector operations.)
@@ -38,14 +43,14 @@ fn flush(x: f32) -> f32 {
     f32::from_bits(x.to_bits() & !(tiny & 0x7FFF_FFFF))
 }
 
-impl V {
+impl<const N: usize> V<N> {
     #[inline(always)]
-    fn splat(x: f32) -> V {
-        V([x; LANES])
+    fn splat(x: f32) -> Self {
+        V([x; N])
     }
 
     #[inline(always)]
-    fn zip(self, o: V, f: impl Fn(f32, f32) -> f32) -> V {
+    fn zip(self, o: Self, f: impl Fn(f32, f32) -> f32) -> Self {
         V(std::array::from_fn(|i| flush(f(self.0[i], o.0[i]))))
     }
 
@@ -53,20 +58,20 @@ impl V {
     /// their sums): the sum is zero or at least the larger operand, so never subnormal,
     /// and the flush has nothing to do.
     #[inline(always)]
-    fn add_nonneg(self, o: V) -> V {
+    fn add_nonneg(self, o: Self) -> Self {
         V(std::array::from_fn(|i| self.0[i] + o.0[i]))
     }
 
     /// `f` lane by lane in plain IEEE arithmetic, without the cores' flush.
     #[inline(always)]
-    fn plain(self, o: V, f: impl Fn(f32, f32) -> f32) -> V {
+    fn plain(self, o: Self, f: impl Fn(f32, f32) -> f32) -> Self {
         V(std::array::from_fn(|i| f(self.0[i], o.0[i])))
     }
 
     /// The lesser of `least` and this word's magnitude, lane by lane (a NaN leaves
     /// `least` as it was).
     #[inline(always)]
-    fn least(self, least: V) -> V {
+    fn least(self, least: Self) -> Self {
         V(std::array::from_fn(|i| {
             let a = self.0[i].abs();
             if a < least.0[i] { a } else { least.0[i] }
@@ -75,7 +80,7 @@ impl V {
 
     /// The lesser of the two, lane by lane (a NaN in `self` gives `o`).
     #[inline(always)]
-    fn min(self, o: V) -> V {
+    fn min(self, o: Self) -> Self {
         V(std::array::from_fn(|i| {
             if self.0[i] < o.0[i] {
                 self.0[i]
@@ -87,31 +92,31 @@ impl V {
 
     /// ALT_FP_SQRT: the root of a normal number is normal, so nothing to flush.
     #[inline(always)]
-    fn sqrt(self) -> V {
+    fn sqrt(self) -> Self {
         V(self.0.map(f32::sqrt))
     }
 
     /// ALT_FP_ABS: the sign bit cleared (a flushed operand stays flushed).
     #[inline(always)]
-    fn abs(self) -> V {
+    fn abs(self) -> Self {
         V(self.0.map(f32::abs))
     }
 
     /// ALT_FP_COMPARE's `<`.
     #[inline(always)]
-    fn lt(self, o: V) -> M {
+    fn lt(self, o: Self) -> [u32; N] {
         std::array::from_fn(|i| if self.0[i] < o.0[i] { !0 } else { 0 })
     }
 
     /// ALT_FP_COMPARE's `<=`.
     #[inline(always)]
-    fn le(self, o: V) -> M {
+    fn le(self, o: Self) -> [u32; N] {
         std::array::from_fn(|i| if self.0[i] <= o.0[i] { !0 } else { 0 })
     }
 
     /// A register that loads `new` where `m` is set and keeps its value elsewhere.
     #[inline(always)]
-    fn select(m: M, new: V, old: V) -> V {
+    fn select(m: [u32; N], new: Self, old: Self) -> Self {
         V(std::array::from_fn(|i| {
             f32::from_bits(new.0[i].to_bits() & m[i] | old.0[i].to_bits() & !m[i])
         }))
@@ -167,34 +172,34 @@ struct Step {
     least: V,
 }
 
-impl std::ops::Add for V {
-    type Output = V;
+impl<const N: usize> std::ops::Add for V<N> {
+    type Output = Self;
     #[inline(always)]
-    fn add(self, o: V) -> V {
+    fn add(self, o: Self) -> Self {
         self.zip(o, |a, b| a + b)
     }
 }
 
-impl std::ops::Sub for V {
-    type Output = V;
+impl<const N: usize> std::ops::Sub for V<N> {
+    type Output = Self;
     #[inline(always)]
-    fn sub(self, o: V) -> V {
+    fn sub(self, o: Self) -> Self {
         self.zip(o, |a, b| a - b)
     }
 }
 
-impl std::ops::Mul for V {
-    type Output = V;
+impl<const N: usize> std::ops::Mul for V<N> {
+    type Output = Self;
     #[inline(always)]
-    fn mul(self, o: V) -> V {
+    fn mul(self, o: Self) -> Self {
         self.zip(o, |a, b| a * b)
     }
 }
 
-impl std::ops::Div for V {
-    type Output = V;
+impl<const N: usize> std::ops::Div for V<N> {
+    type Output = Self;
     #[inline(always)]
-    fn div(self, o: V) -> V {
+    fn div(self, o: Self) -> Self {
         self.zip(o, |a, b| a / b)
     }
 }
@@ -295,8 +300,8 @@ impl LaneKernel {
         assert_eq!(hoods.len(), out.len());
         prep.clear();
         prep.resize(hoods.len(), Prepared::default());
-        for (chunk, p) in hoods.chunks(LANES).zip(prep.chunks_mut(LANES)) {
-            self.setup(chunk, p);
+        for (chunk, p) in hoods.chunks(SETUP_LANES).zip(prep.chunks_mut(SETUP_LANES)) {
+            self.setup::<SETUP_LANES>(chunk, p);
         }
         for (p, o) in prep.iter().zip(out.iter_mut()) {
             if !CMP_GT_6::gt(p.k) {
@@ -310,16 +315,19 @@ impl LaneKernel {
 
     /// Centroid, distance test, covariance, shift and inverse of up to eight
     /// neighbourhoods (a short chunk repeats its first neighbourhood in the idle lanes).
-    fn setup(&self, chunk: &[[[f32; 3]; 9]], prep: &mut [Prepared]) {
+    fn setup<const N: usize>(&self, chunk: &[[[f32; 3]; 9]], prep: &mut [Prepared]) {
         // ROMx, ROMy, ROMz, flushed as every core flushes its operands.
-        let mut rom = [[V::splat(0.0); 9]; 3];
-        for l in 0..LANES {
+        let mut rom = [[V::<N>::splat(0.0); 9]; 3];
+        for l in 0..N {
             let h = chunk.get(l).unwrap_or(&chunk[0]);
             for (i, p) in h.iter().enumerate() {
                 for (a, &w) in p.iter().enumerate() {
-                    rom[a][i].0[l] = flush(w);
+                    rom[a][i].0[l] = w;
                 }
             }
+        }
+        for w in rom.iter_mut().flatten() {
+            *w = V(w.0.map(flush));
         }
         // 4.3.3.1: ADDx accumulates the nine words from ZERO, MULTx scales by CONSTANT_1.
         let zero = V::splat(0.0);
@@ -334,7 +342,7 @@ impl LaneKernel {
         // 4.3.3.2 and 4.3.3.3: distances, and the sums of the points inside.
         let dthr2 = V::splat(self.dthr2);
         let mut s = [zero; 6];
-        let mut k = [0u32; LANES];
+        let mut k = [0u32; N];
         for (px, (py, pz)) in rom[0].iter().zip(rom[1].iter().zip(&rom[2])) {
             let d = [*px - c[0], *py - c[1], *pz - c[2]];
             let sq = [d[0] * d[0], d[1] * d[1], d[2] * d[2]];
@@ -347,7 +355,7 @@ impl LaneKernel {
                 let next = if j < 3 { sum.add_nonneg(t) } else { *sum + t };
                 *sum = V::select(inside, next, *sum);
             }
-            for l in 0..LANES {
+            for l in 0..N {
                 k[l] = k[l].wrapping_sub(inside[l]);
             }
         }
@@ -441,7 +449,7 @@ impl LaneKernel {
             usize::MAX => f32::NEG_INFINITY,
             _ => PLAIN_FLOOR,
         };
-        let mut floor = V::splat(0.0);
+        let mut floor: V = V::splat(0.0);
         let mut least_inv = V::splat(0.0);
         for (l, w) in who.iter_mut().enumerate() {
             *w = load(l, &mut inv, &mut x, &mut n);

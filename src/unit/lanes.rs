@@ -247,13 +247,6 @@ pub(crate) struct Prepared {
     least_inv: f32,
 }
 
-/// A point of a neighbourhood is NaN or infinite (the status test of the ROM words).
-fn input_bad(h: &[[f32; 3]; 9]) -> bool {
-    h.iter()
-        .flatten()
-        .any(|v| super::non_finite(Format::Binary32, v.to_bits()))
-}
-
 impl LaneKernel {
     /// The kernel for a configuration whose words are given in binary32 bits (INV9,
     /// DTHR2, DELTA, SIGMA, EV0_X, EV0_Y, EV0_Z, TWO, ZERO); `None` if the sums would not
@@ -324,6 +317,13 @@ impl LaneKernel {
                 for (a, &w) in p.iter().enumerate() {
                     rom[a][i].0[l] = w;
                 }
+            }
+        }
+        // A ROM word is a NaN or an infinity (the status test of the ROM words).
+        let mut bad = [0u32; N];
+        for w in rom.iter().flatten() {
+            for (b, v) in bad.iter_mut().zip(w.0) {
+                *b |= u32::from(v.to_bits() & 0x7F80_0000 == 0x7F80_0000);
             }
         }
         for w in rom.iter_mut().flatten() {
@@ -406,12 +406,12 @@ impl LaneKernel {
             (df - eb) / det,
             (ed - af) / det,
         ];
-        for (l, (p, h)) in prep.iter_mut().zip(chunk).enumerate() {
+        for (l, p) in prep.iter_mut().enumerate() {
             *p = Prepared {
                 inv: inv.map(|v| v.0[l]),
                 det: det.0[l].to_bits(),
                 k: k[l],
-                bad: input_bad(h),
+                bad: bad[l] != 0,
                 least_inv: least_nonzero(inv.map(|v| v.0[l])),
             };
         }
@@ -461,9 +461,9 @@ impl LaneKernel {
         while busy > 0 {
             // Plain IEEE arithmetic first; where it may have met a subnormal, the cores'
             // flushing arithmetic instead (see `PLAIN_FLOOR`).
-            let mut st = self.step::<false>(&x, &inv, least_inv);
+            let mut st = self.step::<false>(x, inv, least_inv);
             if !(0..LANES).all(|l| st.least.0[l] >= floor.0[l]) {
-                st = self.step_flushing(&x, &inv);
+                st = self.step_flushing(x, inv);
             }
             let Step { y, theta, stop, .. } = st;
             let done: M = std::array::from_fn(|l| stop[l] | if n[l] == n_last[l] { !0 } else { 0 });
@@ -498,7 +498,7 @@ impl LaneKernel {
     /// One iteration of every lane (4.3.3.4, 4.3.3.5): with the cores' flush when `FLUSH`,
     /// in plain IEEE arithmetic otherwise (exact only as [`PLAIN_FLOOR`] says).
     #[inline(always)]
-    fn step<const FLUSH: bool>(&self, x: &[V; 3], inv: &[V; 6], least_inv: V) -> Step {
+    fn step<const FLUSH: bool>(&self, x: [V; 3], inv: [V; 6], least_inv: V) -> Step {
         let add = |a: V, b: V| {
             if FLUSH {
                 a + b
@@ -586,7 +586,7 @@ impl LaneKernel {
     /// it rarely replaces keeps its registers.
     #[cold]
     #[inline(never)]
-    fn step_flushing(&self, x: &[V; 3], inv: &[V; 6]) -> Step {
+    fn step_flushing(&self, x: [V; 3], inv: [V; 6]) -> Step {
         self.step::<true>(x, inv, V::splat(0.0))
     }
 
@@ -665,8 +665,8 @@ mod tests {
                 let x = [(); 3].map(|_| V(std::array::from_fn(|_| word(&mut rng, xs, zeros))));
                 let inv = [(); 6].map(|_| V(std::array::from_fn(|_| word(&mut rng, invs, zeros))));
                 let least_inv = V(std::array::from_fn(|l| least_nonzero(inv.map(|v| v.0[l]))));
-                let plain = k.step::<false>(&x, &inv, least_inv);
-                let flushed = k.step::<true>(&x, &inv, least_inv);
+                let plain = k.step::<false>(x, inv, least_inv);
+                let flushed = k.step::<true>(x, inv, least_inv);
                 for l in 0..LANES {
                     let bits = |s: &Step| {
                         (

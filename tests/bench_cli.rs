@@ -1,5 +1,6 @@
 //! `normal-rtl bench --json --quick` reports every figure, each a positive rate.
 
+use normal_rtl::unit::{Config, Hardware};
 use std::process::{Command, Output};
 
 /// Runs the `normal-rtl` binary with `args`.
@@ -47,6 +48,31 @@ fn quick_bench_reports_every_figure() {
     assert_eq!(j["neighbourhoods"], 1529);
     // Every neighbourhood costs at least the 104 cycles of the centroid (thesis 5.3).
     assert!(j["cycles_per_normal"].as_f64().unwrap() > 104.0);
+    // The operations per normal are the model's own count on the same neighbourhoods.
+    let hw = Hardware::new(&Config::default()).unwrap();
+    let mut m = hw.untimed_model();
+    let hoods = normal_rtl::cli::bench_workload();
+    let ops: u64 = hoods
+        .iter()
+        .map(|h| m.operations(h).iter().sum::<u64>())
+        .sum();
+    let per = j["operations_per_normal"].as_f64().unwrap();
+    assert!(
+        (per - ops as f64 / hoods.len() as f64).abs() < 1e-6,
+        "{per}"
+    );
+    // SoftFloat's cost per operation, and the ceiling it sets, are reported for the
+    // arithmetic operations (Abs is a sign-bit operation and costs nothing).
+    for k in ["Add", "Sub", "Mul", "Div", "Sqrt", "Lt", "Le"] {
+        let v = j["softfloat_ns_per_operation"][k].as_f64().unwrap();
+        assert!(v > 0.0 && v.is_finite(), "{k} = {v}");
+    }
+    assert!(
+        j["untimed_softfloat_ceiling_normals_per_s"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
 }
 
 #[test]

@@ -104,3 +104,63 @@ proptest! {
         prop_assert!(c.cycles.total <= bound);
     }
 }
+
+/// The IP-core operations the unit performs: a setup that depends only on how many points
+/// pass the distance test (their products alone enter the sums), then the same operations
+/// in every iteration, among them the two square roots (the estimate's norm and the
+/// residual's, 4.3.3.5) and the three divisions of the normalisation (DIVx); a
+/// neighbourhood with too few points stops after the setup.
+#[test]
+fn operations_are_a_setup_by_points_inside_plus_the_same_per_iteration() {
+    use normal_rtl::arith::OpKind;
+    let hw = Hardware::new(&Config::default()).unwrap();
+    let mut model = hw.untimed_model();
+    let mut rng = SplitMix64(77);
+    // (k, iterations) -> operations by kind.
+    let mut seen = std::collections::BTreeMap::new();
+    for i in 0..2000 {
+        let g = neighbourhood(Kind::ALL[i % 4], &mut rng);
+        let out = model.run(&g.points);
+        let ops = model.operations(&g.points);
+        let first = *seen.entry((out.k, out.iterations)).or_insert(ops);
+        assert_eq!(first, ops, "k {} iterations {}", out.k, out.iterations);
+    }
+    let nine: Vec<_> = seen.iter().filter(|((k, _), _)| *k == 9).collect();
+    assert!(
+        nine.len() >= 3,
+        "too few distinct iteration counts: {seen:?}"
+    );
+    let (&(_, n0), o0) = nine[0];
+    let (&(_, n1), o1) = nine[1];
+    let per: Vec<u64> = (0..8)
+        .map(|k| (o1[k] - o0[k]) / u64::from(n1 - n0))
+        .collect();
+    for &(&(k, n), o) in &seen
+        .iter()
+        .filter(|((k, _), _)| *k >= 7)
+        .collect::<Vec<_>>()
+    {
+        // The same increment per iteration whatever k; for k = 9 the same base too.
+        let base = seen
+            .iter()
+            .find(|((kk, _), _)| *kk == k)
+            .map(|(&(_, nb), ob)| (nb, *ob))
+            .unwrap();
+        for j in 0..8 {
+            assert_eq!(
+                o[j],
+                base.1[j] + per[j] * u64::from(n - base.0),
+                "{:?} k {k} iterations {n}",
+                OpKind::ALL[j]
+            );
+        }
+    }
+    assert_eq!(per[OpKind::Sqrt as usize], 2);
+    assert_eq!(per[OpKind::Div as usize], 3);
+    // Too few points: fewer operations than any neighbourhood that iterates.
+    let few = seen
+        .iter()
+        .find(|((k, _), _)| *k < 7)
+        .expect("a neighbourhood with too few points");
+    assert!(few.1.iter().sum::<u64>() < o0.iter().sum::<u64>());
+}

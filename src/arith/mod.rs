@@ -101,6 +101,20 @@ pub enum OpKind {
     Le,
 }
 
+impl OpKind {
+    /// Every operation, in declaration order (so `kind as usize` indexes it).
+    pub const ALL: [OpKind; 8] = [
+        OpKind::Add,
+        OpKind::Sub,
+        OpKind::Mul,
+        OpKind::Div,
+        OpKind::Sqrt,
+        OpKind::Abs,
+        OpKind::Lt,
+        OpKind::Le,
+    ];
+}
+
 /// IEEE exception flags raised by one operation (SoftFloat backend only; the native
 /// backend reports none). They describe the IEEE operation on the operands after input
 /// conditioning, before output conditioning: a subnormal result flushed to zero still

@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 use serde_json::json;
 
 use super::CliError;
-use crate::arith::Backend;
+use crate::arith::{Backend, OpKind};
 use crate::cloud::Neighbourhoods;
 use crate::generate::{Kind, SplitMix64, neighbourhood};
 use crate::io::cloud::{ReadOptions, read_cloud};
@@ -93,6 +93,44 @@ struct Figures {
     cycles_per_normal: f64,
     /// Neighbourhoods the native untimed model has in flight.
     lanes: usize,
+    /// IP-core operations per normal, by kind (indexed like [`OpKind::ALL`]).
+    operations: [f64; 8],
+    /// What one operation costs through softfloat-wrapper's own calls, by kind (ns).
+    softfloat_ns: [f64; 8],
+}
+
+/// What one operation costs through softfloat-wrapper itself, by kind, in ns (`Abs` is a
+/// sign-bit operation: 0): the floor under any model whose arithmetic is SoftFloat's,
+/// however it is organised. Normal operands near 1, round to nearest even.
+#[cfg(feature = "softfloat")]
+fn softfloat_ns(budget: Duration) -> [f64; 8] {
+    use softfloat_wrapper::{F32, Float, RoundingMode};
+    let rnd = RoundingMode::TiesToEven;
+    let xs: Vec<F32> = (0..1024u32)
+        .map(|i| F32::from_bits(0x3F80_0000 + i * 977))
+        .collect();
+    OpKind::ALL.map(|kind| {
+        if kind == OpKind::Abs {
+            return 0.0;
+        }
+        let ops = rate(budget, || {
+            let mut sink = 0u32;
+            for (a, b) in xs.iter().zip(xs.iter().rev()) {
+                sink ^= match kind {
+                    OpKind::Add => a.add(b, rnd).to_bits(),
+                    OpKind::Sub => a.sub(b, rnd).to_bits(),
+                    OpKind::Mul => a.mul(b, rnd).to_bits(),
+                    OpKind::Div => a.div(b, rnd).to_bits(),
+                    OpKind::Sqrt => a.sqrt(rnd).to_bits(),
+                    OpKind::Lt => u32::from(a.lt_quiet(b)),
+                    _ => u32::from(a.le_quiet(b)),
+                };
+            }
+            black_box(sink);
+            xs.len() as u64
+        });
+        1e9 / ops
+    })
 }
 
 fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliError> {
@@ -158,6 +196,17 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
     let mut m = native.untimed_model();
     let total: u64 = hoods.iter().map(|h| m.run(h).cycles.total).sum();
     let cycles_per_normal = total as f64 / n as f64;
+    let mut operations = [0.0; 8];
+    for h in hoods {
+        for (sum, c) in operations.iter_mut().zip(m.operations(h)) {
+            *sum += c as f64 / n as f64;
+        }
+    }
+    // About one measurement's time, shared by the seven kinds.
+    #[cfg(feature = "softfloat")]
+    let softfloat_ns = softfloat_ns((budget / 7).max(Duration::from_millis(10)));
+    #[cfg(not(feature = "softfloat"))]
+    let softfloat_ns = [0.0; 8];
     Ok(Figures {
         cycle_native,
         cycle_native_ticked,
@@ -169,6 +218,8 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
         reference,
         cycles_per_normal,
         lanes: native.untimed_model().lanes(),
+        operations,
+        softfloat_ns,
     })
 }
 
@@ -177,6 +228,23 @@ fn ratio(x: f64, y: f64) -> f64 {
 }
 
 impl Figures {
+    /// IP-core operations per normal.
+    fn operations_per_normal(&self) -> f64 {
+        self.operations.iter().sum()
+    }
+
+    /// The most normals per second a model whose every operation is one softfloat-wrapper
+    /// call could reach: the operations of a normal at SoftFloat's own cost each.
+    fn softfloat_ceiling(&self) -> f64 {
+        let ns: f64 = self
+            .operations
+            .iter()
+            .zip(self.softfloat_ns)
+            .map(|(n, t)| n * t)
+            .sum();
+        if ns > 0.0 { 1e9 / ns } else { 0.0 }
+    }
+
     /// The figures as JSON (the keys scripts read).
     fn to_json(&self, neighbourhoods: usize, budget: Duration) -> serde_json::Value {
         json!({
@@ -193,6 +261,13 @@ impl Figures {
             "untimed_lanes": self.lanes,
             "untimed_softfloat_normals_per_s": self.untimed_soft,
             "reference_normals_per_s": self.reference,
+            "operations_per_normal": self.operations_per_normal(),
+            "softfloat_ns_per_operation": OpKind::ALL
+                .iter()
+                .zip(self.softfloat_ns)
+                .map(|(k, t)| (format!("{k:?}"), json!(t)))
+                .collect::<serde_json::Map<_, _>>(),
+            "untimed_softfloat_ceiling_normals_per_s": self.softfloat_ceiling(),
             "ratios": {
                 "untimed_native_over_reference": ratio(self.untimed_native, self.reference),
                 "untimed_native_over_cycle_model": ratio(self.untimed_native, self.cycle_normals),
@@ -256,6 +331,18 @@ impl Figures {
             ratio(self.untimed_native, self.cycle_normals),
             ratio(self.untimed_native, self.untimed_soft),
             ratio(self.cycle_native, self.cycle_soft),
+        );
+        let ns = |k: OpKind| self.softfloat_ns[k as usize];
+        println!(
+            "  {:.0} operations per normal; softfloat-wrapper's own calls take {:.1} ns an \
+             add, {:.1} a multiply, {:.1} a divide, {:.1} a square root: at most {:.2} k \
+             normals/s through SoftFloat",
+            self.operations_per_normal(),
+            ns(OpKind::Add),
+            ns(OpKind::Mul),
+            ns(OpKind::Div),
+            ns(OpKind::Sqrt),
+            self.softfloat_ceiling() / 1e3,
         );
     }
 }

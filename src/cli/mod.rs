@@ -8,6 +8,8 @@ mod thesis;
 mod trace;
 mod vectors;
 
+pub use bench::workload as bench_workload;
+
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};

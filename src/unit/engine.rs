@@ -1902,6 +1902,24 @@ impl Alu for Binary32Intel {
     }
 }
 
+/// An [`Alu`] that counts the operations it performs by kind (one per IP-core operation:
+/// every arithmetic result, absolute value and comparison the controller asks for).
+#[derive(Clone, Copy)]
+struct Counting<'a, A> {
+    alu: A,
+    ops: &'a std::cell::Cell<[u64; 8]>,
+}
+
+impl<A: Alu> Alu for Counting<'_, A> {
+    #[inline(always)]
+    fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
+        let mut n = self.ops.get();
+        n[kind as usize] += 1;
+        self.ops.set(n);
+        self.alu.op(kind, a, b)
+    }
+}
+
 /// How a block ends.
 #[derive(Clone, Debug)]
 pub(crate) enum Exit {
@@ -2650,6 +2668,20 @@ impl Program {
             None => self.exec(self.arith, &mut s.v, b, &mut cycles),
         }
         cycles
+    }
+
+    /// [`Program::run_interpreted`], counting the IP-core operations it performs by kind
+    /// (indexed like [`OpKind::ALL`]).
+    pub fn run_counting(&self, s: &mut UntimedState) -> ([u64; 8], [u64; 8]) {
+        let mut cycles = [0u64; 8];
+        let ops = std::cell::Cell::new([0; 8]);
+        let b = self.state_block[0];
+        let alu = Counting {
+            alu: self.arith,
+            ops: &ops,
+        };
+        self.exec(alu, &mut s.v, b, &mut cycles);
+        (cycles, ops.get())
     }
 
     fn exec<A: Alu>(&self, alu: A, v: &mut [u32; SLOTS], mut b: u32, cycles: &mut [u64; 8]) {

@@ -904,14 +904,29 @@ pub struct UntimedModel {
 impl UntimedModel {
     /// One neighbourhood (nine points in ROM order).
     pub fn run(&mut self, points: &[[f32; 3]; 9]) -> Output {
-        let a = self.arith;
+        self.run_roms(self.roms_of(points))
+    }
+
+    /// The ROM words of nine points.
+    fn roms_of(&self, points: &[[f32; 3]; 9]) -> [[u32; 9]; 3] {
         let mut w = [[0u32; 9]; 3];
         for (i, p) in points.iter().enumerate() {
             for ax in 0..3 {
-                w[ax][i] = a.from_f64(p[ax] as f64);
+                w[ax][i] = self.arith.from_f64(p[ax] as f64);
             }
         }
-        self.run_roms(w)
+        w
+    }
+
+    /// The IP-core operations (arithmetic, absolute values, comparisons) the unit performs
+    /// on one neighbourhood, by kind (indexed like [`OpKind::ALL`]): what any software
+    /// model must compute per normal, whatever its arithmetic costs.
+    ///
+    /// [`OpKind::ALL`]: crate::arith::OpKind::ALL
+    pub fn operations(&mut self, points: &[[f32; 3]; 9]) -> [u64; 8] {
+        let w = self.roms_of(points);
+        self.prog.set_roms(&mut self.s, &w);
+        self.prog.run_counting(&mut self.s).1
     }
 
     /// Many neighbourhoods, `out[i]` for `hoods[i]`: the same outputs as [`Self::run`] on

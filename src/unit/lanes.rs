@@ -294,7 +294,7 @@ impl LaneKernel {
         prep.clear();
         prep.resize(hoods.len(), Prepared::default());
         for (chunk, p) in hoods.chunks(SETUP_LANES).zip(prep.chunks_mut(SETUP_LANES)) {
-            self.setup::<SETUP_LANES>(chunk, p);
+            self.setup(chunk, p);
         }
         for (p, o) in prep.iter().zip(out.iter_mut()) {
             if !CMP_GT_6::gt(p.k) {
@@ -306,17 +306,26 @@ impl LaneKernel {
         self.iterate(prep, out, &mut queue);
     }
 
-    /// Centroid, distance test, covariance, shift and inverse of up to eight
+    /// Centroid, distance test, covariance, shift and inverse of up to four
     /// neighbourhoods (a short chunk repeats its first neighbourhood in the idle lanes).
-    fn setup<const N: usize>(&self, chunk: &[[[f32; 3]; 9]], prep: &mut [Prepared]) {
-        // ROMx, ROMy, ROMz, flushed as every core flushes its operands.
+    fn setup(&self, chunk: &[[[f32; 3]; 9]], prep: &mut [Prepared]) {
+        const N: usize = SETUP_LANES;
+        // ROMx, ROMy, ROMz, flushed as every core flushes its operands. Each lane's 27
+        // words are read four at a time and transposed in registers (word j of the
+        // neighbourhood is coordinate j % 3 of point j / 3).
+        let words: [&[f32]; N] =
+            std::array::from_fn(|l| chunk.get(l).unwrap_or(&chunk[0]).as_flattened());
         let mut rom = [[V::<N>::splat(0.0); 9]; 3];
-        for l in 0..N {
-            let h = chunk.get(l).unwrap_or(&chunk[0]);
-            for (i, p) in h.iter().enumerate() {
-                for (a, &w) in p.iter().enumerate() {
-                    rom[a][i].0[l] = w;
-                }
+        for q in 0..7 {
+            let four = |w: &[f32]| {
+                wide::f32x4::new(std::array::from_fn(|m| {
+                    w.get(4 * q + m).copied().unwrap_or(0.0)
+                }))
+            };
+            let t = wide::f32x4::transpose(words.map(four));
+            for (m, v) in t.into_iter().enumerate().take(27 - 4 * q) {
+                let j = 4 * q + m;
+                rom[j % 3][j / 3] = V(v.to_array());
             }
         }
         // A ROM word is a NaN or an infinity (the status test of the ROM words).

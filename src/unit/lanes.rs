@@ -1,11 +1,12 @@
-//! The untimed model of the thesis design, eight neighbourhoods at a time.
+//! The untimed model of the thesis design, several neighbourhoods at a time.
 //!
 //! It runs the operations the controller sequences, on the same operands in the same
-//! order as the state machine (and `generated.rs`, one neighbourhood at a time), on eight
-//! lanes at once, so that the compiler can keep each IP core's work in vector registers.
-//! It applies where the generated kernel does: binary32, native, Intel conditioning, one
-//! of the four structures of the thesis design; `tests/unit_models.rs` checks it against
-//! the state-by-state model bit for bit and cycle for cycle.
+//! order as the state machine (and `generated.rs`, one neighbourhood at a time), on
+//! several lanes at once (four through the setup phases, eight through the iteration), so
+//! that the compiler can keep each IP core's work in vector registers. It applies where
+//! the generated kernel does: binary32, native, Intel conditioning, one of the four
+//! structures of the thesis design; `tests/unit_lanes.rs` checks it against the
+//! state-by-state model bit for bit and cycle for cycle.
 //!
 //! Data-dependent control becomes lane masks: the distance test selects whether a point's
 //! products enter the covariance sums, and the inverse power iteration runs every lane
@@ -17,7 +18,9 @@
 //! every operation) gives the same bits. The NaN pattern is never observed inside the
 //! unit: a core's result is a NaN whatever NaN came in, comparators answer false for any
 //! NaN, and ABSTHETA only clears the sign. So the canonical NaN is written into NX, NY and
-//! NZ alone, and the lanes may carry whatever NaN the processor makes.
+//! NZ alone, and the lanes may carry whatever NaN the processor makes. The iteration runs
+//! without flushing at all wherever a guard proves that nothing could have been flushed
+//! (see [`PLAIN_FLOOR`]).
 
 use super::{Cycles, Output, PhaseCosts, SigmaMode, StopRule, decide_status};
 use crate::arith::Format;

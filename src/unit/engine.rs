@@ -2661,27 +2661,29 @@ impl Program {
 
     /// [`Program::run`] on the interpreter, whether or not the generated kernel applies.
     pub fn run_interpreted(&self, s: &mut UntimedState) -> [u64; 8] {
-        let mut cycles = [0u64; 8];
-        let b = self.state_block[0];
         match self.fast {
-            Some(f) => self.exec(f, &mut s.v, b, &mut cycles),
-            None => self.exec(self.arith, &mut s.v, b, &mut cycles),
+            Some(f) => self.run_from_s0(f, s),
+            None => self.run_from_s0(self.arith, s),
         }
-        cycles
     }
 
     /// [`Program::run_interpreted`], counting the IP-core operations it performs by kind
     /// (indexed like [`OpKind::ALL`]).
     pub fn run_counting(&self, s: &mut UntimedState) -> ([u64; 8], [u64; 8]) {
-        let mut cycles = [0u64; 8];
         let ops = std::cell::Cell::new([0; 8]);
-        let b = self.state_block[0];
         let alu = Counting {
             alu: self.arith,
             ops: &ops,
         };
-        self.exec(alu, &mut s.v, b, &mut cycles);
+        let cycles = self.run_from_s0(alu, s);
         (cycles, ops.get())
+    }
+
+    /// The interpreter from S0 to DONE with `alu`; the cycles per phase.
+    fn run_from_s0<A: Alu>(&self, alu: A, s: &mut UntimedState) -> [u64; 8] {
+        let mut cycles = [0u64; 8];
+        self.exec(alu, &mut s.v, self.state_block[0], &mut cycles);
+        cycles
     }
 
     fn exec<A: Alu>(&self, alu: A, v: &mut [u32; SLOTS], mut b: u32, cycles: &mut [u64; 8]) {
@@ -3094,16 +3096,7 @@ mod tests {
             0x0040_0000,
             0x3400_0000,
         ];
-        let kinds = [
-            OpKind::Add,
-            OpKind::Sub,
-            OpKind::Mul,
-            OpKind::Div,
-            OpKind::Sqrt,
-            OpKind::Abs,
-            OpKind::Lt,
-            OpKind::Le,
-        ];
+        let kinds = OpKind::ALL;
         let mut rng = SplitMix64(11);
         let mut pairs: Vec<(u32, u32)> = special
             .iter()

@@ -335,7 +335,7 @@ impl LaneKernel {
         let mut bad = [0u32; N];
         for w in rom.iter().flatten() {
             for (b, v) in bad.iter_mut().zip(w.0) {
-                *b |= u32::from(v.to_bits() & 0x7F80_0000 == 0x7F80_0000);
+                *b |= u32::from(super::non_finite(Format::Binary32, v.to_bits()));
             }
         }
         for w in rom.iter_mut().flatten() {
@@ -455,18 +455,18 @@ impl LaneKernel {
             n[l] = 0;
             i
         };
-        // Per lane, the least product a plain iteration needs: none for an idle lane,
-        // whose words are nobody's.
-        let floor_of = |w: usize| match w {
-            usize::MAX => f32::NEG_INFINITY,
-            _ => PLAIN_FLOOR,
+        // Per lane, what the guard needs of the neighbourhood `w` it holds: the least
+        // product a plain iteration needs (none for an idle lane, whose words are
+        // nobody's) and INV's least non-zero magnitude.
+        let guard_of = |w: usize| match prep.get(w) {
+            Some(p) => (PLAIN_FLOOR, p.least_inv),
+            None => (f32::NEG_INFINITY, 0.0),
         };
         let mut floor: V = V::splat(0.0);
         let mut least_inv = V::splat(0.0);
         for (l, w) in who.iter_mut().enumerate() {
             *w = load(l, &mut inv, &mut x, &mut n);
-            floor.0[l] = floor_of(*w);
-            least_inv.0[l] = prep.get(*w).map_or(0.0, |p| p.least_inv);
+            (floor.0[l], least_inv.0[l]) = guard_of(*w);
         }
         let n_last = [self.n_last; LANES];
         let mut busy = who.iter().filter(|&&w| w != usize::MAX).count();
@@ -501,8 +501,7 @@ impl LaneKernel {
                 if who[l] == usize::MAX {
                     busy -= 1;
                 }
-                floor.0[l] = floor_of(who[l]);
-                least_inv.0[l] = prep.get(who[l]).map_or(0.0, |p| p.least_inv);
+                (floor.0[l], least_inv.0[l]) = guard_of(who[l]);
             }
         }
     }

@@ -14,7 +14,7 @@ use criterion::{
     BenchmarkId, Criterion, SamplingMode, Throughput, criterion_group, criterion_main,
 };
 use normal_rtl::generate::{Kind, SplitMix64, neighbourhood};
-use normal_rtl::unit::engine::Phase;
+use normal_rtl::unit::Phase;
 use normal_rtl::unit::{Config, Hardware, Output};
 
 /// Clock cycles of the unit, as a criterion value.

@@ -13,10 +13,7 @@ use normal_rtl::io::cloud::{Cloud, ReadOptions, read_cloud};
 use normal_rtl::reference::reference_normal;
 use normal_rtl::unit::{Config, Hardware};
 
-const FRAME: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../shared/data/capture0001.pcd"
-);
+const FRAME: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/capture0001.pcd");
 
 fn hardware(backend: Backend) -> Hardware {
     let mut c = Config::default();

@@ -10,7 +10,7 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
-frame=${1:-$root/../shared/data/capture0001.pcd}
+frame=${1:-$root/data/capture0001.pcd}
 bin=$root/target/release/normal-rtl
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT

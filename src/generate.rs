@@ -150,3 +150,20 @@ pub fn neighbourhood(kind: Kind, rng: &mut SplitMix64) -> Generated {
         plane_normal: n,
     }
 }
+
+/// The neighbourhoods `normal-rtl bench` runs through every model: the 529 inner points of the thesis's 25 x 25
+/// surface (3.4), then 250 generated neighbourhoods of each kind (seed 1).
+pub fn bench_workload() -> Vec<[[f32; 3]; 9]> {
+    let s = crate::thesis::surface();
+    let mut hoods = Vec::new();
+    for i in 1..24 {
+        for j in 1..24 {
+            hoods.push(crate::thesis::neighbourhood(&s, 25, i, j));
+        }
+    }
+    let mut rng = SplitMix64(1);
+    for n in 0..1000 {
+        hoods.push(neighbourhood(Kind::ALL[n % 4], &mut rng).points);
+    }
+    hoods
+}

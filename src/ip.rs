@@ -121,15 +121,6 @@ impl IpCore {
     pub fn clock_enabled(&mut self, arith: &Arith, a: u32, b: u32) {
         self.push(arith.op(self.kind, a, b));
     }
-    /// `n` rising edges with `en` high and the same operands `a`, `b` on each: exactly
-    /// what `n` calls of [`IpCore::clock_enabled`] do (one result enters the pipeline
-    /// `n` times), without the `n` calls.
-    #[inline]
-    pub fn clock_enabled_n(&mut self, arith: &Arith, a: u32, b: u32, n: u64) {
-        if n > 0 {
-            self.push_n(arith.op(self.kind, a, b), n);
-        }
-    }
     /// Rising edge with the enable as an input.
     #[inline]
     pub fn clock(&mut self, arith: &Arith, en: bool, a: u32, b: u32) {

@@ -40,12 +40,14 @@
 //! | [`generate`] | seeded neighbourhood generators for tests and benchmarks |
 pub mod arith;
 pub mod blocks;
-pub mod cli;
+#[cfg(feature = "cloud")]
 pub mod cloud;
 pub mod generate;
+#[cfg(feature = "cloud")]
 pub mod io;
 pub mod ip;
 pub mod norm;
+#[cfg(feature = "cloud")]
 pub mod picture;
 pub mod reference;
 pub mod report;

@@ -1,4 +1,6 @@
-//! The `normal-rtl` command line.
+//! The `normal-rtl` command line: one module per subcommand, over the library's public API.
+mod cli;
+
 fn main() -> std::process::ExitCode {
-    normal_rtl::cli::main()
+    cli::main()
 }

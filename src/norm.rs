@@ -10,6 +10,7 @@ use crate::arith::{Arith, OpKind};
 use crate::unit::Latencies;
 use crate::unit::design::norm_design;
 use crate::unit::engine::{Machine, MachineConfig, Static};
+use crate::unit::{Name, NameError, NameKind};
 
 /// The NORM_COMPUTATION block of thesis 4.3.3.5: `NORM = sqrt((X^2 + Y^2) + Z^2)`, each
 /// operation rounded by its IP core (MULT1..3, ADDER1, ADDER2, SQR_ROOT1).
@@ -135,20 +136,30 @@ impl NORM_COMPUTATION {
     }
 
     /// A register of the block by thesis name (X, Y, Z, X2, Y2, Z2, SUMxy, SUMxyz, NORM).
-    pub fn reg(&self, name: &str) -> Option<u32> {
-        let r = self.m.design().reg_id(name)?;
-        Some(self.m.regs[r as usize].q())
+    pub fn reg(&self, name: &str) -> Result<u32, NameError> {
+        let d = self.m.design();
+        d.reg_id(name)
+            .map(|r| self.m.regs[r as usize].q())
+            .ok_or_else(|| self.name_error(name, NameKind::Register))
     }
 
     /// The `q` port of an IP core by thesis name (MULT1..3, ADDER1, ADDER2, SQR_ROOT1).
-    pub fn core_q(&self, name: &str) -> Option<u32> {
-        let c = self.m.design().core_id(name)?;
-        Some(self.m.cores[c as usize].q())
+    pub fn core_q(&self, name: &str) -> Result<u32, NameError> {
+        let d = self.m.design();
+        d.core_id(name)
+            .map(|c| self.m.cores[c as usize].q())
+            .ok_or_else(|| self.name_error(name, NameKind::Core))
     }
 
-    /// The machine underneath, for observers.
-    pub fn machine(&self) -> &Machine {
-        &self.m
+    /// Every register, core, control and status signal name of the block.
+    pub fn names(&self) -> Vec<Name> {
+        let mut v = Vec::new();
+        crate::unit::names::design_names(self.m.design(), "", &mut v);
+        v
+    }
+
+    fn name_error(&self, name: &str, asked: NameKind) -> NameError {
+        crate::unit::names::error(&self.names(), name, asked)
     }
 
     /// Clock edges from the first edge that samples START high to the edge after which

@@ -116,6 +116,23 @@ pub fn reference_normal(points: &[[f64; 3]], d_thr: Option<f64>) -> Option<Refer
     })
 }
 
+/// The reference for exactly what the unit takes: the nine points of its ROMs (ROM
+/// order, f32, as [`crate::unit::Unit::load_points`] takes them), widened to f64 without
+/// rounding, and the distance test with `d_thr` (the unit's CONSTANT_2 is its square).
+/// [`crate::unit::Hardware::reference`] calls it with the configuration's d_THR.
+///
+/// ```
+/// use normal_rtl::reference::{angle_deg, reference_of};
+/// let pts = normal_rtl::thesis::regions()[0].points;
+/// let r = reference_of(&pts, 0.3).unwrap();
+/// assert_eq!(r.k, 9);
+/// assert!(angle_deg(r.normal, [0.0, 0.0, 1.0]) < 1e-9);
+/// ```
+pub fn reference_of(points: &[[f32; 3]; 9], d_thr: f64) -> Option<Reference> {
+    let pts = points.map(|p| p.map(f64::from));
+    reference_normal(&pts, Some(d_thr))
+}
+
 /// Normal of a whole set of points without the distance test (thesis 3.2.2: plain PCA,
 /// as PCL's `NormalEstimation` does); the same as `reference_normal(points, None)`.
 pub fn reference_normal_unfiltered(points: &[[f64; 3]]) -> Option<Reference> {

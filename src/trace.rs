@@ -333,11 +333,6 @@ impl<W: Write> Tracer<W> {
         self.cycle
     }
 
-    /// Number of variables in the dump.
-    pub fn var_count(&self) -> usize {
-        self.vars.len()
-    }
-
     /// Ends the dump at the last sampled edge (so the waveform's end time is the run's
     /// length even if nothing changed on the last edges) and returns the writer, flushed.
     pub fn finish(mut self) -> io::Result<W> {

@@ -6,8 +6,6 @@
 //! The generator is a seeded splitmix64, so every run checks the same pairs; set
 //! `ARITH_SEED` to check others. Run with `--nocapture` to see the counts.
 
-#![cfg(feature = "softfloat")]
-
 use normal_rtl::arith::{
     Arith, ArithConfig, Backend, Conditioning, Flags, Format, OpKind, Rounding, from_f64, is_nan,
     sign_bit,

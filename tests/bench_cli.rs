@@ -51,7 +51,7 @@ fn quick_bench_reports_every_figure() {
     // The operations per normal are the model's own count on the same neighbourhoods.
     let hw = Hardware::new(&Config::default()).unwrap();
     let mut m = hw.untimed_model();
-    let hoods = normal_rtl::cli::bench_workload();
+    let hoods = normal_rtl::generate::bench_workload();
     let ops: u64 = hoods
         .iter()
         .map(|h| m.operations(h).iter().sum::<u64>())
@@ -81,10 +81,7 @@ fn bench_rejects_a_bad_duration() {
     assert_eq!(out.status.code(), Some(2));
 }
 
-const FRAME: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../shared/data/capture0001.pcd"
-);
+const FRAME: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/capture0001.pcd");
 
 #[test]
 fn quick_bench_measures_a_frame_too() {

@@ -14,10 +14,7 @@ use normal_rtl::io::{InputError, Location};
 use normal_rtl::reference::angle_deg;
 use normal_rtl::unit::{Config, Hardware, SigmaMode, Status};
 
-const CAPTURE: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../shared/data/capture0001.pcd"
-);
+const CAPTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/capture0001.pcd");
 
 /// A fresh directory under the target directory for one test's files.
 fn scratch(name: &str) -> PathBuf {
@@ -176,7 +173,7 @@ fn every_format_round_trips_bit_for_bit() {
 
 #[test]
 fn compressed_capture_decodes_to_pinhole_points() {
-    // shared/data/README.md: capture0001.pcd is organized 640 x 480, binary_compressed,
+    // data/README.md: capture0001.pcd is organized 640 x 480, binary_compressed,
     // and its points fit fx = fy = 525, cx = 319.5, cy = 239.5. Column-major LZF data
     // decoded in the wrong order would not.
     let head = std::fs::read(CAPTURE).unwrap();

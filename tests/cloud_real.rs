@@ -1,5 +1,5 @@
 //! Whole real clouds: the Kinect frame `capture0001.pcd` (640 x 480, binary_compressed)
-//! and the Stanford bunny `bun0.pcd` with PCL's stored normals (shared/data/README.md).
+//! and the Stanford bunny `bun0.pcd` with PCL's stored normals (data/README.md).
 //!
 //! The thesis's constants (3.4: d_THR = 0.3, sigma = 0.001) were chosen for its 5 m test
 //! surface. On the Kinect frame the points are about 4.6 mm apart, the covariance's
@@ -16,11 +16,8 @@ use normal_rtl::io::cloud::{Cloud, ReadOptions, read_cloud};
 use normal_rtl::reference::{angle_deg, reference_normal, reference_normal_unfiltered};
 use normal_rtl::unit::{Config, Hardware, SigmaMode, Status};
 
-const CAPTURE: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../shared/data/capture0001.pcd"
-);
-const BUNNY: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/bun0.pcd");
+const CAPTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/capture0001.pcd");
+const BUNNY: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/bun0.pcd");
 
 /// The thesis's d_THR (3.4).
 const D_THR: f64 = 0.3;
@@ -328,7 +325,7 @@ fn dist2(a: [f32; 3], b: [f32; 3]) -> f64 {
 
 #[test]
 fn bunny_neighbourhoods_through_the_cloud_path_match_pcl() {
-    // shared/data/README.md: PCL's NormalEstimation with the 10 nearest neighbours (the
+    // data/README.md: PCL's NormalEstimation with the 10 nearest neighbours (the
     // point among them), flipped towards the viewpoint (0, 0, 0).
     let (c, stored) = bunny();
     assert_eq!((c.len(), c.organized), (397, false));

@@ -3,7 +3,7 @@
 
 use normal_rtl::arith::{Arith, ArithConfig, Backend, Format};
 use normal_rtl::norm::NORM_COMPUTATION;
-use normal_rtl::unit::Latencies;
+use normal_rtl::unit::{Latencies, NameError};
 
 /// `sqrt((x^2 + y^2) + z^2)` in binary32, each operation rounded as the cores do.
 fn f32_norm(x: f32, y: f32, z: f32) -> f32 {
@@ -68,9 +68,9 @@ fn three_four_twelve_is_thirteen() {
         ("SUMxyz", 169.0),
         ("NORM", 13.0),
     ] {
-        assert_eq!(n.reg(r), Some(v.to_bits()), "{r}");
+        assert_eq!(n.reg(r), Ok(v.to_bits()), "{r}");
     }
-    assert_eq!(n.reg("NOPE"), None);
+    assert!(matches!(n.reg("NOPE"), Err(NameError::Unknown { .. })));
 }
 
 #[test]
@@ -203,7 +203,7 @@ fn done_rises_on_the_43rd_cycle_and_not_before() {
     n.tick();
     assert_eq!(n.norm(), 0);
     for r in ["X", "Y", "Z", "X2", "Y2", "Z2", "SUMxy", "SUMxyz"] {
-        assert_eq!(n.reg(r), Some(0), "{r} cleared by S0");
+        assert_eq!(n.reg(r), Ok(0), "{r} cleared by S0");
     }
     // A second computation takes the same 42 edges.
     let [x, y, z] = bits([2.0, 3.0, 6.0]);
@@ -243,8 +243,8 @@ fn areset_midway_returns_to_s0() {
     assert_eq!(n.state_name(), "N_SQRT");
     n.areset();
     assert_eq!(n.state_name(), "S0");
-    assert_eq!(n.core_q("SQR_ROOT1"), Some(0), "pipeline emptied");
-    assert_eq!(n.core_q("ADDER2"), Some(0));
+    assert_eq!(n.core_q("SQR_ROOT1"), Ok(0), "pipeline emptied");
+    assert_eq!(n.core_q("ADDER2"), Ok(0));
     let [x, y, z] = bits([2.0, 6.0, 9.0]);
     assert_eq!(run(&mut n, x, y, z, 1000), 42);
     assert_eq!(n.norm(), 11.0f32.to_bits());
@@ -256,11 +256,11 @@ fn inputs_are_sampled_by_the_second_edge() {
     n.set_inputs(100.0f32.to_bits(), 0, 0);
     n.set_start(true);
     n.tick(); // S0 -> N_LOAD: nothing loaded yet.
-    assert_eq!(n.reg("X"), Some(0));
+    assert_eq!(n.reg("X"), Ok(0));
     n.set_inputs(2.0f32.to_bits(), 3.0f32.to_bits(), 6.0f32.to_bits());
     n.tick(); // N_LOAD -> N_MUL: X, Y, Z load.
-    assert_eq!(n.reg("X"), Some(2.0f32.to_bits()));
-    assert_eq!(n.reg("Z"), Some(6.0f32.to_bits()));
+    assert_eq!(n.reg("X"), Ok(2.0f32.to_bits()));
+    assert_eq!(n.reg("Z"), Ok(6.0f32.to_bits()));
     // Later changes of the ports do not reach the result.
     n.set_inputs(50.0f32.to_bits(), 50.0f32.to_bits(), 50.0f32.to_bits());
     for _ in 2..42 {
@@ -300,13 +300,13 @@ fn results_move_core_to_register_on_the_documented_edges() {
             let want_q = if edge >= q_edge { v.to_bits() } else { 0 };
             assert_eq!(q, want_q, "{core}.q after edge {edge}");
             let want_r = if edge >= ld_edge { v.to_bits() } else { 0 };
-            assert_eq!(n.reg(reg), Some(want_r), "{reg} after edge {edge}");
+            assert_eq!(n.reg(reg), Ok(want_r), "{reg} after edge {edge}");
         }
     }
     assert!(n.done());
-    assert_eq!(n.core_q("MULT2"), Some((y * y).to_bits()));
-    assert_eq!(n.core_q("MULT3"), Some((z * z).to_bits()));
-    assert_eq!(n.core_q("NOPE"), None);
+    assert_eq!(n.core_q("MULT2"), Ok((y * y).to_bits()));
+    assert_eq!(n.core_q("MULT3"), Ok((z * z).to_bits()));
+    assert!(matches!(n.core_q("NOPE"), Err(NameError::Unknown { .. })));
 }
 
 fn lat(mul: u32, add: u32, sqrt: u32) -> Latencies {

@@ -13,7 +13,7 @@ struct Pcd {
 /// Reads the ASCII `bun0.pcd` (fields x y z normal_x normal_y normal_z curvature).
 /// PCL holds these as f32, so the values go through f32 before widening.
 fn read_bunny() -> Pcd {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/bun0.pcd");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/bun0.pcd");
     let text = std::fs::read_to_string(path).expect("read bun0.pcd");
     let mut lines = text.lines();
     let mut points = None;

@@ -98,8 +98,8 @@ fn sigma_equal_to_an_eigenvalue_is_singular() {
     let mut u = h.unit();
     u.load_points(&flat);
     let o = u.run(1 << 22).unwrap();
-    assert_eq!(u.reg("COVXXs"), Some(0));
-    assert_eq!(u.reg("AUX7_SUB3").map(|d| d & 0x7FFF_FFFF), Some(0));
+    assert_eq!(u.reg("COVXXs"), Ok(0));
+    assert_eq!(u.reg("AUX7_SUB3").map(|d| d & 0x7FFF_FFFF), Ok(0));
     assert_eq!(o.status, Status::Singular);
     assert_eq!(o.iterations, 256);
     assert!(o.normal().iter().all(|v| v.is_nan()));

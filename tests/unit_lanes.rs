@@ -110,10 +110,7 @@ fn batches_match_on_the_thesis_surface_and_real_data() {
             hoods.push(normal_rtl::thesis::neighbourhood(&s, 25, i, j));
         }
     }
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/data/capture0001.pcd"
-    );
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/capture0001.pcd");
     let cloud = read_cloud(std::path::Path::new(path), &ReadOptions::default()).unwrap();
     let nb = normal_rtl::cloud::Neighbourhoods::new(&cloud);
     hoods.extend((200 * 640..206 * 640).filter_map(|i| nb.get(i).ok()));

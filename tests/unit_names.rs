@@ -3,7 +3,7 @@
 
 use normal_rtl::unit::{Config, Hardware};
 
-const NAMES: &str = include_str!("../../shared/spec/thesis-names.txt");
+const NAMES: &str = include_str!("../data/thesis-names.txt");
 
 fn section(title: &str) -> Vec<&'static str> {
     let mut on = false;
@@ -23,11 +23,7 @@ fn section(title: &str) -> Vec<&'static str> {
 #[test]
 fn thesis_signal_names_are_readable_at_every_cycle() {
     let names = section("control and status signals");
-    assert_eq!(
-        names.len(),
-        219,
-        "the list of ../shared/spec/thesis-names.txt"
-    );
+    assert_eq!(names.len(), 219, "the list of data/thesis-names.txt");
     let hw = Hardware::new(&Config::default()).unwrap();
     let mut u = hw.unit();
     u.load_points(&normal_rtl::thesis::regions()[0].points);
@@ -35,7 +31,7 @@ fn thesis_signal_names_are_readable_at_every_cycle() {
     let missing: Vec<&str> = names
         .iter()
         .copied()
-        .filter(|n| u.signal(n).is_none())
+        .filter(|n| u.signal(n).is_err())
         .collect();
     let found = names.len() - missing.len();
     println!(
@@ -48,7 +44,7 @@ fn thesis_signal_names_are_readable_at_every_cycle() {
     let mut seen = vec![false; names.len()];
     while !u.is_done() {
         for (i, n) in names.iter().enumerate() {
-            if let Some(v) = u.signal(n) {
+            if let Ok(v) = u.signal(n) {
                 seen[i] |= v;
             }
         }
@@ -58,7 +54,7 @@ fn thesis_signal_names_are_readable_at_every_cycle() {
     let never: Vec<&str> = names
         .iter()
         .zip(&seen)
-        .filter(|(n, s)| !**s && u.signal(n).is_some() && **n != "N_EQS_255")
+        .filter(|(n, s)| !**s && u.signal(n).is_ok() && **n != "N_EQS_255")
         .map(|(n, _)| *n)
         .collect();
     assert!(never.is_empty(), "never high during region 1: {never:?}");
@@ -72,7 +68,7 @@ fn thesis_component_names_exist() {
     let missing: Vec<&str> = comps
         .iter()
         .copied()
-        .filter(|n| u.component(n).is_none())
+        .filter(|n| u.component(n).is_err())
         .collect();
     println!(
         "{} of {} component names exist; missing: {missing:?}",

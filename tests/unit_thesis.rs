@@ -31,13 +31,13 @@ fn centroid_is_registered_on_the_104th_edge() {
         for _ in 0..103 {
             u.tick();
         }
-        assert_eq!(u.reg("XC"), Some(0), "{}: XC before edge 104", r.id);
+        assert_eq!(u.reg("XC"), Ok(0), "{}: XC before edge 104", r.id);
         assert_eq!(u.state_name(), "C_STORE");
         assert!(u.signal("LOAD_XC").unwrap());
         u.tick();
         assert_eq!(u.cycles().total, 104);
         for (a, name) in ["XC", "YC", "ZC"].into_iter().enumerate() {
-            assert_eq!(u.reg(name), Some(expect[a].to_bits()), "{}: {name}", r.id);
+            assert_eq!(u.reg(name), Ok(expect[a].to_bits()), "{}: {name}", r.id);
         }
     }
 }
@@ -91,10 +91,7 @@ fn every_region_costs_what_the_formula_says_and_more_than_925_cycles() {
                 r.id
             );
             assert!(out.cycles.total > 925, "thesis 5.3: more than 925 clocks");
-            assert_eq!(
-                out.cycles.phase(normal_rtl::unit::engine::Phase::Centroid),
-                104
-            );
+            assert_eq!(out.cycles.phase(normal_rtl::unit::Phase::Centroid), 104);
             let phases: u64 = out.cycles.phases.iter().sum();
             assert_eq!(phases, out.cycles.total);
             assert_eq!(hw.untimed(&r.points), out, "{} {rule:?}", r.id);

@@ -7,12 +7,12 @@ use std::time::{Duration, Instant};
 use serde_json::json;
 
 use super::CliError;
-use crate::arith::{Backend, OpKind};
-use crate::cloud::Neighbourhoods;
-use crate::generate::{Kind, SplitMix64, neighbourhood};
-use crate::io::cloud::{ReadOptions, read_cloud};
-use crate::reference::reference_normal;
-use crate::unit::{Config, Hardware};
+use normal_rtl::arith::{Backend, OpKind};
+use normal_rtl::cloud::Neighbourhoods;
+use normal_rtl::generate::bench_workload as workload;
+use normal_rtl::io::cloud::{ReadOptions, read_cloud};
+use normal_rtl::reference::reference_normal;
+use normal_rtl::unit::{Config, Hardware};
 
 /// Options of `bench`.
 #[derive(clap::Args, Debug)]
@@ -27,7 +27,7 @@ pub struct Args {
     #[arg(long, default_value_t = 20.0, value_parser = parse_seconds)]
     seconds: f64,
     /// Also measure every 100th neighbourhood of this cloud (e.g. the real frame
-    /// ../shared/data/capture0001.pcd), whose points iterate longer.
+    /// data/capture0001.pcd), whose points iterate longer.
     #[arg(long, value_name = "FILE")]
     frame: Option<std::path::PathBuf>,
 }
@@ -40,23 +40,6 @@ fn parse_seconds(s: &str) -> Result<f64, String> {
         return Err(format!("{v} is outside 0.01..=600 seconds"));
     }
     Ok(v)
-}
-
-/// The neighbourhoods every model runs: the 529 inner points of the thesis's 25 x 25
-/// surface (3.4), then 250 generated neighbourhoods of each kind (seed 1).
-pub fn workload() -> Vec<[[f32; 3]; 9]> {
-    let s = crate::thesis::surface();
-    let mut hoods = Vec::new();
-    for i in 1..24 {
-        for j in 1..24 {
-            hoods.push(crate::thesis::neighbourhood(&s, 25, i, j));
-        }
-    }
-    let mut rng = SplitMix64(1);
-    for n in 0..1000 {
-        hoods.push(neighbourhood(Kind::ALL[n % 4], &mut rng).points);
-    }
-    hoods
 }
 
 /// One measurement: whole passes over the workload until `budget` has elapsed (at least

@@ -11,12 +11,12 @@ use serde_json::json;
 
 use super::CliError;
 use super::options::{ModelKind, UnitArgs};
-use crate::cloud::{CloudOptions, Model, Summary, estimate_normals};
-use crate::io::cloud::{
+use normal_rtl::cloud::{CloudOptions, Model, Summary, estimate_normals};
+use normal_rtl::io::cloud::{
     Cloud, CloudFormat, PcdData, PlyEncoding, ReadOptions, WriteOptions, read_cloud, write_cloud,
 };
-use crate::io::depth_png::Intrinsics;
-use crate::unit::Hardware;
+use normal_rtl::io::depth_png::Intrinsics;
+use normal_rtl::unit::Hardware;
 
 /// The INPUT that names the thesis's 25 x 25 surface instead of a file.
 pub const THESIS_SURFACE: &str = "thesis:surface";
@@ -273,7 +273,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     }
     if let Some(png) = &a.png {
         let normals: Vec<[f32; 3]> = results.iter().map(|r| r.normal).collect();
-        crate::picture::write_png(png, cloud.width, cloud.height, &normals, a.up)
+        normal_rtl::picture::write_png(png, cloud.width, cloud.height, &normals, a.up)
             .map_err(|e| CliError::run(e.to_string()))?;
     }
     let summary = Summary::of(&results);

@@ -8,13 +8,9 @@ mod thesis;
 mod trace;
 mod vectors;
 
-pub use bench::workload as bench_workload;
-
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-
-pub use options::UnitArgs;
 
 /// A failed command: the message and the exit status (2 for bad input or usage).
 #[derive(Debug)]
@@ -42,14 +38,14 @@ impl CliError {
     }
 }
 
-impl From<crate::io::InputError> for CliError {
-    fn from(e: crate::io::InputError) -> Self {
+impl From<normal_rtl::io::InputError> for CliError {
+    fn from(e: normal_rtl::io::InputError) -> Self {
         CliError::input(e.to_string())
     }
 }
 
-impl From<crate::unit::ConfigError> for CliError {
-    fn from(e: crate::unit::ConfigError) -> Self {
+impl From<normal_rtl::unit::ConfigError> for CliError {
+    fn from(e: normal_rtl::unit::ConfigError) -> Self {
         CliError::input(format!("invalid configuration: {e}"))
     }
 }

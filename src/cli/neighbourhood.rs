@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use super::CliError;
 use super::options::{ModelKind, UnitArgs};
-use crate::unit::Hardware;
+use normal_rtl::unit::Hardware;
 
 /// Options of `neighbourhood`.
 #[derive(clap::Args, Debug)]
@@ -23,7 +23,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
-    let hoods = crate::io::text::read_neighbourhoods(&a.file)?;
+    let hoods = normal_rtl::io::text::read_neighbourhoods(&a.file)?;
     let hw = Hardware::new(&a.unit.config(None))?;
     let bound = hw.latency().cycles(9, hw.config().params.n_max) + 1;
     let mut model = hw.untimed_model();
@@ -42,7 +42,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     if a.json {
         let arr: Vec<_> = outs
             .iter()
-            .map(|o| serde_json::Value::Object(crate::report::output_json(o)))
+            .map(|o| serde_json::Value::Object(normal_rtl::report::output_json(o)))
             .collect();
         println!(
             "{}",

@@ -2,8 +2,8 @@
 
 use clap::{Args, ValueEnum};
 
-use crate::arith::{Backend, Format};
-use crate::unit::{Config, SigmaMode, StopRule};
+use normal_rtl::arith::{Backend, Format};
+use normal_rtl::unit::{Config, SigmaMode, StopRule};
 
 /// Which model runs the unit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]

@@ -5,9 +5,9 @@ use serde_json::{Value, json};
 
 use super::options::UnitArgs;
 use super::{CliError, options::StopRuleArg};
-use crate::reference::{angle_deg, reference_normal};
-use crate::thesis::{self, Region};
-use crate::unit::{Hardware, Output, Status, StopRule};
+use normal_rtl::reference::{angle_deg, reference_normal};
+use normal_rtl::thesis::{self, Region};
+use normal_rtl::unit::{Hardware, Output, Status, StopRule};
 
 /// Options of `thesis`.
 #[derive(clap::Args, Debug)]
@@ -33,7 +33,7 @@ fn to64(p: &[[f32; 3]; 9]) -> Vec<[f64; 3]> {
 pub fn run(a: Args) -> Result<(), CliError> {
     if a.states {
         let hw = Hardware::new(&a.unit.config(None))?;
-        print!("{}", crate::unit::state_table_markdown(&hw));
+        print!("{}", normal_rtl::unit::state_table_markdown(&hw));
         return Ok(());
     }
     let regions = thesis::regions();
@@ -57,7 +57,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             .iter()
             .zip(&results)
             .map(|(r, o)| {
-                let mut m = crate::report::output_json(&o[0]);
+                let mut m = normal_rtl::report::output_json(&o[0]);
                 m.insert("region".into(), json!(r.id));
                 m.insert("section".into(), json!(r.section));
                 m.insert("published".into(), json!(r.published));

@@ -6,8 +6,8 @@ use clap::ValueEnum;
 
 use super::CliError;
 use super::options::UnitArgs;
-use crate::thesis;
-use crate::unit::Hardware;
+use normal_rtl::thesis;
+use normal_rtl::unit::Hardware;
 
 /// A test neighbourhood of thesis 5.2.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -70,7 +70,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             (format!("region {} ({})", reg.id, reg.section), reg.points)
         }
         (None, Some(path)) => {
-            let hoods = crate::io::text::read_neighbourhoods(path)?;
+            let hoods = normal_rtl::io::text::read_neighbourhoods(path)?;
             let h = hoods.get(a.index).ok_or_else(|| {
                 CliError::input(format!(
                     "{}: no neighbourhood {} (the file has {}, numbered from 0)",
@@ -89,15 +89,16 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let hw = Hardware::new(&a.unit.config(None))?;
     // The waveform is built in memory and renamed into place, so a failed run leaves no
     // partial VCD behind.
-    let (out, vcd) = crate::trace::trace_neighbourhood(&hw, &points, Vec::new())
+    let (out, vcd) = normal_rtl::trace::trace_neighbourhood(&hw, &points, Vec::new())
         .map_err(|e| CliError::run(format!("{}: {e}", a.vcd.display())))?;
-    crate::io::cloud::write_atomically(&a.vcd, &vcd).map_err(|e| CliError::run(e.to_string()))?;
+    normal_rtl::io::cloud::write_atomically(&a.vcd, &vcd)
+        .map_err(|e| CliError::run(e.to_string()))?;
     let bytes = vcd.len();
     let n = out.normal();
     println!(
         "{label}: {} cycles ({} ns), k = {}, N = {}, status {}, normal ({:e}, {:e}, {:e})",
         out.cycles.total,
-        out.cycles.total * crate::trace::CLOCK_PERIOD_NS,
+        out.cycles.total * normal_rtl::trace::CLOCK_PERIOD_NS,
         out.k,
         out.iterations,
         out.status.name(),

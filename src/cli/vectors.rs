@@ -4,8 +4,8 @@ use std::path::PathBuf;
 
 use super::CliError;
 use super::options::UnitArgs;
-use crate::unit::Hardware;
-use crate::vectors;
+use normal_rtl::unit::Hardware;
+use normal_rtl::vectors;
 
 /// Options of `vectors`.
 #[derive(clap::Args, Debug)]

@@ -1412,11 +1412,10 @@ mod tests {
         for (dir, prefix) in [
             ("tests/bad_input", "p_"),
             ("tests/fuzz_corpus", "pcd_"),
-            ("../shared/data", ""),
+            ("data", ""),
         ] {
-            let Ok(entries) = std::fs::read_dir(root.join(dir)) else {
-                continue;
-            };
+            let entries =
+                std::fs::read_dir(root.join(dir)).unwrap_or_else(|e| panic!("{dir}: {e}"));
             for e in entries {
                 let p = e.unwrap().path();
                 let name = p.file_name().unwrap().to_string_lossy().to_string();

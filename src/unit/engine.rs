@@ -8,7 +8,7 @@
 //!
 //! Both models walk the same state table and evaluate the same wiring with the same
 //! [`Arith`]: [`Machine::tick`] advances one clock edge with real pipelines, while
-//! [`Machine::step_untimed`] executes a whole state at once (a wait state costs its counted
+//! the compiled [`Program`] executes a whole state at once (a wait state costs its counted
 //! cycles without simulating them, and a register fed by a core takes the core's result
 //! directly). Since the controller loads no register while it waits, the operands a core
 //! sees during the wait are exactly those the untimed model reads, so both give the same
@@ -235,6 +235,7 @@ pub struct StateSpec {
 #[derive(Clone, Debug)]
 pub struct Design {
     /// Block name.
+    #[allow(dead_code)]
     pub name: &'static str,
     /// Control signal names, indexed by [`SigId`].
     pub signals: Vec<&'static str>,
@@ -806,11 +807,6 @@ impl Static {
         })
     }
 
-    /// The arithmetic.
-    pub fn arith(&self) -> &Arith {
-        &self.arith
-    }
-
     /// The latency a wait state counts to (0 for other states).
     pub fn wait_target(&self, state: u16) -> u32 {
         self.plans[state as usize].wait_target
@@ -982,16 +978,6 @@ impl Machine {
         self.eval_status(self.st.design.statuses[i as usize].expr)
     }
 
-    /// The constant a counter comparator compares with under this configuration.
-    pub fn status_constant(&self, i: u16) -> Option<u32> {
-        match self.st.design.statuses[i as usize].expr {
-            StatusExpr::CounterEq(_, 255) => Some(self.st.cfg.n_last),
-            StatusExpr::CounterEq(_, k) => Some(k),
-            StatusExpr::CounterEqLatency(_, kind) => Some(self.st.cfg.per_kind[kind_index(kind)]),
-            _ => None,
-        }
-    }
-
     #[inline]
     fn eval_status(&self, e: StatusExpr) -> bool {
         let cfg = &self.st.cfg;
@@ -1062,6 +1048,7 @@ impl Machine {
 
     /// The next state; a gated machine whose START is low is held in S0 (a synchronous
     /// reset of its state register).
+    #[cfg(test)]
     fn next_state(&self) -> u16 {
         let st = &self.st;
         if st.design.gated && !self.start {
@@ -1516,89 +1503,10 @@ impl Machine {
         }
     }
 
-    /// Runs up to `max` clock edges of the current wait state at once, when they are
-    /// edges that repeat one another, and returns how many it ran (0 when the state is
-    /// not such a wait state, or its counter is already at the target).
-    ///
-    /// The result is exactly that of as many [`Machine::tick`]s: in such a state (see
-    /// `Plan::repeat`) every edge before the last sees the counter short of its target,
-    /// so the state stays; nothing is loaded or cleared, so the operands are the same on
-    /// every edge and each enabled core takes the same result every time; the counter
-    /// counts once per edge; the children, idle with START low, change nothing but
-    /// their input ports, which read registers that do not change. The last edge (the
-    /// one that leaves the state) is left to `tick`.
-    ///
-    /// [`Machine::advance`] does more at once (the last edge, the store after it, a
-    /// child's whole run) and is what `Unit::run` uses.
-    pub fn advance_wait(&mut self, max: u64) -> u64 {
-        let st: &Static = &self.st;
-        let plan = &st.plans[self.state as usize];
-        if st.design.gated && !self.start {
-            return 0;
-        }
-        if let Some(ch) = plan.waits_for {
-            // The child is not done while it waits, so this state stays too; the child
-            // keeps START high and its input ports read registers that do not change.
-            let c = ch as usize;
-            let others_idle = self
-                .children
-                .iter()
-                .enumerate()
-                .all(|(i, m)| i == c || (m.idle && m.state == 0 && !m.start));
-            if !others_idle || !self.children[c].start {
-                return 0;
-            }
-            let n = self.children[c].advance_wait(max);
-            if n > 0 {
-                self.refresh_inputs();
-            }
-            return n;
-        }
-        let Some(counter) = plan.repeat else {
-            return 0;
-        };
-        if !self
-            .children
-            .iter()
-            .all(|c| c.idle && c.state == 0 && !c.start)
-        {
-            return 0;
-        }
-        let cnt = &mut self.counters[counter as usize];
-        let bits = st.counter_bits[counter as usize];
-        let mask = counter_mask(bits) as u64;
-        let left = (plan.wait_target as u64).wrapping_sub(cnt.q() as u64) & mask;
-        let n = left.min(max);
-        if n == 0 {
-            return 0;
-        }
-        cnt.force(((cnt.q() as u64 + n) & mask) as u32);
-        let mut ops = std::mem::take(&mut self.scratch_ops);
-        ops.clear();
-        for &(c, a, b) in &plan.ops {
-            ops.push((c, self.eval(a), self.eval(b)));
-        }
-        for &(c, a, b) in &ops {
-            self.cores[c as usize].clock_enabled_n(&st.arith, a, b, n);
-        }
-        self.scratch_ops = ops;
-        self.refresh_inputs();
-        n
-    }
-
-    /// Sets every child's input ports from their sources.
-    fn refresh_inputs(&mut self) {
-        let st: &Static = &self.st;
-        for (ch, spec) in st.design.children.iter().enumerate() {
-            for (k, &src) in spec.inputs.iter().enumerate() {
-                let v = self.eval(src);
-                self.children[ch].inputs[k] = v;
-            }
-        }
-    }
-
     /// Executes the current state as a whole in the untimed model and returns the clock
-    /// cycles the cycle-accurate model spends in it.
+    /// cycles the cycle-accurate model spends in it: the oracle the compiled program is
+    /// tested against.
+    #[cfg(test)]
     pub fn step_untimed(&mut self) -> u64 {
         let st: &Static = &self.st;
         let si = self.state as usize;
@@ -2642,7 +2550,8 @@ impl Program {
 
     /// Runs from S0 to DONE; returns the cycles the cycle-accurate model spends, per
     /// phase (indexed like [`Phase::ALL`]). Uses the generated straight-line kernel when
-    /// it applies (see [`Program::uses_generated_kernel`]), the interpreter otherwise.
+    /// it applies (the program has its structure and the binary32 native Intel-conditioned
+    /// arithmetic), the interpreter otherwise.
     pub fn run(&self, s: &mut UntimedState) -> [u64; 8] {
         if let (Some(f), Some((i, p))) = (self.fast, &self.kernel) {
             let mut cycles = [0u64; 8];
@@ -2655,6 +2564,7 @@ impl Program {
 
     /// Whether [`Program::run`] uses the generated straight-line kernel (the program has
     /// its structure and the binary32 native Intel-conditioned arithmetic).
+    #[cfg(test)]
     pub fn uses_generated_kernel(&self) -> bool {
         self.fast.is_some() && self.kernel.is_some()
     }

@@ -23,19 +23,26 @@
 //! assert_eq!(hw.untimed(&pts), out); // same bits, same cycles
 //! ```
 
-pub mod design;
-pub mod engine;
+pub(crate) mod design;
+pub(crate) mod engine;
 mod generated;
 mod kernel_gen;
 mod lanes;
+#[cfg(test)]
+mod machine_tests;
+pub(crate) mod names;
 
 use std::fmt;
 use std::sync::Arc;
 
-use crate::arith::{Arith, ArithConfig, ArithError, OpKind};
+use crate::arith::{Arith, ArithError, OpKind};
 use crate::blocks::Rom9;
 use crate::ip::default_latency;
-use engine::{Machine, MachineConfig, Next, Phase, Static, kind_index};
+use engine::{Machine, MachineConfig, Next, Static, kind_index};
+
+pub use crate::arith::{ArithConfig, Backend, Conditioning, Format, Rounding};
+pub use engine::Phase;
+pub use names::{Name, NameError, NameKind};
 
 /// The stop rule of the inverse power iteration.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -473,8 +480,26 @@ impl Hardware {
     }
 
     /// The resolved design and configuration.
-    pub fn statics(&self) -> &Arc<Static> {
+    pub(crate) fn statics(&self) -> &Arc<Static> {
         &self.st
+    }
+
+    /// The f64 reference (nalgebra's eigendecomposition) of the same neighbourhood with
+    /// this configuration's distance threshold: the golden check of a run, with no
+    /// conversion code.
+    ///
+    /// ```
+    /// use normal_rtl::reference::angle_deg;
+    /// use normal_rtl::unit::{Config, Hardware};
+    /// let hw = Hardware::new(&Config::default()).unwrap();
+    /// let pts = normal_rtl::thesis::regions()[2].points;
+    /// let out = hw.untimed(&pts);
+    /// let r = hw.reference(&pts).unwrap();
+    /// assert_eq!(r.k as u32, out.k);
+    /// assert!(angle_deg(out.normal().map(f64::from), r.normal) < 0.01);
+    /// ```
+    pub fn reference(&self, points: &[[f32; 3]; 9]) -> Option<crate::reference::Reference> {
+        crate::reference::reference_of(points, self.config.params.d_thr)
     }
 
     /// A cycle-accurate unit just after reset, its ROMs holding zeros.
@@ -634,7 +659,7 @@ impl Unit {
     /// let out = u.run(100_000).unwrap();
     /// assert_eq!((out.status, out.k, out.iterations), (Status::Ok, 9, 3));
     /// assert_eq!(out.cycles.total, 827 + 3 * 206); // L(N) = L0 + N L_iter
-    /// use normal_rtl::unit::engine::Phase;
+    /// use normal_rtl::unit::Phase;
     /// assert_eq!(out.cycles.phase(Phase::Centroid), 104); // thesis 5.3
     /// assert_eq!(out.cycles.phase(Phase::Norm), 2 * 3 * 43); // two norms per iteration
     /// assert_eq!(u.normal_bits(), out.normal_bits);
@@ -674,9 +699,9 @@ impl Unit {
     /// assert_eq!(u.state_name(), "C_FETCH");
     /// assert!(u.signal("LOAD_XI").unwrap());
     /// u.tick();
-    /// assert_eq!((u.state_name(), u.counter("OP1_CNT")), ("C_ADD", Some(0)));
+    /// assert_eq!((u.state_name(), u.counter("OP1_CNT")), ("C_ADD", Ok(0)));
     /// u.tick();
-    /// assert_eq!(u.counter("OP1_CNT"), Some(1)); // INC_OP1 while the adders work
+    /// assert_eq!(u.counter("OP1_CNT"), Ok(1)); // INC_OP1 while the adders work
     /// assert_eq!(u.cycles().total, 3);
     /// ```
     #[inline]
@@ -750,7 +775,7 @@ impl Unit {
     }
 
     /// The machine underneath (registers, cores, counters, children), for observers.
-    pub fn machine(&self) -> &Machine {
+    pub(crate) fn machine(&self) -> &Machine {
         &self.m
     }
 
@@ -771,35 +796,98 @@ impl Unit {
 
     /// A register's word by thesis name (`"XC"`, or `"NORM_COMPUTATION_EV0.NORM"` inside a
     /// NORM_COMPUTATION; an unscoped name not found at the top is looked up in the first).
-    pub fn reg(&self, name: &str) -> Option<u32> {
+    pub fn reg(&self, name: &str) -> Result<u32, NameError> {
         self.find(name, |m, n| {
             m.design().reg_id(n).map(|i| m.regs[i as usize].q())
         })
+        .ok_or_else(|| self.name_error(name, NameKind::Register))
     }
 
     /// A counter's value by name (`"I_CNT"`, `"OP1_CNT"`, ...).
-    pub fn counter(&self, name: &str) -> Option<u32> {
+    pub fn counter(&self, name: &str) -> Result<u32, NameError> {
         self.find(name, |m, n| {
             m.design().counter_id(n).map(|i| m.counters[i as usize].q())
         })
+        .ok_or_else(|| self.name_error(name, NameKind::Counter))
     }
 
     /// An IP core's `q` by instance name (`"ADDx"`, `"EV_CMP_THR"`, ...).
-    pub fn core_q(&self, name: &str) -> Option<u32> {
+    pub fn core_q(&self, name: &str) -> Result<u32, NameError> {
         self.find(name, |m, n| {
             m.design().core_id(n).map(|i| m.cores[i as usize].q())
         })
+        .ok_or_else(|| self.name_error(name, NameKind::Core))
     }
 
     /// A control or status signal's value now, by thesis name (`"LOAD_XC"`, `"I_EQS_9"`,
     /// `"NORM_COMPUTATION_EV0.EN_MULT1"`, ...).
-    pub fn signal(&self, name: &str) -> Option<bool> {
+    ///
+    /// ```
+    /// use normal_rtl::unit::{Config, NameError, Unit};
+    /// let u = Unit::new(&Config::default()).unwrap();
+    /// assert_eq!(u.signal("LOAD_XC"), Ok(false));
+    /// // A misspelt name comes back with the nearest names...
+    /// let e = u.signal("LAOD_XC").unwrap_err();
+    /// assert_eq!(e.to_string(), "no control signal named LAOD_XC; did you mean LOAD_XC?");
+    /// // ...a name of another kind says what it is.
+    /// assert!(matches!(u.signal("XC"), Err(NameError::OtherKind { .. })));
+    /// ```
+    pub fn signal(&self, name: &str) -> Result<bool, NameError> {
         self.find(name, |m, n| {
             let d = m.design();
             d.status_id(n)
                 .map(|i| m.status(i))
                 .or_else(|| d.signal_id(n).map(|s| m.control(s)))
         })
+        .ok_or_else(|| self.name_error(name, NameKind::Control))
+    }
+
+    /// Every name the lookups answer to, with its kind and width: the registers, counters,
+    /// IP cores, control and status signals of the unit and of its NORM_COMPUTATION
+    /// instances (scoped: `NORM_COMPUTATION_EV0.NORM`), and the other named components
+    /// ([`Unit::component`]).
+    ///
+    /// ```
+    /// use normal_rtl::unit::{Config, NameKind, Unit};
+    /// let u = Unit::new(&Config::default()).unwrap();
+    /// let names = u.names();
+    /// let xc = names.iter().find(|n| n.name == "XC").unwrap();
+    /// assert_eq!((xc.kind, xc.width), (NameKind::Register, 32));
+    /// assert!(names.iter().any(|n| n.name == "NORM_COMPUTATION_EV0.NORM"));
+    /// ```
+    pub fn names(&self) -> Vec<Name> {
+        let mut v = Vec::new();
+        let d = self.m.design();
+        names::design_names(d, "", &mut v);
+        for c in &d.children {
+            names::design_names(&c.design, &format!("{}.", c.name), &mut v);
+        }
+        let comp = |name: &str, width| Name {
+            name: name.to_string(),
+            kind: NameKind::Component,
+            width,
+        };
+        for n in ["ROMx", "ROMy", "ROMz", "CHANGE_K"] {
+            v.push(comp(n, 32));
+        }
+        if d.signal_id("SEL_EV0").is_some() {
+            for n in ["MUX_EV0_1", "MUX_EV0_2", "MUX_EV0_3"] {
+                v.push(comp(n, 32));
+            }
+        }
+        for (alias, target) in BLOCK_ALIASES {
+            let width = if d.status_id(target).is_some() {
+                1
+            } else {
+                d.reg_id(target).map_or(32, |i| d.regs[i as usize].bits)
+            };
+            v.push(comp(alias, width));
+        }
+        v
+    }
+
+    fn name_error(&self, name: &str, asked: NameKind) -> NameError {
+        names::error(&self.names(), name, asked)
     }
 }
 
@@ -834,25 +922,32 @@ impl Unit {
     /// use normal_rtl::unit::{Config, Unit};
     /// let mut u = Unit::new(&Config::default()).unwrap();
     /// u.load_points(&[[1.0, 2.0, 3.0]; 9]);
-    /// assert_eq!(u.component("ROMy"), Some(2.0f32.to_bits()));
-    /// assert_eq!(u.component("I_CMP_9"), Some(0));
-    /// assert_eq!(u.component("MUX_EV0_1"), Some(1.0f32.to_bits())); // SEL_EV0 low
+    /// assert_eq!(u.component("ROMy"), Ok(2.0f32.to_bits()));
+    /// assert_eq!(u.component("I_CMP_9"), Ok(0));
+    /// assert_eq!(u.component("MUX_EV0_1"), Ok(1.0f32.to_bits())); // SEL_EV0 low
+    /// // A thesis name the model does not instantiate says why.
+    /// assert!(u.component("MULT7_6").unwrap_err().to_string().contains("factoring"));
     /// ```
-    pub fn component(&self, name: &str) -> Option<u32> {
+    pub fn component(&self, name: &str) -> Result<u32, NameError> {
+        self.component_value(name)
+            .ok_or_else(|| self.name_error(name, NameKind::Component))
+    }
+
+    fn component_value(&self, name: &str) -> Option<u32> {
         let name = BLOCK_ALIASES
             .iter()
             .find(|(a, _)| *a == name)
             .map(|(_, b)| *b)
             .unwrap_or(name);
-        if let Some(v) = self
+        if let Ok(v) = self
             .reg(name)
-            .or_else(|| self.core_q(name))
-            .or_else(|| self.counter(name))
+            .or_else(|_| self.core_q(name))
+            .or_else(|_| self.counter(name))
         {
             return Some(v);
         }
         if self.m.design().status_id(name).is_some() {
-            return self.signal(name).map(u32::from);
+            return self.signal(name).ok().map(u32::from);
         }
         let m = &self.m;
         let d = m.design();
@@ -865,9 +960,9 @@ impl Unit {
             "CHANGE_K" => Some(crate::blocks::CHANGE_K::q(self.format, k_cnt)),
             "MUX_EV0_1" | "MUX_EV0_2" | "MUX_EV0_3" => {
                 let k = (name.as_bytes()[8] - b'1') as usize;
-                let sel = self.signal("SEL_EV0")?;
+                let sel = self.signal("SEL_EV0").ok()?;
                 let init = m.statics().cfg.constants[design::konst::EV0_X as usize + k];
-                let new = self.reg(["NEW_EV0_1", "NEW_EV0_2", "NEW_EV0_3"][k])?;
+                let new = self.reg(["NEW_EV0_1", "NEW_EV0_2", "NEW_EV0_3"][k]).ok()?;
                 Some(crate::blocks::MUX_2TO1::q(sel, init, new))
             }
             _ => None,

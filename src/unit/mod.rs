@@ -75,6 +75,27 @@ pub enum SigmaMode {
     Trace,
 }
 
+/// What the ROMs hold (`--rom-coordinates`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum RomCoordinates {
+    /// The points' coordinates as the sensor gives them (the thesis).
+    #[default]
+    Absolute,
+    /// Coordinates relative to the centre point, formed upstream (an option beyond the
+    /// thesis, for narrow number formats).
+    Relative,
+}
+
+/// Where the inverse power iteration starts (`--start-vector`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum StartVector {
+    /// EV0 = `Params::ev0`, (1, 1, 1) in the thesis.
+    #[default]
+    Fixed,
+    /// A start vector chosen from the data (an option beyond the thesis).
+    Data,
+}
+
 /// The algorithm's constants (thesis 3.4), with the thesis's values as defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
@@ -94,6 +115,10 @@ pub struct Params {
     pub stop_rule: StopRule,
     /// Whether `sigma` is the shift itself or its ratio to the covariance's trace.
     pub sigma_mode: SigmaMode,
+    /// What the ROMs hold.
+    pub rom_coordinates: RomCoordinates,
+    /// Where the iteration starts.
+    pub start_vector: StartVector,
 }
 
 impl Default for Params {
@@ -107,6 +132,8 @@ impl Default for Params {
             ev0: [1.0, 1.0, 1.0],
             stop_rule: StopRule::Relative,
             sigma_mode: SigmaMode::Fixed,
+            rom_coordinates: RomCoordinates::Absolute,
+            start_vector: StartVector::Fixed,
         }
     }
 }
@@ -360,6 +387,11 @@ impl Hardware {
                 "N_MAX must be 1..=256 (N_CNT is a Counter8), not {}",
                 p.n_max
             )));
+        }
+        if p.rom_coordinates != RomCoordinates::Absolute || p.start_vector != StartVector::Fixed {
+            return Err(ConfigError(
+                "relative ROM coordinates and the data start vector are not modelled yet".into(),
+            ));
         }
         let lat = &config.latencies;
         for op in LATENCY_KINDS {

@@ -642,6 +642,7 @@ fn directed(kind: OpKind) -> Vec<(u32, u32)> {
 #[derive(Default)]
 struct Coverage {
     ties: u64,
+    near_ties: u64,
     flushed: u64,
     up_to_min_normal: u64,
     overflows: u64,
@@ -669,6 +670,16 @@ fn is_midpoint(x: f64) -> bool {
     }
     let m = (x.to_bits() & ((1 << 52) - 1)) | (1 << 52);
     53 - m.trailing_zeros() == 25
+}
+
+/// Whether a binary64 approximation `x` of a quotient or root lies within 2^-13 of an
+/// ulp of a binary32 midpoint (normal range only).
+fn is_near_midpoint(x: f64) -> bool {
+    if !x.is_finite() || x.abs() < 2f64.powi(-126) || x.abs() >= 2f64.powi(128) {
+        return false;
+    }
+    let low = x.to_bits() & ((1 << 29) - 1);
+    low.abs_diff(1 << 28) <= 1 << 16
 }
 
 impl Coverage {
@@ -700,6 +711,11 @@ impl Coverage {
             self.ties += u64::from(is_midpoint(e));
             self.up_to_min_normal +=
                 u64::from(r & !SIGN == MIN_NORMAL && e.abs() < 2f64.powi(-126));
+        }
+        match kind {
+            OpKind::Div => self.near_ties += u64::from(is_near_midpoint(x / y)),
+            OpKind::Sqrt => self.near_ties += u64::from(is_near_midpoint(x.sqrt())),
+            _ => {}
         }
         if kind == OpKind::Div && r & !SIGN == MIN_NORMAL {
             // The binary64 quotient is within 2^-53 relative of the exact one, far less
@@ -735,11 +751,12 @@ fn write_vectors(dir: &Path, kind: OpKind, count: usize, arith: &Arith) -> std::
     }
     w.flush()?;
     eprintln!(
-        "core_vectors: {} {} pairs: {} ties, {} subnormal operands, {} results flushed, \
-         {} rounded up to 2^-126, {} overflows, {} NaN results",
+        "core_vectors: {} {} pairs: {} ties, {} near ties, {} subnormal operands, \
+         {} results flushed, {} rounded up to 2^-126, {} overflows, {} NaN results",
         entity(kind),
         pairs.len(),
         cov.ties,
+        cov.near_ties,
         cov.subnormal_operands,
         cov.flushed,
         cov.up_to_min_normal,

@@ -81,15 +81,15 @@ begin
         variable rst, ven : integer;
         variable va, vb, vr : word;
         variable ra, rb, rr : word_ring;     -- pairs in flight, by index mod LATENCY
-        variable n, total, matched, bad, cycles : natural;
+        variable n, k, total, matched, bad, cycles : natural;
 
         procedure mismatch(what : string; x, y, want, got : word) is
         begin
             bad := bad + 1;
             if bad <= SHOWN then
-                report "tb_fp_cores: " & KIND & " mismatch (" & what & "): a=" & to_hstring(x)
-                    & " b=" & to_hstring(y) & " expected " & to_hstring(want)
-                    & " got " & to_hstring(got) severity error;
+                report "tb_fp_cores: " & KIND & " mismatch (" & what & "): a="
+                    & to_hstring(x) & " b=" & to_hstring(y) & " expected "
+                    & to_hstring(want) & " got " & to_hstring(got) severity error;
             end if;
         end procedure;
     begin
@@ -149,11 +149,11 @@ begin
         bad := 0;
         loop
             if n >= LATENCY and n - LATENCY < total then
-                if q = rr((n - LATENCY) mod LATENCY) then
+                k := (n - LATENCY) mod LATENCY;
+                if q = rr(k) then
                     matched := matched + 1;
                 else
-                    mismatch("pair " & integer'image(n - LATENCY), ra((n - LATENCY) mod LATENCY),
-                             rb((n - LATENCY) mod LATENCY), rr((n - LATENCY) mod LATENCY), q);
+                    mismatch("pair " & integer'image(n - LATENCY), ra(k), rb(k), rr(k), q);
                 end if;
             end if;
             exit when endfile(f) and n + 1 >= total + LATENCY;

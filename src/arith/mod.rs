@@ -21,6 +21,8 @@
 //! depend on the host CPU (see the `native` and `soft` module sources for why the two
 //! roundings cannot differ from one).
 
+mod intel16;
+pub(crate) use intel16::Narrow16Intel;
 mod narrow;
 mod native;
 #[cfg(feature = "softfloat")]
@@ -213,6 +215,8 @@ pub struct Arith {
     fast: bool,
     /// The thesis's configuration exactly, computed by [`Binary32Intel`].
     intel32: Option<Binary32Intel>,
+    /// The same conditioning in a 16-bit format, computed in `f32`.
+    intel16: Option<intel16::Narrow16Intel>,
 }
 
 /// The thesis's arithmetic in one inlined step: binary32 on the native backend (round to
@@ -303,12 +307,27 @@ impl Arith {
             cfg,
             fast,
             intel32: Binary32Intel::for_config(&cfg),
+            intel16: match cfg.conditioning {
+                Conditioning {
+                    flush_subnormal_inputs: true,
+                    flush_subnormal_outputs: true,
+                    nan_bits: Some(n),
+                } if cfg.backend == Backend::Native => {
+                    intel16::Narrow16Intel::new(cfg.format, canonical_nan(cfg.format, n))
+                }
+                _ => None,
+            },
         })
     }
 
     /// The configuration.
     pub fn config(&self) -> ArithConfig {
         self.cfg
+    }
+
+    /// The inlinable kernel of a 16-bit format with Intel's conditioning, if this is one.
+    pub(crate) fn intel16(&self) -> Option<Narrow16Intel> {
+        self.intel16
     }
 
     /// One IP operation on raw bits, Intel conditioning included: operands flushed (if
@@ -318,6 +337,9 @@ impl Arith {
     #[inline]
     pub fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
         if let Some(k) = self.intel32 {
+            return k.op(kind, a, b);
+        }
+        if let Some(k) = self.intel16 {
             return k.op(kind, a, b);
         }
         // Nobody reads the flags: SoftFloat's flag register is neither cleared nor read,

@@ -279,3 +279,44 @@ impl CHANGE_K {
         }
     }
 }
+
+/// `REL_COORD` (not in the thesis): the writer in front of X_ROM, Y_ROM and Z_ROM under
+/// the relative ROM coordinates option. Per axis, a binary32 subtractor (SUBrel_x,
+/// SUBrel_y, SUBrel_z) forms the point minus the centre point (ROM address 4), an exponent
+/// adder multiplies by 2^`scale_log2` (exact unless the result leaves binary32's normal
+/// range), and a converter rounds the result to nearest even in the datapath's format.
+///
+/// It works upstream, while the ROMs are written, before the RESET from which the unit's
+/// cycles count: it adds no state and no cycle to the unit. Why it exists: at 2 m from the
+/// sensor the spacing of binary16 (2 mm) and bfloat16 (16 mm) values is of the order of
+/// the points' spacing, so a 16-bit ROM word of an absolute coordinate has lost the
+/// neighbourhood; relative to the centre, the same bits resolve a few micrometres.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct REL_COORD;
+
+impl REL_COORD {
+    /// The binary32 value written for `p` (one coordinate) with centre coordinate `c`.
+    #[inline]
+    pub fn relative(p: f32, c: f32, scale_log2: i32) -> f32 {
+        // Two steps so that 2^scale_log2 itself never overflows or underflows binary32.
+        let half = scale_log2 / 2;
+        (p - c) * 2f32.powi(half) * 2f32.powi(scale_log2 - half)
+    }
+
+    /// The nine points' ROM contents (ROMx, ROMy, ROMz) in `format`.
+    pub fn words(points: &[[f32; 3]; 9], scale_log2: i32, format: Format) -> [[u32; 9]; 3] {
+        let rel = Self::points(points, scale_log2);
+        std::array::from_fn(|a| {
+            std::array::from_fn(|i| crate::arith::from_f64(format, rel[i][a] as f64))
+        })
+    }
+
+    /// The nine points relative to the centre and scaled, in binary32 (the values
+    /// [`REL_COORD::words`] rounds).
+    pub fn points(points: &[[f32; 3]; 9], scale_log2: i32) -> [[f32; 3]; 9] {
+        let c = points[4];
+        let half = scale_log2 / 2;
+        let (s1, s2) = (2f32.powi(half), 2f32.powi(scale_log2 - half));
+        points.map(|p| std::array::from_fn(|a| (p[a] - c[a]) * s1 * s2))
+    }
+}

@@ -122,7 +122,7 @@ fn signal_group(d: &Design, s: SigId) -> Option<&'static str> {
         .or_else(|| {
             d.regs
                 .iter()
-                .find(|r| matches!(r.d, Src::MuxConstReg { sel, .. } if sel == s))
+                .find(|r| matches!(r.d, Src::Mux(m) if d.muxes[m as usize].sel.contains(&s)))
                 .map(|r| r.group)
         })
 }

@@ -9,8 +9,8 @@
 use std::sync::{Arc, OnceLock};
 
 use super::engine::{
-    ChildSpec, CoreSpec, CounterSpec, Design, Next, Phase, RegSpec, Src, StateSpec, StatusExpr,
-    StatusSpec,
+    ChildSpec, CoreSpec, CounterSpec, Design, MuxIn, MuxSpec, Next, Phase, RegSpec, Src, StateSpec,
+    StatusExpr, StatusSpec,
 };
 use crate::arith::OpKind;
 
@@ -42,6 +42,8 @@ pub mod cfg_bit {
     pub const ABSOLUTE_STOP: u8 = 0;
     /// The shift follows the data: sigma = CONSTANT_6 * trace(COV).
     pub const SIGMA_TRACE: u8 = 1;
+    /// The start vector is the column of the inverse with the largest diagonal magnitude.
+    pub const START_DATA: u8 = 2;
 }
 
 struct Builder {
@@ -59,6 +61,7 @@ impl Builder {
                 counters: Vec::new(),
                 statuses: Vec::new(),
                 states: Vec::new(),
+                muxes: Vec::new(),
                 constants: Vec::new(),
                 children: Vec::new(),
                 done_state: 0,
@@ -797,23 +800,76 @@ fn build_unit() -> Design {
         b.reg(g, r, l, c);
     }
     // MUX_EV0_x: SEL_EV0 = 0 gives EV0 = (1, 1, 1), 1 gives the last NEW_EV0.
-    for (i, (r, new)) in [
-        ("EV0_1", "NEW_EV0_1"),
-        ("EV0_2", "NEW_EV0_2"),
-        ("EV0_3", "NEW_EV0_3"),
+    //
+    // An option beyond the thesis, the data start vector: the column of the inverse whose
+    // diagonal entry is largest in magnitude. The inverse is sum v_i v_i^T / mu_i over the
+    // shifted eigenpairs, so that column is dominated by the wanted eigenvector (its
+    // component along it is (v_3)_j / mu_3 and cannot vanish while mu_2 > 3 |mu_3|),
+    // where a fixed (1, 1, 1) misses a normal perpendicular to it. ABSdiag1..3 and
+    // CMPdiag12, CMPdiag13, CMPdiag23 (not in the thesis) rank the diagonal; the
+    // controller branches on the comparators and selects the column with SEL_SV0 and
+    // SEL_SV1 through MUX_SV_x (a MUX_4TO1, not in the thesis) in front of MUX_EV0_x's
+    // D1: SEL_SV = 00 keeps the thesis's constant, 01, 10, 11 give the x, y, z column.
+    let g_sv = "start vector";
+    for (r, l, c) in [
+        ("ABS_DIAG1", "LOAD_ABS_DIAG", "CLEAR_ABS_DIAG"),
+        ("ABS_DIAG2", "LOAD_ABS_DIAG", "CLEAR_ABS_DIAG"),
+        ("ABS_DIAG3", "LOAD_ABS_DIAG", "CLEAR_ABS_DIAG"),
+    ] {
+        b.reg(g_sv, r, l, c);
+    }
+    for (core, src, dst) in [
+        ("ABSdiag1", "INV_COVXX", "ABS_DIAG1"),
+        ("ABSdiag2", "INV_COVYY", "ABS_DIAG2"),
+        ("ABSdiag3", "INV_COVZZ", "ABS_DIAG3"),
+    ] {
+        let a = b.r(src);
+        b.core(g_sv, core, Abs, "EN_ABS_DIAG", a, a);
+        let q = b.c(core);
+        b.wire(dst, q);
+    }
+    for (core, x, y) in [
+        ("CMPdiag12", "ABS_DIAG1", "ABS_DIAG2"),
+        ("CMPdiag13", "ABS_DIAG1", "ABS_DIAG3"),
+        ("CMPdiag23", "ABS_DIAG2", "ABS_DIAG3"),
+    ] {
+        let (x, y) = (b.r(x), b.r(y));
+        b.core(g_sv, core, Lt, "EN_CMP_DIAG", x, y);
+    }
+    let (sv0, sv1) = (b.sig("SEL_SV0"), b.sig("SEL_SV1"));
+    let inv = |b: &Builder, n: &str| MuxIn::Reg(b.reg_id(n));
+    let columns = [
+        ["INV_COVXX", "INV_COVXY", "INV_COVXZ"],
+        ["INV_COVXY", "INV_COVYY", "INV_COVYZ"],
+        ["INV_COVXZ", "INV_COVYZ", "INV_COVZZ"],
+    ];
+    for (i, (r, new, name)) in [
+        ("EV0_1", "NEW_EV0_1", "MUX_EV0_1"),
+        ("EV0_2", "NEW_EV0_2", "MUX_EV0_2"),
+        ("EV0_3", "NEW_EV0_3", "MUX_EV0_3"),
     ]
     .into_iter()
     .enumerate()
     {
-        let d2 = b.reg_id(new);
-        b.wire(
-            r,
-            Src::MuxConstReg {
-                sel,
-                d1: konst::EV0_X + i as u16,
-                d2,
-            },
-        );
+        let new = MuxIn::Reg(b.reg_id(new));
+        let init = MuxIn::Const(konst::EV0_X + i as u16);
+        // Select bits: SEL_EV0 (MUX_EV0_x), then SEL_SV0, SEL_SV1 (MUX_SV_x).
+        let d = vec![
+            init,
+            new,
+            inv(&b, columns[0][i]),
+            new,
+            inv(&b, columns[1][i]),
+            new,
+            inv(&b, columns[2][i]),
+            new,
+        ];
+        b.d.muxes.push(MuxSpec {
+            name,
+            sel: vec![sel, sv0, sv1],
+            d,
+        });
+        b.wire(r, Src::Mux((b.d.muxes.len() - 1) as u16));
     }
     // The normalisation EV = EV0 / NORM_EV0 and the final NX = NEW_EV0 / THETA are
     // divisions the prose describes without naming their dividers or enables.
@@ -1008,6 +1064,15 @@ fn build_unit() -> Design {
     b.status("DONE_NORM_EV0", StatusExpr::ChildDone(0));
     b.status("DONE_NORM_VEC_CHECK", StatusExpr::ChildDone(1));
     b.status("SIGMA_TRACE", StatusExpr::CfgBit(cfg_bit::SIGMA_TRACE));
+    b.status("START_DATA", StatusExpr::CfgBit(cfg_bit::START_DATA));
+    for (st, core) in [
+        ("DIAG1_LT_DIAG2", "CMPdiag12"),
+        ("DIAG1_LT_DIAG3", "CMPdiag13"),
+        ("DIAG2_LT_DIAG3", "CMPdiag23"),
+    ] {
+        let c = b.core_id(core);
+        b.status(st, StatusExpr::CoreBit(c));
+    }
 
     let rows = unit_rows(&mut b);
     add_states(&mut b, &rows);
@@ -1379,8 +1444,84 @@ fn unit_rows(b: &mut Builder) -> Vec<Row> {
             name: "INV_D4_ST",
             phase: Inverse,
             asserts: &["LOAD_INV_COV"],
-            next: Go("E_START"),
-            doc: "INV_COVXX.. <= inverse",
+            next: Cond(&[("START_DATA", "SV_CLR")], "E_START"),
+            doc: "INV_COVXX.. <= inverse; the data start vector option ranks its diagonal first",
+        },
+        Row {
+            name: "SV_CLR",
+            phase: Eigenvector,
+            asserts: &["CLEAR_OP1"],
+            next: Go("SV_ABS"),
+            doc: "option: OP1_CNT to 0 for the start vector's waits",
+        },
+        Row {
+            name: "SV_ABS",
+            phase: Eigenvector,
+            asserts: &["EN_ABS_DIAG", "INC_OP1"],
+            next: Wait("OP1_CNT", "SV_ABS_ST"),
+            doc: "option: ABSdiag1..3: |INV_COVXX|, |INV_COVYY|, |INV_COVZZ| until OP1_EQS_1",
+        },
+        Row {
+            name: "SV_ABS_ST",
+            phase: Eigenvector,
+            asserts: &["LOAD_ABS_DIAG", "CLEAR_OP1"],
+            next: Go("SV_CMP"),
+            doc: "option: ABS_DIAG1..3 <= magnitudes of the inverse's diagonal",
+        },
+        Row {
+            name: "SV_CMP",
+            phase: Eigenvector,
+            asserts: &["EN_CMP_DIAG", "INC_OP1"],
+            next: Wait("OP1_CNT", "SV_DECIDE"),
+            doc: "option: CMPdiag12, CMPdiag13, CMPdiag23 until OP1_EQS_2",
+        },
+        Row {
+            name: "SV_DECIDE",
+            phase: Eigenvector,
+            asserts: &[],
+            next: Cond(&[("DIAG1_LT_DIAG2", "SV_DECIDE2")], "SV_DECIDE1"),
+            doc: "option: is the y entry larger than the x entry? (DIAG1_LT_DIAG2)",
+        },
+        Row {
+            name: "SV_DECIDE1",
+            phase: Eigenvector,
+            asserts: &[],
+            next: Cond(&[("DIAG1_LT_DIAG3", "E_START_Z")], "E_START_X"),
+            doc: "option: x or z? (DIAG1_LT_DIAG3; a tie keeps the first)",
+        },
+        Row {
+            name: "SV_DECIDE2",
+            phase: Eigenvector,
+            asserts: &[],
+            next: Cond(&[("DIAG2_LT_DIAG3", "E_START_Z")], "E_START_Y"),
+            doc: "option: y or z? (DIAG2_LT_DIAG3)",
+        },
+        Row {
+            name: "E_START_X",
+            phase: Eigenvector,
+            asserts: &["LOAD_EV0_1", "LOAD_EV0_2", "LOAD_EV0_3", "SEL_SV0"],
+            next: Go("E_NORM"),
+            doc: "option: EV0 <= the inverse's x column (SEL_SV = 01)",
+        },
+        Row {
+            name: "E_START_Y",
+            phase: Eigenvector,
+            asserts: &["LOAD_EV0_1", "LOAD_EV0_2", "LOAD_EV0_3", "SEL_SV1"],
+            next: Go("E_NORM"),
+            doc: "option: EV0 <= the inverse's y column (SEL_SV = 10)",
+        },
+        Row {
+            name: "E_START_Z",
+            phase: Eigenvector,
+            asserts: &[
+                "LOAD_EV0_1",
+                "LOAD_EV0_2",
+                "LOAD_EV0_3",
+                "SEL_SV0",
+                "SEL_SV1",
+            ],
+            next: Go("E_NORM"),
+            doc: "option: EV0 <= the inverse's z column (SEL_SV = 11)",
         },
         // 4.3.3.4: inverse power iteration
         Row {

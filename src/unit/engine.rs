@@ -16,7 +16,7 @@
 
 use std::sync::Arc;
 
-use crate::arith::{Arith, Binary32Intel, OpKind};
+use crate::arith::{Arith, Binary32Intel, Format, Narrow16Intel, OpKind};
 use crate::blocks::{CHANGE_K, CMP_GT_6, CounterN, MUX_2TO1, RegN, Rom9};
 use crate::ip::IpCore;
 
@@ -36,15 +36,8 @@ pub enum Src {
     Rom(u8, u16),
     /// CHANGE_K of a counter.
     ChangeK(u16),
-    /// MUX_2TO1: `sel` low gives the constant, high the register.
-    MuxConstReg {
-        /// The selection signal.
-        sel: SigId,
-        /// `D1`.
-        d1: u16,
-        /// `D2`.
-        d2: u16,
-    },
+    /// A multiplexer selected by control signals ([`Design::muxes`]).
+    Mux(u16),
     /// MUX_2TO1 whose select is a static configuration bit (a build option of the unit):
     /// the constant when the bit equals `konst_when`, else the register.
     CfgMux {
@@ -61,6 +54,39 @@ pub enum Src {
     Input(u8),
     /// A register of a child machine.
     Child(u8, u16),
+}
+
+/// An input of a [`MuxSpec`]: a constant or a register.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MuxIn {
+    /// A constant word (index into the machine's constants).
+    Const(u16),
+    /// A register's `Q`.
+    Reg(u16),
+}
+
+/// A multiplexer (or a tree of them, flattened) whose selects are control signals: its
+/// output is `d[i]`, where bit j of i is the value of `sel[j]`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MuxSpec {
+    /// Instance name.
+    pub name: &'static str,
+    /// Select signals, least significant first.
+    pub sel: Vec<SigId>,
+    /// Data inputs, `2^sel.len()` of them.
+    pub d: Vec<MuxIn>,
+}
+
+impl MuxSpec {
+    /// The input selected by the control signals `on` reports asserted.
+    pub fn pick(&self, on: impl Fn(SigId) -> bool) -> MuxIn {
+        let i = self
+            .sel
+            .iter()
+            .enumerate()
+            .fold(0, |i, (j, &s)| i | usize::from(on(s)) << j);
+        self.d[i]
+    }
 }
 
 /// What decides the next state.
@@ -249,6 +275,8 @@ pub struct Design {
     pub statuses: Vec<StatusSpec>,
     /// Controller states; state 0 is S0, entered on reset.
     pub states: Vec<StateSpec>,
+    /// Multiplexers selected by control signals, indexed by `Src::Mux`.
+    pub muxes: Vec<MuxSpec>,
     /// Names of the constants, indexed by `Src::Const`.
     pub constants: Vec<&'static str>,
     /// The child machines' designs, their START signal and their data inputs.
@@ -502,20 +530,19 @@ pub struct Static {
 }
 
 /// `s` as the cycle model reads it in a state asserting `controls`.
-fn resolve(s: Src, controls: &[u64; 4], cfg: &MachineConfig) -> Opnd {
+fn resolve(s: Src, design: &Design, controls: &[u64; 4], cfg: &MachineConfig) -> Opnd {
     match s {
         Src::Reg(r) => Opnd::Reg(r),
         Src::Core(c) => Opnd::Core(c),
         Src::Const(k) => Opnd::Word(cfg.constants[k as usize]),
         Src::Rom(axis, c) => Opnd::Rom(axis, c),
         Src::ChangeK(c) => Opnd::ChangeK(c),
-        Src::MuxConstReg { sel, d1, d2 } => {
-            if controls[(sel / 64) as usize] >> (sel % 64) & 1 == 1 {
-                Opnd::Reg(d2)
-            } else {
-                Opnd::Word(cfg.constants[d1 as usize])
-            }
-        }
+        Src::Mux(m) => match design.muxes[m as usize]
+            .pick(|sel| controls[(sel / 64) as usize] >> (sel % 64) & 1 == 1)
+        {
+            MuxIn::Reg(r) => Opnd::Reg(r),
+            MuxIn::Const(k) => Opnd::Word(cfg.constants[k as usize]),
+        },
         Src::CfgMux {
             bit,
             konst_when,
@@ -572,7 +599,7 @@ fn fast_of(
         &Next::WaitChild { child, then } => Step::WaitChild { child, then },
         Next::Halt => Step::Halt,
     };
-    let resolve = |s: Src| resolve(s, &p.controls, cfg);
+    let resolve = |s: Src| resolve(s, design, &p.controls, cfg);
     let rloads: Box<[(u16, Opnd)]> = p.loads.iter().map(|&(r, d)| (r, resolve(d))).collect();
     let rops: Box<[CoreOp]> = p
         .ops
@@ -721,9 +748,7 @@ impl Static {
             if let Next::Wait { counter, .. } = st.next {
                 // Operands that stay put while only `counter` counts.
                 let steady = |s: Src| match s {
-                    Src::Reg(_) | Src::Const(_) | Src::MuxConstReg { .. } | Src::CfgMux { .. } => {
-                        true
-                    }
+                    Src::Reg(_) | Src::Const(_) | Src::Mux(_) | Src::CfgMux { .. } => true,
                     Src::Rom(_, c) | Src::ChangeK(c) => c != counter,
                     Src::Core(_) | Src::Input(_) | Src::Child(..) => false,
                 };
@@ -1011,11 +1036,10 @@ impl Machine {
                 self.st.arith.config().format,
                 self.counters[cnt as usize].q(),
             ),
-            Src::MuxConstReg { sel, d1, d2 } => MUX_2TO1::q(
-                self.control(sel),
-                cfg.constants[d1 as usize],
-                self.regs[d2 as usize].q(),
-            ),
+            Src::Mux(m) => match self.st.design.muxes[m as usize].pick(|s| self.control(s)) {
+                MuxIn::Reg(r) => self.regs[r as usize].q(),
+                MuxIn::Const(k) => cfg.constants[k as usize],
+            },
             Src::CfgMux {
                 bit,
                 konst_when,
@@ -1792,8 +1816,11 @@ fn lower(ops: &[Op], args: &mut Vec<[Slot; 3]>, sets: &mut Vec<(Slot, u32)>) -> 
 /// thesis's configuration (binary32, native backend, Intel conditioning), the same
 /// operation with the configuration fixed at compile time so that it inlines into the
 /// model's loop (the unit tests check it against [`Arith::op`] bit for bit).
-trait Alu: Copy {
+pub(crate) trait Alu: Copy {
+    /// One IP operation on raw bits.
     fn op(&self, kind: OpKind, a: u32, b: u32) -> u32;
+    /// The number format (for CHANGE_K).
+    fn format(&self) -> Format;
 }
 
 impl Alu for Arith {
@@ -1801,12 +1828,30 @@ impl Alu for Arith {
     fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
         Arith::op(self, kind, a, b)
     }
+    fn format(&self) -> Format {
+        self.config().format
+    }
 }
 
 impl Alu for Binary32Intel {
     #[inline(always)]
     fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
         Binary32Intel::op(self, kind, a, b)
+    }
+    #[inline(always)]
+    fn format(&self) -> Format {
+        Format::Binary32
+    }
+}
+
+impl Alu for Narrow16Intel {
+    #[inline(always)]
+    fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
+        Narrow16Intel::op(*self, kind, a, b)
+    }
+    #[inline(always)]
+    fn format(&self) -> Format {
+        Narrow16Intel::format(*self)
     }
 }
 
@@ -1825,6 +1870,9 @@ impl<A: Alu> Alu for Counting<'_, A> {
         n[kind as usize] += 1;
         self.ops.set(n);
         self.alu.op(kind, a, b)
+    }
+    fn format(&self) -> Format {
+        self.alu.format()
     }
 }
 
@@ -1855,7 +1903,7 @@ pub(crate) struct Block {
 /// [`Machine::step_untimed`] run from S0 to DONE, with the bookkeeping done once.
 #[derive(Debug)]
 pub struct Program {
-    arith: Arith,
+    pub(crate) arith: Arith,
     pub(crate) fast: Option<Binary32Intel>,
     /// Operand triples and stores of the lowered blocks.
     args: Vec<[Slot; 3]>,
@@ -2020,11 +2068,12 @@ impl<'a> Compiler<'a> {
             Src::Const(k) => Some(lay.consts + k),
             Src::Input(k) => Some(lay.inputs + k as Slot),
             Src::Child(ch, r) => Some(lay.children[ch as usize].regs + r),
-            Src::MuxConstReg { sel, d1, d2 } => Some(MUX_2TO1::q(
-                st.asserts(state, sel),
-                (lay.consts + d1) as u32,
-                (lay.regs + d2) as u32,
-            ) as Slot),
+            Src::Mux(m) => Some(
+                match st.design.muxes[m as usize].pick(|s| st.asserts(state, s)) {
+                    MuxIn::Reg(r) => lay.regs + r,
+                    MuxIn::Const(k) => lay.consts + k,
+                },
+            ),
             Src::CfgMux {
                 bit,
                 konst_when,
@@ -2136,7 +2185,14 @@ impl<'a> Compiler<'a> {
                 out.extend((0..9).map(|i| lay.roms + 9 * axis as Slot + i));
             }
             Src::ChangeK(cnt) => out.push(lay.counters + cnt),
-            Src::MuxConstReg { d2, .. } => out.push(lay.regs + d2),
+            // Every register input, whichever the state selects.
+            Src::Mux(m) => {
+                for &i in &self.st.design.muxes[m as usize].d {
+                    if let MuxIn::Reg(r) = i {
+                        out.push(lay.regs + r);
+                    }
+                }
+            }
             Src::CfgMux { reg, .. } => out.push(lay.regs + reg),
             Src::Input(k) => out.push(lay.inputs + k as Slot),
             Src::Child(ch, r) => out.push(lay.children[ch as usize].regs + r),
@@ -2553,27 +2609,40 @@ impl Program {
     /// it applies (the program has its structure and the binary32 native Intel-conditioned
     /// arithmetic), the interpreter otherwise.
     pub fn run(&self, s: &mut UntimedState) -> [u64; 8] {
-        if let (Some(f), Some((i, p))) = (self.fast, &self.kernel) {
-            let mut cycles = [0u64; 8];
-            if super::generated::run(*i, f, p, &mut s.v, &mut cycles) {
-                return cycles;
-            }
+        let mut cycles = [0u64; 8];
+        if self.run_kernel(&mut s.v, &mut cycles) {
+            return cycles;
         }
         self.run_interpreted(s)
     }
 
+    /// The generated kernel on `v`, adding its cycles to `cycles`; false (and nothing
+    /// run) when none applies.
+    pub(crate) fn run_kernel(&self, v: &mut [u32; SLOTS], cycles: &mut [u64; 8]) -> bool {
+        let Some((i, p)) = &self.kernel else {
+            return false;
+        };
+        match (self.fast, self.arith.intel16()) {
+            (Some(f), _) => super::generated::run(*i, f, p, v, cycles),
+            (None, Some(f)) => super::generated::run(*i, f, p, v, cycles),
+            (None, None) => false,
+        }
+    }
+
     /// Whether [`Program::run`] uses the generated straight-line kernel (the program has
-    /// its structure and the binary32 native Intel-conditioned arithmetic).
+    /// its structure and a native Intel-conditioned arithmetic).
     #[cfg(test)]
     pub fn uses_generated_kernel(&self) -> bool {
-        self.fast.is_some() && self.kernel.is_some()
+        self.kernel.is_some()
     }
 
     /// [`Program::run`] on the interpreter, whether or not the generated kernel applies.
     pub fn run_interpreted(&self, s: &mut UntimedState) -> [u64; 8] {
-        match self.fast {
-            Some(f) => self.run_from_s0(f, s),
-            None => self.run_from_s0(self.arith, s),
+        match (self.fast, self.arith.intel16()) {
+            (Some(f), _) => self.run_from_s0(f, s),
+            // The 16-bit formats' Intel arithmetic inlined into the interpreter.
+            (None, Some(f)) => self.run_from_s0(f, s),
+            (None, None) => self.run_from_s0(self.arith, s),
         }
     }
 

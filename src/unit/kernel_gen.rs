@@ -112,11 +112,9 @@ impl Emitter {
                 base as usize,
                 slot(c)
             ),
-            Op::ChangeK(d, c) => format!(
-                "v[{}] = CHANGE_K::q(Format::Binary32, v[{}]);",
-                slot(d),
-                slot(c)
-            ),
+            Op::ChangeK(d, c) => {
+                format!("v[{}] = CHANGE_K::q(k.format(), v[{}]);", slot(d), slot(c))
+            }
             Op::Wait {
                 counter,
                 target,
@@ -163,7 +161,7 @@ impl Emitter {
         if child {
             let _ = writeln!(
                 self.out,
-                "fn {name}(k: Binary32Intel, p: &[u32; PARAMS], v: &mut [u32; SLOTS]) -> u64 {{\n    \
+                "fn {name}<K: Alu>(k: K, p: &[u32; PARAMS], v: &mut [u32; SLOTS]) -> u64 {{\n    \
                  let mut cycles = [0u64; 8];\n    \
                  let c = &mut cycles;\n    \
                  {mut_b} = {}_ENTRY[v[{}] as usize];",
@@ -173,7 +171,7 @@ impl Emitter {
         } else {
             let _ = writeln!(
                 self.out,
-                "pub(super) fn {name}(k: Binary32Intel, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {{\n    \
+                "pub(super) fn {name}<K: Alu>(k: K, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {{\n    \
                  {mut_b} = {}_ENTRY[0];",
                 name.to_uppercase()
             );
@@ -293,16 +291,16 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
         );
     }
     Some(format!(
-        "//! The thesis design's untimed model as straight-line Rust, for the binary32 native\n\
-         //! Intel-conditioned arithmetic (see `kernel_gen.rs`).\n\
+        "//! The thesis design's untimed model as straight-line Rust, for the native\n\
+         //! Intel-conditioned arithmetics (binary32, binary16, bfloat16; see `kernel_gen.rs`).\n\
          //!\n\
          //! Generated from the design tables: do not edit. Regenerate with\n\
          //! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.\n\
          #![cfg_attr(rustfmt, rustfmt::skip)]\n\
          #![allow(clippy::all)]\n\n\
-         use crate::arith::{{Binary32Intel, Format, OpKind}};\n\
+         use crate::arith::OpKind;\n\
          use crate::blocks::{{CHANGE_K, CMP_GT_6}};\n\
-         use super::engine::SLOTS;\n\n\
+         use super::engine::{{Alu, SLOTS}};\n\n\
          /// The structure of each kernel.\n\
          pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
          /// ROM word at the address a counter holds (0 past the nine words).\n\
@@ -314,7 +312,7 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
          /// Runs kernel `kernel` from S0 to DONE, adding its cycles per phase to `c`; false\n\
          /// (and nothing run) when `p` is not that kernel's parameter table.\n\
          #[inline(never)]\n\
-         pub(crate) fn run(kernel: usize, k: Binary32Intel, p: &[u32], v: &mut [u32; SLOTS], c: &mut [u64; 8]) -> bool {{\n    \
+         pub(crate) fn run<K: Alu>(kernel: usize, k: K, p: &[u32], v: &mut [u32; SLOTS], c: &mut [u64; 8]) -> bool {{\n    \
          match kernel {{\n{arms}        _ => false,\n    }}\n\
          }}\n\n{mods}",
         n = progs.len(),
@@ -325,7 +323,9 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
 /// The generated kernel that runs `prog` exactly and its parameter table, or `None`
 /// when `prog` has another structure or another arithmetic.
 pub(crate) fn kernel_params(prog: &Program) -> Option<(usize, Box<[u32]>)> {
-    prog.fast?;
+    if prog.fast.is_none() && prog.arith.intel16().is_none() {
+        return None;
+    }
     let e = emit(prog)?;
     let h = shape_hash(&e.body);
     let i = super::generated::SHAPES.iter().position(|&s| s == h)?;
@@ -337,28 +337,37 @@ mod tests {
     use super::*;
     use crate::arith::{ArithConfig, Backend, Format};
     use crate::generate::{Kind, SplitMix64, neighbourhood};
-    use crate::unit::{Config, Hardware, Latencies, SigmaMode, StopRule};
+    use crate::unit::{Config, Hardware, Latencies, SigmaMode, StartVector, StopRule};
 
     /// The thesis's configuration under each stop rule and shift option, which select
     /// different structures; latencies and the other parameters do not.
-    fn variants() -> [Config; 4] {
-        [
-            (StopRule::Relative, SigmaMode::Fixed),
-            (StopRule::Absolute, SigmaMode::Fixed),
-            (StopRule::Relative, SigmaMode::Trace),
-            (StopRule::Absolute, SigmaMode::Trace),
-        ]
-        .map(|(stop_rule, sigma_mode)| {
-            let mut c = Config::default();
-            c.params.stop_rule = stop_rule;
-            c.params.sigma_mode = sigma_mode;
-            c
-        })
+    /// The structures with a kernel: stop rule x shift option x start vector (the lanes
+    /// rely on the first four's order).
+    fn variants() -> Vec<Config> {
+        let mut v = Vec::new();
+        for start_vector in [StartVector::Fixed, StartVector::Data] {
+            for (stop_rule, sigma_mode) in [
+                (StopRule::Relative, SigmaMode::Fixed),
+                (StopRule::Absolute, SigmaMode::Fixed),
+                (StopRule::Relative, SigmaMode::Trace),
+                (StopRule::Absolute, SigmaMode::Trace),
+            ] {
+                let mut c = Config::default();
+                c.params.stop_rule = stop_rule;
+                c.params.sigma_mode = sigma_mode;
+                c.params.start_vector = start_vector;
+                v.push(c);
+            }
+        }
+        v
     }
 
     #[test]
     fn generated_kernel_is_current() {
-        let hws = variants().map(|c| Hardware::new(&c).unwrap());
+        let hws: Vec<Hardware> = variants()
+            .iter()
+            .map(|c| Hardware::new(c).unwrap())
+            .collect();
         let progs: Vec<&Program> = hws.iter().map(|h| &*h.prog).collect();
         let now = file_text(&progs).expect("the thesis programs have kernels");
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/unit/generated.rs");
@@ -410,7 +419,11 @@ mod tests {
             ..Config::default()
         };
         fast.params.ev0 = [0.0, 1.0, 0.0];
-        vec![Config::default(), slow, trace, fast]
+        let mut data = trace.clone();
+        data.params.start_vector = StartVector::Data;
+        let mut data_fixed = fast.clone();
+        data_fixed.params.start_vector = StartVector::Data;
+        vec![Config::default(), slow, trace, fast, data, data_fixed]
     }
 
     /// Runs both on the same sequence of inputs, each keeping its state between runs as
@@ -422,15 +435,9 @@ mod tests {
             prog.set_roms(&mut g, &roms);
             prog.set_roms(&mut i, &roms);
             let (kernel, p) = prog.kernel.as_ref().expect("a generated kernel applies");
+            let _ = (kernel, p);
             let mut cg = [0u64; 8];
-            let fast = prog.fast.expect("binary32 native Intel");
-            assert!(super::super::generated::run(
-                *kernel,
-                fast,
-                p,
-                g.words_mut(),
-                &mut cg
-            ));
+            assert!(prog.run_kernel(g.words_mut(), &mut cg));
             let ci = prog.run_interpreted(&mut i);
             assert_eq!(cg, ci, "cycles per phase on {roms:08x?}");
             assert!(g.words() == i.words(), "slots differ on {roms:08x?}");
@@ -498,7 +505,8 @@ mod tests {
         }
     }
 
-    /// Another arithmetic keeps the interpreter.
+    /// Another arithmetic keeps the interpreter: SoftFloat, or a 16-bit format without
+    /// Intel's flushing.
     #[test]
     fn other_arithmetic_keeps_the_interpreter() {
         let soft = Config {
@@ -508,16 +516,50 @@ mod tests {
             },
             ..Config::default()
         };
-        let half = Config {
+        let mut half = Config {
             arith: ArithConfig {
                 format: Format::Binary16,
                 ..ArithConfig::default()
             },
             ..Config::default()
         };
+        half.arith.conditioning.flush_subnormal_outputs = false;
         for cfg in [soft, half] {
             let hw = Hardware::new(&cfg).unwrap();
             assert!(!hw.prog.uses_generated_kernel());
+        }
+    }
+
+    /// The 16-bit formats with Intel's conditioning run the same generated kernels, and
+    /// agree with the interpreter bit for bit and cycle for cycle, on relative ROM
+    /// coordinates (where these formats give normals) and on arbitrary 16-bit words.
+    #[test]
+    fn generated_kernel_equals_interpreter_in_16_bit_formats() {
+        use crate::unit::RomCoordinates;
+        for (ci, format) in [Format::Binary16, Format::Bfloat16].into_iter().enumerate() {
+            for sigma_mode in [SigmaMode::Fixed, SigmaMode::Trace] {
+                let mut cfg = Config::default();
+                cfg.arith.format = format;
+                cfg.params.rom_coordinates = RomCoordinates::Relative;
+                cfg.params.sigma_mode = sigma_mode;
+                if sigma_mode == SigmaMode::Trace {
+                    cfg.params.sigma = -0.017;
+                }
+                let hw = Hardware::new(&cfg).unwrap();
+                assert!(
+                    hw.prog.uses_generated_kernel(),
+                    "{format:?} keeps the interpreter"
+                );
+                let mut rng = SplitMix64(5 + ci as u64);
+                let hoods: Vec<_> = (0..2_000)
+                    .map(|i| hw.rom_words(&neighbourhood(Kind::ALL[i % 4], &mut rng).points))
+                    .collect();
+                assert_eq!(compare_on(&hw.prog, hoods.into_iter()), 2_000);
+                let bits: Vec<[[u32; 9]; 3]> = (0..1_000)
+                    .map(|_| [(); 3].map(|_| [(); 9].map(|_| rng.next_u64() as u32 & 0xFFFF)))
+                    .collect();
+                assert_eq!(compare_on(&hw.prog, bits.into_iter()), 1_000);
+            }
         }
     }
 }

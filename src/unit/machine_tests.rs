@@ -40,6 +40,7 @@ fn accumulator(latency: u32) -> Machine {
             next: Next::Halt,
             doc: "load R from ACC while ACC advances",
         }],
+        muxes: Vec::new(),
         constants: vec!["ONE"],
         children: vec![],
         done_state: 0,

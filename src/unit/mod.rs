@@ -81,8 +81,11 @@ pub enum RomCoordinates {
     /// The points' coordinates as the sensor gives them (the thesis).
     #[default]
     Absolute,
-    /// Coordinates relative to the centre point, formed upstream (an option beyond the
-    /// thesis, for narrow number formats).
+    /// Coordinates relative to the centre point (ROM address 4), formed in binary32 by
+    /// [`REL_COORD`](crate::blocks::REL_COORD) while the ROMs are written and scaled by
+    /// 2^[`Params::rom_scale`] (an option beyond the thesis, for narrow number formats).
+    /// The constants follow the scale: CONSTANT_2 = (d_THR 2^s)^2, CONSTANT_6 = sigma 4^s
+    /// in the fixed shift mode, CONSTANT_5 = delta 4^-s under the absolute stop rule.
     Relative,
 }
 
@@ -92,7 +95,10 @@ pub enum StartVector {
     /// EV0 = `Params::ev0`, (1, 1, 1) in the thesis.
     #[default]
     Fixed,
-    /// A start vector chosen from the data (an option beyond the thesis).
+    /// EV0 = the column of the inverse whose diagonal entry is largest in magnitude,
+    /// chosen by ABSdiag1..3, CMPdiag12/13/23 and MUX_SV_1..3 (an option beyond the
+    /// thesis: that column is dominated by the wanted eigenvector, so no orientation of
+    /// the normal is missed). Costs [`LatencyFormula::start_vector`] cycles once.
     Data,
 }
 
@@ -119,6 +125,23 @@ pub struct Params {
     pub rom_coordinates: RomCoordinates,
     /// Where the iteration starts.
     pub start_vector: StartVector,
+    /// The exponent s of the relative ROM coordinates' scale 2^s; `None` chooses it from
+    /// d_THR (see [`Params::rom_scale`]). Unused with absolute coordinates.
+    pub rom_scale_log2: Option<i32>,
+}
+
+impl Params {
+    /// The exponent s of the relative ROM coordinates' scale: `rom_scale_log2`, else the
+    /// one that puts the scaled threshold d_THR 2^s in [8, 16). Then a neighbourhood inside
+    /// the threshold has coordinates below 16, squares and covariance entries below 256,
+    /// and the determinant of the shifted covariance (sixth power of the scale) of a
+    /// 3 x 3 grid of spacing h stays a normal binary16 number for h down to about
+    /// d_THR / 35 (1.4 mm for d_THR = 5 cm); measured on the real frame in
+    /// docs/design-space.md.
+    pub fn rom_scale(&self) -> i32 {
+        self.rom_scale_log2
+            .unwrap_or_else(|| (8.0 / self.d_thr).log2().ceil() as i32)
+    }
 }
 
 impl Default for Params {
@@ -134,6 +157,7 @@ impl Default for Params {
             sigma_mode: SigmaMode::Fixed,
             rom_coordinates: RomCoordinates::Absolute,
             start_vector: StartVector::Fixed,
+            rom_scale_log2: None,
         }
     }
 }
@@ -374,6 +398,20 @@ pub struct Hardware {
     config: Config,
     arith: Arith,
     ids: Ids,
+    /// The scale exponent of relative ROM coordinates (`None`: absolute).
+    rel_scale: Option<i32>,
+}
+
+/// The ROM contents for nine points: rounded to `arith`'s format, made relative by
+/// REL_COORD first when `rel_scale` is set.
+fn rom_words_of(arith: &Arith, rel_scale: Option<i32>, points: &[[f32; 3]; 9]) -> [[u32; 9]; 3] {
+    let format = arith.config().format;
+    match rel_scale {
+        Some(s) => crate::blocks::REL_COORD::words(points, s, format),
+        None => {
+            std::array::from_fn(|a| std::array::from_fn(|i| arith.from_f64(points[i][a] as f64)))
+        }
+    }
 }
 
 impl Hardware {
@@ -388,11 +426,19 @@ impl Hardware {
                 p.n_max
             )));
         }
-        if p.rom_coordinates != RomCoordinates::Absolute || p.start_vector != StartVector::Fixed {
-            return Err(ConfigError(
-                "relative ROM coordinates and the data start vector are not modelled yet".into(),
-            ));
-        }
+        let rel_scale = match p.rom_coordinates {
+            RomCoordinates::Absolute => None,
+            RomCoordinates::Relative => {
+                let s = p.rom_scale();
+                if !(-100..=100).contains(&s) {
+                    return Err(ConfigError(format!(
+                        "the ROM scale exponent must be -100..=100, not {s} (d_THR {})",
+                        p.d_thr
+                    )));
+                }
+                Some(s)
+            }
+        };
         let lat = &config.latencies;
         for op in LATENCY_KINDS {
             if lat.of(op) == 0 || lat.of(op) > 1000 {
@@ -423,11 +469,24 @@ impl Hardware {
                 .unwrap_or_else(|| lat.of(kind))
         };
         let f = |v: f64| arith.from_f64(v);
+        // Relative coordinates scaled by 2^s scale squared distances and the covariance by
+        // 4^s, its inverse (and so VEC_CHECK) by 4^-s; powers of two, so exact in f64.
+        let area = 4f64.powi(rel_scale.unwrap_or(0));
+        let sigma_scale = if p.sigma_mode == SigmaMode::Fixed {
+            area
+        } else {
+            1.0
+        };
+        let delta_scale = if p.stop_rule == StopRule::Absolute {
+            1.0 / area
+        } else {
+            1.0
+        };
         let mut constants = vec![0u32; design.constants.len()];
         constants[design::konst::INV9 as usize] = f(p.inv9);
-        constants[design::konst::DTHR2 as usize] = f(p.d_thr * p.d_thr);
-        constants[design::konst::DELTA as usize] = f(p.delta);
-        constants[design::konst::SIGMA as usize] = f(p.sigma);
+        constants[design::konst::DTHR2 as usize] = f(p.d_thr * p.d_thr * area);
+        constants[design::konst::DELTA as usize] = f(p.delta * delta_scale);
+        constants[design::konst::SIGMA as usize] = f(p.sigma * sigma_scale);
         constants[design::konst::EV0_X as usize] = f(p.ev0[0]);
         constants[design::konst::EV0_Y as usize] = f(p.ev0[1]);
         constants[design::konst::EV0_Z as usize] = f(p.ev0[2]);
@@ -446,6 +505,7 @@ impl Hardware {
             cfg_bits: vec![
                 p.stop_rule == StopRule::Absolute,
                 p.sigma_mode == SigmaMode::Trace,
+                p.start_vector == StartVector::Data,
             ],
             latencies: design
                 .cores
@@ -460,7 +520,12 @@ impl Hardware {
         let st = Static::new(design, cfg, arith);
         // The untimed model records NORM_VEC_CHECK_LT_THR as P_DECIDE reads it.
         let prog = Arc::new(engine::Program::new(&st, &[(ids.p_decide, ids.lt_thr)]));
+        // The lanes run binary32 and the thesis's start vector only (the rest falls back
+        // to `run`); relative coordinates reach them as points already made relative.
         let lanes = prog.kernel.as_ref().and_then(|&(kernel, _)| {
+            if p.start_vector != StartVector::Fixed || prog.fast.is_none() {
+                return None;
+            }
             let c = &st.cfg.constants;
             use design::konst as k;
             let words = [
@@ -498,6 +563,7 @@ impl Hardware {
             config: config.clone(),
             arith,
             ids,
+            rel_scale,
         })
     }
 
@@ -541,6 +607,7 @@ impl Hardware {
             cycles: Cycles::default(),
             format: self.arith.config().format,
             ids: self.ids,
+            rel_scale: self.rel_scale,
         }
     }
 
@@ -554,6 +621,7 @@ impl Hardware {
             arith: self.arith,
             format: self.arith.config().format,
             ids: self.ids,
+            rel_scale: self.rel_scale,
         }
     }
 
@@ -562,15 +630,10 @@ impl Hardware {
         self.untimed_model().run(points)
     }
 
-    /// ROM words for nine points in this configuration's format.
+    /// ROM words for nine points in this configuration's format (relative to the centre
+    /// point and scaled, under relative ROM coordinates).
     pub fn rom_words(&self, points: &[[f32; 3]; 9]) -> [[u32; 9]; 3] {
-        let mut w = [[0u32; 9]; 3];
-        for (i, p) in points.iter().enumerate() {
-            for a in 0..3 {
-                w[a][i] = self.arith.from_f64(p[a] as f64);
-            }
-        }
-        w
+        rom_words_of(&self.arith, self.rel_scale, points)
     }
 
     /// The latency formula of this configuration, from the state table.
@@ -670,6 +733,7 @@ pub struct Unit {
     cycles: Cycles,
     format: crate::arith::Format,
     ids: Ids,
+    rel_scale: Option<i32>,
 }
 
 impl Unit {
@@ -701,15 +765,10 @@ impl Unit {
         self.m.roms = [Rom9::new(x), Rom9::new(y), Rom9::new(z)];
     }
 
-    /// Loads the ROMs with nine points, rounded to the configured format.
+    /// Loads the ROMs with nine points, rounded to the configured format (through
+    /// REL_COORD under relative ROM coordinates).
     pub fn load_points(&mut self, points: &[[f32; 3]; 9]) {
-        let a = *self.m.arith();
-        let mut w = [[0u32; 9]; 3];
-        for (i, p) in points.iter().enumerate() {
-            for ax in 0..3 {
-                w[ax][i] = a.from_f64(p[ax] as f64);
-            }
-        }
+        let w = rom_words_of(self.m.arith(), self.rel_scale, points);
         self.load_roms(w[0], w[1], w[2]);
     }
 
@@ -902,10 +961,9 @@ impl Unit {
         for n in ["ROMx", "ROMy", "ROMz", "CHANGE_K"] {
             v.push(comp(n, 32));
         }
-        if d.signal_id("SEL_EV0").is_some() {
-            for n in ["MUX_EV0_1", "MUX_EV0_2", "MUX_EV0_3"] {
-                v.push(comp(n, 32));
-            }
+        for mux in &d.muxes {
+            v.push(comp(mux.name, 32));
+            v.push(comp(&mux.name.replace("MUX_EV0", "MUX_SV"), 32));
         }
         for (alias, target) in BLOCK_ALIASES {
             let width = if d.status_id(target).is_some() {
@@ -990,12 +1048,21 @@ impl Unit {
             "ROMy" => Some(m.roms[1].q(i_cnt)),
             "ROMz" => Some(m.roms[2].q(i_cnt)),
             "CHANGE_K" => Some(crate::blocks::CHANGE_K::q(self.format, k_cnt)),
-            "MUX_EV0_1" | "MUX_EV0_2" | "MUX_EV0_3" => {
-                let k = (name.as_bytes()[8] - b'1') as usize;
-                let sel = self.signal("SEL_EV0").ok()?;
-                let init = m.statics().cfg.constants[design::konst::EV0_X as usize + k];
-                let new = self.reg(["NEW_EV0_1", "NEW_EV0_2", "NEW_EV0_3"][k]).ok()?;
-                Some(crate::blocks::MUX_2TO1::q(sel, init, new))
+            "MUX_EV0_1" | "MUX_EV0_2" | "MUX_EV0_3" | "MUX_SV_1" | "MUX_SV_2" | "MUX_SV_3" => {
+                let k = &name[name.len() - 1..];
+                let mux = d.muxes.iter().find(|x| x.name == format!("MUX_EV0_{k}"))?;
+                let on = |s| m.control(s);
+                // MUX_SV_x is MUX_EV0_x's D1 input: the tree with SEL_EV0 held low.
+                let sel_ev0 = d.signal_id("SEL_EV0")?;
+                let pick = if name.starts_with("MUX_SV") {
+                    mux.pick(|s| s != sel_ev0 && on(s))
+                } else {
+                    mux.pick(on)
+                };
+                Some(match pick {
+                    engine::MuxIn::Reg(r) => m.regs[r as usize].q(),
+                    engine::MuxIn::Const(c) => m.statics().cfg.constants[c as usize],
+                })
             }
             _ => None,
         }
@@ -1026,6 +1093,7 @@ pub struct UntimedModel {
     arith: Arith,
     format: crate::arith::Format,
     ids: Ids,
+    rel_scale: Option<i32>,
 }
 
 impl UntimedModel {
@@ -1036,13 +1104,7 @@ impl UntimedModel {
 
     /// The ROM words of nine points.
     fn roms_of(&self, points: &[[f32; 3]; 9]) -> [[u32; 9]; 3] {
-        let mut w = [[0u32; 9]; 3];
-        for (i, p) in points.iter().enumerate() {
-            for ax in 0..3 {
-                w[ax][i] = self.arith.from_f64(p[ax] as f64);
-            }
-        }
-        w
+        rom_words_of(&self.arith, self.rel_scale, points)
     }
 
     /// The IP-core operations (arithmetic, absolute values, comparisons) the unit performs
@@ -1084,7 +1146,16 @@ impl UntimedModel {
     pub fn run_batch_into(&mut self, hoods: &[[[f32; 3]; 9]], out: &mut [Output]) {
         assert_eq!(hoods.len(), out.len(), "one output per neighbourhood");
         match &self.lanes {
-            Some(k) => k.run(hoods, out, &mut self.prepared),
+            Some(k) => match self.rel_scale {
+                None => k.run(hoods, out, &mut self.prepared),
+                Some(s) => {
+                    let rel: Vec<[[f32; 3]; 9]> = hoods
+                        .iter()
+                        .map(|h| crate::blocks::REL_COORD::points(h, s))
+                        .collect();
+                    k.run(&rel, out, &mut self.prepared)
+                }
+            },
             None => {
                 for (h, o) in hoods.iter().zip(out) {
                     *o = self.run(h);
@@ -1154,6 +1225,7 @@ pub(crate) struct PhaseCosts {
     too_few_tail: [i64; 8],
     iteration: [i64; 8],
     sigma_trace: [i64; 8],
+    start_vector: [i64; 8],
     norm_wait: [i64; 8],
 }
 
@@ -1260,16 +1332,30 @@ impl PhaseCosts {
         } else {
             Pv([0; 8])
         };
+        // The data start vector's path: every branch of its decision costs the same (one
+        // state per level, E_START_X, _Y and _Z one cycle each).
+        let start = if st.cfg.cfg_bits[design::cfg_bit::START_DATA as usize] {
+            sum(&[
+                "SV_CLR",
+                "SV_ABS",
+                "SV_ABS_ST",
+                "SV_CMP",
+                "SV_DECIDE",
+                "SV_DECIDE1",
+                "E_START_X",
+            ])
+        } else {
+            sum(&["E_START"])
+        };
         Self {
             centroid: centroid.0,
             point: point.0,
             inside: inside.0,
-            setup_and_output: (exit + setup + sigma_trace + output + sum(&["E_START"])
-                - sum(&["E_NEXT"]))
-            .0,
+            setup_and_output: (exit + setup + sigma_trace + output + start - sum(&["E_NEXT"])).0,
             too_few_tail: (exit + sum(&["Z_OUT"])).0,
             iteration: iteration.0,
             sigma_trace: sigma_trace.0,
+            start_vector: (start - sum(&["E_START"])).0,
             norm_wait: cost("E_NORM").0,
         }
     }
@@ -1336,6 +1422,9 @@ pub struct LatencyFormula {
     /// The trace-following shift option's extra cycles (0 when off), part of
     /// `setup_and_output`.
     pub sigma_trace: u64,
+    /// The data start vector option's extra cycles (0 when off), part of
+    /// `setup_and_output`.
+    pub start_vector: u64,
     /// Cycles the controller waits for a NORM_COMPUTATION (its 42 cycles to DONE with the
     /// thesis's latencies, plus the cycle in which DONE is seen).
     pub norm_wait: u64,
@@ -1353,6 +1442,7 @@ impl LatencyFormula {
             too_few_tail: total(g.too_few_tail),
             iteration: total(g.iteration),
             sigma_trace: total(g.sigma_trace),
+            start_vector: total(g.start_vector),
             norm_wait: total(g.norm_wait),
         }
     }

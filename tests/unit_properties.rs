@@ -2,7 +2,7 @@
 
 use normal_rtl::generate::{Kind, SplitMix64, neighbourhood};
 use normal_rtl::reference::angle_deg;
-use normal_rtl::unit::{Config, Hardware, SigmaMode, StopRule};
+use normal_rtl::unit::{Config, Hardware, SigmaMode, StartVector, Status, StopRule};
 use proptest::prelude::*;
 
 fn rotate(p: [f32; 3], axis: [f64; 3], angle: f64) -> [f32; 3] {
@@ -50,6 +50,43 @@ proptest! {
         let n2 = hw.untimed(&turned).normal().map(|v| v as f64);
         let expect = rot_vec(n0, axis, angle);
         prop_assert!(angle_deg(expect, n2) < 0.1, "rotation: {}", angle_deg(expect, n2));
+    }
+
+    /// With the data start vector (the inverse's column of largest diagonal entry) the
+    /// rotation property holds for every orientation, with no band excluded: a random
+    /// rotation, and one that turns the normal into the band the fixed start (1, 1, 1)
+    /// misses (within 3 degrees of perpendicular to it, `tests/unit_degenerate.rs`).
+    #[test]
+    fn with_the_data_start_rotation_moves_the_normal_everywhere(seed in any::<u64>(), angle in -std::f64::consts::PI..std::f64::consts::PI, phi in 0.0f64..std::f64::consts::TAU, tilt in -3.0f64..3.0) {
+        let mut c = Config::default();
+        c.params.start_vector = StartVector::Data;
+        let hw = Hardware::new(&c).unwrap();
+        let mut rng = SplitMix64(seed);
+        let g = neighbourhood(Kind::Plane, &mut rng);
+        let n0 = hw.untimed(&g.points).normal().map(|v| v as f64);
+        let axis = rng.direction();
+        // Into the band: a target normal `tilt` degrees off the plane perpendicular to
+        // (1, 1, 1), reached by the rotation about n0 x target.
+        let (u, v) = ([1.0 / 2f64.sqrt(), -1.0 / 2f64.sqrt(), 0.0], [1.0 / 6f64.sqrt(), 1.0 / 6f64.sqrt(), -2.0 / 6f64.sqrt()]);
+        let (t, e) = (tilt.to_radians(), 1.0 / 3f64.sqrt());
+        let target: [f64; 3] = std::array::from_fn(|i| t.cos() * (phi.cos() * u[i] + phi.sin() * v[i]) + t.sin() * e);
+        let p = g.plane_normal;
+        let cr = [p[1] * target[2] - p[2] * target[1], p[2] * target[0] - p[0] * target[2], p[0] * target[1] - p[1] * target[0]];
+        let len = (cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]).sqrt();
+        let dot = p[0] * target[0] + p[1] * target[1] + p[2] * target[2];
+        let mut rotations = vec![(axis, angle)];
+        if len > 1e-9 {
+            rotations.push((cr.map(|x| x / len), len.atan2(dot)));
+        }
+        for (axis, angle) in rotations {
+            let turned = g.points.map(|p| rotate(p, axis, angle));
+            let out = hw.untimed(&turned);
+            prop_assert_eq!(out.status, Status::Ok);
+            let n2 = out.normal().map(|v| v as f64);
+            let expect = rot_vec(n0, axis, angle);
+            let a = angle_deg(expect, n2);
+            prop_assert!(a.min(180.0 - a) < 0.1, "rotation: {} deg", a);
+        }
     }
 
     /// The untimed model never panics, whatever the 27 coordinates and the parameters

@@ -810,7 +810,7 @@ fn build_unit() -> Design {
     // controller branches on the comparators and selects the column with SEL_SV0 and
     // SEL_SV1 through MUX_SV_x (a MUX_4TO1, not in the thesis) in front of MUX_EV0_x's
     // D1: SEL_SV = 00 keeps the thesis's constant, 01, 10, 11 give the x, y, z column.
-    let g_sv = "start vector";
+    let g_sv = "start";
     for (r, l, c) in [
         ("ABS_DIAG1", "LOAD_ABS_DIAG", "CLEAR_ABS_DIAG"),
         ("ABS_DIAG2", "LOAD_ABS_DIAG", "CLEAR_ABS_DIAG"),

@@ -2,7 +2,9 @@
 
 use normal_rtl::generate::{Kind, SplitMix64, neighbourhood};
 use normal_rtl::reference::angle_deg;
-use normal_rtl::unit::{Config, Hardware, SigmaMode, StartVector, Status, StopRule};
+use normal_rtl::unit::{
+    Config, Hardware, RomCoordinates, SigmaMode, StartVector, Status, StopRule,
+};
 use proptest::prelude::*;
 
 fn rotate(p: [f32; 3], axis: [f64; 3], angle: f64) -> [f32; 3] {
@@ -89,15 +91,16 @@ proptest! {
         }
     }
 
-    /// The untimed model never panics, whatever the 27 coordinates and the parameters
-    /// (zero, negative, NaN and infinite thresholds included), and its cycle count stays
-    /// within L(9, N_MAX).
+    /// The untimed model never panics, whatever the 27 coordinates, the parameters
+    /// (zero, negative, NaN and infinite thresholds included) and the options, and its
+    /// cycle count stays within L(9, N_MAX).
     #[test]
     fn untimed_model_never_panics(words in proptest::collection::vec(any::<u32>(), 27),
                                   d_thr in prop_oneof![Just(f64::NAN), Just(0.0), Just(-0.3), Just(f64::INFINITY), -1e3f64..1e3],
                                   sigma in prop_oneof![Just(f64::NAN), Just(0.0), Just(-1.0), -1e3f64..1e3],
                                   delta in prop_oneof![Just(f64::NAN), Just(0.0), Just(-0.005), 0.0f64..1.0],
-                                  n_max in 1u32..=256, trace in any::<bool>(), absolute in any::<bool>()) {
+                                  n_max in 1u32..=256, trace in any::<bool>(), absolute in any::<bool>(),
+                                  relative in any::<bool>(), data in any::<bool>()) {
         let mut c = Config::default();
         c.params.d_thr = d_thr;
         c.params.sigma = sigma;
@@ -105,7 +108,13 @@ proptest! {
         c.params.n_max = n_max;
         c.params.sigma_mode = if trace { SigmaMode::Trace } else { SigmaMode::Fixed };
         c.params.stop_rule = if absolute { StopRule::Absolute } else { StopRule::Relative };
-        let hw = Hardware::new(&c).unwrap();
+        c.params.rom_coordinates = if relative { RomCoordinates::Relative } else { RomCoordinates::Absolute };
+        c.params.start_vector = if data { StartVector::Data } else { StartVector::Fixed };
+        // A threshold of 0 or infinity has no power-of-two scale: refused, not a panic.
+        let Ok(hw) = Hardware::new(&c) else {
+            prop_assert!(relative, "only the ROM scale can be refused");
+            return Ok(());
+        };
         let mut roms = [[0u32; 9]; 3];
         for (i, w) in words.iter().enumerate() {
             roms[i / 9][i % 9] = *w;

@@ -24,26 +24,34 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let cloud = read_cloud(Path::new(input), &ReadOptions::default())?;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build()?;
     let mut rows = Vec::new();
+    let delta = 0.005;
     for format in [Format::Binary32, Format::Bfloat16, Format::Binary16] {
         for rom in [RomCoordinates::Absolute, RomCoordinates::Relative] {
-            rows.push((format, rom, StartVector::Fixed));
+            rows.push((format, rom, StartVector::Fixed, delta));
         }
     }
     for format in [Format::Binary32, Format::Bfloat16, Format::Binary16] {
-        rows.push((format, RomCoordinates::Relative, StartVector::Data));
+        rows.push((format, RomCoordinates::Relative, StartVector::Data, delta));
     }
     rows.push((
         Format::Binary32,
         RomCoordinates::Absolute,
         StartVector::Data,
+        delta,
     ));
+    // bfloat16's 8-bit significand cannot certify delta = 0.005 (its rounding noise in
+    // VEC_CHECK is about 2^-8 of |THETA|): the same rows with delta = 2^-6.
+    for start in [StartVector::Fixed, StartVector::Data] {
+        rows.push((Format::Bfloat16, RomCoordinates::Relative, start, 0.015625));
+    }
     println!(
-        "| `--format` | `--rom-coordinates` | `--start-vector` | well-posed within 1 degree | \
-         median angle, well posed | statuses | FPGA time at 200 MHz | model wall time, 2 threads | \
-         iterations per normal (mean, median) | cycles per normal (median) |"
+        "| `--format` | `--rom-coordinates` | `--start-vector` | `--delta` | well-posed within \
+         1 degree | median angle, well posed | statuses | FPGA time at 200 MHz | model wall \
+         time, 2 threads (CPU time) | iterations per normal (mean, median) | cycles per normal \
+         (median) |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|");
-    for (format, rom, start) in rows {
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    for (format, rom, start, delta) in rows {
         let name = |f: Format| match f {
             Format::Binary32 => "binary32",
             Format::Binary16 => "binary16",
@@ -70,11 +78,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         c.params.d_thr = 0.05;
         c.params.rom_coordinates = rom;
         c.params.start_vector = start;
+        c.params.delta = delta;
         let hw = Hardware::new(&c)?;
-        let t = Instant::now();
+        let (t, cpu) = (Instant::now(), cpu_seconds());
         let results =
             pool.install(|| estimate_normals(&hw, &cloud, &CloudOptions::default(), &|_| {}))?;
         let wall = t.elapsed().as_secs_f64();
+        let cpu = cpu_seconds() - cpu;
         let s = Summary::of(&results);
         let mut statuses = Vec::new();
         for st in Status::ALL {
@@ -108,7 +118,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         let cycles = s.cycles.expect("the unit ran");
         println!(
-            "| {} | {} | {} | {within} | {median} | {} | {:.2} s | {wall:.2} s | {mean} | {} |",
+            "| {} | {} | {} | {delta} | {within} | {median} | {} | {:.2} s | {wall:.2} s ({cpu:.2} s) | {mean} | {} |",
             name(format),
             rom_name,
             start_name,
@@ -118,4 +128,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     Ok(())
+}
+
+/// User plus system CPU time of this process so far (Linux: /proc/self/stat, in clock
+/// ticks of 1/100 s), which a loaded machine inflates less than the wall time.
+fn cpu_seconds() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // The fields after the command name (which may hold spaces) follow the last ')'.
+    let rest = stat.rsplit(')').next().unwrap_or("");
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks = |i: usize| f.get(i).and_then(|v| v.parse::<f64>().ok()).unwrap_or(0.0);
+    // utime and stime, fields 14 and 15 of the line, are the 12th and 13th after it.
+    (ticks(11) + ticks(12)) / 100.0
 }

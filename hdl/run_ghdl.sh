@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 opts=(--std=08 --workdir="$work")
-ghdl -a "${opts[@]}" vectors/rom_vectors.vhd hdl/tb_rom_vectors.vhd
+ghdl -a "${opts[@]}" hdl/gen/normal_rtl_types.vhd vectors/rom_vectors.vhd hdl/tb_rom_vectors.vhd
 ghdl -e "${opts[@]}" -o "$work/tb_rom_vectors" tb_rom_vectors
 set +e
 if [ -x "$work/tb_rom_vectors" ]; then

@@ -12,6 +12,7 @@ use ieee.std_logic_1164.all;
 use ieee.std_logic_textio.all;
 use std.textio.all;
 
+use work.normal_rtl_types.all;
 use work.rom_vectors.all;
 
 entity tb_rom_vectors is

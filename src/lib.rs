@@ -36,6 +36,7 @@
 //! | [`reference`](mod@reference) | the f64 reference (nalgebra) |
 //! | [`thesis`] | the test neighbourhoods of 5.2 and the surface of 3.4 |
 //! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
+//! | [`vhdl`] | the unit as VHDL-2008, written from the design tables |
 //! | [`io`], [`cloud`], [`picture`] | whole clouds (5.4 future work): readers, writers, normal and slope maps |
 //! | [`generate`] | seeded neighbourhood generators for tests and benchmarks |
 pub mod arith;
@@ -53,3 +54,4 @@ pub mod thesis;
 pub mod trace;
 pub mod unit;
 pub mod vectors;
+pub mod vhdl;

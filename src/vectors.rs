@@ -411,6 +411,16 @@ pub fn generate(hw: &Hardware, set: &[TestVector]) -> Vec<GeneratedFile> {
         path: "rom_vectors.vhd".into(),
         contents: vhdl_package(&rows, width, &config, &origin),
     });
+    if width == 32 {
+        files.push(GeneratedFile {
+            path: "norm_vectors.vhd".into(),
+            contents: norm_package(hw, &config, &origin),
+        });
+    }
+    files.push(GeneratedFile {
+        path: "neighbourhoods.txt".into(),
+        contents: neighbourhoods_text(&rows),
+    });
     files.push(GeneratedFile {
         path: "expected.csv".into(),
         contents: csv(&rows),
@@ -466,16 +476,28 @@ fn vhdl_package(rows: &[Row], width: u32, config: &[(String, String)], origin: &
          -- and ROMz of the X_ROM, Y_ROM and Z_ROM components (thesis 4.3.1.5), e.g.\n\
          --   constant ROMx : ROM_ARRAY := X_ROM_region_1;\n\
          -- The tables at the end index every vector by its number (its line in index.txt).\n\n\
-         library ieee;\nuse ieee.std_logic_1164.all;\n\npackage rom_vectors is\n\n",
+         library ieee;\nuse ieee.std_logic_1164.all;\n",
     );
-    let _ = writeln!(
-        s,
-        "  -- 9 words of {width} bits, ROM order 3*row+column (thesis 4.3.1.5)."
-    );
-    let _ = writeln!(s, "  subtype ROM_WORD is std_logic_vector({top} downto 0);");
+    if width == 32 {
+        // The unit's own ROM types (hdl/gen/normal_rtl_types.vhd), so that a constant of
+        // this package is a generic of normal_estimation.
+        s.push_str(
+            "use work.normal_rtl_types.all;\n\npackage rom_vectors is\n\n\
+             \x20 -- ROM_WORD and ROM_ARRAY (9 words, ROM order 3*row+column, thesis \
+             4.3.1.5) are those of\n\
+             \x20 -- normal_rtl_types.\n",
+        );
+    } else {
+        s.push_str("\npackage rom_vectors is\n\n");
+        let _ = writeln!(
+            s,
+            "  -- 9 words of {width} bits, ROM order 3*row+column (thesis 4.3.1.5)."
+        );
+        let _ = writeln!(s, "  subtype ROM_WORD is std_logic_vector({top} downto 0);");
+        s.push_str("  type ROM_ARRAY is array (0 to 8) of ROM_WORD;\n");
+    }
     s.push_str(
-        "  type ROM_ARRAY is array (0 to 8) of ROM_WORD;\n\
-         \x20 type ROM_TABLE is array (natural range <>) of ROM_ARRAY;\n\
+        "  type ROM_TABLE is array (natural range <>) of ROM_ARRAY;\n\
          \x20 type WORD_TABLE is array (natural range <>) of ROM_WORD;\n\
          \x20 type NATURAL_TABLE is array (natural range <>) of natural;\n",
     );
@@ -547,6 +569,120 @@ fn vhdl_package(rows: &[Row], width: u32, config: &[(String, String)], origin: &
         });
     }
     s.push_str("\nend package rom_vectors;\n");
+    s
+}
+
+/// Every vector's nine points as `x y z` lines (ROM order), a `#` line with its name
+/// before each: the neighbourhood file `normal-rtl trace --input` reads, vector `n` of
+/// index.txt being `--index n`. Coordinates are printed so that they read back as the
+/// same binary32 values.
+fn neighbourhoods_text(rows: &[Row]) -> String {
+    let mut s = String::from(
+        "# The test vectors' neighbourhoods in ROM order, in the order of index.txt.\n",
+    );
+    for (i, r) in rows.iter().enumerate() {
+        let _ = writeln!(s, "# {i}: {}", r.v.name);
+        for p in &r.v.points {
+            let _ = writeln!(s, "{:?} {:?} {:?}", p[0], p[1], p[2]);
+        }
+    }
+    s
+}
+
+/// Inputs (X, Y, Z) of the NORM_COMPUTATION test cases: hand-picked edges, then
+/// pseudo-random words of every exponent.
+fn norm_inputs() -> Vec<[u32; 3]> {
+    let w = |v: f32| v.to_bits();
+    let mut v = vec![
+        [w(3.0), w(4.0), w(12.0)],
+        [0, 0, 0],
+        [0x8000_0000, 0, 0x8000_0000],
+        [w(1.0), w(1.0), w(1.0)],
+        [w(-3.0), w(4.0), w(-12.0)],
+        // Subnormal inputs (flushed), squares below the normal range, overflow.
+        [0x0000_0001, 0x8040_0000, w(1.0)],
+        [w(1e-20), w(1e-20), w(1e-20)],
+        [w(1.2e-19), w(-1.1e-19), w(1.0e-19)],
+        [w(1e20), w(1e20), w(1e20)],
+        [w(f32::MAX), 0, 0],
+        // NaN and infinities.
+        [0x7FC0_0000, w(1.0), w(1.0)],
+        [0x7F80_0000, 0, 0],
+        [0xFF80_0000, 0x7F80_0000, w(2.0)],
+        [0x7F80_0001, 0, 0],
+        // The thesis's first EV0.
+        [w(1.0), w(1.0), w(1.0)],
+        [w(0.577_350_3), w(0.577_350_3), w(0.577_350_3)],
+    ];
+    let mut rng = crate::generate::SplitMix64(0x4E4F_524D);
+    for i in 0..240 {
+        let mut word = || {
+            let r = rng.next_u64();
+            let sign = ((r >> 63) as u32) << 31;
+            // Every fourth word of any exponent, the others near 1 where the sums of
+            // squares round in every way.
+            let exp = if i % 4 == 0 {
+                (r >> 40) as u32 & 0xFF
+            } else {
+                110 + (r >> 40) as u32 % 36
+            };
+            sign | exp << 23 | (r as u32 & 0x007F_FFFF)
+        };
+        v.push([word(), word(), word()]);
+    }
+    v
+}
+
+/// VHDL package `norm_vectors`: NORM_COMPUTATION cases (inputs, NORM, edges from the
+/// first edge with START high to DONE) from the standalone model ([`crate::norm`]).
+fn norm_package(hw: &Hardware, config: &[(String, String)], origin: &str) -> String {
+    use crate::norm::NORM_COMPUTATION;
+    let mut n = NORM_COMPUTATION::new(*hw.arith(), &hw.config().latencies);
+    let mut s = String::from(
+        "-- NORM_COMPUTATION (thesis 4.3.3.5) test cases: inputs X, Y, Z, the NORM the block\n\
+         -- gives and the rising edges from the first one with START high until DONE reads\n\
+         -- high, from the standalone model (src/norm.rs). Each case starts from the state the\n\
+         -- previous one left after START was held low for two edges.\n",
+    );
+    let _ = writeln!(s, "-- {origin}\n-- Configuration:");
+    for (k, v) in config {
+        let _ = writeln!(s, "--   {k} = {v}");
+    }
+    let cases = norm_inputs();
+    let _ = write!(
+        s,
+        "\nlibrary ieee;\nuse ieee.std_logic_1164.all;\n\npackage norm_vectors is\n\n\
+         \x20 type NORM_CASE is record\n    X, Y, Z, NORM : std_logic_vector(31 downto 0);\n\
+         \x20   EDGES : natural;\n  end record NORM_CASE;\n\
+         \x20 type NORM_CASE_TABLE is array (natural range <>) of NORM_CASE;\n\n\
+         \x20 constant NORM_CASE_COUNT : natural := {};\n\
+         \x20 constant NORM_CASES : NORM_CASE_TABLE(0 to {}) := (\n",
+        cases.len(),
+        cases.len() - 1
+    );
+    for (i, c) in cases.iter().enumerate() {
+        n.set_inputs(c[0], c[1], c[2]);
+        n.set_start(true);
+        let mut edges = 0u64;
+        while !n.done() {
+            assert!(edges < 10_000, "NORM_COMPUTATION never DONE");
+            n.tick();
+            edges += 1;
+        }
+        let sep = if i + 1 == cases.len() { "" } else { "," };
+        let _ = writeln!(
+            s,
+            "    {i} => (x\"{:08X}\", x\"{:08X}\", x\"{:08X}\", x\"{:08X}\", {edges}){sep}",
+            c[0],
+            c[1],
+            c[2],
+            n.norm()
+        );
+        n.set_start(false);
+        n.tick();
+        n.tick();
+    }
+    s.push_str("  );\n\nend package norm_vectors;\n");
     s
 }
 
@@ -662,11 +798,17 @@ fn readme(
          Quartus or a ModelSim memory |\n\
          | `hex/<name>_ROMx.hex`, `_ROMy`, `_ROMz` | the same words, one per line, {digits} \
          hexadecimal digits, address 0 first: for `$readmemh` or VHDL `hread` |\n\
-         | `rom_vectors.vhd` | VHDL package `rom_vectors`: `type ROM_ARRAY is array (0 to 8) \
-         of std_logic_vector({} downto 0)`, per vector `X_ROM_<name>`, `Y_ROM_<name>`, \
+         | `rom_vectors.vhd` | VHDL package `rom_vectors`: with `ROM_ARRAY` (9 words of {} \
+         downto 0; for binary32 the type of `../hdl/gen/normal_rtl_types.vhd`, which must be \
+         analysed first), per vector `X_ROM_<name>`, `Y_ROM_<name>`, \
          `Z_ROM_<name>`, `NX_<name>`, `NY_<name>`, `NZ_<name>`, `K_<name>`, \
          `ITERATIONS_<name>`, `CYCLES_<name>`, `STATUS_<name>`, and tables indexed by vector \
          number (`X_ROMS`, `EXPECTED_NX`, `EXPECTED_CYCLES`, `VECTOR_NAMES`, ...) |\n\
+         | `norm_vectors.vhd` | VHDL package `norm_vectors` (binary32 only): NORM_COMPUTATION \
+         test cases, inputs, NORM and the edges from START to DONE, from the standalone \
+         block model; `../hdl/tb_norm_computation.vhd` runs them |\n\
+         | `neighbourhoods.txt` | every vector's nine points as `x y z` lines, for \
+         `normal-rtl trace --input vectors/neighbourhoods.txt --index <n>` |\n\
          | `expected.csv` | one row per vector: status, k, iterations, NX, NY, NZ as bits \
          and as numbers, total cycles from reset to DONE and the cycles of each phase |\n\
          | `expected.json` | the same with the ROM words and this configuration, one object \

@@ -324,6 +324,7 @@ fn accumulator(latency: u32) -> Machine {
         children: vec![],
         done_state: 0,
         gated: false,
+        cfg_names: vec![],
     };
     let cfg = MachineConfig {
         constants: vec![1.0f32.to_bits()],

@@ -186,8 +186,16 @@ fn hex_files_and_package_hold_the_mif_words() {
     let vhd = read("rom_vectors.vhd");
     let names = names();
     assert_eq!(names.len(), vector_set().len());
-    assert!(vhd.contains("type ROM_ARRAY is array (0 to 8) of ROM_WORD;"));
-    assert!(vhd.contains("subtype ROM_WORD is std_logic_vector(31 downto 0);"));
+    // The ROM types are the unit's own, from the package the VHDL emitter writes.
+    assert!(vhd.contains("use work.normal_rtl_types.all;"));
+    assert!(!vhd.contains("type ROM_ARRAY is"));
+    let types = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/hdl/gen/normal_rtl_types.vhd"
+    ))
+    .unwrap();
+    assert!(types.contains("type ROM_ARRAY is array (0 to 8) of ROM_WORD;"));
+    assert!(types.contains("subtype ROM_WORD is std_logic_vector(31 downto 0);"));
     assert!(vhd.contains(&format!(
         "constant VECTOR_COUNT : natural := {};",
         names.len()

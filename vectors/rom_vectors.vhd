@@ -22,12 +22,12 @@
 
 library ieee;
 use ieee.std_logic_1164.all;
+use work.normal_rtl_types.all;
 
 package rom_vectors is
 
-  -- 9 words of 32 bits, ROM order 3*row+column (thesis 4.3.1.5).
-  subtype ROM_WORD is std_logic_vector(31 downto 0);
-  type ROM_ARRAY is array (0 to 8) of ROM_WORD;
+  -- ROM_WORD and ROM_ARRAY (9 words, ROM order 3*row+column, thesis 4.3.1.5) are those of
+  -- normal_rtl_types.
   type ROM_TABLE is array (natural range <>) of ROM_ARRAY;
   type WORD_TABLE is array (natural range <>) of ROM_WORD;
   type NATURAL_TABLE is array (natural range <>) of natural;

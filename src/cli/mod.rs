@@ -7,6 +7,7 @@ mod options;
 mod thesis;
 mod trace;
 mod vectors;
+mod vhdl;
 
 pub use bench::workload as bench_workload;
 
@@ -77,6 +78,8 @@ enum Command {
     Cloud(cloud::Args),
     /// Measures the models' speed side by side.
     Bench(bench::Args),
+    /// Writes the unit's VHDL (datapath, controller, blocks) for the configuration.
+    Vhdl(vhdl::Args),
 }
 
 /// Parses the arguments, runs the command, prints errors as one line.
@@ -96,6 +99,7 @@ pub fn main() -> ExitCode {
         Command::Vectors(a) => vectors::run(a),
         Command::Cloud(a) => cloud::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Vhdl(a) => vhdl::run(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

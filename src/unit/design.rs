@@ -63,6 +63,7 @@ impl Builder {
                 children: Vec::new(),
                 done_state: 0,
                 gated,
+                cfg_names: Vec::new(),
             },
         }
     }
@@ -394,6 +395,8 @@ pub fn unit_design() -> Arc<Design> {
 fn build_unit() -> Design {
     use OpKind::*;
     let mut b = Builder::new("NE1", false);
+    // Indexed like `cfg_bit`.
+    b.d.cfg_names = vec!["ABSOLUTE_STOP", "SIGMA_TRACE"];
     b.d.constants = vec![
         "CONSTANT_1",
         "CONSTANT_2",

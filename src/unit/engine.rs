@@ -256,6 +256,9 @@ pub struct Design {
     pub done_state: u16,
     /// Whether the controller is held in S0 while its START input is low (a child block).
     pub gated: bool,
+    /// Names of the static configuration bits, indexed like [`MachineConfig::cfg_bits`]
+    /// (the build options a [`Src::CfgMux`] or [`StatusExpr::CfgBit`] reads).
+    pub cfg_names: Vec<&'static str>,
 }
 
 /// A child block instance (NORM_COMPUTATION inside the unit).

@@ -1,0 +1,59 @@
+-- X_ROM, Y_ROM, Z_ROM (thesis 4.3.1.5): nine 32-bit words, the constant ROMx, ROMy or
+-- ROMz, read at the 4-bit Address. The constants are generics, so that one entity serves
+-- every neighbourhood of a test bench. Addresses 9 to 15 lie outside the array and read
+-- as zero (the unit never uses them: I_CNT stops at 9 and the state that sees I_EQS_9
+-- does not read the word).
+
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+use work.normal_rtl_types.all;
+
+entity X_ROM is
+  generic (ROMx : ROM_ARRAY);
+  port (
+    Address : in  std_logic_vector(3 downto 0);
+    Q       : out ROM_WORD);
+end entity X_ROM;
+
+architecture rtl of X_ROM is
+begin
+  Q <= ROMx(to_integer(unsigned(Address))) when unsigned(Address) <= 8
+       else (others => '0');
+end architecture rtl;
+
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+use work.normal_rtl_types.all;
+
+entity Y_ROM is
+  generic (ROMy : ROM_ARRAY);
+  port (
+    Address : in  std_logic_vector(3 downto 0);
+    Q       : out ROM_WORD);
+end entity Y_ROM;
+
+architecture rtl of Y_ROM is
+begin
+  Q <= ROMy(to_integer(unsigned(Address))) when unsigned(Address) <= 8
+       else (others => '0');
+end architecture rtl;
+
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+use work.normal_rtl_types.all;
+
+entity Z_ROM is
+  generic (ROMz : ROM_ARRAY);
+  port (
+    Address : in  std_logic_vector(3 downto 0);
+    Q       : out ROM_WORD);
+end entity Z_ROM;
+
+architecture rtl of Z_ROM is
+begin
+  Q <= ROMz(to_integer(unsigned(Address))) when unsigned(Address) <= 8
+       else (others => '0');
+end architecture rtl;

@@ -1,0 +1,214 @@
+//! The emitted VHDL: the committed hdl/gen/ is current, and the text follows the design
+//! tables and the configuration. (Its behaviour is checked by GHDL: hdl/cosim.sh.)
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::process::Command;
+
+use normal_rtl::arith::Format;
+use normal_rtl::unit::design::{norm_design, unit_design};
+use normal_rtl::unit::{Config, Hardware, SigmaMode, StopRule};
+use normal_rtl::vhdl::emit;
+
+fn committed() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/hdl/gen"))
+}
+
+fn files_in(dir: &std::path::Path) -> BTreeMap<String, String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let p = e.unwrap().path();
+            let name = p.file_name().unwrap().to_string_lossy().to_string();
+            (name, std::fs::read_to_string(&p).unwrap())
+        })
+        .collect()
+}
+
+fn emitted(c: &Config) -> BTreeMap<String, String> {
+    emit(&Hardware::new(c).unwrap())
+        .unwrap()
+        .into_iter()
+        .map(|f| (f.path, f.contents))
+        .collect()
+}
+
+#[test]
+fn committed_vhdl_is_current() {
+    let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("vhdl_gen");
+    let _ = std::fs::remove_dir_all(&tmp);
+    let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
+        .args(["vhdl", "--out", tmp.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let fresh = files_in(&tmp);
+    let old = files_in(&committed());
+    let mut problems = Vec::new();
+    for (name, new) in &fresh {
+        match old.get(name) {
+            None => problems.push(format!("hdl/gen/{name}: missing")),
+            Some(o) if o != new => {
+                let line = o
+                    .lines()
+                    .zip(new.lines())
+                    .position(|(a, b)| a != b)
+                    .map_or("lengths differ".to_string(), |i| format!("line {}", i + 1));
+                problems.push(format!("hdl/gen/{name} differs ({line})"));
+            }
+            _ => {}
+        }
+    }
+    for name in old.keys().filter(|n| !fresh.contains_key(*n)) {
+        problems.push(format!("hdl/gen/{name}: not generated any more"));
+    }
+    assert!(
+        problems.is_empty(),
+        "the committed VHDL is not what the design tables give now:\n  {}\n\
+         Regenerate it with `{}` (and delete the files no longer generated).",
+        problems.join("\n  "),
+        normal_rtl::vhdl::COMMAND
+    );
+}
+
+/// Every register, core and counter of both designs is an instance under its own name,
+/// every state a row of its controller's case statement, every signal a port of it.
+#[test]
+fn every_table_entry_is_in_the_vhdl() {
+    let f = emitted(&Config::default());
+    for (d, dp, ctl) in [
+        (unit_design(), "ne1_datapath.vhd", "ne1_controller.vhd"),
+        (
+            norm_design(),
+            "norm_computation_datapath.vhd",
+            "norm_computation_controller.vhd",
+        ),
+    ] {
+        let (dp, ctl) = (&f[dp], &f[ctl]);
+        for r in &d.regs {
+            let want = format!(
+                "  {} : entity work.RegN generic map (N => {})",
+                r.name, r.bits
+            );
+            assert!(dp.contains(&want), "{}: {want}", d.name);
+            assert!(dp.contains(&format!("Q => {}_Q);", r.name)), "{}", r.name);
+        }
+        for c in &d.cores {
+            assert!(dp.contains(&format!("  {} : fp_", c.name)), "{}", c.name);
+            assert!(dp.contains(&format!("q => {}_q);", c.name)), "{}", c.name);
+        }
+        for c in &d.counters {
+            assert!(
+                dp.contains(&format!("  {} : entity work.Counter", c.name)),
+                "{}",
+                c.name
+            );
+        }
+        for s in &d.states {
+            assert!(
+                ctl.matches(&format!("      when ST_{} =>", s.name)).count() == 2,
+                "{}: state {} in the next-state and the output case",
+                d.name,
+                s.name
+            );
+        }
+        for s in &d.signals {
+            assert!(ctl.contains(&format!("    {s} <= '0';")), "{s}");
+        }
+    }
+    // The thesis's comparators by their names, with the thesis's constants.
+    let dp = &f["ne1_datapath.vhd"];
+    for (label, block) in [
+        ("I_CMP_9", "CMP_9"),
+        ("OP1_CMP_7", "CMP_7"),
+        ("OP2_CMP_10", "CMP_10"),
+        ("OP3_CMP_16", "CMP_16"),
+        ("N_CMP_255", "CMP_255"),
+        ("K_CMP_6", "CMP_GT_6"),
+        ("RESULT1_CMP_1", "CMP_1"),
+    ] {
+        assert!(
+            dp.contains(&format!("  {label} : entity work.{block}")),
+            "{label}"
+        );
+    }
+    for m in [
+        "MUX_EV0_1",
+        "MUX_EV0_2",
+        "MUX_EV0_3",
+        "ROMx",
+        "ROMy",
+        "ROMz",
+        "CHANGE_K",
+    ] {
+        assert!(dp.contains(&format!("  {m} : entity work.")), "{m}");
+    }
+    // Two NORM_COMPUTATION instances of one entity.
+    assert_eq!(dp.matches(": entity work.NORM_COMPUTATION\n").count(), 2);
+    let ctl = &f["ne1_controller.vhd"];
+    // C_ADD waits for OP1_EQS_7 (7 = the adders' latency).
+    assert!(ctl.contains(
+        "      when ST_C_ADD => -- ADDx..z: XC1 + XI until OP1_EQS_7\n        if OP1_EQS_7 = '1' then\n          NEXT_STATE <= ST_C_ACC;"
+    ));
+    let norm = &f["norm_computation_controller.vhd"];
+    assert!(norm.contains("    if START = '0' then\n      NEXT_STATE <= ST_S0;"));
+}
+
+/// The configuration reaches the VHDL: latencies, N_MAX, the build options, constants.
+#[test]
+fn the_configuration_is_in_the_vhdl() {
+    let mut c = Config::default();
+    c.params.n_max = 4;
+    c.params.stop_rule = StopRule::Absolute;
+    c.params.sigma_mode = SigmaMode::Trace;
+    c.params.d_thr = 0.5;
+    c.latencies.add = 5;
+    c.latencies.overrides.push(("DIV4_1".into(), 20));
+    let f = emitted(&c);
+    let dp = &f["ne1_datapath.vhd"];
+    assert!(dp.contains("  N_CMP_255 : entity work.CMP_EQ generic map (N => 8, K => 3)"));
+    assert!(dp.contains("  OP1_CMP_7 : entity work.CMP_EQ generic map (N => 3, K => 5)"));
+    assert!(dp.contains("  ADDx : fp_add generic map (LATENCY => 5)"));
+    assert!(dp.contains("  DIV4_1 : fp_div generic map (LATENCY => 20)"));
+    assert!(dp.contains("  DIV4_2 : fp_div generic map (LATENCY => 16)"));
+    // INV_D4 waits for DIV4_1, 20 edges: a comparator of its own, OP3_CNT 5 bits still.
+    assert!(dp.contains("  OP3_CMP_20 : entity work.CMP_EQ generic map (N => 5, K => 20)"));
+    assert!(
+        f["ne1_controller.vhd"]
+            .contains("        if OP3_EQS_20 = '1' then\n          NEXT_STATE <= ST_INV_D4_ST;")
+    );
+    assert!(dp.contains("  constant CFG_ABSOLUTE_STOP : std_logic := '1';"));
+    assert!(dp.contains("  constant CFG_SIGMA_TRACE : std_logic := '1';"));
+    let d2 = (0.5f64 * 0.5) as f32;
+    assert!(dp.contains(&format!(
+        "  constant CONSTANT_2 : std_logic_vector(31 downto 0) := x\"{:08X}\";",
+        d2.to_bits()
+    )));
+    assert!(
+        f["norm_computation_datapath.vhd"].contains("ADDER1 : fp_add generic map (LATENCY => 5)")
+    );
+    // A divider of 40 cycles does not fit OP3_CNT's 5 bits: a 6-bit CounterN.
+    let mut c = Config::default();
+    c.latencies.div = 40;
+    let dp = &emitted(&c)["ne1_datapath.vhd"];
+    assert!(dp.contains("  OP3_CNT : entity work.CounterN generic map (N => 6)"));
+    assert!(dp.contains("  OP3_CMP_16 : entity work.CMP_EQ generic map (N => 6, K => 40)"));
+}
+
+#[test]
+fn formats_other_than_binary32_are_refused() {
+    let mut c = Config::default();
+    c.arith.format = Format::Binary16;
+    let e = emit(&Hardware::new(&c).unwrap()).unwrap_err();
+    assert!(e.0.contains("binary32"), "{e}");
+    let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
+        .args(["vhdl", "--out", "/nonexistent/x", "--format", "bfloat16"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("binary32"));
+}

@@ -6,12 +6,17 @@
 //! and writes what changed. The unit itself knows nothing of files, so an untraced run
 //! costs nothing.
 //!
-//! The dump follows the thesis's simulation (5.3): a 5 ns clock (200 MHz) on a 1 ns
-//! timescale, one time step per clock, the values at time `5 * c` being the state after `c`
-//! rising edges (time 0 is the state before the first edge). Names are the thesis's:
+//! The dump follows the thesis's simulation (5.3) and lines up with a simulator's dump of
+//! the VHDL test bench (`hdl/tb_normal_estimation.vhd`): a 5 ns clock (200 MHz) on a
+//! 100 ps timescale, `CLOCK` low at time 0 and rising at `5 * c` ns, RESET high from time
+//! 0 and falling at 2.5 ns, before edge 1. The values at `5 * c` ns are the state after `c`
+//! rising edges (time 0 is the state just after reset, before the first edge). Names are
+//! the thesis's:
 //!
-//! - top scope `NE1`: the controller state `STATE` (a VCD `string` variable, which GTKWave
-//!   displays as the state's name), the signals that belong to no step (`DONE`,
+//! - top scope `NE1`: `CLOCK`, `RESET`, the controller state `STATE` (the state's number,
+//!   its row in the design table, as the generated VHDL's controller shows it; the
+//!   translate files `hdl/gen/ne1_states.txt` and `norm_computation_states.txt` give
+//!   GTKWave the names), the signals that belong to no step (`DONE`,
 //!   `START_NORM_EV0`, ...), and one scope per algorithm step (`centroid`, `distance`,
 //!   `covariance`, `shift`, `inverse`, `eigenvector`, `output`: the `group` of each
 //!   register, core and counter) holding its registers (`XC1`, at their built width, so
@@ -31,8 +36,9 @@
 //! let (out, vcd) = trace_neighbourhood(&hw, &pts, Vec::new()).unwrap();
 //! assert_eq!(out.status, Status::Ok);
 //! let text = String::from_utf8(vcd).unwrap();
-//! assert!(text.contains("$timescale 1 ns $end"));
-//! assert!(text.contains("$var string 1 ! STATE $end"));
+//! assert!(text.contains("$timescale 100 ps $end"));
+//! assert!(text.contains("$var wire 1 ! CLOCK $end"));
+//! assert!(text.contains("$var reg 7 # STATE $end"));
 //! ```
 
 use std::io::{self, Write};
@@ -45,6 +51,9 @@ use crate::unit::{Hardware, Output, Unit};
 
 /// The clock period in nanoseconds (thesis 5.3: 5 ns, 200 MHz).
 pub const CLOCK_PERIOD_NS: u64 = 5;
+
+/// The clock period in time steps of the dump (its timescale is 100 ps).
+pub const CLOCK_PERIOD_STEPS: u64 = 50;
 
 /// The name of the top scope: the unit (thesis 4.3.3).
 pub const TOP_SCOPE: &str = "NE1";
@@ -61,6 +70,8 @@ enum Probe {
     Control(SigId),
     Status(u16),
     State,
+    Clock,
+    Reset,
 }
 
 #[derive(Clone, Debug)]
@@ -94,10 +105,12 @@ struct Var {
 pub struct Tracer<W: Write> {
     w: vcd::Writer<Sink<W>>,
     vars: Vec<Var>,
-    state_names: Vec<Vec<&'static str>>,
     cycle: u64,
     /// The last timestamp written.
     stamped: u64,
+    /// The indices of CLOCK and RESET in `vars`.
+    clock: usize,
+    reset: usize,
 }
 
 fn machine_of(unit: &Unit, k: usize) -> &Machine {
@@ -147,7 +160,11 @@ type Item = (String, u32, Probe);
 /// group in order of first appearance.
 fn scoped_items(st: &Static) -> (Vec<Item>, Vec<(&'static str, Vec<Item>)>) {
     let d = &st.design;
-    let mut top: Vec<Item> = vec![(STATE_VAR.to_string(), 1, Probe::State)];
+    let mut top: Vec<Item> = vec![(
+        STATE_VAR.to_string(),
+        crate::vhdl::state_bits(d.states.len()),
+        Probe::State,
+    )];
     let mut groups: Vec<(&'static str, Vec<Item>)> = Vec::new();
     let mut put = |g: Option<&'static str>, item: Item| match g {
         None => top.push(item),
@@ -204,6 +221,8 @@ fn read(m: &Machine, p: Probe) -> u32 {
         Probe::Control(s) => m.control(s) as u32,
         Probe::Status(i) => m.status(i) as u32,
         Probe::State => m.state as u32,
+        // Written by the tracer itself.
+        Probe::Clock | Probe::Reset => 0,
     }
 }
 
@@ -214,13 +233,13 @@ impl<W: Write> Tracer<W> {
         let mut w = vcd::Writer::new(Sink(Some(out)));
         w.version(concat!("normal-rtl ", env!("CARGO_PKG_VERSION")))?;
         w.comment(
-            "clock period 5 ns (200 MHz, thesis 5.3); the values at time 5*c are the \
-             unit's state after c rising clock edges",
+            "clock period 5 ns (200 MHz, thesis 5.3), rising edge c at 5*c ns, RESET \
+             falling at 2.5 ns; the values at 5*c ns are the unit's state after c rising \
+             clock edges; STATE is the controller state's number (hdl/gen/*_states.txt)",
         )?;
-        w.timescale(1, vcd::TimescaleUnit::NS)?;
+        w.timescale(100, vcd::TimescaleUnit::PS)?;
         let top = unit.machine().statics();
         let mut vars = Vec::new();
-        let mut state_names = Vec::new();
         let declare = |w: &mut vcd::Writer<Sink<W>>,
                        items: Vec<Item>,
                        machine: usize,
@@ -228,8 +247,7 @@ impl<W: Write> Tracer<W> {
          -> io::Result<()> {
             for (name, width, probe) in items {
                 let ty = match probe {
-                    Probe::State => VarType::String,
-                    Probe::Reg(_) | Probe::Counter(_) => VarType::Reg,
+                    Probe::State | Probe::Reg(_) | Probe::Counter(_) => VarType::Reg,
                     _ => VarType::Wire,
                 };
                 let id = w.add_var(ty, width, &name, None)?;
@@ -244,6 +262,12 @@ impl<W: Write> Tracer<W> {
             Ok(())
         };
         w.add_module(TOP_SCOPE)?;
+        // The test bench's inputs, first as in a simulator's dump of the bench.
+        let pins = vec![
+            ("CLOCK".to_string(), 1, Probe::Clock),
+            ("RESET".to_string(), 1, Probe::Reset),
+        ];
+        declare(&mut w, pins, 0, &mut vars)?;
         let (own, groups) = scoped_items(top);
         declare(&mut w, own, 0, &mut vars)?;
         for (g, items) in groups {
@@ -251,7 +275,6 @@ impl<W: Write> Tracer<W> {
             declare(&mut w, items, 0, &mut vars)?;
             w.upscope()?;
         }
-        state_names.push(top.design.states.iter().map(|s| s.name).collect());
         for (k, (spec, st)) in top.design.children.iter().zip(top.children()).enumerate() {
             // A child block is one step of the algorithm: its variables sit directly in
             // its instance scope.
@@ -262,21 +285,26 @@ impl<W: Write> Tracer<W> {
                 declare(&mut w, items, k + 1, &mut vars)?;
             }
             w.upscope()?;
-            state_names.push(st.design.states.iter().map(|s| s.name).collect());
         }
         w.upscope()?;
         w.enddefinitions()?;
         let mut t = Self {
             w,
             vars,
-            state_names,
             cycle: 0,
             stamped: 0,
+            clock: 0,
+            reset: 1,
         };
         t.w.timestamp(0)?;
         t.w.begin(vcd::SimulationCommand::Dumpvars)?;
         for i in 0..t.vars.len() {
-            let v = read(machine_of(unit, t.vars[i].machine), t.vars[i].probe);
+            let v = match t.vars[i].probe {
+                // CLOCK low, RESET high.
+                Probe::Clock => 0,
+                Probe::Reset => 1,
+                p => read(machine_of(unit, t.vars[i].machine), p),
+            };
             t.vars[i].last = v;
             t.write_value(i, v)?;
         }
@@ -287,10 +315,6 @@ impl<W: Write> Tracer<W> {
     fn write_value(&mut self, i: usize, v: u32) -> io::Result<()> {
         let var = &self.vars[i];
         match var.probe {
-            Probe::State => {
-                let name = self.state_names[var.machine][v as usize];
-                self.w.change_string(var.id, name)
-            }
             _ if var.width == 1 => self.w.change_scalar(var.id, v & 1 == 1),
             _ => {
                 // VCD left-extends a shorter vector with zeros, so leading zeros are not
@@ -308,13 +332,35 @@ impl<W: Write> Tracer<W> {
         }
     }
 
-    /// Records the unit after one more clock edge: writes the timestamp `5 * c` and the
-    /// values that changed since the last sample.
+    /// Sets a pin (CLOCK or RESET) at time `t`.
+    fn pin(&mut self, i: usize, t: u64, v: u32) -> io::Result<()> {
+        if self.stamped != t {
+            self.w.timestamp(t)?;
+            self.stamped = t;
+        }
+        self.vars[i].last = v;
+        self.write_value(i, v)
+    }
+
+    /// Records the unit after one more clock edge: writes the clock's falling edge in the
+    /// middle of the last period (RESET's, before the first edge), then the timestamp of
+    /// `5 * c` ns with CLOCK rising and the values that changed since the last sample.
     pub fn sample(&mut self, unit: &Unit) -> io::Result<()> {
+        let half = CLOCK_PERIOD_STEPS / 2;
+        let mid = self.cycle * CLOCK_PERIOD_STEPS + half;
+        if self.cycle == 0 {
+            self.pin(self.reset, mid, 0)?;
+        } else {
+            self.pin(self.clock, mid, 0)?;
+        }
         self.cycle += 1;
-        let t = self.cycle * CLOCK_PERIOD_NS;
+        let t = self.cycle * CLOCK_PERIOD_STEPS;
+        self.pin(self.clock, t, 1)?;
         for i in 0..self.vars.len() {
             let var = &self.vars[i];
+            if matches!(var.probe, Probe::Clock | Probe::Reset) {
+                continue;
+            }
             let v = read(machine_of(unit, var.machine), var.probe);
             if v != var.last {
                 if self.stamped != t {
@@ -341,7 +387,7 @@ impl<W: Write> Tracer<W> {
     /// Ends the dump at the last sampled edge (so the waveform's end time is the run's
     /// length even if nothing changed on the last edges) and returns the writer, flushed.
     pub fn finish(mut self) -> io::Result<W> {
-        let t = self.cycle * CLOCK_PERIOD_NS;
+        let t = self.cycle * CLOCK_PERIOD_STEPS;
         if self.stamped != t {
             self.w.timestamp(t)?;
         }

@@ -134,7 +134,18 @@ fn region1() -> &'static Dump {
     })
 }
 
-const PERIOD: u64 = 5; // ns, thesis 5.3: 200 MHz
+/// The clock period in time steps of the dump (100 ps): 5 ns, thesis 5.3, 200 MHz.
+const PERIOD: u64 = 50;
+
+/// The number STATE shows for a state of the unit (`None`) or of a NORM_COMPUTATION.
+fn state_no(norm: bool, name: &str) -> Val {
+    let d = if norm {
+        normal_rtl::unit::design::norm_design()
+    } else {
+        normal_rtl::unit::design::unit_design()
+    };
+    Val::Bits(d.state_id(name).unwrap_or_else(|| panic!("state {name}")) as u64)
+}
 
 #[test]
 fn centroid_is_registered_after_104_cycles() {
@@ -178,7 +189,7 @@ fn final_normal_matches_the_untimed_model() {
 #[test]
 fn header_timescale_and_scopes() {
     let d = region1();
-    assert_eq!(d.header.timescale, Some((1, TimescaleUnit::NS)));
+    assert_eq!(d.header.timescale, Some((100, TimescaleUnit::PS)));
     let comment = d
         .header
         .items
@@ -228,7 +239,32 @@ fn header_timescale_and_scopes() {
     for s in ["I_EQS_9", "EN_ADDER1", "LOAD_XC", "LOAD_XC1", "OP1_EQS_7"] {
         assert_eq!(w(&["NE1", "centroid", s]), 1, "{s}");
     }
-    assert_eq!(d.var(&["NE1", "STATE"]).var_type, VarType::String);
+    // STATE is a plain vector (no GTKWave string extension): 70 states in 7 bits.
+    assert_eq!(d.var(&["NE1", "STATE"]).var_type, VarType::Reg);
+    assert_eq!(w(&["NE1", "STATE"]), 7);
+    assert_eq!(w(&["NE1", "NORM_COMPUTATION_EV0", "STATE"]), 4);
+    assert_eq!(d.var(&["NE1", "CLOCK"]).var_type, VarType::Wire);
+}
+
+#[test]
+fn clock_and_reset_like_the_test_bench() {
+    // CLOCK low at time 0 and rising at every 5 ns up to the last edge, falling halfway;
+    // RESET high at time 0, falling at 2.5 ns, before edge 1 (hdl/tb_normal_estimation.vhd).
+    let d = region1();
+    let clock = d.history(&["NE1", "CLOCK"]);
+    let cycles = d.end() / PERIOD;
+    assert_eq!(clock.len() as u64, 2 * cycles);
+    assert_eq!(clock[0], (0, Val::Bits(0)));
+    for c in 1..=cycles {
+        assert_eq!(clock[(2 * c - 1) as usize], (c * PERIOD, Val::Bits(1)));
+        if c < cycles {
+            assert_eq!(clock[(2 * c) as usize], (c * PERIOD + PERIOD / 2, Val::Bits(0)));
+        }
+    }
+    assert_eq!(
+        d.history(&["NE1", "RESET"]),
+        &[(0, Val::Bits(1)), (PERIOD / 2, Val::Bits(0))]
+    );
 }
 
 #[test]
@@ -253,19 +289,19 @@ fn names_are_unique_in_each_scope() {
 #[test]
 fn state_runs_from_s0_to_done() {
     let d = region1();
-    assert_eq!(d.at(&["NE1", "STATE"], 0), Val::Str("S0".into()));
-    assert_eq!(d.at(&["NE1", "STATE"], d.end()), Val::Str("DONE".into()));
+    assert_eq!(d.at(&["NE1", "STATE"], 0), state_no(false, "S0"));
+    assert_eq!(d.at(&["NE1", "STATE"], d.end()), state_no(false, "DONE"));
     // DONE is first entered on the last edge.
     let h = d.history(&["NE1", "STATE"]);
-    assert_eq!(h.last().unwrap(), &(d.end(), Val::Str("DONE".into())));
+    assert_eq!(h.last().unwrap(), &(d.end(), state_no(false, "DONE")));
     assert_eq!(d.bits_at(&["NE1", "DONE"], d.end()), 1);
     assert_eq!(d.bits_at(&["NE1", "DONE"], d.end() - PERIOD), 0);
     let c = ["NE1", "NORM_COMPUTATION_EV0", "STATE"];
-    assert_eq!(d.at(&c, 0), Val::Str("S0".into()));
+    assert_eq!(d.at(&c, 0), state_no(true, "S0"));
     assert!(
         d.history(&c)
             .iter()
-            .any(|(_, v)| *v == Val::Str("N_SQRT".into()))
+            .any(|(_, v)| *v == state_no(true, "N_SQRT"))
     );
 }
 
@@ -304,9 +340,13 @@ fn only_changes_are_written() {
         .filter(|h| h.first().map(|x| x.0) == Some(0))
         .count();
     assert_eq!(at0, vars);
-    // One time step per clock: timestamps are multiples of the period, increasing.
+    // Timestamps increase; between the edges only CLOCK and RESET change, at half periods.
     assert!(d.times.windows(2).all(|w| w[0] < w[1]));
-    assert!(d.times.iter().all(|t| t % PERIOD == 0));
+    let pins = [d.var(&["NE1", "CLOCK"]).code, d.var(&["NE1", "RESET"]).code];
+    for (id, h) in &d.changes {
+        let step = if pins.contains(id) { PERIOD / 2 } else { PERIOD };
+        assert!(h.iter().all(|(t, _)| t % step == 0), "{id:?}");
+    }
     // Size: about a hundred bytes per cycle, not a full dump per cycle.
     assert!(d.bytes > 20_000 && d.bytes < 1_000_000, "{} bytes", d.bytes);
 }
@@ -335,7 +375,7 @@ fn every_cycle_matches_the_unit() {
         let t = c * PERIOD;
         assert_eq!(
             d.at(&["NE1", "STATE"], t),
-            Val::Str(unit.state_name().into()),
+            state_no(false, unit.state_name()),
             "cycle {c}"
         );
         for r in ["XC1", "XI", "ZC"] {

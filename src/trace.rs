@@ -100,7 +100,9 @@ struct Var {
 /// }
 /// assert_eq!(tracer.cycle(), unit.cycles().total);
 /// let vcd = String::from_utf8(tracer.finish().unwrap()).unwrap();
-/// assert!(vcd.contains("sDONE"));
+/// // The last timestamp is the last edge's, 5 ns per cycle in steps of 100 ps.
+/// let end = format!("#{}", 50 * unit.cycles().total);
+/// assert_eq!(vcd.lines().filter(|l| l.starts_with('#')).last(), Some(end.as_str()));
 /// ```
 pub struct Tracer<W: Write> {
     w: vcd::Writer<Sink<W>>,

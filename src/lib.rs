@@ -36,6 +36,7 @@
 //! | [`reference`](mod@reference) | the f64 reference (nalgebra) |
 //! | [`thesis`] | the test neighbourhoods of 5.2 and the surface of 3.4 |
 //! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
+//! | [`vcd_diff`] | a simulator's waveform against the model's |
 //! | [`vhdl`] | the unit as VHDL-2008, written from the design tables |
 //! | [`io`], [`cloud`], [`picture`] | whole clouds (5.4 future work): readers, writers, normal and slope maps |
 //! | [`generate`] | seeded neighbourhood generators for tests and benchmarks |
@@ -53,5 +54,6 @@ pub mod report;
 pub mod thesis;
 pub mod trace;
 pub mod unit;
+pub mod vcd_diff;
 pub mod vectors;
 pub mod vhdl;

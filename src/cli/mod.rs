@@ -6,6 +6,7 @@ mod neighbourhood;
 mod options;
 mod thesis;
 mod trace;
+mod vcd_diff;
 mod vectors;
 mod vhdl;
 
@@ -80,6 +81,8 @@ enum Command {
     Bench(bench::Args),
     /// Writes the unit's VHDL (datapath, controller, blocks) for the configuration.
     Vhdl(vhdl::Args),
+    /// Compares a simulator's VCD of the unit with the model's (`trace`), instant by instant.
+    VcdDiff(vcd_diff::Args),
 }
 
 /// Parses the arguments, runs the command, prints errors as one line.
@@ -100,6 +103,7 @@ pub fn main() -> ExitCode {
         Command::Cloud(a) => cloud::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Vhdl(a) => vhdl::run(a),
+        Command::VcdDiff(a) => vcd_diff::run(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -122,20 +122,21 @@ pub fn read(
     let err = |m: String| DiffError(format!("{what}: {m}"));
     let mut lines = r.lines();
     let mut toks: std::collections::VecDeque<String> = Default::default();
-    let mut next = |toks: &mut std::collections::VecDeque<String>| -> Result<Option<String>, DiffError> {
-        loop {
-            if let Some(t) = toks.pop_front() {
-                return Ok(Some(t));
-            }
-            match lines.next() {
-                None => return Ok(None),
-                Some(l) => {
-                    let l = l.map_err(|e| err(e.to_string()))?;
-                    toks.extend(l.split_whitespace().map(str::to_string));
+    let mut next =
+        |toks: &mut std::collections::VecDeque<String>| -> Result<Option<String>, DiffError> {
+            loop {
+                if let Some(t) = toks.pop_front() {
+                    return Ok(Some(t));
+                }
+                match lines.next() {
+                    None => return Ok(None),
+                    Some(l) => {
+                        let l = l.map_err(|e| err(e.to_string()))?;
+                        toks.extend(l.split_whitespace().map(str::to_string));
+                    }
                 }
             }
-        }
-    };
+        };
     let mut h = Header {
         timescale_fs: 1,
         vars: Vec::new(),
@@ -246,8 +247,7 @@ pub fn read_file(
     path: &Path,
     select: impl FnOnce(&Header) -> Vec<String>,
 ) -> Result<Dump, DiffError> {
-    let f = std::fs::File::open(path)
-        .map_err(|e| DiffError(format!("{}: {e}", path.display())))?;
+    let f = std::fs::File::open(path).map_err(|e| DiffError(format!("{}: {e}", path.display())))?;
     read(
         io::BufReader::with_capacity(1 << 20, f),
         &path.display().to_string(),
@@ -358,7 +358,12 @@ fn at(h: &[(u64, Bits)], t: u64) -> Bits {
 
 /// The first time up to `end` at which two change lists differ.
 fn first_difference(a: &[(u64, Bits)], b: &[(u64, Bits)], end: u64) -> Option<u64> {
-    let mut times: Vec<u64> = a.iter().chain(b).map(|c| c.0).filter(|&t| t <= end).collect();
+    let mut times: Vec<u64> = a
+        .iter()
+        .chain(b)
+        .map(|c| c.0)
+        .filter(|&t| t <= end)
+        .collect();
     times.push(0);
     times.sort_unstable();
     times.dedup();
@@ -493,7 +498,11 @@ fn find(h: &Header, top: &str, machines: &[Vec<String>], v: &VarDecl) -> Option<
             }
         }
         // Not inside a child block's scope.
-        if !ok || s.scope[pos + 1..].iter().any(|x| children.iter().any(|c| eq(c, x))) {
+        if !ok
+            || s.scope[pos + 1..]
+                .iter()
+                .any(|x| children.iter().any(|c| eq(c, x)))
+        {
             continue;
         }
         let depth = s.scope.len() - pos;
@@ -553,9 +562,16 @@ mod tests {
         assert_eq!(m.model_var, "NE1.centroid.XC1");
         assert_eq!(m.sim_var, "tb.ne1.datapath.xc1_q");
         assert_eq!((m.time_fs, m.model, m.sim), (10_000_000, Some(5), Some(7)));
-        assert!(r.to_string().starts_with("first difference at cycle 2 (10000 ps)"), "{r}");
+        assert!(
+            r.to_string()
+                .starts_with("first difference at cycle 2 (10000 ps)"),
+            "{r}"
+        );
         // The child's X is its own, not the unit's datapath's x_q.
         let r = run(&sim("b0101 b").replace("b0011 d", "b0010 d"));
-        assert_eq!(r.first.unwrap().sim_var, "tb.ne1.datapath.norm_computation_ev0.datapath.x_q");
+        assert_eq!(
+            r.first.unwrap().sim_var,
+            "tb.ne1.datapath.norm_computation_ev0.datapath.x_q"
+        );
     }
 }

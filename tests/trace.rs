@@ -258,7 +258,10 @@ fn clock_and_reset_like_the_test_bench() {
     for c in 1..=cycles {
         assert_eq!(clock[(2 * c - 1) as usize], (c * PERIOD, Val::Bits(1)));
         if c < cycles {
-            assert_eq!(clock[(2 * c) as usize], (c * PERIOD + PERIOD / 2, Val::Bits(0)));
+            assert_eq!(
+                clock[(2 * c) as usize],
+                (c * PERIOD + PERIOD / 2, Val::Bits(0))
+            );
         }
     }
     assert_eq!(
@@ -344,7 +347,11 @@ fn only_changes_are_written() {
     assert!(d.times.windows(2).all(|w| w[0] < w[1]));
     let pins = [d.var(&["NE1", "CLOCK"]).code, d.var(&["NE1", "RESET"]).code];
     for (id, h) in &d.changes {
-        let step = if pins.contains(id) { PERIOD / 2 } else { PERIOD };
+        let step = if pins.contains(id) {
+            PERIOD / 2
+        } else {
+            PERIOD
+        };
         assert!(h.iter().all(|(t, _)| t % step == 0), "{id:?}");
     }
     // Size: about a hundred bytes per cycle, not a full dump per cycle.

@@ -32,12 +32,46 @@
 //! | [`blocks`] | the basic blocks of 4.3.1 |
 //! | [`ip`] | the pipelined IP cores of 4.3.2 |
 //! | [`norm`] | NORM_COMPUTATION (4.3.3.5) as a standalone block |
-//! | [`unit`](mod@unit) | the datapath and controller of 4.3.3, the cycle-accurate and untimed models, the latency formula |
+//! | [`unit`](mod@unit) | the datapath and controller of 4.3.3, the cycle-accurate and untimed models, the latency formula, names |
 //! | [`reference`](mod@reference) | the f64 reference (nalgebra) |
 //! | [`thesis`] | the test neighbourhoods of 5.2 and the surface of 3.4 |
 //! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
-//! | [`io`], [`cloud`], [`picture`] | whole clouds (5.4 future work): readers, writers, normal and slope maps |
+//! | `io`, `cloud`, `picture` (feature `cloud`) | whole clouds (5.4 future work): readers, writers, normal and slope maps |
 //! | [`generate`] | seeded neighbourhood generators for tests and benchmarks |
+//! | [`report`] | one run's result as JSON |
+//!
+//! # Example
+//!
+//! A test bench against the model: clock the unit on thesis region 1 (5.2.1), read
+//! thesis-named blocks, run to DONE and compare with the f64 reference.
+//!
+//! ```
+//! use normal_rtl::reference::angle_deg;
+//! use normal_rtl::unit::{Config, Hardware, Status};
+//!
+//! let hw = Hardware::new(&Config::default()).unwrap();
+//! let pts = normal_rtl::thesis::regions()[0].points;
+//! let mut unit = hw.unit();
+//! unit.load_points(&pts);
+//! unit.reset();
+//! for _ in 0..104 {
+//!     unit.tick(); // thesis 5.3: the centroid is registered on the 104th edge
+//! }
+//! assert_eq!(unit.reg("XC").unwrap(), 0x3E55_5555);
+//! let out = unit.run_to_done(100_000).unwrap();
+//! assert_eq!((out.status, out.k, out.cycles.total), (Status::Ok, 9, 1445));
+//! assert_eq!(out.cycles.total, hw.latency().cycles(out.k, out.iterations));
+//! let r = hw.reference(&pts).unwrap();
+//! assert!(angle_deg(out.normal().map(f64::from), r.normal) < 0.01);
+//! ```
+//!
+//! # Features
+//!
+//! `cloud` (default) adds the whole-cloud modules, `cli` (default) the binary's
+//! dependencies, `softfloat` the Berkeley SoftFloat backend (see the README for building
+//! it without cmake). With `default-features = false` the crate is the model alone.
+#![warn(missing_docs)]
+
 pub mod arith;
 pub mod blocks;
 #[cfg(feature = "cloud")]
@@ -55,3 +89,8 @@ pub mod thesis;
 pub mod trace;
 pub mod unit;
 pub mod vectors;
+
+// The README's Rust example is compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

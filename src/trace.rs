@@ -17,7 +17,7 @@
 //!   register, core and counter) holding its registers (`XC1`, at their built width, so
 //!   `RESULT_1` is 1 bit), the `q` of its IP cores (`ADDx_q`, 32 bits; a comparator's
 //!   result, `CMP_THR_q`, 1 bit), its counters (`OP1_CNT`, at the width
-//!   [`Static::counter_bits`] built them with), the control signals that drive them
+//!   the design gives them), the control signals that drive them
 //!   (`LOAD_XC1`, `EN_ADDER1`) and the status signals computed from them (`I_EQS_9`);
 //! - the scopes `NE1.NORM_COMPUTATION_EV0` and `NE1.NORM_COMPUTATION_VEC_CHECK`: the same
 //!   for each NORM_COMPUTATION instance, with its own `STATE`.

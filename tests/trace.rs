@@ -137,14 +137,25 @@ fn region1() -> &'static Dump {
 /// The clock period in time steps of the dump (100 ps): 5 ns, thesis 5.3, 200 MHz.
 const PERIOD: u64 = 50;
 
-/// The number STATE shows for a state of the unit (`None`) or of a NORM_COMPUTATION.
+/// The number STATE shows for a state of the unit or of a NORM_COMPUTATION (`norm`):
+/// its line in the translate file of the generated VHDL (hdl/gen/*_states.txt).
 fn state_no(norm: bool, name: &str) -> Val {
-    let d = if norm {
-        normal_rtl::unit::design::norm_design()
+    let file = if norm {
+        "norm_computation_states.txt"
     } else {
-        normal_rtl::unit::design::unit_design()
+        "ne1_states.txt"
     };
-    Val::Bits(d.state_id(name).unwrap_or_else(|| panic!("state {name}")) as u64)
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("hdl/gen")
+            .join(file),
+    )
+    .unwrap();
+    let line = text
+        .lines()
+        .find(|l| l.split_whitespace().nth(1) == Some(name))
+        .unwrap_or_else(|| panic!("state {name} in {file}"));
+    Val::Bits(u64::from_str_radix(line.split_whitespace().next().unwrap(), 16).unwrap())
 }
 
 #[test]

@@ -6,8 +6,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use normal_rtl::arith::Format;
-use normal_rtl::unit::design::{norm_design, unit_design};
-use normal_rtl::unit::{Config, Hardware, SigmaMode, StopRule};
+use normal_rtl::unit::{Config, Hardware, NameKind, SigmaMode, StopRule, state_table_markdown};
 use normal_rtl::vhdl::emit;
 
 fn committed() -> PathBuf {
@@ -75,51 +74,60 @@ fn committed_vhdl_is_current() {
     );
 }
 
-/// Every register, core and counter of both designs is an instance under its own name,
-/// every state a row of its controller's case statement, every signal a port of it.
+/// Every register, core and counter of both blocks (as the model names them) is an
+/// instance under its own name, every state of the unit a row of its controller's case
+/// statements, every control signal an output of a controller.
 #[test]
 fn every_table_entry_is_in_the_vhdl() {
     let f = emitted(&Config::default());
-    for (d, dp, ctl) in [
-        (unit_design(), "ne1_datapath.vhd", "ne1_controller.vhd"),
-        (
-            norm_design(),
-            "norm_computation_datapath.vhd",
-            "norm_computation_controller.vhd",
-        ),
-    ] {
-        let (dp, ctl) = (&f[dp], &f[ctl]);
-        for r in &d.regs {
-            let want = format!(
-                "  {} : entity work.RegN generic map (N => {})",
-                r.name, r.bits
-            );
-            assert!(dp.contains(&want), "{}: {want}", d.name);
-            assert!(dp.contains(&format!("Q => {}_Q);", r.name)), "{}", r.name);
-        }
-        for c in &d.cores {
-            assert!(dp.contains(&format!("  {} : fp_", c.name)), "{}", c.name);
-            assert!(dp.contains(&format!("q => {}_q);", c.name)), "{}", c.name);
-        }
-        for c in &d.counters {
-            assert!(
-                dp.contains(&format!("  {} : entity work.Counter", c.name)),
-                "{}",
-                c.name
-            );
-        }
-        for s in &d.states {
-            assert!(
-                ctl.matches(&format!("      when ST_{} =>", s.name)).count() == 2,
-                "{}: state {} in the next-state and the output case",
-                d.name,
-                s.name
-            );
-        }
-        for s in &d.signals {
-            assert!(ctl.contains(&format!("    {s} <= '0';")), "{s}");
-        }
+    let hw = Hardware::new(&Config::default()).unwrap();
+    let mut seen = 0;
+    for n in hw.unit().names() {
+        // NORM_COMPUTATION's names are scoped by the first instance.
+        let (dp, ctl, name) = match n.name.strip_prefix("NORM_COMPUTATION_EV0.") {
+            Some(inner) => (
+                &f["norm_computation_datapath.vhd"],
+                &f["norm_computation_controller.vhd"],
+                inner.to_string(),
+            ),
+            None if n.name.contains('.') => continue,
+            None => (
+                &f["ne1_datapath.vhd"],
+                &f["ne1_controller.vhd"],
+                n.name.clone(),
+            ),
+        };
+        let want = match n.kind {
+            NameKind::Register => format!(
+                "  {name} : entity work.RegN generic map (N => {})\n    port map (Clk => CLOCK, Rst => CLEAR_",
+                n.width
+            ),
+            NameKind::Core => format!("  {name} : fp_"),
+            NameKind::Counter => format!("  {name} : entity work.Counter"),
+            NameKind::Control => {
+                assert!(ctl.contains(&format!("    {name} <= '0';")), "{name}");
+                seen += 1;
+                continue;
+            }
+            _ => continue,
+        };
+        assert!(dp.contains(&want), "{}: {want}", n.name);
+        seen += 1;
     }
+    assert!(seen > 400, "{seen} names");
+    let table = state_table_markdown(&hw);
+    let ctl = &f["ne1_controller.vhd"];
+    let mut states = 0;
+    for row in table.lines().skip(2) {
+        let name = row.split('|').nth(1).unwrap().trim().trim_matches('`');
+        assert_eq!(
+            ctl.matches(&format!("      when ST_{name} =>")).count(),
+            2,
+            "state {name} in the next-state and the output case"
+        );
+        states += 1;
+    }
+    assert_eq!(ctl.matches("      when ST_").count(), 2 * states);
     // The thesis's comparators by their names, with the thesis's constants.
     let dp = &f["ne1_datapath.vhd"];
     for (label, block) in [

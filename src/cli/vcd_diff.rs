@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use super::CliError;
-use crate::vcd_diff::{Options, compare_files};
+use normal_rtl::vcd_diff::{Options, compare_files};
 
 /// Options of `vcd-diff`.
 #[derive(clap::Args, Debug)]
@@ -16,7 +16,7 @@ pub struct Args {
     #[arg(long)]
     pub all: bool,
     /// The clock period in ns, for the cycle numbers of the report.
-    #[arg(long, default_value_t = crate::trace::CLOCK_PERIOD_NS)]
+    #[arg(long, default_value_t = normal_rtl::trace::CLOCK_PERIOD_NS)]
     pub period_ns: u64,
 }
 

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use super::CliError;
 use super::options::UnitArgs;
-use crate::unit::Hardware;
+use normal_rtl::unit::Hardware;
 
 /// Options of `vhdl`.
 #[derive(clap::Args, Debug)]
@@ -18,8 +18,8 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let hw = Hardware::new(&a.unit.config(None))?;
-    let files = crate::vhdl::emit(&hw).map_err(|e| CliError::input(e.to_string()))?;
-    crate::vectors::write_files(&a.out, &files)
+    let files = normal_rtl::vhdl::emit(&hw).map_err(|e| CliError::input(e.to_string()))?;
+    normal_rtl::vectors::write_files(&a.out, &files)
         .map_err(|e| CliError::run(format!("{}: {e}", a.out.display())))?;
     let bytes: usize = files.iter().map(|f| f.contents.len()).sum();
     println!(

@@ -235,7 +235,6 @@ pub struct StateSpec {
 #[derive(Clone, Debug)]
 pub struct Design {
     /// Block name.
-    #[allow(dead_code)]
     pub name: &'static str,
     /// Control signal names, indexed by [`SigId`].
     pub signals: Vec<&'static str>,

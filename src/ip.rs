@@ -130,7 +130,8 @@ impl IpCore {
     }
     /// An enabled edge whose result `r` (this core's operation on the edge's operands)
     /// the caller has computed: a simulator that knows the operands repeat computes them
-    /// once.
+    /// once. A fast path of the cycle model (docs/design.md, "Fast paths"): the core is
+    /// then exactly as after [`IpCore::clock_enabled`] with those operands.
     #[inline]
     pub fn push(&mut self, r: u32) {
         if self.uniform.is_some() {
@@ -142,7 +143,8 @@ impl IpCore {
             self.pos = 0;
         }
     }
-    /// `n` enabled edges that all compute `r`: what `n` calls of [`IpCore::push`] do.
+    /// `n` enabled edges that all compute `r`: what `n` calls of [`IpCore::push`] do, in
+    /// constant time once `n` reaches the latency (every stage then holds `r`).
     #[inline]
     pub fn push_n(&mut self, r: u32, n: u64) {
         if n >= self.ring.len() as u64 {

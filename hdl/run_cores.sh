@@ -14,8 +14,9 @@ trap 'rm -rf "$work"' EXIT
 cargo run --quiet --release --example core_vectors -- "$work/vectors" "$count"
 
 opts=(--std=08 --workdir="$work")
-ghdl -a "${opts[@]}" hdl/cores/fp_pkg.vhd hdl/cores/fp_{add,sub,mul,div,sqrt,abs,lt,le}.vhd \
-    hdl/tb/tb_fp_cores.vhd
+# fp_pkg and fp_pipe first: every core uses both.
+ghdl -a "${opts[@]}" hdl/cores/fp_pkg.vhd hdl/cores/fp_pipe.vhd \
+    hdl/cores/fp_{add,sub,mul,div,sqrt,abs,lt,le}.vhd hdl/tb/tb_fp_cores.vhd
 ghdl -e "${opts[@]}" -o "$work/tb_fp_cores" tb_fp_cores
 set +e
 if [ -x "$work/tb_fp_cores" ]; then

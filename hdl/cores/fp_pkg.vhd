@@ -18,7 +18,6 @@ use ieee.numeric_std.all;
 
 package fp_pkg is
     subtype fp_word is std_logic_vector(31 downto 0);
-    type fp_word_array is array (positive range <>) of fp_word;
 
     -- The one NaN every NaN-producing core emits.
     constant FP_NAN : fp_word := x"7FC00000";

@@ -2,10 +2,9 @@
 -- A behavioural model for simulation: in Quartus, the ALTERA_FP_FUNCTIONS core generated
 -- under this entity name with the same ports (and the same latency) replaces this file.
 --
--- The arithmetic is fp_pkg's (fp32_sqrt, bit-exact with normal-rtl's Arith::op); the timing
--- is normal-rtl's IpCore: LATENCY stages that advance together on a rising edge of clk
--- with en = '1', q the oldest; with en = '0' nothing moves and q holds; areset
--- (asynchronous, active high) clears every stage, so q reads 0 at once.
+-- The arithmetic is fp_pkg's (fp32_sqrt, bit-exact with normal-rtl's Arith::op), the
+-- timing fp_pipe's (normal-rtl's IpCore): the result enters a LATENCY-stage pipeline on
+-- each rising edge of clk with en = '1'; areset clears it.
 
 library ieee;
 use ieee.std_logic_1164.all;
@@ -23,21 +22,8 @@ entity fp_sqrt is
 end entity;
 
 architecture behavioural of fp_sqrt is
-    -- Registers power up cleared, as after areset (IpCore::new).
-    signal stages : fp_word_array(1 to LATENCY) := (others => (others => '0'));
 begin
-    process (clk, areset)
-    begin
-        if areset = '1' then
-            stages <= (others => (others => '0'));
-        elsif rising_edge(clk) then
-            if en = '1' then
-                for i in LATENCY downto 2 loop
-                    stages(i) <= stages(i - 1);
-                end loop;
-                stages(1) <= fp32_sqrt(a);
-            end if;
-        end if;
-    end process;
-    q <= stages(LATENCY);
+    pipe : entity work.fp_pipe
+        generic map (LATENCY => LATENCY, WIDTH => 32)
+        port map (clk => clk, areset => areset, en => en, d => fp32_sqrt(a), q => q);
 end architecture;

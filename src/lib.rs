@@ -37,7 +37,7 @@
 //! | [`thesis`] | the test neighbourhoods of 5.2 and the surface of 3.4 |
 //! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
 //! | `io`, `cloud`, `picture` (feature `cloud`) | whole clouds (5.4 future work): readers, writers, normal and slope maps |
-//! | [`generate`] | seeded neighbourhood generators for tests and benchmarks |
+//! | [`generate`] | seeded neighbourhood generators for tests and benchmarks; edge-biased binary32 operands ([`generate::operands`]) |
 //! | [`report`] | one run's result as JSON |
 //!
 //! # Example

@@ -3,12 +3,17 @@
 //! independent binary32 round-to-odd oracle in every rounding direction; and directed
 //! roundings on hand-computed cases.
 //!
-//! The generator is a seeded splitmix64, so every run checks the same pairs; set
-//! `ARITH_SEED` to check others. Run with `--nocapture` to see the counts.
+//! The binary32 pairs are [`normal_rtl::generate::operands`]'s, the generator a seeded
+//! SplitMix64, so every run checks the same pairs; set `ARITH_SEED` to check others. Run
+//! with `--nocapture` to see the counts.
 
 use normal_rtl::arith::{
     Arith, ArithConfig, Backend, Conditioning, Flags, Format, OpKind, Rounding, from_f64, is_nan,
     sign_bit,
+};
+use normal_rtl::generate::SplitMix64;
+use normal_rtl::generate::operands::{
+    Mix, exact_sum, is_midpoint, is_near_midpoint, odd_with_bits, pair_with,
 };
 use softfloat_wrapper::{ExceptionFlags, F32, Float, RoundingMode};
 use std::time::Instant;
@@ -28,442 +33,37 @@ const ALL_MODES: [Rounding; 5] = [
     Rounding::TowardNegative,
 ];
 
-const SIGN32: u32 = 0x8000_0000;
-
 // ---------------------------------------------------------------------------------------
 // Random numbers.
 
-/// splitmix64.
-struct Rng(u64);
+/// The binary32 pairs' mix: of the hard pairs more ties, cancellations and edges than
+/// [`Mix::DEFAULT`] (which also aims at results around 2^-126, covered here by the other
+/// pairs), and more uniform words and spread exponents, for overflows.
+const MIX: Mix = Mix {
+    uniform: 4,
+    biased: 3,
+    special_biased: 1,
+    specials: 1,
+    normals: 0,
+    normals_spread: 1,
+    hard: 8,
+    add: [2, 1, 1, 0],
+    mul: [2, 1, 0],
+    div: [2, 1, 1, 0],
+    sqrt: [3, 1, 1],
+};
 
-impl Rng {
-    fn new(stream: u64) -> Self {
-        let seed = std::env::var("ARITH_SEED")
-            .ok()
-            .and_then(|s| s.parse::<u64>().ok())
-            .unwrap_or(0x00C0_FFEE_2024);
-        Rng(seed ^ stream.wrapping_mul(0xA076_1D64_78BD_642F))
-    }
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn u32(&mut self) -> u32 {
-        (self.next() >> 32) as u32
-    }
-    /// Uniform in `0..n`.
-    fn below(&mut self, n: u32) -> u32 {
-        (((self.next() >> 32) * u64::from(n)) >> 32) as u32
-    }
-    fn bit(&mut self) -> bool {
-        self.next() >> 63 != 0
-    }
-    fn sign32(&mut self) -> u32 {
-        if self.bit() { SIGN32 } else { 0 }
-    }
-    /// An odd number of exactly `k >= 1` bits.
-    fn odd_with_bits(&mut self, k: u32) -> u64 {
-        if k == 1 {
-            return 1;
-        }
-        (1 << (k - 1)) | (self.next() & ((1 << (k - 1)) - 1)) | 1
-    }
-}
-
-// ---------------------------------------------------------------------------------------
-// binary32 operands.
-
-const B32_SPECIALS: [u32; 34] = [
-    0x0000_0000, // zero
-    0x0000_0001, // smallest subnormal
-    0x0000_0002,
-    0x0000_0003,
-    0x0040_0000,
-    0x007F_FFFF, // largest subnormal
-    0x0080_0000, // smallest normal
-    0x0080_0001,
-    0x00FF_FFFF,
-    0x0100_0000,
-    0x3380_0000, // 2^-24
-    0x3400_0000, // 2^-23
-    0x3F00_0000, // 0.5
-    0x3F7F_FFFF, // 1 - 2^-24
-    0x3F80_0000, // 1
-    0x3F80_0001, // 1 + 2^-23
-    0x3FFF_FFFF,
-    0x4000_0000, // 2
-    0x4040_0000, // 3
-    0x4B00_0000, // 2^23
-    0x4B80_0000, // 2^24
-    0x5F80_0000, // 2^64
-    0x2000_0000, // 2^-63
-    0x7F00_0000, // 2^127
-    0x7F7F_FFFE,
-    0x7F7F_FFFF, // largest normal
-    0x7F80_0000, // infinity
-    0x7FC0_0000, // quiet NaN
-    0x7FC0_0001,
-    0x7FFF_FFFF,
-    0x7F80_0001, // signalling NaNs
-    0x7FA0_0000,
-    0x7FBF_FFFF,
-    0x7F80_1234,
-];
-
-fn special32(rng: &mut Rng) -> u32 {
-    B32_SPECIALS[rng.below(B32_SPECIALS.len() as u32) as usize] | rng.sign32()
-}
-
-/// TestFloat-style: exponent and significand drawn from boundary classes.
-fn biased32(rng: &mut Rng) -> u32 {
-    let exp = match rng.below(10) {
-        0 => 0,
-        1 => 0xFF,
-        2 => 1 + rng.below(3),
-        3 => 0xFE - rng.below(3),
-        4 => 125 + rng.below(5),
-        5 => 100 + rng.below(56),
-        _ => rng.below(256),
-    };
-    let frac = match rng.below(9) {
-        0 => 0,
-        1 => 0x7F_FFFF,
-        2 => 1 << rng.below(23),
-        3 => 0x7F_FFFF ^ (1 << rng.below(23)),
-        4 => {
-            // A run of ones.
-            let lo = rng.below(23);
-            let hi = lo + rng.below(23 - lo) + 1;
-            ((1u32 << hi) - 1) & !((1u32 << lo) - 1)
-        }
-        5 => rng.u32() & ((1 << rng.below(24)) - 1),
-        6 => 0x7F_FFFF & !(rng.u32() & ((1 << rng.below(24)) - 1)),
-        _ => rng.u32() & 0x7F_FFFF,
-    };
-    rng.sign32() | (exp << 23) | frac
-}
-
-/// A finite normal binary32 with a random biased exponent in `lo..=hi`.
-fn normal32(rng: &mut Rng, lo: u32, hi: u32) -> u32 {
-    let exp = lo + rng.below(hi - lo + 1);
-    rng.sign32() | (exp << 23) | (rng.u32() & 0x7F_FFFF)
-}
-
-/// An exponent for the general pairs: mostly mid-range, sometimes at either end.
-fn any_exp(rng: &mut Rng) -> u32 {
-    match rng.below(4) {
-        0 => 1 + rng.below(40),
-        1 => 214 + rng.below(41),
-        _ => 1 + rng.below(254),
-    }
-}
-
-/// `a + b` an exact tie: `b` is an odd multiple of half `a`'s last place.
-fn add_tie32(rng: &mut Rng) -> (u32, u32) {
-    let ea = 2 + rng.below(253);
-    let a = rng.sign32() | (ea << 23) | (rng.u32() & 0x7F_FFFF);
-    let s = ea as i32 - 150; // exponent of a's last place
-    let k = 1 + rng.below(24);
-    let bint = rng.odd_with_bits(k);
-    let v = bint as f64 * 2f64.powi(s - 1);
-    let b = (v as f32).to_bits() | rng.sign32();
-    (a, b)
-}
-
-/// `a + b` cancels: `b` is close to `-a`.
-fn add_cancel32(rng: &mut Rng) -> (u32, u32) {
-    let a = normal32(rng, 1, 254);
-    let close = match rng.below(4) {
-        0 => a.wrapping_add(rng.below(9)).wrapping_sub(4),
-        1 => {
-            let mask = (1u32 << (1 + rng.below(23))) - 1;
-            (a & !mask) | (rng.u32() & mask)
-        }
-        2 => {
-            // Across a binade boundary: a power of two and its predecessors.
-            let p = a & 0xFF80_0000;
-            return (p, (p.wrapping_sub(1 + rng.below(4))) ^ SIGN32);
-        }
-        _ => a ^ 1,
-    };
-    (a, close ^ SIGN32)
-}
-
-/// Exponents equal or one apart.
-fn exp_diff01_32(rng: &mut Rng) -> (u32, u32) {
-    let ea = 2 + rng.below(252);
-    let eb = ea + rng.below(3) - 1;
-    let a = rng.sign32() | (ea << 23) | (rng.u32() & 0x7F_FFFF);
-    let b = rng.sign32() | (eb << 23) | (rng.u32() & 0x7F_FFFF);
-    (a, b)
-}
-
-/// A biased exponent for one factor of a product (or quotient) whose biased exponent
-/// lands near `target`.
-fn partner_exp(ea: u32, target: i32, plus: bool) -> u32 {
-    let e = if plus {
-        target - ea as i32 + 127
-    } else {
-        ea as i32 - target + 127
-    };
-    e.clamp(1, 254) as u32
-}
-
-/// A target result exponent: normal, near underflow, or near overflow.
-fn result_exp(rng: &mut Rng) -> i32 {
-    match rng.below(4) {
-        0 => -26 + rng.below(30) as i32, // subnormal and gradual underflow
-        1 => 250 + rng.below(8) as i32,  // overflow boundary
-        _ => 1 + rng.below(254) as i32,
-    }
-}
-
-/// `a * b` an exact tie: the significands are c and d (odd) shifted up, with c * d of
-/// exactly 25 bits, so the 48-bit product has its last one right below the 24th bit.
-fn mul_tie32(rng: &mut Rng) -> (u32, u32) {
-    loop {
-        let kc = 1 + rng.below(24);
-        let kd = 25 - kc + rng.below(2);
-        if !(1..=24).contains(&kd) {
-            continue;
-        }
-        let c = rng.odd_with_bits(kc);
-        let d = rng.odd_with_bits(kd);
-        if 64 - (c * d).leading_zeros() != 25 {
-            continue;
-        }
-        let sa = (c << (24 - kc)) as u32 & 0x7F_FFFF;
-        let sb = (d << (24 - kd)) as u32 & 0x7F_FFFF;
-        let ea = 1 + rng.below(254);
-        let eb = partner_exp(ea, result_exp(rng), true);
-        return (
-            rng.sign32() | (ea << 23) | sa,
-            rng.sign32() | (eb << 23) | sb,
-        );
-    }
-}
-
-/// Products around the underflow and overflow boundaries.
-fn mul_edge32(rng: &mut Rng) -> (u32, u32) {
-    let ea = 1 + rng.below(254);
-    let eb = partner_exp(ea, result_exp(rng), true);
-    (
-        rng.sign32() | (ea << 23) | (rng.u32() & 0x7F_FFFF),
-        rng.sign32() | (eb << 23) | (rng.u32() & 0x7F_FFFF),
-    )
-}
-
-/// The inverse of an odd `m` modulo 2^64.
-fn inv_odd(m: u64) -> u64 {
-    let mut x = m;
-    for _ in 0..6 {
-        x = x.wrapping_mul(2u64.wrapping_sub(m.wrapping_mul(x)));
-    }
-    x
-}
-
-/// `a / b` within a tiny fraction of an ulp of a midpoint: for a 25-bit odd M (a
-/// midpoint significand) and a small l, B = l * M^-1 mod 2^n makes M * B - l a multiple
-/// of 2^n, and A = (M * B - l) / 2^n gives A * 2^n / B = M - l / B.
-fn div_near_tie32(rng: &mut Rng) -> (u32, u32) {
-    loop {
-        let m = rng.odd_with_bits(25);
-        let mut l = 1 + i64::from(rng.below(8));
-        if rng.bit() {
-            l = -l;
-        }
-        let n = 24 + rng.below(2);
-        let mask = (1u64 << n) - 1;
-        let bsig = (l as u64).wrapping_mul(inv_odd(m)) & mask;
-        if !(1 << 23..1 << 24).contains(&bsig) {
-            continue;
-        }
-        let p = (m * bsig) as i64 - l;
-        let asig = (p >> n) as u64;
-        if !(1 << 23..1 << 24).contains(&asig) {
-            continue;
-        }
-        let eb = 1 + rng.below(254);
-        let ea = partner_exp(eb, result_exp(rng), false);
-        return (
-            rng.sign32() | (ea << 23) | (asig as u32 & 0x7F_FFFF),
-            rng.sign32() | (eb << 23) | (bsig as u32 & 0x7F_FFFF),
-        );
-    }
-}
-
-/// Quotients that are exact: small integer multiples.
-fn div_exact32(rng: &mut Rng) -> (u32, u32) {
-    // 16 significant bits times 8 is exact in 24.
-    let b = normal32(rng, 60, 190) & !0xFF;
-    let k = 1 + rng.below(255);
-    let a = (f32::from_bits(b) * k as f32).to_bits();
-    (a, b)
-}
-
-fn div_edge32(rng: &mut Rng) -> (u32, u32) {
-    let eb = 1 + rng.below(254);
-    let ea = partner_exp(eb, result_exp(rng), false);
-    (
-        rng.sign32() | (ea << 23) | (rng.u32() & 0x7F_FFFF),
-        rng.sign32() | (eb << 23) | (rng.u32() & 0x7F_FFFF),
-    )
-}
-
-/// A square root modulo 2^n of `l` (l = 1 mod 8) by Hensel lifting.
-fn sqrt_mod_pow2(l: u64, n: u32) -> u64 {
-    let mut x: u64 = 1;
-    for k in 3..n {
-        if x.wrapping_mul(x).wrapping_sub(l) & (1 << k) != 0 {
-            x += 1 << (k - 1);
-        }
-    }
-    x & ((1 << n) - 1)
-}
-
-/// `sqrt(a)` within a tiny fraction of an ulp of a midpoint: M^2 = l (mod 2^n) for a
-/// 25-bit odd M and small l = 1 (mod 8), and A = (M^2 - l) / 2^n, so
-/// sqrt(A * 2^n) = M * sqrt(1 - l / M^2).
-fn sqrt_near_tie32(rng: &mut Rng) -> (u32, u32) {
-    loop {
-        let l: i64 = [1, 9, 17, 25, 33, -7, -15, -23, -31][rng.below(9) as usize];
-        let n = 25 + rng.below(2);
-        let mask = (1u64 << n) - 1;
-        let x = sqrt_mod_pow2(l as u64, n);
-        let m = match rng.below(4) {
-            0 => x,
-            1 => x.wrapping_neg() & mask,
-            2 => (x + (1 << (n - 1))) & mask,
-            _ => x.wrapping_neg().wrapping_add(1 << (n - 1)) & mask,
-        };
-        if !(1 << 24..1 << 25).contains(&m) {
-            continue;
-        }
-        let p = (m * m) as i64 - l;
-        let asig = (p >> n) as u64;
-        if !(1 << 23..1 << 24).contains(&asig) {
-            continue;
-        }
-        // value = asig * 2^(n + 2j) with the biased exponent in range and of fixed parity.
-        let j = rng.below(110) as i32 - 70;
-        let exp = n as i32 + 2 * j + 23 + 127;
-        if !(1..=254).contains(&exp) {
-            continue;
-        }
-        return ((exp as u32) << 23 | (asig as u32 & 0x7F_FFFF), rng.u32());
-    }
-}
-
-/// Perfect squares and their neighbours.
-fn sqrt_square32(rng: &mut Rng) -> (u32, u32) {
-    let k = 1 + rng.below(4095);
-    let scale = 2f32.powi(2 * (rng.below(100) as i32 - 50));
-    let a = ((k * k) as f32 * scale).to_bits();
-    (a.wrapping_add(rng.below(3)).wrapping_sub(1), rng.u32())
-}
-
-/// Comparison operands: equal, equal but for the sign, neighbours, exponent differences
-/// of 0 and 1.
-fn cmp_pair32(rng: &mut Rng) -> (u32, u32) {
-    let a = match rng.below(3) {
-        0 => biased32(rng),
-        1 => special32(rng),
-        _ => rng.u32(),
-    };
-    let b = match rng.below(5) {
-        0 => a,
-        1 => a ^ SIGN32,
-        2 => a.wrapping_add(rng.below(5)).wrapping_sub(2),
-        3 => return exp_diff01_32(rng),
-        _ => biased32(rng),
-    };
-    (a, b)
-}
-
-fn pair32(kind: OpKind, rng: &mut Rng) -> (u32, u32) {
-    let (a, b) = match rng.below(16) {
-        0..=2 => return (rng.u32(), rng.u32()),
-        3..=5 => return (biased32(rng), biased32(rng)),
-        6 => {
-            if rng.bit() {
-                return (special32(rng), biased32(rng));
-            }
-            return (biased32(rng), special32(rng));
-        }
-        7 => return (special32(rng), special32(rng)),
-        8 => {
-            let e = any_exp(rng);
-            return (normal32(rng, e, e), normal32(rng, 1, 254));
-        }
-        _ => match kind {
-            OpKind::Add | OpKind::Sub => match rng.below(4) {
-                0 | 1 => add_tie32(rng),
-                2 => add_cancel32(rng),
-                _ => exp_diff01_32(rng),
-            },
-            OpKind::Mul => match rng.below(3) {
-                0 | 1 => mul_tie32(rng),
-                _ => mul_edge32(rng),
-            },
-            OpKind::Div => match rng.below(4) {
-                0 | 1 => div_near_tie32(rng),
-                2 => div_exact32(rng),
-                _ => div_edge32(rng),
-            },
-            OpKind::Sqrt => match rng.below(4) {
-                0 | 1 => sqrt_near_tie32(rng),
-                2 => sqrt_square32(rng),
-                _ => (biased32(rng) & !SIGN32, 0),
-            },
-            OpKind::Lt | OpKind::Le => cmp_pair32(rng),
-            OpKind::Abs => unreachable!("not cross-checked"),
-        },
-    };
-    // The add generators shape a + b; a - b needs b negated.
-    if kind == OpKind::Sub {
-        (a, b ^ SIGN32)
-    } else {
-        (a, b)
-    }
+/// Stream `stream` of the seed `ARITH_SEED` names (a fixed one by default).
+fn seeded(stream: u64) -> SplitMix64 {
+    let seed = std::env::var("ARITH_SEED")
+        .ok()
+        .and_then(|s| s.parse::<u64>().ok())
+        .unwrap_or(0x00C0_FFEE_2024);
+    SplitMix64::with_stream(seed, stream)
 }
 
 // ---------------------------------------------------------------------------------------
 // Coverage measures.
-
-/// Whether the exact value `x` (a binary64) lies exactly halfway between two binary32
-/// numbers.
-fn is_midpoint32(x: f64) -> bool {
-    if x == 0.0 || !x.is_finite() || x.abs() >= 2f64.powi(128) {
-        return false;
-    }
-    if x.abs() < 2f64.powi(-126) {
-        let scaled = x.abs() * 2f64.powi(150);
-        return scaled.fract() == 0.0 && scaled % 2.0 == 1.0;
-    }
-    let m = (x.to_bits() & ((1 << 52) - 1)) | (1 << 52);
-    53 - m.trailing_zeros() == 25
-}
-
-/// Whether a binary64 approximation `x` of a quotient or root lies within 2^-13 of an
-/// ulp of a binary32 midpoint (normal range only).
-fn is_near_midpoint32(x: f64) -> bool {
-    if !x.is_finite() || x.abs() < 2f64.powi(-126) || x.abs() >= 2f64.powi(128) {
-        return false;
-    }
-    let low = x.to_bits() & ((1 << 29) - 1);
-    low.abs_diff(1 << 28) <= 1 << 16
-}
-
-/// The exact sum of two binary32 values in binary64, when it is representable.
-fn exact_sum(x: f64, y: f64) -> Option<f64> {
-    let s = x + y;
-    let bb = s - x;
-    let err = (x - (s - bb)) + (y - bb);
-    (err == 0.0 && s.is_finite()).then_some(s)
-}
 
 #[derive(Default)]
 struct Coverage {
@@ -483,11 +83,11 @@ impl Coverage {
     fn note32(&mut self, kind: OpKind, a: u32, b: u32, r: u32, fl: Flags) {
         let (x, y) = (f32::from_bits(a) as f64, f32::from_bits(b) as f64);
         match kind {
-            OpKind::Add => self.ties += exact_sum(x, y).is_some_and(is_midpoint32) as u64,
-            OpKind::Sub => self.ties += exact_sum(x, -y).is_some_and(is_midpoint32) as u64,
-            OpKind::Mul => self.ties += is_midpoint32(x * y) as u64,
-            OpKind::Div => self.near_ties += is_near_midpoint32(x / y) as u64,
-            OpKind::Sqrt => self.near_ties += is_near_midpoint32(x.sqrt()) as u64,
+            OpKind::Add => self.ties += exact_sum(x, y).is_some_and(is_midpoint) as u64,
+            OpKind::Sub => self.ties += exact_sum(x, -y).is_some_and(is_midpoint) as u64,
+            OpKind::Mul => self.ties += is_midpoint(x * y) as u64,
+            OpKind::Div => self.near_ties += is_near_midpoint(x / y) as u64,
+            OpKind::Sqrt => self.near_ties += is_near_midpoint(x.sqrt()) as u64,
             _ => {}
         }
         if matches!(kind, OpKind::Add | OpKind::Sub) {
@@ -578,11 +178,11 @@ fn check_binary32(kind: OpKind) {
     let nat_intel = arith(f, Backend::Native, ne, Conditioning::INTEL);
     let soft_intel = arith(f, Backend::SoftFloat, ne, Conditioning::INTEL);
     let is_cmp = matches!(kind, OpKind::Lt | OpKind::Le);
-    let mut rng = Rng::new(kind as u64 + 1);
+    let mut rng = seeded(kind as u64 + 1);
     let (mut ieee, mut intel) = (Tally::default(), Tally::default());
     let mut cov = Coverage::default();
     for _ in 0..PAIRS_B32 {
-        let (a, b) = pair32(kind, &mut rng);
+        let (a, b) = pair_with(kind, &mut rng, &MIX);
         let n = nat_ieee.op(kind, a, b);
         let (s, fl) = soft_ieee.op_flags(kind, a, b);
         ieee.compare(f, a, b, n, s, !is_cmp);
@@ -694,13 +294,13 @@ fn widths(f: Format) -> (u32, u32) {
 }
 
 /// A 16-bit operand: random bits, a boundary value, or TestFloat-style classes.
-fn operand16(f: Format, rng: &mut Rng) -> u32 {
+fn operand16(f: Format, rng: &mut SplitMix64) -> u32 {
     let (eb, fb) = widths(f);
     let emax = (1 << eb) - 1;
     let fmask = (1u32 << fb) - 1;
     let sign = u32::from(rng.bit()) << 15;
     match rng.below(8) {
-        0..=2 => rng.u32() & 0xFFFF,
+        0..=2 => rng.next_u32() & 0xFFFF,
         3 => {
             let one = (emax >> 1) << fb;
             let v = [
@@ -734,14 +334,14 @@ fn operand16(f: Format, rng: &mut Rng) -> u32 {
                 0 => 0,
                 1 => fmask,
                 2 => 1 << rng.below(fb),
-                _ => rng.u32() & fmask,
+                _ => rng.next_u32() & fmask,
             };
             sign | exp << fb | frac
         }
     }
 }
 
-fn pair16(kind: OpKind, f: Format, rng: &mut Rng) -> (u32, u32) {
+fn pair16(kind: OpKind, f: Format, rng: &mut SplitMix64) -> (u32, u32) {
     let (eb, fb) = widths(f);
     let emax = (1 << eb) - 1;
     let a = operand16(f, rng);
@@ -756,7 +356,7 @@ fn pair16(kind: OpKind, f: Format, rng: &mut Rng) -> (u32, u32) {
         5 => {
             // Exponent difference 0 or 1.
             let e = ((a >> fb) & emax).clamp(1, emax - 2) + rng.below(2);
-            (rng.u32() & 0x8000) | e << fb | (rng.u32() & ((1 << fb) - 1))
+            (rng.next_u32() & 0x8000) | e << fb | (rng.next_u32() & ((1 << fb) - 1))
         }
         _ => {
             // a + b a tie: b an odd multiple of half a's last place.
@@ -764,8 +364,8 @@ fn pair16(kind: OpKind, f: Format, rng: &mut Rng) -> (u32, u32) {
             let ea = ((a >> fb) & emax).clamp(2, emax - 1) as i32;
             let s = ea - bias - fb as i32;
             let k = 1 + rng.below(fb + 1);
-            let bint = rng.odd_with_bits(k);
-            let b = from_f64(f, bint as f64 * 2f64.powi(s - 1)) | (rng.u32() & 0x8000);
+            let bint = odd_with_bits(rng, k);
+            let b = from_f64(f, bint as f64 * 2f64.powi(s - 1)) | (rng.next_u32() & 0x8000);
             let a = (a & !(emax << fb)) | (ea as u32) << fb;
             return if kind == OpKind::Sub {
                 (a, b ^ 0x8000)
@@ -787,7 +387,7 @@ fn check_16(f: Format) {
     };
     for (ki, kind) in KINDS.into_iter().enumerate() {
         let is_cmp = matches!(kind, OpKind::Lt | OpKind::Le);
-        let mut rng = Rng::new(100 + ki as u64 + 10 * f as u64);
+        let mut rng = seeded(100 + ki as u64 + 10 * f as u64);
         for (cname, c) in [("IEEE", Conditioning::IEEE), ("INTEL", Conditioning::INTEL)] {
             let native = arith(f, Backend::Native, ne, c);
             let soft = arith(f, Backend::SoftFloat, ne, c);
@@ -915,7 +515,7 @@ fn bfloat16_softfloat_matches_binary32_round_to_odd_oracle() {
                 rnd,
                 Conditioning::IEEE,
             );
-            let mut rng = Rng::new(1000 + 10 * ki as u64 + mi as u64);
+            let mut rng = seeded(1000 + 10 * ki as u64 + mi as u64);
             let mut bad = Vec::new();
             for _ in 0..PAIRS_ORACLE {
                 let (a, b) = pair16(kind, Format::Bfloat16, &mut rng);

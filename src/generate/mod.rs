@@ -1,5 +1,8 @@
-//! Deterministic neighbourhood generators for tests, benchmarks and test vectors: planes
-//! at any tilt and offset, noise, outliers and step edges, from a seeded SplitMix64.
+//! Deterministic generators for tests, benchmarks and test vectors, from a seeded
+//! SplitMix64: neighbourhoods (planes at any tilt and offset, noise, outliers and step
+//! edges) here, edge-biased floating-point operands in [`operands`].
+
+pub mod operands;
 
 /// SplitMix64: a tiny, well-mixed, seedable generator (Steele, Lea and Flood, 2014), so
 /// that every figure built from random neighbourhoods can be reproduced from its seed.
@@ -7,6 +10,11 @@
 pub struct SplitMix64(pub u64);
 
 impl SplitMix64 {
+    /// Stream `stream` of seed `seed`: the streams of one seed start far apart, so that
+    /// each test of a suite draws its own numbers and one seed still reproduces them all.
+    pub fn with_stream(seed: u64, stream: u64) -> Self {
+        SplitMix64(seed ^ stream.wrapping_mul(0xA076_1D64_78BD_642F))
+    }
     /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -14,6 +22,18 @@ impl SplitMix64 {
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^ (z >> 31)
+    }
+    /// The high 32 of the next 64 random bits.
+    pub fn next_u32(&mut self) -> u32 {
+        (self.next_u64() >> 32) as u32
+    }
+    /// Uniform in `0..n` (`n >= 1`), by multiplying rather than by a remainder.
+    pub fn below(&mut self, n: u32) -> u32 {
+        ((u64::from(self.next_u32()) * u64::from(n)) >> 32) as u32
+    }
+    /// A fair coin: the top bit of the next 64.
+    pub fn bit(&mut self) -> bool {
+        self.next_u64() >> 63 != 0
     }
     /// Uniform in [0, 1).
     pub fn unit(&mut self) -> f64 {

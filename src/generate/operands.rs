@@ -41,10 +41,11 @@ pub fn odd_with_bits(rng: &mut SplitMix64, k: u32) -> u64 {
 /// Special magnitudes: zeros, subnormals, the smallest and largest normals, 1 and its
 /// neighbours, infinities, quiet and signalling NaNs of several payloads. [`special`]
 /// draws from them; a test can also try every pair of them, with both signs.
-pub const SPECIALS: [u32; 26] = [
+pub const SPECIALS: [u32; 34] = [
     0x0000_0000, // zero
     0x0000_0001, // smallest subnormal
     0x0000_0002,
+    0x0000_0003,
     0x0040_0000,
     0x007F_FFFF, // largest subnormal
     0x0080_0000, // smallest normal
@@ -52,14 +53,20 @@ pub const SPECIALS: [u32; 26] = [
     0x00FF_FFFF,
     0x0100_0000,
     0x3380_0000, // 2^-24
+    0x3400_0000, // 2^-23
     0x3F00_0000, // 0.5
     0x3F7F_FFFF, // 1 - 2^-24
     0x3F80_0000, // 1
     0x3F80_0001, // 1 + 2^-23
     0x3FFF_FFFF,
     0x4000_0000, // 2
+    0x4040_0000, // 3
     0x4B00_0000, // 2^23
+    0x4B80_0000, // 2^24
+    0x5F80_0000, // 2^64
+    0x2000_0000, // 2^-63
     0x7F00_0000, // 2^127
+    0x7F7F_FFFE,
     0x7F7F_FFFF, // largest normal
     0x7F80_0000, // infinity
     0x7FC0_0000, // quiet NaNs
@@ -68,6 +75,7 @@ pub const SPECIALS: [u32; 26] = [
     0x7F80_0001, // signalling NaNs
     0x7FA0_0000,
     0x7FBF_FFFF,
+    0x7F80_1234,
 ];
 
 /// One of [`SPECIALS`] with a random sign.

@@ -39,7 +39,7 @@
 //! | [`vcd_diff`] | a simulator's waveform against the model's |
 //! | [`vhdl`] | the unit as VHDL-2008, written from the design tables |
 //! | `io`, `cloud`, `picture` (feature `cloud`) | whole clouds (5.4 future work): readers, writers, normal and slope maps |
-//! | [`generate`] | seeded neighbourhood generators for tests and benchmarks |
+//! | [`generate`] | seeded neighbourhood generators for tests and benchmarks; edge-biased binary32 operands ([`generate::operands`]) |
 //! | [`report`] | one run's result as JSON |
 //!
 //! # Example

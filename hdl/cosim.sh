@@ -21,19 +21,20 @@ opts=(--std=08 --workdir="$work")
 now() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
 
-# The unit in the order of hdl/gen/compile_order.txt, the core models (packages first,
-# their own test benches left out) where it says so.
+# The unit in the order of hdl/gen/compile_order.txt, the core models (packages and the
+# pipeline first, their own test benches left out) where it says so.
 files=()
 while read -r f; do
     case "$f" in
     '' | '#'*) ;;
     ../cores/*)
-        for c in "$cores"/*pkg*.vhd; do
+        # Packages, then the shared pipeline the cores instantiate, then the cores.
+        for c in "$cores"/*pkg*.vhd "$cores"/*pipe*.vhd; do
             [ -e "$c" ] && files+=("$c")
         done
         for c in "$cores"/*.vhd; do
             case "$(basename "$c")" in
-            *pkg* | tb_*) ;;
+            *pkg* | *pipe* | tb_*) ;;
             *) files+=("$c") ;;
             esac
         done

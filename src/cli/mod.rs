@@ -6,7 +6,9 @@ mod neighbourhood;
 mod options;
 mod thesis;
 mod trace;
+mod vcd_diff;
 mod vectors;
+mod vhdl;
 
 use std::process::ExitCode;
 
@@ -73,6 +75,10 @@ enum Command {
     Cloud(cloud::Args),
     /// Measures the models' speed side by side.
     Bench(bench::Args),
+    /// Writes the unit's VHDL (datapath, controller, blocks) for the configuration.
+    Vhdl(vhdl::Args),
+    /// Compares a simulator's VCD of the unit with the model's (`trace`), instant by instant.
+    VcdDiff(vcd_diff::Args),
 }
 
 /// Parses the arguments, runs the command, prints errors as one line.
@@ -92,6 +98,8 @@ pub fn main() -> ExitCode {
         Command::Vectors(a) => vectors::run(a),
         Command::Cloud(a) => cloud::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Vhdl(a) => vhdl::run(a),
+        Command::VcdDiff(a) => vcd_diff::run(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -32,9 +32,13 @@ entity NE1_CONTROLLER is
     K_GT_6                : in  std_logic;
     OP3_EQS_16            : in  std_logic;
     SIGMA_TRACE           : in  std_logic;
+    START_DATA            : in  std_logic;
+    OP1_EQS_1             : in  std_logic;
+    DIAG1_LT_DIAG2        : in  std_logic;
+    DIAG1_LT_DIAG3        : in  std_logic;
+    DIAG2_LT_DIAG3        : in  std_logic;
     DONE_NORM_EV0         : in  std_logic;
     DONE_NORM_VEC_CHECK   : in  std_logic;
-    OP1_EQS_1             : in  std_logic;
     NORM_VEC_CHECK_LT_THR : in  std_logic;
     N_EQS_255             : in  std_logic;
     LOAD_XI               : out std_logic;
@@ -231,6 +235,12 @@ entity NE1_CONTROLLER is
     CLEAR_ABS_THETA       : out std_logic;
     LOAD_FINAL_THR        : out std_logic;
     CLEAR_FINAL_THR       : out std_logic;
+    LOAD_ABS_DIAG         : out std_logic;
+    CLEAR_ABS_DIAG        : out std_logic;
+    EN_ABS_DIAG           : out std_logic;
+    EN_CMP_DIAG           : out std_logic;
+    SEL_SV0               : out std_logic;
+    SEL_SV1               : out std_logic;
     EN_DIV_EV             : out std_logic;
     EN_MULT4              : out std_logic;
     EN_ADDER5             : out std_logic;
@@ -259,13 +269,15 @@ architecture fsm of NE1_CONTROLLER is
     ST_K_CHECK, ST_V_DIV, ST_V_DIV_ST, ST_TR_ADD1, ST_TR_ADD1_ST, ST_TR_ADD2,
     ST_TR_ADD2_ST, ST_TR_MUL, ST_TR_MUL_ST, ST_S_SUB, ST_S_SUB_ST, ST_INV_M6,
     ST_INV_M6_ST, ST_INV_M7, ST_INV_M7_ST, ST_INV_A9, ST_INV_A9_ST, ST_INV_A10,
-    ST_INV_A10_ST, ST_INV_S3, ST_INV_S3_ST, ST_INV_D4, ST_INV_D4_ST, ST_E_START,
-    ST_E_NEXT, ST_E_NORM, ST_E_NORM_ST, ST_E_DIV, ST_E_DIV_ST, ST_E_MUL,
-    ST_E_MUL_ST, ST_E_ADD1, ST_E_ADD1_ST, ST_E_ADD2, ST_E_ADD2_ST, ST_T_MUL,
-    ST_T_MUL_ST, ST_T_ADD1, ST_T_ADD1_ST, ST_T_ADD2, ST_T_ADD2_ST, ST_P_MUL,
-    ST_P_MUL_ST, ST_P_SUB, ST_P_SUB_ST, ST_P_NORM, ST_P_NORM_ST, ST_P_ABS,
-    ST_P_ABS_ST, ST_P_THR, ST_P_THR_ST, ST_P_CMP, ST_P_DECIDE, ST_O_DIV,
-    ST_O_DIV_ST, ST_Z_OUT, ST_DONE);
+    ST_INV_A10_ST, ST_INV_S3, ST_INV_S3_ST, ST_INV_D4, ST_INV_D4_ST, ST_SV_CLR,
+    ST_SV_ABS, ST_SV_ABS_ST, ST_SV_CMP, ST_SV_DECIDE, ST_SV_DECIDE1, ST_SV_DECIDE2,
+    ST_E_START_X, ST_E_START_Y, ST_E_START_Z, ST_E_START, ST_E_NEXT, ST_E_NORM,
+    ST_E_NORM_ST, ST_E_DIV, ST_E_DIV_ST, ST_E_MUL, ST_E_MUL_ST, ST_E_ADD1,
+    ST_E_ADD1_ST, ST_E_ADD2, ST_E_ADD2_ST, ST_T_MUL, ST_T_MUL_ST, ST_T_ADD1,
+    ST_T_ADD1_ST, ST_T_ADD2, ST_T_ADD2_ST, ST_P_MUL, ST_P_MUL_ST, ST_P_SUB,
+    ST_P_SUB_ST, ST_P_NORM, ST_P_NORM_ST, ST_P_ABS, ST_P_ABS_ST, ST_P_THR,
+    ST_P_THR_ST, ST_P_CMP, ST_P_DECIDE, ST_O_DIV, ST_O_DIV_ST, ST_Z_OUT,
+    ST_DONE);
   signal CURRENT_STATE : STATE_TYPE := ST_S0;
   signal NEXT_STATE : STATE_TYPE;
   -- The row number of CURRENT_STATE, for VCD files and waveform viewers.
@@ -283,7 +295,7 @@ begin
     end if;
   end process STATE_REGISTER;
 
-  NEXT_STATE_LOGIC : process (CURRENT_STATE, I_EQS_9, OP1_EQS_7, OP2_EQS_9, OP2_EQS_10, OP1_EQS_2, RESULT1_EQS_1, K_GT_6, OP3_EQS_16, SIGMA_TRACE, DONE_NORM_EV0, DONE_NORM_VEC_CHECK, OP1_EQS_1, NORM_VEC_CHECK_LT_THR, N_EQS_255)
+  NEXT_STATE_LOGIC : process (CURRENT_STATE, I_EQS_9, OP1_EQS_7, OP2_EQS_9, OP2_EQS_10, OP1_EQS_2, RESULT1_EQS_1, K_GT_6, OP3_EQS_16, SIGMA_TRACE, START_DATA, OP1_EQS_1, DIAG1_LT_DIAG2, DIAG1_LT_DIAG3, DIAG2_LT_DIAG3, DONE_NORM_EV0, DONE_NORM_VEC_CHECK, NORM_VEC_CHECK_LT_THR, N_EQS_255)
   begin
     case CURRENT_STATE is
       when ST_S0 => -- clear every register and counter
@@ -478,8 +490,52 @@ begin
         else
           NEXT_STATE <= ST_INV_D4;
         end if;
-      when ST_INV_D4_ST => -- INV_COVXX.. <= inverse
-        NEXT_STATE <= ST_E_START;
+      when ST_INV_D4_ST => -- INV_COVXX.. <= inverse; the data start vector option ranks its diagonal first
+        if START_DATA = '1' then
+          NEXT_STATE <= ST_SV_CLR;
+        else
+          NEXT_STATE <= ST_E_START;
+        end if;
+      when ST_SV_CLR => -- option: OP1_CNT to 0 for the start vector's waits
+        NEXT_STATE <= ST_SV_ABS;
+      when ST_SV_ABS => -- option: ABSdiag1..3: |INV_COVXX|, |INV_COVYY|, |INV_COVZZ| until OP1_EQS_1
+        if OP1_EQS_1 = '1' then
+          NEXT_STATE <= ST_SV_ABS_ST;
+        else
+          NEXT_STATE <= ST_SV_ABS;
+        end if;
+      when ST_SV_ABS_ST => -- option: ABS_DIAG1..3 <= magnitudes of the inverse's diagonal
+        NEXT_STATE <= ST_SV_CMP;
+      when ST_SV_CMP => -- option: CMPdiag12, CMPdiag13, CMPdiag23 until OP1_EQS_2
+        if OP1_EQS_2 = '1' then
+          NEXT_STATE <= ST_SV_DECIDE;
+        else
+          NEXT_STATE <= ST_SV_CMP;
+        end if;
+      when ST_SV_DECIDE => -- option: is the y entry larger than the x entry? (DIAG1_LT_DIAG2)
+        if DIAG1_LT_DIAG2 = '1' then
+          NEXT_STATE <= ST_SV_DECIDE2;
+        else
+          NEXT_STATE <= ST_SV_DECIDE1;
+        end if;
+      when ST_SV_DECIDE1 => -- option: x or z? (DIAG1_LT_DIAG3; a tie keeps the first)
+        if DIAG1_LT_DIAG3 = '1' then
+          NEXT_STATE <= ST_E_START_Z;
+        else
+          NEXT_STATE <= ST_E_START_X;
+        end if;
+      when ST_SV_DECIDE2 => -- option: y or z? (DIAG2_LT_DIAG3)
+        if DIAG2_LT_DIAG3 = '1' then
+          NEXT_STATE <= ST_E_START_Z;
+        else
+          NEXT_STATE <= ST_E_START_Y;
+        end if;
+      when ST_E_START_X => -- option: EV0 <= the inverse's x column (SEL_SV = 01)
+        NEXT_STATE <= ST_E_NORM;
+      when ST_E_START_Y => -- option: EV0 <= the inverse's y column (SEL_SV = 10)
+        NEXT_STATE <= ST_E_NORM;
+      when ST_E_START_Z => -- option: EV0 <= the inverse's z column (SEL_SV = 11)
+        NEXT_STATE <= ST_E_NORM;
       when ST_E_START => -- EV0 <= (1, 1, 1) (SEL_EV0 = 0)
         NEXT_STATE <= ST_E_NORM;
       when ST_E_NEXT => -- EV0 <= NEW_EV0 (SEL_EV0 = 1); N_CNT + 1
@@ -813,6 +869,12 @@ begin
     CLEAR_ABS_THETA <= '0';
     LOAD_FINAL_THR <= '0';
     CLEAR_FINAL_THR <= '0';
+    LOAD_ABS_DIAG <= '0';
+    CLEAR_ABS_DIAG <= '0';
+    EN_ABS_DIAG <= '0';
+    EN_CMP_DIAG <= '0';
+    SEL_SV0 <= '0';
+    SEL_SV1 <= '0';
     EN_DIV_EV <= '0';
     EN_MULT4 <= '0';
     EN_ADDER5 <= '0';
@@ -833,6 +895,7 @@ begin
       when ST_S0 =>
         CLEAR_A <= '1';
         CLEAR_AB <= '1';
+        CLEAR_ABS_DIAG <= '1';
         CLEAR_ABS_THETA <= '1';
         CLEAR_AUX_ADDER10 <= '1';
         CLEAR_AUX_ADDER9 <= '1';
@@ -1080,6 +1143,39 @@ begin
         INC_OP3 <= '1';
       when ST_INV_D4_ST =>
         LOAD_INV_COV <= '1';
+      when ST_SV_CLR =>
+        CLEAR_OP1 <= '1';
+      when ST_SV_ABS =>
+        EN_ABS_DIAG <= '1';
+        INC_OP1 <= '1';
+      when ST_SV_ABS_ST =>
+        LOAD_ABS_DIAG <= '1';
+        CLEAR_OP1 <= '1';
+      when ST_SV_CMP =>
+        EN_CMP_DIAG <= '1';
+        INC_OP1 <= '1';
+      when ST_SV_DECIDE =>
+        null;
+      when ST_SV_DECIDE1 =>
+        null;
+      when ST_SV_DECIDE2 =>
+        null;
+      when ST_E_START_X =>
+        LOAD_EV0_1 <= '1';
+        LOAD_EV0_2 <= '1';
+        LOAD_EV0_3 <= '1';
+        SEL_SV0 <= '1';
+      when ST_E_START_Y =>
+        LOAD_EV0_1 <= '1';
+        LOAD_EV0_2 <= '1';
+        LOAD_EV0_3 <= '1';
+        SEL_SV1 <= '1';
+      when ST_E_START_Z =>
+        LOAD_EV0_1 <= '1';
+        LOAD_EV0_2 <= '1';
+        LOAD_EV0_3 <= '1';
+        SEL_SV0 <= '1';
+        SEL_SV1 <= '1';
       when ST_E_START =>
         LOAD_EV0_1 <= '1';
         LOAD_EV0_2 <= '1';

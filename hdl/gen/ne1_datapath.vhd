@@ -222,6 +222,12 @@ entity NE1_DATAPATH is
     CLEAR_ABS_THETA       : in  std_logic;
     LOAD_FINAL_THR        : in  std_logic;
     CLEAR_FINAL_THR       : in  std_logic;
+    LOAD_ABS_DIAG         : in  std_logic;
+    CLEAR_ABS_DIAG        : in  std_logic;
+    EN_ABS_DIAG           : in  std_logic;
+    EN_CMP_DIAG           : in  std_logic;
+    SEL_SV0               : in  std_logic;
+    SEL_SV1               : in  std_logic;
     EN_DIV_EV             : in  std_logic;
     EN_MULT4              : in  std_logic;
     EN_ADDER5             : in  std_logic;
@@ -251,6 +257,10 @@ entity NE1_DATAPATH is
     DONE_NORM_EV0         : out std_logic;
     DONE_NORM_VEC_CHECK   : out std_logic;
     SIGMA_TRACE           : out std_logic;
+    START_DATA            : out std_logic;
+    DIAG1_LT_DIAG2        : out std_logic;
+    DIAG1_LT_DIAG3        : out std_logic;
+    DIAG2_LT_DIAG3        : out std_logic;
     NX_Q                  : out std_logic_vector(31 downto 0);
     NY_Q                  : out std_logic_vector(31 downto 0);
     NZ_Q                  : out std_logic_vector(31 downto 0);
@@ -274,6 +284,7 @@ architecture structure of NE1_DATAPATH is
   -- Build options ('1' = on), fixed by the configuration.
   constant CFG_ABSOLUTE_STOP : std_logic := '0';
   constant CFG_SIGMA_TRACE : std_logic := '0';
+  constant CFG_START_DATA : std_logic := '0';
   -- Register outputs.
   signal XI_Q : std_logic_vector(31 downto 0) := (others => '0');
   signal YI_Q : std_logic_vector(31 downto 0) := (others => '0');
@@ -384,6 +395,9 @@ architecture structure of NE1_DATAPATH is
   signal NORM_VEC_CHECK_Q : std_logic_vector(31 downto 0) := (others => '0');
   signal ABS_THETA_Q : std_logic_vector(31 downto 0) := (others => '0');
   signal FINAL_THR_Q : std_logic_vector(31 downto 0) := (others => '0');
+  signal ABS_DIAG1_Q : std_logic_vector(31 downto 0) := (others => '0');
+  signal ABS_DIAG2_Q : std_logic_vector(31 downto 0) := (others => '0');
+  signal ABS_DIAG3_Q : std_logic_vector(31 downto 0) := (others => '0');
   -- IP core outputs.
   signal ADDx_q : std_logic_vector(31 downto 0) := (others => '0');
   signal ADDy_q : std_logic_vector(31 downto 0) := (others => '0');
@@ -455,6 +469,12 @@ architecture structure of NE1_DATAPATH is
   signal DIV4_4_q : std_logic_vector(31 downto 0) := (others => '0');
   signal DIV4_5_q : std_logic_vector(31 downto 0) := (others => '0');
   signal DIV4_6_q : std_logic_vector(31 downto 0) := (others => '0');
+  signal ABSdiag1_q : std_logic_vector(31 downto 0) := (others => '0');
+  signal ABSdiag2_q : std_logic_vector(31 downto 0) := (others => '0');
+  signal ABSdiag3_q : std_logic_vector(31 downto 0) := (others => '0');
+  signal CMPdiag12_q : std_logic_vector(0 downto 0) := (others => '0');
+  signal CMPdiag13_q : std_logic_vector(0 downto 0) := (others => '0');
+  signal CMPdiag23_q : std_logic_vector(0 downto 0) := (others => '0');
   signal DIV_EV_1_q : std_logic_vector(31 downto 0) := (others => '0');
   signal DIV_EV_2_q : std_logic_vector(31 downto 0) := (others => '0');
   signal DIV_EV_3_q : std_logic_vector(31 downto 0) := (others => '0');
@@ -500,8 +520,11 @@ architecture structure of NE1_DATAPATH is
   signal ROMy_Q : std_logic_vector(31 downto 0);
   signal ROMz_Q : std_logic_vector(31 downto 0);
   signal MUX_EV0_1_Q : std_logic_vector(31 downto 0);
+  signal MUX_SV_1_Q : std_logic_vector(31 downto 0);
   signal MUX_EV0_2_Q : std_logic_vector(31 downto 0);
+  signal MUX_SV_2_Q : std_logic_vector(31 downto 0);
   signal MUX_EV0_3_Q : std_logic_vector(31 downto 0);
+  signal MUX_SV_3_Q : std_logic_vector(31 downto 0);
   signal CHANGE_K_Q : std_logic_vector(31 downto 0);
   signal MUX_SIGMA_Q : std_logic_vector(31 downto 0);
   signal MUX_FINAL_THR_Q : std_logic_vector(31 downto 0);
@@ -811,6 +834,14 @@ begin
   FINAL_THR : entity work.RegN generic map (N => 32)
     port map (Clk => CLOCK, Rst => CLEAR_FINAL_THR, Ld => LOAD_FINAL_THR, D => MULTfinal_thr_q, Q => FINAL_THR_Q);
 
+  -- Registers: start.
+  ABS_DIAG1 : entity work.RegN generic map (N => 32)
+    port map (Clk => CLOCK, Rst => CLEAR_ABS_DIAG, Ld => LOAD_ABS_DIAG, D => ABSdiag1_q, Q => ABS_DIAG1_Q);
+  ABS_DIAG2 : entity work.RegN generic map (N => 32)
+    port map (Clk => CLOCK, Rst => CLEAR_ABS_DIAG, Ld => LOAD_ABS_DIAG, D => ABSdiag2_q, Q => ABS_DIAG2_Q);
+  ABS_DIAG3 : entity work.RegN generic map (N => 32)
+    port map (Clk => CLOCK, Rst => CLEAR_ABS_DIAG, Ld => LOAD_ABS_DIAG, D => ABSdiag3_q, Q => ABS_DIAG3_Q);
+
   -- Registers: output.
   NX : entity work.RegN generic map (N => 32)
     port map (Clk => CLOCK, Rst => CLEAR_NXYZ, Ld => LOAD_NXYZ, D => DIV_N_1_q, Q => NX_Q);
@@ -969,6 +1000,20 @@ begin
   DIV4_6 : fp_div generic map (LATENCY => 16)
     port map (clk => CLOCK, areset => RESET, en => EN_DIV4, a => AUX6_SUB3_Q, b => AUX7_SUB3_Q, q => DIV4_6_q);
 
+  -- IP cores: start.
+  ABSdiag1 : fp_abs generic map (LATENCY => 1)
+    port map (clk => CLOCK, areset => RESET, en => EN_ABS_DIAG, a => INV_COVXX_Q, q => ABSdiag1_q);
+  ABSdiag2 : fp_abs generic map (LATENCY => 1)
+    port map (clk => CLOCK, areset => RESET, en => EN_ABS_DIAG, a => INV_COVYY_Q, q => ABSdiag2_q);
+  ABSdiag3 : fp_abs generic map (LATENCY => 1)
+    port map (clk => CLOCK, areset => RESET, en => EN_ABS_DIAG, a => INV_COVZZ_Q, q => ABSdiag3_q);
+  CMPdiag12 : fp_lt generic map (LATENCY => 2)
+    port map (clk => CLOCK, areset => RESET, en => EN_CMP_DIAG, a => ABS_DIAG1_Q, b => ABS_DIAG2_Q, q => CMPdiag12_q);
+  CMPdiag13 : fp_lt generic map (LATENCY => 2)
+    port map (clk => CLOCK, areset => RESET, en => EN_CMP_DIAG, a => ABS_DIAG1_Q, b => ABS_DIAG3_Q, q => CMPdiag13_q);
+  CMPdiag23 : fp_lt generic map (LATENCY => 2)
+    port map (clk => CLOCK, areset => RESET, en => EN_CMP_DIAG, a => ABS_DIAG2_Q, b => ABS_DIAG3_Q, q => CMPdiag23_q);
+
   -- IP cores: eigenvector.
   DIV_EV_1 : fp_div generic map (LATENCY => 16)
     port map (clk => CLOCK, areset => RESET, en => EN_DIV_EV, a => EV0_1_Q, b => NORM_EV0_Q, q => DIV_EV_1_q);
@@ -1080,6 +1125,10 @@ begin
     port map (D => RESULT_1_Q(0 downto 0), D_EQS_1 => RESULT1_EQS_1);
   NORM_VEC_CHECK_LT_THR <= EV_CMP_THR_q(0);
   SIGMA_TRACE <= CFG_SIGMA_TRACE;
+  START_DATA <= CFG_START_DATA;
+  DIAG1_LT_DIAG2 <= CMPdiag12_q(0);
+  DIAG1_LT_DIAG3 <= CMPdiag13_q(0);
+  DIAG2_LT_DIAG3 <= CMPdiag23_q(0);
 
   -- Multiplexers, ROMs, CHANGE_K.
   ROMx : entity work.X_ROM generic map (ROMx => ROMx_CONTENTS)
@@ -1088,12 +1137,18 @@ begin
     port map (Address => I_CNT_Q, Q => ROMy_Q);
   ROMz : entity work.Z_ROM generic map (ROMz => ROMz_CONTENTS)
     port map (Address => I_CNT_Q, Q => ROMz_Q);
+  MUX_SV_1 : entity work.MUX_4TO1 generic map (N => 32)
+    port map (SEL(1) => SEL_SV1, SEL(0) => SEL_SV0, D1 => EV0_INIT_1, D2 => INV_COVXX_Q, D3 => INV_COVXY_Q, D4 => INV_COVXZ_Q, Q => MUX_SV_1_Q);
   MUX_EV0_1 : entity work.MUX_2TO1 generic map (N => 32)
-    port map (SEL => SEL_EV0, D1 => EV0_INIT_1, D2 => NEW_EV0_1_Q, Q => MUX_EV0_1_Q);
+    port map (SEL => SEL_EV0, D1 => MUX_SV_1_Q, D2 => NEW_EV0_1_Q, Q => MUX_EV0_1_Q);
+  MUX_SV_2 : entity work.MUX_4TO1 generic map (N => 32)
+    port map (SEL(1) => SEL_SV1, SEL(0) => SEL_SV0, D1 => EV0_INIT_2, D2 => INV_COVXY_Q, D3 => INV_COVYY_Q, D4 => INV_COVYZ_Q, Q => MUX_SV_2_Q);
   MUX_EV0_2 : entity work.MUX_2TO1 generic map (N => 32)
-    port map (SEL => SEL_EV0, D1 => EV0_INIT_2, D2 => NEW_EV0_2_Q, Q => MUX_EV0_2_Q);
+    port map (SEL => SEL_EV0, D1 => MUX_SV_2_Q, D2 => NEW_EV0_2_Q, Q => MUX_EV0_2_Q);
+  MUX_SV_3 : entity work.MUX_4TO1 generic map (N => 32)
+    port map (SEL(1) => SEL_SV1, SEL(0) => SEL_SV0, D1 => EV0_INIT_3, D2 => INV_COVXZ_Q, D3 => INV_COVYZ_Q, D4 => INV_COVZZ_Q, Q => MUX_SV_3_Q);
   MUX_EV0_3 : entity work.MUX_2TO1 generic map (N => 32)
-    port map (SEL => SEL_EV0, D1 => EV0_INIT_3, D2 => NEW_EV0_3_Q, Q => MUX_EV0_3_Q);
+    port map (SEL => SEL_EV0, D1 => MUX_SV_3_Q, D2 => NEW_EV0_3_Q, Q => MUX_EV0_3_Q);
   CHANGE_K : entity work.CHANGE_K
     port map (D_4 => K_CNT_Q, D_16 => CHANGE_K_Q);
   MUX_SIGMA : entity work.MUX_2TO1 generic map (N => 32)

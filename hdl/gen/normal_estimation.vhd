@@ -235,6 +235,12 @@ architecture structure of normal_estimation is
   signal CLEAR_ABS_THETA : std_logic;
   signal LOAD_FINAL_THR : std_logic;
   signal CLEAR_FINAL_THR : std_logic;
+  signal LOAD_ABS_DIAG : std_logic;
+  signal CLEAR_ABS_DIAG : std_logic;
+  signal EN_ABS_DIAG : std_logic;
+  signal EN_CMP_DIAG : std_logic;
+  signal SEL_SV0 : std_logic;
+  signal SEL_SV1 : std_logic;
   signal EN_DIV_EV : std_logic;
   signal EN_MULT4 : std_logic;
   signal EN_ADDER5 : std_logic;
@@ -265,6 +271,10 @@ architecture structure of normal_estimation is
   signal DONE_NORM_EV0 : std_logic;
   signal DONE_NORM_VEC_CHECK : std_logic;
   signal SIGMA_TRACE : std_logic;
+  signal START_DATA : std_logic;
+  signal DIAG1_LT_DIAG2 : std_logic;
+  signal DIAG1_LT_DIAG3 : std_logic;
+  signal DIAG2_LT_DIAG3 : std_logic;
   signal K_CNT_Q : std_logic_vector(3 downto 0);
   signal N_CNT_Q : std_logic_vector(7 downto 0);
 begin
@@ -467,6 +477,12 @@ begin
       CLEAR_ABS_THETA => CLEAR_ABS_THETA,
       LOAD_FINAL_THR => LOAD_FINAL_THR,
       CLEAR_FINAL_THR => CLEAR_FINAL_THR,
+      LOAD_ABS_DIAG => LOAD_ABS_DIAG,
+      CLEAR_ABS_DIAG => CLEAR_ABS_DIAG,
+      EN_ABS_DIAG => EN_ABS_DIAG,
+      EN_CMP_DIAG => EN_CMP_DIAG,
+      SEL_SV0 => SEL_SV0,
+      SEL_SV1 => SEL_SV1,
       EN_DIV_EV => EN_DIV_EV,
       EN_MULT4 => EN_MULT4,
       EN_ADDER5 => EN_ADDER5,
@@ -496,6 +512,10 @@ begin
       DONE_NORM_EV0 => DONE_NORM_EV0,
       DONE_NORM_VEC_CHECK => DONE_NORM_VEC_CHECK,
       SIGMA_TRACE => SIGMA_TRACE,
+      START_DATA => START_DATA,
+      DIAG1_LT_DIAG2 => DIAG1_LT_DIAG2,
+      DIAG1_LT_DIAG3 => DIAG1_LT_DIAG3,
+      DIAG2_LT_DIAG3 => DIAG2_LT_DIAG3,
       NX_Q => NX,
       NY_Q => NY,
       NZ_Q => NZ,
@@ -515,9 +535,13 @@ begin
       K_GT_6 => K_GT_6,
       OP3_EQS_16 => OP3_EQS_16,
       SIGMA_TRACE => SIGMA_TRACE,
+      START_DATA => START_DATA,
+      OP1_EQS_1 => OP1_EQS_1,
+      DIAG1_LT_DIAG2 => DIAG1_LT_DIAG2,
+      DIAG1_LT_DIAG3 => DIAG1_LT_DIAG3,
+      DIAG2_LT_DIAG3 => DIAG2_LT_DIAG3,
       DONE_NORM_EV0 => DONE_NORM_EV0,
       DONE_NORM_VEC_CHECK => DONE_NORM_VEC_CHECK,
-      OP1_EQS_1 => OP1_EQS_1,
       NORM_VEC_CHECK_LT_THR => NORM_VEC_CHECK_LT_THR,
       N_EQS_255 => N_EQS_255,
       LOAD_XI => LOAD_XI,
@@ -714,6 +738,12 @@ begin
       CLEAR_ABS_THETA => CLEAR_ABS_THETA,
       LOAD_FINAL_THR => LOAD_FINAL_THR,
       CLEAR_FINAL_THR => CLEAR_FINAL_THR,
+      LOAD_ABS_DIAG => LOAD_ABS_DIAG,
+      CLEAR_ABS_DIAG => CLEAR_ABS_DIAG,
+      EN_ABS_DIAG => EN_ABS_DIAG,
+      EN_CMP_DIAG => EN_CMP_DIAG,
+      SEL_SV0 => SEL_SV0,
+      SEL_SV1 => SEL_SV1,
       EN_DIV_EV => EN_DIV_EV,
       EN_MULT4 => EN_MULT4,
       EN_ADDER5 => EN_ADDER5,

@@ -399,7 +399,7 @@ fn build_unit() -> Design {
     use OpKind::*;
     let mut b = Builder::new("NE1", false);
     // Indexed like `cfg_bit`.
-    b.d.cfg_names = vec!["ABSOLUTE_STOP", "SIGMA_TRACE"];
+    b.d.cfg_names = vec!["ABSOLUTE_STOP", "SIGMA_TRACE", "START_DATA"];
     b.d.constants = vec![
         "CONSTANT_1",
         "CONSTANT_2",
@@ -869,6 +869,7 @@ fn build_unit() -> Design {
         ];
         b.d.muxes.push(MuxSpec {
             name,
+            inner: Some(["MUX_SV_1", "MUX_SV_2", "MUX_SV_3"][i]),
             sel: vec![sel, sv0, sv1],
             d,
         });

@@ -71,6 +71,9 @@ pub enum MuxIn {
 pub struct MuxSpec {
     /// Instance name.
     pub name: &'static str,
+    /// For a tree whose first select picks one input when high: the name of the
+    /// multiplexer of the other inputs on the remaining selects, on its `D1` side.
+    pub inner: Option<&'static str>,
     /// Select signals, least significant first.
     pub sel: Vec<SigId>,
     /// Data inputs, `2^sel.len()` of them.

@@ -963,7 +963,7 @@ impl Unit {
         }
         for mux in &d.muxes {
             v.push(comp(mux.name, 32));
-            v.push(comp(&mux.name.replace("MUX_EV0", "MUX_SV"), 32));
+            v.extend(mux.inner.map(|n| comp(n, 32)));
         }
         for (alias, target) in BLOCK_ALIASES {
             let width = if d.status_id(target).is_some() {
@@ -1048,14 +1048,19 @@ impl Unit {
             "ROMy" => Some(m.roms[1].q(i_cnt)),
             "ROMz" => Some(m.roms[2].q(i_cnt)),
             "CHANGE_K" => Some(crate::blocks::CHANGE_K::q(self.format, k_cnt)),
-            "MUX_EV0_1" | "MUX_EV0_2" | "MUX_EV0_3" | "MUX_SV_1" | "MUX_SV_2" | "MUX_SV_3" => {
-                let k = &name[name.len() - 1..];
-                let mux = d.muxes.iter().find(|x| x.name == format!("MUX_EV0_{k}"))?;
+            _ if d
+                .muxes
+                .iter()
+                .any(|x| x.name == name || x.inner == Some(name)) =>
+            {
+                let mux = d
+                    .muxes
+                    .iter()
+                    .find(|x| x.name == name || x.inner == Some(name))?;
                 let on = |s| m.control(s);
-                // MUX_SV_x is MUX_EV0_x's D1 input: the tree with SEL_EV0 held low.
-                let sel_ev0 = d.signal_id("SEL_EV0")?;
-                let pick = if name.starts_with("MUX_SV") {
-                    mux.pick(|s| s != sel_ev0 && on(s))
+                // The inner multiplexer is the tree with its first select held low.
+                let pick = if mux.inner == Some(name) {
+                    mux.pick(|s| s != mux.sel[0] && on(s))
                 } else {
                     mux.pick(on)
                 };

@@ -16,7 +16,7 @@ use super::{
     has_b, port_list, q_bits, slv,
 };
 use crate::arith::OpKind;
-use crate::unit::engine::{Design, Src, StatusExpr};
+use crate::unit::engine::{Design, MuxIn, MuxSpec, Src, StatusExpr};
 use crate::vectors::ROMS;
 
 /// The ROM axes (0 = ROMx, 1 = ROMy, 2 = ROMz) a design reads, in order.
@@ -203,20 +203,18 @@ impl Net<'_> {
             }
         }
         // The blocks the sources name, in order of first use.
-        let mut users: Vec<(Src, String)> = d.regs.iter().map(|r| (r.d, r.name.into())).collect();
+        let mut srcs: Vec<Src> = d.regs.iter().map(|r| r.d).collect();
         for c in &d.cores {
-            users.push((c.a, c.name.into()));
+            srcs.push(c.a);
             if has_b(c.kind) {
-                users.push((c.b, c.name.into()));
+                srcs.push(c.b);
             }
         }
         for ch in &d.children {
-            for s in &ch.inputs {
-                users.push((*s, ch.name.into()));
-            }
+            srcs.extend(ch.inputs.iter().copied());
         }
-        for (src, user) in users {
-            self.derive(src, &user, &d)?;
+        for src in srcs {
+            self.derive(src, &d)?;
         }
         if !self.derived.is_empty() {
             let _ = writeln!(self.decls, "  -- Multiplexer, ROM and CHANGE_K outputs.");
@@ -224,6 +222,11 @@ impl Net<'_> {
         for i in 0..self.derived.len() {
             let (out, bits) = (self.derived[i].out.clone(), self.derived[i].bits);
             self.signal(&out, bits, false)?;
+            if let Src::Mux(m) = self.derived[i].src
+                && let Some(inner) = d.muxes[m as usize].inner
+            {
+                self.signal(&format!("{inner}_Q"), bits, false)?;
+            }
         }
         // The children's outputs.
         for (ch, spec) in d.children.iter().enumerate() {
@@ -263,18 +266,13 @@ impl Net<'_> {
     }
 
     /// Registers a multiplexer, ROM or CHANGE_K for `src` if it needs one.
-    fn derive(&mut self, src: Src, user: &str, d: &Design) -> Result<(), VhdlError> {
+    fn derive(&mut self, src: Src, d: &Design) -> Result<(), VhdlError> {
         if self.derived.iter().any(|x| x.src == src) {
             return Ok(());
         }
         let (stem, bits) = match src {
-            Src::MuxConstReg { d2, .. } => {
-                // A multiplexer in front of a register takes that register's name
-                // (MUX_EV0_1 feeds EV0_1); elsewhere the name of the register it selects.
-                let fed = d.regs.iter().any(|r| r.name == user && r.d == src);
-                let n = if fed { user } else { d.regs[d2 as usize].name };
-                (format!("MUX_{n}"), 32)
-            }
+            // A named multiplexer (MUX_EV0_1 feeds EV0_1).
+            Src::Mux(m) => (d.muxes[m as usize].name.to_string(), 32),
             Src::CfgMux { reg, .. } => (format!("MUX_{}", d.regs[reg as usize].name), 32),
             Src::Rom(ax, c) => {
                 let rom = ROMS[ax as usize].0;
@@ -338,7 +336,7 @@ impl Net<'_> {
                     reg.bits,
                 )
             }
-            Src::Rom(..) | Src::ChangeK(_) | Src::MuxConstReg { .. } | Src::CfgMux { .. } => {
+            Src::Rom(..) | Src::ChangeK(_) | Src::Mux(_) | Src::CfgMux { .. } => {
                 let x = self
                     .derived
                     .iter()
@@ -524,6 +522,60 @@ impl Net<'_> {
         Ok(())
     }
 
+    /// A named multiplexer: MUX_2TO1 on one select, MUX_4TO1 on two, and on three a
+    /// MUX_2TO1 whose first select picks one input, fed on `D1` by the MUX_4TO1 `inner`
+    /// of the other inputs (MUX_EV0_x after MUX_SV_x).
+    fn mux(&mut self, d: &Design, m: &MuxSpec, label: &str, out: &str) -> Result<(), VhdlError> {
+        let input = |i: MuxIn| match i {
+            MuxIn::Reg(r) => format!("{}_Q", d.regs[r as usize].name),
+            MuxIn::Const(k) => d.constants[k as usize].to_string(),
+        };
+        let sig = |s: u16| d.signals[s as usize];
+        let mux4 = |this: &mut Self, label: &str, sel: [u16; 2], dd: &[MuxIn], out: &str| {
+            let _ = writeln!(
+                this.body,
+                "  {label} : entity work.MUX_4TO1 generic map (N => 32)\n    port map (SEL(1) => {}, SEL(0) => {}, D1 => {}, D2 => {}, D3 => {}, D4 => {}, Q => {out});",
+                sig(sel[1]),
+                sig(sel[0]),
+                input(dd[0]),
+                input(dd[1]),
+                input(dd[2]),
+                input(dd[3])
+            );
+        };
+        match (m.sel.len(), m.inner) {
+            (1, _) => {
+                let _ = writeln!(
+                    self.body,
+                    "  {label} : entity work.MUX_2TO1 generic map (N => 32)\n    port map (SEL => {}, D1 => {}, D2 => {}, Q => {out});",
+                    sig(m.sel[0]),
+                    input(m.d[0]),
+                    input(m.d[1])
+                );
+            }
+            (2, _) => mux4(self, label, [m.sel[0], m.sel[1]], &m.d, out),
+            (3, Some(inner)) if (1..8).step_by(2).all(|i| m.d[i] == m.d[1]) => {
+                self.region.declare(inner)?;
+                let even: Vec<MuxIn> = m.d.iter().step_by(2).copied().collect();
+                let inner_out = format!("{inner}_Q");
+                mux4(self, inner, [m.sel[1], m.sel[2]], &even, &inner_out);
+                let _ = writeln!(
+                    self.body,
+                    "  {label} : entity work.MUX_2TO1 generic map (N => 32)\n    port map (SEL => {}, D1 => {inner_out}, D2 => {}, Q => {out});",
+                    sig(m.sel[0]),
+                    input(m.d[1])
+                );
+            }
+            _ => {
+                return Err(VhdlError(format!(
+                    "multiplexer {} has no VHDL form here",
+                    m.name
+                )));
+            }
+        }
+        Ok(())
+    }
+
     fn derived_blocks(&mut self) -> Result<(), VhdlError> {
         let d = self.b.st.design.clone();
         if !self.derived.is_empty() {
@@ -537,13 +589,7 @@ impl Net<'_> {
         for (src, label, out) in list {
             self.region.declare(&label)?;
             match src {
-                Src::MuxConstReg { sel, d1, d2 } => {
-                    let _ = writeln!(
-                        self.body,
-                        "  {label} : entity work.MUX_2TO1 generic map (N => 32)\n    port map (SEL => {}, D1 => {}, D2 => {}_Q, Q => {out});",
-                        d.signals[sel as usize], d.constants[d1 as usize], d.regs[d2 as usize].name
-                    );
-                }
+                Src::Mux(m) => self.mux(&d, &d.muxes[m as usize], &label, &out)?,
                 Src::CfgMux {
                     bit,
                     konst_when,

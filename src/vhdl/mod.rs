@@ -439,8 +439,10 @@ pub(crate) fn datapath_controls(d: &Design) -> Vec<u16> {
         used[ch.start as usize] = true;
     }
     for s in sources(d) {
-        if let Src::MuxConstReg { sel, .. } = s {
-            used[sel as usize] = true;
+        if let Src::Mux(m) = s {
+            for &sel in &d.muxes[m as usize].sel {
+                used[sel as usize] = true;
+            }
         }
     }
     (0..d.signals.len() as u16)

@@ -8,7 +8,8 @@
 //! Every configuration runs `cloud`'s settings for sensor data, `--sigma-mode trace
 //! --sigma -0.017 --d-thr 0.05`, and `estimate_normals` as `cloud` does. An optional
 //! second argument restricts the rows to those with every word of it, e.g. `binary16`,
-//! `relative/data` or `bfloat16/relative/fixed`.
+//! `relative/data` or `bfloat16/relative/fixed`; a third sets the relative coordinates'
+//! scale exponent s (default: from d_THR, 8 for 5 cm).
 
 use std::path::Path;
 use std::time::Instant;
@@ -21,6 +22,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let input = args.get(1).map_or("data/capture0001.pcd", String::as_str);
     let only = args.get(2).cloned();
+    let scale: Option<i32> = args.get(3).map(|a| a.parse()).transpose()?;
     let cloud = read_cloud(Path::new(input), &ReadOptions::default())?;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build()?;
     let mut rows = Vec::new();
@@ -79,6 +81,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         c.params.rom_coordinates = rom;
         c.params.start_vector = start;
         c.params.delta = delta;
+        c.params.rom_scale_log2 = scale;
         let hw = Hardware::new(&c)?;
         let (t, cpu) = (Instant::now(), cpu_seconds());
         let results =

@@ -204,7 +204,7 @@ fn the_data_start_finds_a_normal_perpendicular_to_one_one_one() {
     let o = Hardware::new(&c).unwrap().untimed(&p);
     assert_eq!(o.status, Status::Ok);
     let ang = angle_deg(o.normal().map(f64::from), n);
-    assert!(ang < 0.01 || ang > 179.99, "{ang} deg from the normal");
+    assert!(ang.min(180.0 - ang) < 0.01, "{ang} deg from the normal");
 }
 
 /// A flat patch of a Kinect-like frame, 2 to 4 m away with 2 to 8 mm between points: in

@@ -317,9 +317,17 @@ fn the_waveform_shows_the_start_vector_blocks() {
         "SEL_SV1",
         "DIAG2_LT_DIAG3",
         "START_DATA",
-        "SV_DECIDE",
     ] {
         assert!(text.contains(name), "{name} missing from the VCD");
+    }
+    // STATE is the state's number; the translate file GTKWave reads names the new states.
+    let states = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/hdl/gen/ne1_states.txt"
+    ))
+    .unwrap();
+    for s in ["SV_ABS", "SV_CMP", "SV_DECIDE2", "E_START_Z"] {
+        assert!(states.lines().any(|l| l.ends_with(&format!(" {s}"))), "{s}");
     }
     assert_eq!(out, hw.untimed(&pts));
 }

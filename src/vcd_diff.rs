@@ -4,7 +4,7 @@
 //! and controller state by its thesis name, in scopes per algorithm step. A simulator's
 //! dump of the generated VHDL (GHDL's `--vcd`, ModelSim's `vcd`) names them after the
 //! VHDL hierarchy, in lower case: the register XC1 is the signal `xc1_q` of the datapath
-//! under the unit's instance `ne1`. [`compare`] matches them by name and compares every
+//! under the unit's instance `ne1`. [`compare_files`] matches them by name and compares every
 //! value at every instant up to the model's last edge; the first difference is reported
 //! with the signal and the clock cycle.
 //!
@@ -288,7 +288,7 @@ pub struct Mismatch {
     pub sim: Bits,
 }
 
-/// The outcome of [`compare`].
+/// The outcome of [`compare_files`].
 #[derive(Clone, Debug)]
 pub struct Report {
     /// Variable pairs compared.

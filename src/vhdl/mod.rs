@@ -1,6 +1,6 @@
 //! The unit as VHDL-2008, written from the same design tables the models run.
 //!
-//! [`emit`] reads a [`Hardware`] (the design of [`crate::unit::design`] under one
+//! [`emit`] reads a [`Hardware`] (the design tables of `src/unit/design.rs` under one
 //! [`crate::unit::Config`]) and writes, for the unit and for every child block
 //! (NORM_COMPUTATION), a datapath entity whose instances and signals carry the thesis's
 //! names, a controller entity that is one state machine with the table's rows as its
@@ -9,7 +9,7 @@
 //! counters, status comparators, multiplexers, ROMs, states and child blocks all come
 //! from the tables, so a block added to a table comes out in the VHDL.
 //!
-//! What the VHDL means is what [`crate::unit::engine::Machine`] does, edge for edge:
+//! What the VHDL means is what the cycle-accurate [`crate::unit::Unit`] does, edge for edge:
 //!
 //! - registers (`RegN`) and counters (`Counter3`..`Counter8`) clock on the rising edge,
 //!   clear before load or increment, and power up cleared;

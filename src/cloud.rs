@@ -23,7 +23,7 @@
 //! itself does not orient (thesis 5.2.5).
 //!
 //! The unit computes no eigenvalues, so `curvature` is not the unit's: it is the f64
-//! reference's surface variation `lambda_0 / (lambda_0 + lambda_1 + lambda_2)` of the same
+//! reference's surface variation `lambda3 / (lambda1 + lambda2 + lambda3)` of the same
 //! neighbourhood after the same distance test ([`crate::reference::reference_normal`] with
 //! the configuration's d_THR), the quantity PCL stores as `curvature`, written wherever the
 //! unit gave a normal and NaN elsewhere.
@@ -41,7 +41,7 @@ use rayon::prelude::*;
 use serde_json::{Value, json};
 
 use crate::io::cloud::Cloud;
-use crate::reference::{angle_deg, reference_normal};
+use crate::reference::{angle_deg, is_well_posed, reference_normal};
 use crate::unit::{Hardware, Status, Timeout, Unit, UntimedModel};
 
 /// What happened at one point: the unit's status, or why the unit did not run.
@@ -138,8 +138,9 @@ pub struct PointNormal {
     /// Angle in degrees between the unit's normal and the f64 reference's of the same
     /// filtered neighbourhood (NaN when either is missing).
     pub reference_angle: f32,
-    /// The reference's middle eigenvalue over its smallest, lambda_1 / lambda_0: how well
-    /// the smallest is separated (infinite for lambda_0 = 0, NaN without a reference).
+    /// The reference's middle eigenvalue over its smallest, lambda2 / lambda3: how well the
+    /// smallest is separated ([`crate::reference::eigen_ratio`]: infinite for an exactly
+    /// planar neighbourhood, NaN without a reference).
     pub eigen_ratio: f32,
 }
 
@@ -425,7 +426,7 @@ fn finish(
         if let Some(re) = reference_normal(&pts, Some(d_thr)) {
             r.curvature = re.curvature as f32;
             r.reference_angle = angle_deg(n.map(f64::from), re.normal) as f32;
-            r.eigen_ratio = (re.eigenvalues[1] / re.eigenvalues[0]) as f32;
+            r.eigen_ratio = re.eigen_ratio() as f32;
         }
     }
     r
@@ -521,9 +522,7 @@ impl CycleStats {
     }
 }
 
-/// A neighbourhood is well posed when its smallest eigenvalue is at least this many times
-/// smaller than the middle one: its normal is then defined well enough to compare.
-pub const WELL_POSED_RATIO: f64 = 10.0;
+pub use crate::reference::WELL_POSED_RATIO;
 
 /// How the unit's normals compare with the f64 reference's, over the points that have
 /// both.
@@ -535,8 +534,8 @@ pub struct ReferenceStats {
     pub within_1deg: usize,
     /// Median angle in degrees (the lower one for an even count).
     pub median_deg: f64,
-    /// Points whose neighbourhood is well posed (lambda_1 / lambda_0 >
-    /// [`WELL_POSED_RATIO`]).
+    /// Points whose neighbourhood is well posed (lambda2 / lambda3 > [`WELL_POSED_RATIO`],
+    /// [`crate::reference::is_well_posed`]).
     pub well_posed: usize,
     /// Of those, within 1 degree.
     pub well_posed_within_1deg: usize,
@@ -563,7 +562,7 @@ impl ReferenceStats {
                 continue;
             }
             all.push(r.reference_angle);
-            if r.eigen_ratio as f64 > WELL_POSED_RATIO {
+            if is_well_posed(r.eigen_ratio as f64) {
                 posed.push(r.reference_angle);
             }
         }
@@ -698,16 +697,21 @@ impl std::fmt::Display for Summary {
             write!(
                 f,
                 "\nagainst the f64 reference: {} normals, {:.2}% within 1°, median {:.4}°; \
-                 well posed (lambda_1 / lambda_0 > {WELL_POSED_RATIO}): {} ({:.2}%), \
-                 {:.2}% of them within 1°, median {:.4}°",
+                 well posed (lambda2 / lambda3 > {WELL_POSED_RATIO}): {} ({:.2}%)",
                 r.compared,
                 pc(r.within_1deg, r.compared),
                 r.median_deg,
                 r.well_posed,
                 pc(r.well_posed, r.compared),
-                pc(r.well_posed_within_1deg, r.well_posed),
-                r.well_posed_median_deg
             )?;
+            if r.well_posed > 0 {
+                write!(
+                    f,
+                    ", {:.2}% of them within 1°, median {:.4}°",
+                    pc(r.well_posed_within_1deg, r.well_posed),
+                    r.well_posed_median_deg
+                )?;
+            }
         }
         Ok(())
     }

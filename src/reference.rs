@@ -35,6 +35,54 @@ pub struct Reference {
     pub centroid: [f64; 3],
 }
 
+/// A neighbourhood is well posed when its smallest covariance eigenvalue lambda3 is at
+/// least this many times smaller than the middle one, lambda2 (the README's naming:
+/// lambda1 >= lambda2 >= lambda3): its normal is then defined well enough to judge the
+/// unit's against it.
+pub const WELL_POSED_RATIO: f64 = 10.0;
+
+/// An eigenvalue smaller in magnitude than this fraction of the largest one is the
+/// rounding residue of a zero (an exactly planar neighbourhood gives, say, -1.6e-16
+/// against 1e-2): f64's own error is about 1e-16 relative, and forming the covariance of
+/// offsets from a centroid metres away loses a few more digits.
+pub const RESIDUE: f64 = 1e-10;
+
+/// lambda2 / lambda3 of eigenvalues in ascending order, with residues (see [`RESIDUE`])
+/// taken as exact zeros: infinite for an exactly planar neighbourhood, 1 when both are
+/// residues (points on a line or one point: no normal is defined), NaN when an
+/// eigenvalue is NaN.
+pub fn eigen_ratio(ascending: &[f64; 3]) -> f64 {
+    let [l3, l2, l1] = *ascending;
+    if ascending.iter().any(|v| v.is_nan()) {
+        return f64::NAN;
+    }
+    let floor = RESIDUE * l1.abs();
+    let clean = |v: f64| if v.abs() <= floor { 0.0 } else { v };
+    let (l2, l3) = (clean(l2), clean(l3));
+    if l2 == 0.0 && l3 == 0.0 {
+        return 1.0;
+    }
+    l2 / l3.max(0.0)
+}
+
+/// Whether an eigenvalue ratio (from [`eigen_ratio`]) makes a neighbourhood well posed:
+/// the one definition the cloud summary, `explore` and the warnings use.
+pub fn is_well_posed(ratio: f64) -> bool {
+    ratio > WELL_POSED_RATIO
+}
+
+impl Reference {
+    /// lambda2 / lambda3 (see [`eigen_ratio`]).
+    pub fn eigen_ratio(&self) -> f64 {
+        eigen_ratio(&self.eigenvalues)
+    }
+
+    /// Whether the neighbourhood is well posed (see [`WELL_POSED_RATIO`]).
+    pub fn well_posed(&self) -> bool {
+        is_well_posed(self.eigen_ratio())
+    }
+}
+
 /// Normal of a neighbourhood by PCA in f64 (thesis 3.3).
 ///
 /// `points` is the neighbourhood (9 points in the unit's ROM order for the thesis data).
@@ -277,5 +325,22 @@ mod tests {
         let pts: Vec<_> = grid(0.0).iter().map(|p| [-2.0, p[0], p[1]]).collect();
         let r = reference_normal(&pts, None).unwrap();
         assert!((r.normal[0] - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn well_posed_takes_residues_as_zeros() {
+        // Exactly planar with a negative residue: well posed, not a negative ratio.
+        assert_eq!(eigen_ratio(&[-1.6e-16, 1e-2, 2e-2]), f64::INFINITY);
+        assert!(is_well_posed(eigen_ratio(&[-1.6e-16, 1e-2, 2e-2])));
+        // A line: both small eigenvalues are residues, no normal.
+        assert_eq!(eigen_ratio(&[-1e-18, 2e-18, 1e-2]), 1.0);
+        assert!(!is_well_posed(eigen_ratio(&[-1e-18, 2e-18, 1e-2])));
+        // Nine identical points.
+        assert!(!is_well_posed(eigen_ratio(&[0.0; 3])));
+        // A genuine small eigenvalue is kept.
+        assert!((eigen_ratio(&[1e-6, 1e-4, 1e-3]) - 100.0).abs() < 1e-9);
+        assert!(!is_well_posed(eigen_ratio(&[1e-5, 5e-5, 1e-3])));
+        assert!(eigen_ratio(&[f64::NAN, 1.0, 1.0]).is_nan());
+        assert!(!is_well_posed(f64::NAN));
     }
 }

@@ -115,9 +115,10 @@ fn compare(hw: &Hardware, c: &Cloud, at: &[(usize, usize)]) -> Comparison {
     out
 }
 
-/// lambda_1 / lambda_0 > 10: the smallest eigenvalue is well separated.
+/// lambda2 / lambda3 > 10: the smallest eigenvalue is well separated (the library's one
+/// definition).
 fn well_posed(e: &[f64; 3]) -> bool {
-    e[1] > 10.0 * e[0]
+    normal_rtl::reference::is_well_posed(normal_rtl::reference::eigen_ratio(e))
 }
 
 fn within(angles: &[f64], posed: &[bool], deg: f64) -> (usize, usize) {

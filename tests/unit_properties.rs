@@ -57,7 +57,7 @@ proptest! {
     /// within L(9, N_MAX).
     #[test]
     fn untimed_model_never_panics(words in proptest::collection::vec(any::<u32>(), 27),
-                                  d_thr in prop_oneof![Just(f64::NAN), Just(0.0), Just(-0.3), Just(f64::INFINITY), -1e3f64..1e3],
+                                  d_thr in prop_oneof![Just(f64::NAN), Just(0.0), Just(-0.3), Just(f64::INFINITY), -1e3f64..0.0, 1e-6f64..1e3, 1e-6f64..1e3],
                                   sigma in prop_oneof![Just(f64::NAN), Just(0.0), Just(-1.0), -1e3f64..1e3],
                                   delta in prop_oneof![Just(f64::NAN), Just(0.0), Just(-0.005), 0.0f64..1.0],
                                   n_max in 1u32..=256, trace in any::<bool>(), absolute in any::<bool>()) {
@@ -68,7 +68,17 @@ proptest! {
         c.params.n_max = n_max;
         c.params.sigma_mode = if trace { SigmaMode::Trace } else { SigmaMode::Fixed };
         c.params.stop_rule = if absolute { StopRule::Absolute } else { StopRule::Relative };
-        let hw = Hardware::new(&c).unwrap();
+        // Only d_THR^2 reaches the hardware: a d_THR that is not positive is refused
+        // rather than silently taken as its magnitude.
+        let hw = match Hardware::new(&c) {
+            Ok(hw) => hw,
+            Err(e) => {
+                prop_assert!(!(d_thr > 0.0), "{e}");
+                prop_assert!(e.to_string().contains("d_THR"), "{e}");
+                return Ok(());
+            }
+        };
+        prop_assert!(d_thr > 0.0);
         let mut roms = [[0u32; 9]; 3];
         for (i, w) in words.iter().enumerate() {
             roms[i / 9][i % 9] = *w;

@@ -378,7 +378,8 @@ pub struct Hardware {
 
 impl Hardware {
     /// Resolves a configuration. Fails on an impossible arithmetic configuration, on a
-    /// latency of 0, on an unknown instance in the overrides, or on N_MAX outside 1..=256.
+    /// latency of 0, on an unknown instance in the overrides, on N_MAX outside 1..=256, or
+    /// on a d_THR that is not a positive number.
     pub fn new(config: &Config) -> Result<Self, ConfigError> {
         let arith = Arith::new(config.arith)?;
         let p = &config.params;
@@ -386,6 +387,14 @@ impl Hardware {
             return Err(ConfigError(format!(
                 "N_MAX must be 1..=256 (N_CNT is a Counter8), not {}",
                 p.n_max
+            )));
+        }
+        // Only d_THR^2 reaches the hardware, so a negative d_THR would silently act as its
+        // magnitude; zero and NaN keep no point at all.
+        if !(p.d_thr > 0.0) {
+            return Err(ConfigError(format!(
+                "d_THR must be a positive distance in metres, not {}",
+                p.d_thr
             )));
         }
         if p.rom_coordinates != RomCoordinates::Absolute || p.start_vector != StartVector::Fixed {

@@ -10,7 +10,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::json;
 
 use super::CliError;
-use super::options::{ModelKind, UnitArgs};
+use super::options::{ModelKind, UnitArgs, parse_vec3};
 use normal_rtl::cloud::{CloudOptions, Model, Summary, estimate_normals};
 use normal_rtl::io::cloud::{
     Cloud, CloudFormat, PcdData, PlyEncoding, ReadOptions, WriteOptions, read_cloud, write_cloud,
@@ -110,19 +110,6 @@ pub struct Args {
     pub ply_format: PlyFormatArg,
     #[command(flatten)]
     pub unit: UnitArgs,
-}
-
-/// Parses `X,Y,Z`.
-fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|t| t.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| format!("{s:?} is not three numbers X,Y,Z"))?;
-    match v[..] {
-        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok([x, y, z]),
-        _ => Err(format!("{s:?} is not three finite numbers X,Y,Z")),
-    }
 }
 
 fn check_output(path: &Path) -> Result<(), CliError> {

@@ -1,9 +1,13 @@
-//! Options shared by the subcommands that run the unit.
+//! Options shared by the subcommands that run the unit: every parameter of the model.
+//!
+//! [`UnitArgs`] gives one configuration (`neighbourhood`, `trace`, `vectors`, `cloud`,
+//! `thesis`); [`GridArgs`] has the same options with several values each, for `explore`.
+//! A test checks that the two keep the same long names.
 
 use clap::{Args, ValueEnum};
 
-use normal_rtl::arith::{Backend, Format};
-use normal_rtl::unit::{Config, SigmaMode, StopRule};
+use normal_rtl::arith::{Backend, Conditioning, Format, Rounding};
+use normal_rtl::unit::{Config, RomCoordinates, SigmaMode, StartVector, StopRule};
 
 /// Which model runs the unit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]
@@ -38,7 +42,7 @@ pub enum SigmaModeArg {
 pub enum BackendArg {
     /// Rust's f32.
     Native,
-    /// Berkeley SoftFloat.
+    /// Berkeley SoftFloat (the `softfloat` cargo feature).
     Softfloat,
 }
 
@@ -53,34 +57,174 @@ pub enum FormatArg {
     Bfloat16,
 }
 
-/// The unit's configuration options.
-#[derive(Args, Debug, Clone)]
+/// The rounding direction on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RoundingArg {
+    /// Ties to even (the only one the Intel cores offer, and the native backend's).
+    NearestEven,
+    /// Ties away from zero (SoftFloat).
+    NearestAway,
+    /// Toward zero (SoftFloat).
+    TowardZero,
+    /// Toward +infinity (SoftFloat).
+    TowardPositive,
+    /// Toward -infinity (SoftFloat).
+    TowardNegative,
+}
+
+/// What the cores do around the IEEE operation, on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ConditioningArg {
+    /// Subnormals flushed both ways, one canonical NaN (Intel's documented behaviour).
+    Intel,
+    /// Plain IEEE 754.
+    Ieee,
+}
+
+/// What the ROMs hold, on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RomCoordinatesArg {
+    /// The sensor's coordinates (the thesis).
+    Absolute,
+    /// Coordinates relative to the centre point, formed upstream.
+    Relative,
+}
+
+/// Where the iteration starts, on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum StartVectorArg {
+    /// EV0 = --ev0, (1, 1, 1) in the thesis.
+    Fixed,
+    /// Chosen from the data.
+    Data,
+}
+
+/// The names of the latency kinds, as `--latency` takes them.
+pub const LATENCY_KINDS: [&str; 7] = ["add", "sub", "mul", "div", "cmp", "sqrt", "abs"];
+
+/// One `--latency` value: kind or instance names with their cycles, in order.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct LatencySet(pub Vec<(String, u32)>);
+
+impl LatencySet {
+    /// Applies the set to a configuration: a kind name sets that kind's latency, any other
+    /// name is an IP core instance's override (checked by `Hardware::new`).
+    pub fn apply(&self, c: &mut Config) {
+        let l = &mut c.latencies;
+        for (name, v) in &self.0 {
+            let v = *v;
+            match name.as_str() {
+                "add" => l.add = v,
+                "sub" => l.sub = v,
+                "mul" => l.mul = v,
+                "div" => l.div = v,
+                "cmp" => l.cmp = v,
+                "sqrt" => l.sqrt = v,
+                "abs" => l.abs = v,
+                _ => l.overrides.push((name.clone(), v)),
+            }
+        }
+    }
+}
+
+impl std::fmt::Display for LatencySet {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let parts: Vec<String> = self.0.iter().map(|(n, v)| format!("{n}={v}")).collect();
+        f.write_str(&parts.join(","))
+    }
+}
+
+/// Parses `NAME=CYCLES[,NAME=CYCLES...]`.
+pub fn parse_latency(s: &str) -> Result<LatencySet, String> {
+    let mut set = Vec::new();
+    for part in s.split(',') {
+        let part = part.trim();
+        let Some((name, cycles)) = part.split_once('=') else {
+            return Err(format!(
+                "{part:?} is not NAME=CYCLES (a kind, {}, or an IP core instance such as \
+                 DIV4_1)",
+                LATENCY_KINDS.join(", ")
+            ));
+        };
+        let name = name.trim();
+        if name.is_empty() {
+            return Err(format!("{part:?} names no kind or instance"));
+        }
+        let cycles: u32 = cycles
+            .trim()
+            .parse()
+            .map_err(|_| format!("{part:?}: {:?} is not a whole number of cycles", cycles))?;
+        set.push((name.to_string(), cycles));
+    }
+    Ok(LatencySet(set))
+}
+
+/// Parses `X,Y,Z`.
+pub fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|t| t.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("{s:?} is not three numbers X,Y,Z"))?;
+    match v[..] {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok([x, y, z]),
+        _ => Err(format!("{s:?} is not three finite numbers X,Y,Z")),
+    }
+}
+
+/// The unit's configuration options: one value each. Hyphenated values are accepted, so
+/// negative numbers parse with or without `=`.
+#[derive(Args, Debug, Clone, Default)]
 pub struct UnitArgs {
-    /// Stop rule of the inverse power iteration.
+    /// Stop rule of the inverse power iteration [default: relative].
     #[arg(long, value_enum)]
     pub stop_rule: Option<StopRuleArg>,
-    /// Distance threshold d_THR in metres (thesis 3.4: 0.3).
-    #[arg(long)]
+    /// Distance threshold d_THR in metres, > 0 (thesis 3.4: 0.3).
+    #[arg(long, allow_hyphen_values = true)]
     pub d_thr: Option<f64>,
-    /// The shift sigma (thesis 3.4: 0.001).
-    #[arg(long, allow_negative_numbers = true)]
+    /// The shift sigma, CONSTANT_6 (thesis 3.4: 0.001).
+    #[arg(long, allow_hyphen_values = true)]
     pub sigma: Option<f64>,
     /// Whether --sigma is the shift (fixed, the thesis) or its ratio to the covariance's
-    /// trace (trace, an option of the hardware; e.g. --sigma -0.017 for real sensor data).
-    #[arg(long, value_enum, default_value = "fixed")]
-    pub sigma_mode: SigmaModeArg,
-    /// The stop threshold delta (thesis 3.4: 0.005).
-    #[arg(long)]
+    /// trace (trace, an option of the hardware; e.g. --sigma -0.017 for real sensor data)
+    /// [default: fixed].
+    #[arg(long, value_enum)]
+    pub sigma_mode: Option<SigmaModeArg>,
+    /// The stop threshold delta, CONSTANT_5 (thesis 3.4: 0.005).
+    #[arg(long, allow_hyphen_values = true)]
     pub delta: Option<f64>,
     /// Maximum iterations N_MAX, 1..=256 (thesis 3.4: 256).
     #[arg(long)]
     pub n_max: Option<u32>,
-    /// Arithmetic backend.
-    #[arg(long, value_enum, default_value = "native")]
-    pub backend: BackendArg,
-    /// Number format of the datapath.
-    #[arg(long, value_enum, default_value = "binary32")]
-    pub format: FormatArg,
+    /// CONSTANT_1, the centroid's factor (thesis 4.3.3.1: 1/9; try 0.11).
+    #[arg(long = "constant-1", alias = "inv9", allow_hyphen_values = true)]
+    pub constant_1: Option<f64>,
+    /// The start vector EV0 (thesis: 1,1,1).
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
+    pub ev0: Option<[f64; 3]>,
+    /// IP core latencies in cycles: kinds (add=7,sub=10,mul=9,div=16,cmp=2,sqrt=9,abs=1,
+    /// any subset) and instances (DIV4_1=20); repeated, later values win.
+    #[arg(long, value_name = "NAME=CYCLES,...", value_parser = parse_latency)]
+    pub latency: Vec<LatencySet>,
+    /// Arithmetic backend [default: native].
+    #[arg(long, value_enum)]
+    pub backend: Option<BackendArg>,
+    /// Number format of the datapath [default: binary32].
+    #[arg(long, value_enum)]
+    pub format: Option<FormatArg>,
+    /// Rounding direction (other than nearest-even needs --backend softfloat)
+    /// [default: nearest-even].
+    #[arg(long, value_enum)]
+    pub rounding: Option<RoundingArg>,
+    /// The cores' handling of subnormals and NaNs [default: intel].
+    #[arg(long, value_enum)]
+    pub conditioning: Option<ConditioningArg>,
+    /// What the ROMs hold [default: absolute, the thesis].
+    #[arg(long, value_enum)]
+    pub rom_coordinates: Option<RomCoordinatesArg>,
+    /// Where the inverse power iteration starts [default: fixed, EV0].
+    #[arg(long, value_enum)]
+    pub start_vector: Option<StartVectorArg>,
 }
 
 impl UnitArgs {
@@ -93,31 +237,439 @@ impl UnitArgs {
         })) {
             c.params.stop_rule = r;
         }
+        let p = &mut c.params;
         if let Some(v) = self.d_thr {
-            c.params.d_thr = v;
+            p.d_thr = v;
         }
         if let Some(v) = self.sigma {
-            c.params.sigma = v;
+            p.sigma = v;
         }
-        c.params.sigma_mode = match self.sigma_mode {
-            SigmaModeArg::Fixed => SigmaMode::Fixed,
-            SigmaModeArg::Trace => SigmaMode::Trace,
-        };
+        if let Some(m) = self.sigma_mode {
+            p.sigma_mode = match m {
+                SigmaModeArg::Fixed => SigmaMode::Fixed,
+                SigmaModeArg::Trace => SigmaMode::Trace,
+            };
+        }
         if let Some(v) = self.delta {
-            c.params.delta = v;
+            p.delta = v;
         }
         if let Some(v) = self.n_max {
-            c.params.n_max = v;
+            p.n_max = v;
         }
-        c.arith.backend = match self.backend {
-            BackendArg::Native => Backend::Native,
-            BackendArg::Softfloat => Backend::SoftFloat,
-        };
-        c.arith.format = match self.format {
-            FormatArg::Binary32 => Format::Binary32,
-            FormatArg::Binary16 => Format::Binary16,
-            FormatArg::Bfloat16 => Format::Bfloat16,
-        };
+        if let Some(v) = self.constant_1 {
+            p.inv9 = v;
+        }
+        if let Some(v) = self.ev0 {
+            p.ev0 = v;
+        }
+        if let Some(v) = self.rom_coordinates {
+            p.rom_coordinates = match v {
+                RomCoordinatesArg::Absolute => RomCoordinates::Absolute,
+                RomCoordinatesArg::Relative => RomCoordinates::Relative,
+            };
+        }
+        if let Some(v) = self.start_vector {
+            p.start_vector = match v {
+                StartVectorArg::Fixed => StartVector::Fixed,
+                StartVectorArg::Data => StartVector::Data,
+            };
+        }
+        if let Some(b) = self.backend {
+            c.arith.backend = match b {
+                BackendArg::Native => Backend::Native,
+                BackendArg::Softfloat => Backend::SoftFloat,
+            };
+        }
+        if let Some(f) = self.format {
+            c.arith.format = match f {
+                FormatArg::Binary32 => Format::Binary32,
+                FormatArg::Binary16 => Format::Binary16,
+                FormatArg::Bfloat16 => Format::Bfloat16,
+            };
+        }
+        if let Some(r) = self.rounding {
+            c.arith.rounding = match r {
+                RoundingArg::NearestEven => Rounding::NearestEven,
+                RoundingArg::NearestAway => Rounding::NearestAway,
+                RoundingArg::TowardZero => Rounding::TowardZero,
+                RoundingArg::TowardPositive => Rounding::TowardPositive,
+                RoundingArg::TowardNegative => Rounding::TowardNegative,
+            };
+        }
+        if let Some(k) = self.conditioning {
+            c.arith.conditioning = match k {
+                ConditioningArg::Intel => Conditioning::INTEL,
+                ConditioningArg::Ieee => Conditioning::IEEE,
+            };
+        }
+        for set in &self.latency {
+            set.apply(&mut c);
+        }
         c
+    }
+}
+
+/// The same options as [`UnitArgs`], several values each: comma-separated (or repeated)
+/// for a single-valued option, repeated for a multi-valued one (`--latency`, `--ev0`).
+/// `explore` runs every combination.
+#[derive(Args, Debug, Clone, Default)]
+pub struct GridArgs {
+    /// Stop rules, e.g. relative,absolute.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub stop_rule: Vec<StopRuleArg>,
+    /// Distance thresholds d_THR in metres, e.g. 0.05,0.3.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub d_thr: Vec<f64>,
+    /// Shifts sigma (or ratios with --sigma-mode trace), e.g. -0.017,0.001.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub sigma: Vec<f64>,
+    /// Shift modes, e.g. fixed,trace.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub sigma_mode: Vec<SigmaModeArg>,
+    /// Stop thresholds delta.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub delta: Vec<f64>,
+    /// Maximum iterations N_MAX.
+    #[arg(long, value_delimiter = ',')]
+    pub n_max: Vec<u32>,
+    /// CONSTANT_1 values.
+    #[arg(
+        long = "constant-1",
+        alias = "inv9",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    pub constant_1: Vec<f64>,
+    /// Start vectors EV0, one per occurrence: --ev0 1,1,1 --ev0 1,0,0.
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
+    pub ev0: Vec<[f64; 3]>,
+    /// Latency sets, one per occurrence: --latency mul=5 --latency mul=9,div=20.
+    #[arg(long, value_name = "NAME=CYCLES,...", value_parser = parse_latency)]
+    pub latency: Vec<LatencySet>,
+    /// Backends, e.g. native,softfloat.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub backend: Vec<BackendArg>,
+    /// Number formats, e.g. binary32,bfloat16,binary16.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub format: Vec<FormatArg>,
+    /// Rounding directions.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub rounding: Vec<RoundingArg>,
+    /// Conditionings, e.g. intel,ieee.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub conditioning: Vec<ConditioningArg>,
+    /// ROM coordinates, e.g. absolute,relative.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub rom_coordinates: Vec<RomCoordinatesArg>,
+    /// Start vector options, e.g. fixed,data.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub start_vector: Vec<StartVectorArg>,
+}
+
+/// One configuration of a grid: its options and a label naming the values that vary.
+#[derive(Clone, Debug)]
+pub struct GridPoint {
+    /// The options.
+    pub args: UnitArgs,
+    /// `name=value` for each option given more than one value, space-separated (the
+    /// single values given otherwise; `default` when none was given).
+    pub label: String,
+}
+
+fn enum_name<T: ValueEnum>(v: &T) -> String {
+    v.to_possible_value()
+        .map(|p| p.get_name().to_string())
+        .unwrap_or_default()
+}
+
+/// One option of the grid: its name, its values as text, and how each sets a `UnitArgs`.
+type Axis = (&'static str, Vec<(String, Box<dyn Fn(&mut UnitArgs)>)>);
+
+fn axis<T: Clone + 'static>(
+    name: &'static str,
+    values: &[T],
+    show: impl Fn(&T) -> String,
+    set: impl Fn(&mut UnitArgs, T) + Clone + 'static,
+) -> Axis {
+    let vals = values
+        .iter()
+        .map(|v| {
+            let text = show(v);
+            let (v, set) = (v.clone(), set.clone());
+            let f: Box<dyn Fn(&mut UnitArgs)> = Box::new(move |a| set(a, v.clone()));
+            (text, f)
+        })
+        .collect();
+    (name, vals)
+}
+
+fn num(v: &f64) -> String {
+    format!("{v}")
+}
+
+impl GridArgs {
+    /// Every combination of the values given, the first option varying slowest; an option
+    /// given no value keeps its default. The number of points is the product of the
+    /// numbers of values.
+    pub fn points(&self) -> Vec<GridPoint> {
+        let axes: Vec<Axis> = vec![
+            axis("format", &self.format, enum_name, |a, v| a.format = Some(v)),
+            axis("rounding", &self.rounding, enum_name, |a, v| {
+                a.rounding = Some(v)
+            }),
+            axis("backend", &self.backend, enum_name, |a, v| {
+                a.backend = Some(v)
+            }),
+            axis("conditioning", &self.conditioning, enum_name, |a, v| {
+                a.conditioning = Some(v)
+            }),
+            axis(
+                "rom-coordinates",
+                &self.rom_coordinates,
+                enum_name,
+                |a, v| a.rom_coordinates = Some(v),
+            ),
+            axis("start-vector", &self.start_vector, enum_name, |a, v| {
+                a.start_vector = Some(v)
+            }),
+            axis("stop-rule", &self.stop_rule, enum_name, |a, v| {
+                a.stop_rule = Some(v)
+            }),
+            axis("sigma-mode", &self.sigma_mode, enum_name, |a, v| {
+                a.sigma_mode = Some(v)
+            }),
+            axis("sigma", &self.sigma, num, |a, v| a.sigma = Some(v)),
+            axis("d-thr", &self.d_thr, num, |a, v| a.d_thr = Some(v)),
+            axis("delta", &self.delta, num, |a, v| a.delta = Some(v)),
+            axis(
+                "n-max",
+                &self.n_max,
+                |v| v.to_string(),
+                |a, v| a.n_max = Some(v),
+            ),
+            axis("constant-1", &self.constant_1, num, |a, v| {
+                a.constant_1 = Some(v)
+            }),
+            axis(
+                "ev0",
+                &self.ev0,
+                |v| format!("{},{},{}", v[0], v[1], v[2]),
+                |a, v| a.ev0 = Some(v),
+            ),
+            axis(
+                "latency",
+                &self.latency,
+                |v| v.to_string(),
+                |a, v| a.latency = vec![v],
+            ),
+        ];
+        let mut points = vec![(UnitArgs::default(), Vec::<String>::new())];
+        for (name, values) in &axes {
+            if values.is_empty() {
+                continue;
+            }
+            let mut next = Vec::with_capacity(points.len() * values.len());
+            for (args, label) in &points {
+                for (text, set) in values {
+                    let mut a = args.clone();
+                    set(&mut a);
+                    let mut l = label.clone();
+                    // A single value is part of every row: it labels only when nothing varies.
+                    l.push(if values.len() > 1 {
+                        format!("{name}={text}")
+                    } else {
+                        format!("={name}={text}")
+                    });
+                    next.push((a, l));
+                }
+            }
+            points = next;
+        }
+        points
+            .into_iter()
+            .map(|(args, parts)| {
+                let varying: Vec<&str> = parts
+                    .iter()
+                    .filter(|p| !p.starts_with('='))
+                    .map(String::as_str)
+                    .collect();
+                let label = if !varying.is_empty() {
+                    varying.join(" ")
+                } else if !parts.is_empty() {
+                    parts
+                        .iter()
+                        .map(|p| p.trim_start_matches('='))
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                } else {
+                    "default".to_string()
+                };
+                GridPoint { args, label }
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::{Command, Parser};
+
+    #[derive(Parser, Debug)]
+    struct One {
+        #[command(flatten)]
+        unit: UnitArgs,
+    }
+
+    #[derive(Parser, Debug)]
+    struct Grid {
+        #[command(flatten)]
+        grid: GridArgs,
+    }
+
+    fn longs(c: Command) -> Vec<String> {
+        let mut v: Vec<String> = c
+            .get_arguments()
+            .filter_map(|a| a.get_long().map(str::to_string))
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn explore_takes_every_option_of_the_other_commands() {
+        assert_eq!(
+            longs(UnitArgs::augment_args(Command::new("one"))),
+            longs(GridArgs::augment_args(Command::new("grid")))
+        );
+    }
+
+    #[test]
+    fn negative_numbers_parse_with_or_without_equals() {
+        let a = One::try_parse_from(["x", "--d-thr", "-1", "--sigma", "-0.017"]).unwrap();
+        assert_eq!(a.unit.d_thr, Some(-1.0));
+        assert_eq!(a.unit.sigma, Some(-0.017));
+        let b = One::try_parse_from(["x", "--d-thr=-1", "--ev0", "-1,0,1"]).unwrap();
+        assert_eq!(b.unit.d_thr, Some(-1.0));
+        assert_eq!(b.unit.ev0, Some([-1.0, 0.0, 1.0]));
+        let g = Grid::try_parse_from(["x", "--sigma", "-0.017,0.001", "--sigma=-2"]).unwrap();
+        assert_eq!(g.grid.sigma, [-0.017, 0.001, -2.0]);
+    }
+
+    #[test]
+    fn every_option_reaches_the_config() {
+        let a = One::try_parse_from([
+            "x",
+            "--stop-rule",
+            "absolute",
+            "--d-thr",
+            "0.05",
+            "--sigma",
+            "-0.017",
+            "--sigma-mode",
+            "trace",
+            "--delta",
+            "0.01",
+            "--n-max",
+            "40",
+            "--constant-1",
+            "0.11",
+            "--ev0",
+            "1,0,0",
+            "--latency",
+            "add=3,DIV4_1=20",
+            "--latency",
+            "add=4,abs=2",
+            "--backend",
+            "softfloat",
+            "--format",
+            "bfloat16",
+            "--rounding",
+            "toward-zero",
+            "--conditioning",
+            "ieee",
+            "--rom-coordinates",
+            "relative",
+            "--start-vector",
+            "data",
+        ])
+        .unwrap();
+        let c = a.unit.config(None);
+        let p = c.params;
+        assert_eq!(p.stop_rule, StopRule::Absolute);
+        assert_eq!(
+            (p.d_thr, p.sigma, p.delta, p.inv9),
+            (0.05, -0.017, 0.01, 0.11)
+        );
+        assert_eq!(p.sigma_mode, SigmaMode::Trace);
+        assert_eq!(p.n_max, 40);
+        assert_eq!(p.ev0, [1.0, 0.0, 0.0]);
+        assert_eq!(p.rom_coordinates, RomCoordinates::Relative);
+        assert_eq!(p.start_vector, StartVector::Data);
+        assert_eq!(c.arith.backend, Backend::SoftFloat);
+        assert_eq!(c.arith.format, Format::Bfloat16);
+        assert_eq!(c.arith.rounding, Rounding::TowardZero);
+        assert_eq!(c.arith.conditioning, Conditioning::IEEE);
+        // Later sets win; kinds not named keep the thesis's values.
+        assert_eq!(
+            (c.latencies.add, c.latencies.abs, c.latencies.mul),
+            (4, 2, 9)
+        );
+        assert_eq!(c.latencies.overrides, [("DIV4_1".to_string(), 20)]);
+        // Nothing given: the thesis.
+        assert_eq!(UnitArgs::default().config(None), Config::default());
+    }
+
+    #[test]
+    fn latency_errors_name_the_bad_value() {
+        let e = parse_latency("mul=9,div").unwrap_err();
+        assert!(e.contains("\"div\"") && e.contains("NAME=CYCLES"), "{e}");
+        let e = parse_latency("mul=x9").unwrap_err();
+        assert!(e.contains("\"x9\""), "{e}");
+        let e = parse_latency("mul=-1").unwrap_err();
+        assert!(e.contains("\"-1\""), "{e}");
+        assert!(parse_latency("=4").is_err());
+        let e = One::try_parse_from(["x", "--latency", "sqrt=nine"])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("nine") && e.contains("--latency"), "{e}");
+    }
+
+    #[test]
+    fn grid_is_the_product_of_the_values() {
+        let g = Grid::try_parse_from([
+            "x",
+            "--format",
+            "binary32,bfloat16,binary16",
+            "--latency",
+            "mul=5",
+            "--latency",
+            "mul=9",
+            "--sigma",
+            "0.001",
+        ])
+        .unwrap();
+        let pts = g.grid.points();
+        assert_eq!(pts.len(), 6);
+        let mut seen: Vec<(Format, u32)> = pts
+            .iter()
+            .map(|p| {
+                let c = p.args.config(None);
+                assert_eq!(c.params.sigma, 0.001);
+                (c.arith.format, c.latencies.mul)
+            })
+            .collect();
+        seen.sort_by_key(|s| (s.0 as u8, s.1));
+        seen.dedup();
+        assert_eq!(seen.len(), 6);
+        assert_eq!(pts[0].label, "format=binary32 latency=mul=5");
+        assert_eq!(pts[5].label, "format=binary16 latency=mul=9");
+        // No option: one point, the thesis.
+        let none = Grid::try_parse_from(["x"]).unwrap().grid.points();
+        assert_eq!(none.len(), 1);
+        assert_eq!(none[0].label, "default");
+        assert_eq!(none[0].args.config(None), Config::default());
+        let one = Grid::try_parse_from(["x", "--format", "bfloat16"]).unwrap();
+        assert_eq!(one.grid.points()[0].label, "format=bfloat16");
     }
 }

@@ -415,7 +415,29 @@ impl Hardware {
         let norm = design::norm_design();
         for (name, l) in &lat.overrides {
             if design.core_id(name).is_none() {
-                return Err(ConfigError(format!("no IP core instance named {name}")));
+                let upper = name.to_ascii_uppercase();
+                let mut near: Vec<(usize, &str)> = design
+                    .cores
+                    .iter()
+                    .map(|c| {
+                        (
+                            strsim::levenshtein(&c.name.to_ascii_uppercase(), &upper),
+                            c.name,
+                        )
+                    })
+                    .filter(|(d, _)| *d <= 3)
+                    .collect();
+                near.sort();
+                let hint = match &near[..near.len().min(3)] {
+                    [] => String::new(),
+                    n => format!(
+                        " (nearest: {})",
+                        n.iter().map(|(_, s)| *s).collect::<Vec<_>>().join(", ")
+                    ),
+                };
+                return Err(ConfigError(format!(
+                    "no IP core instance named {name}{hint}"
+                )));
             }
             if *l == 0 || *l > 1000 {
                 return Err(ConfigError(format!(

@@ -34,12 +34,14 @@
 //! | [`norm`] | NORM_COMPUTATION (4.3.3.5) as a standalone block |
 //! | [`unit`](mod@unit) | the datapath and controller of 4.3.3, the cycle-accurate and untimed models, the latency formula |
 //! | [`reference`](mod@reference) | the f64 reference (nalgebra) |
+//! | [`check`](mod@check) | one run against the reference, with a warning naming the likely cause |
 //! | [`thesis`] | the test neighbourhoods of 5.2 and the surface of 3.4 |
 //! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
 //! | [`io`], [`cloud`], [`picture`] | whole clouds (5.4 future work): readers, writers, normal and slope maps |
 //! | [`generate`] | seeded neighbourhood generators for tests and benchmarks |
 pub mod arith;
 pub mod blocks;
+pub mod check;
 #[cfg(feature = "cloud")]
 pub mod cloud;
 pub mod generate;

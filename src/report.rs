@@ -2,6 +2,7 @@
 
 use serde_json::{Map, Value, json};
 
+use crate::check::Check;
 use crate::unit::Output;
 use crate::unit::engine::Phase;
 
@@ -42,4 +43,30 @@ pub fn output_json(o: &Output) -> Map<String, Value> {
 /// `normal_bits`).
 fn finite_or_null(v: f32) -> Value {
     if v.is_finite() { json!(v) } else { Value::Null }
+}
+
+/// `{"reference": {"normal", "eigenvalues", "k", "eigen_ratio", "well_posed"} or null,
+/// "angle_deg": degrees or null, "warning": text or null}`: a [`Check`] for
+/// [`output_json`]'s object. The reference's normal is on the unit's side (see
+/// [`Check::reference_normal`]); eigenvalues ascend (lambda3, lambda2, lambda1).
+pub fn check_json(c: &Check) -> Map<String, Value> {
+    let num = |v: f64| if v.is_finite() { json!(v) } else { Value::Null };
+    let mut m = Map::new();
+    m.insert(
+        "reference".into(),
+        match (&c.reference, c.reference_normal) {
+            (Some(r), Some(n)) => json!({
+                "normal": n,
+                "eigenvalues": r.eigenvalues,
+                "k": r.k,
+                // Infinite for an exactly planar neighbourhood: JSON says null.
+                "eigen_ratio": num(r.eigen_ratio()),
+                "well_posed": c.well_posed,
+            }),
+            _ => Value::Null,
+        },
+    );
+    m.insert("angle_deg".into(), num(c.angle_deg));
+    m.insert("warning".into(), json!(c.warning));
+    m
 }

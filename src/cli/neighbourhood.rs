@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use super::CliError;
 use super::options::{ModelKind, UnitArgs};
+use normal_rtl::check::check;
 use normal_rtl::unit::Hardware;
 
 /// Options of `neighbourhood`.
@@ -39,10 +40,20 @@ pub fn run(a: Args) -> Result<(), CliError> {
         };
         outs.push(o);
     }
+    let checks: Vec<_> = hoods
+        .iter()
+        .zip(&outs)
+        .map(|(h, o)| check(&hw, h, o))
+        .collect();
     if a.json {
         let arr: Vec<_> = outs
             .iter()
-            .map(|o| serde_json::Value::Object(normal_rtl::report::output_json(o)))
+            .zip(&checks)
+            .map(|(o, c)| {
+                let mut m = normal_rtl::report::output_json(o);
+                m.extend(normal_rtl::report::check_json(c));
+                serde_json::Value::Object(m)
+            })
             .collect();
         println!(
             "{}",
@@ -50,13 +61,33 @@ pub fn run(a: Args) -> Result<(), CliError> {
         );
     } else {
         println!(
-            "{:>4} {:>13} {:>13} {:>13} {:>2} {:>4} {:>15} {:>7}",
-            "#", "NX", "NY", "NZ", "k", "N", "status", "cycles"
+            "{:>4} {:>13} {:>13} {:>13} {:>2} {:>4} {:>15} {:>7}   {:>10} {:>10} {:>10} {:>9}",
+            "#",
+            "NX",
+            "NY",
+            "NZ",
+            "k",
+            "N",
+            "status",
+            "cycles",
+            "ref NX",
+            "ref NY",
+            "ref NZ",
+            "angle"
         );
-        for (i, o) in outs.iter().enumerate() {
+        for (i, (o, c)) in outs.iter().zip(&checks).enumerate() {
             let n = o.normal();
+            let r = match c.reference_normal {
+                Some(r) => format!("{:>10.6} {:>10.6} {:>10.6}", r[0], r[1], r[2]),
+                None => format!("{:>32}", "(no reference)"),
+            };
+            let angle = if c.angle_deg.is_nan() {
+                String::new()
+            } else {
+                format!("{:.4}°", c.angle_deg)
+            };
             println!(
-                "{:>4} {:>13.6e} {:>13.6e} {:>13.6e} {:>2} {:>4} {:>15} {:>7}",
+                "{:>4} {:>13.6e} {:>13.6e} {:>13.6e} {:>2} {:>4} {:>15} {:>7}   {r} {angle:>9}",
                 i,
                 n[0],
                 n[1],
@@ -66,6 +97,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 o.status.name(),
                 o.cycles.total
             );
+        }
+    }
+    for (i, c) in checks.iter().enumerate() {
+        if let Some(w) = &c.warning {
+            eprintln!("normal-rtl: warning: neighbourhood {i}: {w}");
         }
     }
     Ok(())

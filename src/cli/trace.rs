@@ -59,6 +59,9 @@ pub struct Args {
     /// The VCD file to write.
     #[arg(long)]
     pub vcd: PathBuf,
+    /// Print the result as one JSON object (with the f64 reference and the angle).
+    #[arg(long)]
+    pub json: bool,
     #[command(flatten)]
     pub unit: UnitArgs,
 }
@@ -94,18 +97,56 @@ pub fn run(a: Args) -> Result<(), CliError> {
     normal_rtl::io::cloud::write_atomically(&a.vcd, &vcd)
         .map_err(|e| CliError::run(e.to_string()))?;
     let bytes = vcd.len();
-    let n = out.normal();
-    println!(
-        "{label}: {} cycles ({} ns), k = {}, N = {}, status {}, normal ({:e}, {:e}, {:e})",
-        out.cycles.total,
-        out.cycles.total * normal_rtl::trace::CLOCK_PERIOD_NS,
-        out.k,
-        out.iterations,
-        out.status.name(),
-        n[0],
-        n[1],
-        n[2]
-    );
-    println!("wrote {} ({bytes} bytes)", a.vcd.display());
+    let c = normal_rtl::check::check(&hw, &points, &out);
+    if a.json {
+        let mut m = normal_rtl::report::output_json(&out);
+        m.extend(normal_rtl::report::check_json(&c));
+        m.insert("source".into(), serde_json::json!(label));
+        m.insert("vcd".into(), serde_json::json!(a.vcd.display().to_string()));
+        m.insert("vcd_bytes".into(), serde_json::json!(bytes));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&m).expect("JSON of plain values")
+        );
+    } else {
+        let n = out.normal();
+        println!(
+            "{label}: {} cycles ({} ns), k = {}, N = {}, status {}, normal ({:e}, {:e}, {:e})",
+            out.cycles.total,
+            out.cycles.total * normal_rtl::trace::CLOCK_PERIOD_NS,
+            out.k,
+            out.iterations,
+            out.status.name(),
+            n[0],
+            n[1],
+            n[2]
+        );
+        match (&c.reference, c.reference_normal) {
+            (Some(r), Some(rn)) => println!(
+                "f64 reference: normal ({:.6}, {:.6}, {:.6}), k = {}, lambda2 / lambda3 = {:.3e} \
+                 ({}), {}",
+                rn[0],
+                rn[1],
+                rn[2],
+                r.k,
+                r.eigen_ratio(),
+                if c.well_posed {
+                    "well posed"
+                } else {
+                    "not well posed"
+                },
+                if c.angle_deg.is_nan() {
+                    "no angle (the unit gave no normal)".to_string()
+                } else {
+                    format!("{:.4} degrees from the unit's normal", c.angle_deg)
+                }
+            ),
+            _ => println!("f64 reference: none (six or fewer points inside d_THR)"),
+        }
+        println!("wrote {} ({bytes} bytes)", a.vcd.display());
+    }
+    if let Some(w) = &c.warning {
+        eprintln!("normal-rtl: warning: {label}: {w}");
+    }
     Ok(())
 }

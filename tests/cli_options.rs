@@ -1,0 +1,292 @@
+//! Every subcommand that runs the unit takes the same configuration options; negative
+//! values parse; a configuration the library refuses is one line on stderr, exit 2.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use normal_rtl::unit::{Config, Hardware, SigmaMode, StopRule};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli_options_{name}"));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Region 3 and region 4 of the thesis as a neighbourhood file.
+fn regions_file(dir: &std::path::Path) -> String {
+    let f = dir.join("regions.txt");
+    let mut s = String::new();
+    for r in &normal_rtl::thesis::regions()[3..5] {
+        for p in &r.points {
+            s += &format!("{} {} {}\n", p[0], p[1], p[2]);
+        }
+    }
+    std::fs::write(&f, s).unwrap();
+    f.to_str().unwrap().to_string()
+}
+
+/// Every option, each with a value other than its default where that still runs.
+const ALL: &[&str] = &[
+    "--latency",
+    "add=6,mul=5",
+    "--latency",
+    "DIV4_1=20,sqrt=11",
+    "--format",
+    "binary32",
+    "--rounding",
+    "nearest-even",
+    "--backend",
+    "native",
+    "--conditioning",
+    "intel",
+    "--stop-rule",
+    "absolute",
+    "--sigma-mode",
+    "trace",
+    "--sigma",
+    "-0.017",
+    "--d-thr",
+    "0.25",
+    "--delta",
+    "0.004",
+    "--n-max",
+    "200",
+    "--constant-1",
+    "0.1111111",
+    "--ev0",
+    "1,-1,1",
+    "--rom-coordinates",
+    "absolute",
+    "--start-vector",
+    "fixed",
+];
+
+/// The configuration ALL describes, built through the library.
+fn all_config() -> Config {
+    let mut c = Config::default();
+    c.latencies.add = 6;
+    c.latencies.mul = 5;
+    c.latencies.sqrt = 11;
+    c.latencies.overrides.push(("DIV4_1".into(), 20));
+    c.params.stop_rule = StopRule::Absolute;
+    c.params.sigma_mode = SigmaMode::Trace;
+    c.params.sigma = -0.017;
+    c.params.d_thr = 0.25;
+    c.params.delta = 0.004;
+    c.params.n_max = 200;
+    c.params.inv9 = 0.1111111;
+    c.params.ev0 = [1.0, -1.0, 1.0];
+    c
+}
+
+fn ok(out: &Output) -> String {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout.clone()).unwrap()
+}
+
+/// Exit status 2 and exactly one line on stderr, which is returned.
+fn refused(out: &Output) -> String {
+    let err = String::from_utf8(out.stderr.clone()).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    err
+}
+
+#[test]
+fn neighbourhood_runs_the_configuration_given() {
+    let d = scratch("neighbourhood");
+    let f = regions_file(&d);
+    let out = bin()
+        .args(["neighbourhood", &f, "--json"])
+        .args(ALL)
+        .output()
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_str(&ok(&out)).unwrap();
+    let hw = Hardware::new(&all_config()).unwrap();
+    let l = hw.latency();
+    let thesis = Hardware::new(&Config::default()).unwrap().latency();
+    assert_ne!(l, thesis);
+    for (o, r) in v
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(&normal_rtl::thesis::regions()[3..5])
+    {
+        let (k, n) = (o["k"].as_u64().unwrap(), o["iterations"].as_u64().unwrap());
+        assert_eq!(
+            o["cycles"]["total"].as_u64().unwrap(),
+            l.cycles(k as u32, n as u32)
+        );
+        assert_eq!(o["normal_bits"], {
+            let u = hw.untimed(&r.points);
+            serde_json::json!(u.normal_bits.map(|b| format!("0x{b:08x}")))
+        });
+    }
+}
+
+#[test]
+fn trace_vectors_and_cloud_take_the_same_options() {
+    let d = scratch("others");
+    let vcd = d.join("r.vcd");
+    let out = bin()
+        .args([
+            "trace",
+            "--region",
+            "3",
+            "--vcd",
+            vcd.to_str().unwrap(),
+            "--json",
+        ])
+        .args(ALL)
+        .output()
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_str(&ok(&out)).unwrap();
+    let hw = Hardware::new(&all_config()).unwrap();
+    let o = hw.untimed(&normal_rtl::thesis::regions()[3].points);
+    assert_eq!(v["cycles"]["total"].as_u64().unwrap(), o.cycles.total);
+    let vec_dir = d.join("vectors");
+    ok(&bin()
+        .args(["vectors", "--out", vec_dir.to_str().unwrap()])
+        .args(ALL)
+        .output()
+        .unwrap());
+    let expected = std::fs::read_to_string(vec_dir.join("expected.json")).unwrap();
+    assert!(expected.contains("0.25"), "d_THR reaches the vectors");
+    let out = bin()
+        .args(["cloud", "thesis:surface", "--json-summary"])
+        .args(ALL)
+        .output()
+        .unwrap();
+    let s: serde_json::Value = serde_json::from_str(&ok(&out)).unwrap();
+    assert_eq!(s["processed"], 529);
+    let out = bin().args(["thesis", "--json"]).args(ALL).output().unwrap();
+    ok(&out);
+}
+
+#[test]
+fn non_positive_d_thr_is_refused_however_written() {
+    let d = scratch("dthr");
+    let f = regions_file(&d);
+    for args in [
+        vec!["--d-thr", "-1"],
+        vec!["--d-thr=-1"],
+        vec!["--d-thr", "0"],
+        vec!["--d-thr", "NaN"],
+    ] {
+        let err = refused(
+            &bin()
+                .args(["neighbourhood", &f])
+                .args(&args)
+                .output()
+                .unwrap(),
+        );
+        assert!(err.contains("d_THR must be a positive"), "{args:?}: {err}");
+    }
+    // The square is all the hardware sees, so before this check -1 acted as 1.
+    let err = refused(
+        &bin()
+            .args([
+                "trace",
+                "--region",
+                "1",
+                "--vcd",
+                "/nonexistent/x.vcd",
+                "--d-thr",
+                "-0.3",
+            ])
+            .output()
+            .unwrap(),
+    );
+    assert!(err.contains("-0.3"), "{err}");
+}
+
+#[test]
+fn refused_configurations_are_one_line() {
+    let d = scratch("refused");
+    let f = regions_file(&d);
+    for (args, says) in [
+        (vec!["--rom-coordinates", "relative"], "not modelled"),
+        (vec!["--start-vector", "data"], "not modelled"),
+        (vec!["--latency", "DIV4_9=3"], "DIV4_9"),
+        (vec!["--latency", "mul=0"], "1..=1000"),
+        (vec!["--n-max", "0"], "N_MAX"),
+        (vec!["--rounding", "toward-zero"], "nearest even"),
+    ] {
+        let err = refused(
+            &bin()
+                .args(["neighbourhood", &f])
+                .args(&args)
+                .output()
+                .unwrap(),
+        );
+        assert!(err.starts_with("normal-rtl: "), "{err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+    // The nearest instance names help with a typo.
+    let err = refused(
+        &bin()
+            .args(["neighbourhood", &f, "--latency", "DIV4-1=3"])
+            .output()
+            .unwrap(),
+    );
+    assert!(err.contains("DIV4_1"), "{err}");
+}
+
+#[test]
+fn flag_values_parse_to_the_library_options() {
+    let d = scratch("flags");
+    let f = regions_file(&d);
+    // Each value is accepted by the parser (the library may still refuse it, with its own
+    // message, which is not the parser's "invalid value").
+    for (flag, values) in [
+        ("--rom-coordinates", &["absolute", "relative"][..]),
+        ("--start-vector", &["fixed", "data"][..]),
+        ("--conditioning", &["intel", "ieee"][..]),
+        ("--sigma-mode", &["fixed", "trace"][..]),
+    ] {
+        for v in values {
+            let out = bin().args(["neighbourhood", &f, flag, v]).output().unwrap();
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert!(!err.contains("invalid value"), "{flag} {v}: {err}");
+        }
+        let out = bin()
+            .args(["neighbourhood", &f, flag, "sideways"])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("sideways"));
+    }
+    let out = bin()
+        .args(["neighbourhood", &f, "--latency", "mul=nine"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("\"nine\""));
+    // The default of each new option is the thesis.
+    let a = ok(&bin()
+        .args(["neighbourhood", &f, "--json"])
+        .output()
+        .unwrap());
+    let b = ok(&bin()
+        .args([
+            "neighbourhood",
+            &f,
+            "--json",
+            "--rom-coordinates",
+            "absolute",
+            "--start-vector",
+            "fixed",
+        ])
+        .output()
+        .unwrap());
+    assert_eq!(a, b);
+}

@@ -499,6 +499,56 @@ pub fn estimate_normals(
     Ok(results)
 }
 
+/// The points of a cloud that have a neighbourhood the unit can take (not on the border,
+/// no NaN point in it), in point order.
+pub fn runnable(cloud: &Cloud) -> Vec<usize> {
+    let hoods = Neighbourhoods::new(cloud);
+    (0..cloud.points.len())
+        .filter(|&i| hoods.get(i).is_ok())
+        .collect()
+}
+
+/// Runs the unit over given neighbourhoods on the current rayon pool, as
+/// [`estimate_normals`] runs a cloud's (orientation, when asked, from the centre point,
+/// ROM index 4): the result of each, in order. `progress` is called with the number of
+/// neighbourhoods just finished.
+pub fn run_neighbourhoods(
+    hw: &Hardware,
+    hoods: &[[[f32; 3]; 9]],
+    opts: &CloudOptions,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<PointNormal>, CloudError> {
+    let d_thr = hw.config().params.d_thr;
+    let mut results = vec![PointNormal::skipped(PointStatus::Border); hoods.len()];
+    // Smaller chunks than a cloud's: an exploration's rows run side by side and each
+    // reports progress.
+    const HOOD_CHUNK: usize = 256;
+    results
+        .par_chunks_mut(HOOD_CHUNK)
+        .zip(hoods.par_chunks(HOOD_CHUNK))
+        .try_for_each_init(
+            || Engine::new(hw, opts.model),
+            |engine, (out, hs)| {
+                match engine {
+                    Engine::Untimed(m) => {
+                        for ((r, h), o) in out.iter_mut().zip(hs).zip(m.run_batch(hs)) {
+                            *r = finish(&o, h, d_thr, opts);
+                        }
+                    }
+                    Engine::Cycle { .. } => {
+                        for (r, h) in out.iter_mut().zip(hs) {
+                            let o = engine.run(h).map_err(|e| CloudError(e.to_string()))?;
+                            *r = finish(&o, h, d_thr, opts);
+                        }
+                    }
+                }
+                progress(hs.len());
+                Ok(())
+            },
+        )?;
+    Ok(results)
+}
+
 /// Cycle statistics over the points the unit ran on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CycleStats {

@@ -38,12 +38,15 @@
 //! | [`thesis`] | the test neighbourhoods of 5.2 and the surface of 3.4 |
 //! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
 //! | [`io`], [`cloud`], [`picture`] | whole clouds (5.4 future work): readers, writers, normal and slope maps |
+//! | [`explore`] | a grid of configurations over the same neighbourhoods: cycles, accuracy, Pareto front |
 //! | [`generate`] | seeded neighbourhood generators for tests and benchmarks |
 pub mod arith;
 pub mod blocks;
 pub mod check;
 #[cfg(feature = "cloud")]
 pub mod cloud;
+#[cfg(feature = "cloud")]
+pub mod explore;
 pub mod generate;
 #[cfg(feature = "cloud")]
 pub mod io;

@@ -39,7 +39,7 @@ pub struct Image {
 }
 
 impl Image {
-    fn new(width: usize, height: usize, fill: [u8; 3]) -> Self {
+    pub(crate) fn new(width: usize, height: usize, fill: [u8; 3]) -> Self {
         Self {
             width,
             height,
@@ -58,14 +58,14 @@ impl Image {
         [self.rgb[i], self.rgb[i + 1], self.rgb[i + 2]]
     }
 
-    fn set(&mut self, x: usize, y: usize, c: [u8; 3]) {
+    pub(crate) fn set(&mut self, x: usize, y: usize, c: [u8; 3]) {
         if x < self.width && y < self.height {
             let i = 3 * (y * self.width + x);
             self.rgb[i..i + 3].copy_from_slice(&c);
         }
     }
 
-    fn fill(&mut self, x: usize, y: usize, w: usize, h: usize, c: [u8; 3]) {
+    pub(crate) fn fill(&mut self, x: usize, y: usize, w: usize, h: usize, c: [u8; 3]) {
         for yy in y..y + h {
             for xx in x..x + w {
                 self.set(xx, yy, c);
@@ -149,6 +149,22 @@ fn glyph(c: char) -> [u8; 7] {
         'X' => [0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11],
         'Y' => [0x11, 0x11, 0x0A, 0x04, 0x04, 0x04, 0x04],
         'Z' => [0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F],
+        'C' => [0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E],
+        'D' => [0x1C, 0x12, 0x11, 0x11, 0x11, 0x12, 0x1C],
+        'F' => [0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10],
+        'H' => [0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11],
+        'I' => [0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E],
+        'J' => [0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C],
+        'K' => [0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11],
+        'Q' => [0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D],
+        'V' => [0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04],
+        'W' => [0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A],
+        '_' => [0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x1F],
+        '%' => [0x18, 0x19, 0x02, 0x04, 0x08, 0x13, 0x03],
+        ':' => [0x00, 0x0C, 0x0C, 0x00, 0x0C, 0x0C, 0x00],
+        '*' => [0x00, 0x04, 0x15, 0x0E, 0x15, 0x04, 0x00],
+        '<' => [0x02, 0x04, 0x08, 0x10, 0x08, 0x04, 0x02],
+        '>' => [0x08, 0x04, 0x02, 0x01, 0x02, 0x04, 0x08],
         '-' => [0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00],
         '+' => [0x00, 0x04, 0x04, 0x1F, 0x04, 0x04, 0x00],
         '/' => [0x01, 0x01, 0x02, 0x04, 0x08, 0x10, 0x10],
@@ -169,22 +185,40 @@ fn text_width(s: &str) -> usize {
 }
 
 fn draw_text(img: &mut Image, x: usize, y: usize, s: &str) {
+    draw_text_scaled(img, x, y, s, TEXT_SCALE, INK);
+}
+
+/// Draws `s` in the 5 x 7 font (upper case; characters it lacks are blank), each font
+/// pixel a `scale` x `scale` block, from the top-left corner (x, y).
+pub(crate) fn draw_text_scaled(
+    img: &mut Image,
+    x: usize,
+    y: usize,
+    s: &str,
+    scale: usize,
+    colour: [u8; 3],
+) {
     for (k, c) in s.chars().enumerate() {
         let g = glyph(c.to_ascii_uppercase());
         for (row, bits) in g.iter().enumerate() {
             for col in 0..5 {
                 if bits & (0x10 >> col) != 0 {
                     img.fill(
-                        x + k * GLYPH_W + col * TEXT_SCALE,
-                        y + row * TEXT_SCALE,
-                        TEXT_SCALE,
-                        TEXT_SCALE,
-                        INK,
+                        x + k * 6 * scale + col * scale,
+                        y + row * scale,
+                        scale,
+                        scale,
+                        colour,
                     );
                 }
             }
         }
     }
+}
+
+/// Width in pixels of `s` drawn at `scale`.
+pub(crate) fn text_width_scaled(s: &str, scale: usize) -> usize {
+    s.chars().count() * 6 * scale
 }
 
 /// The picture of an organized cloud's normals (`normals[row * width + column]`, NaN

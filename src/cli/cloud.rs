@@ -1,16 +1,14 @@
 //! `normal-rtl cloud INPUT --out OUTPUT`: a normal for every point of a cloud.
 
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use clap::ValueEnum;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::json;
 
 use super::CliError;
 use super::options::{ModelKind, UnitArgs, parse_vec3};
+use super::progress::Progress;
 use normal_rtl::cloud::{CloudOptions, Model, Summary, estimate_normals};
 use normal_rtl::io::cloud::{
     Cloud, CloudFormat, PcdData, PlyEncoding, ReadOptions, WriteOptions, read_cloud, write_cloud,
@@ -127,45 +125,6 @@ fn check_output(path: &Path) -> Result<(), CliError> {
     }
 }
 
-/// A progress bar on stderr when it is a terminal, drawn once a run has taken a second.
-struct Progress {
-    bar: Option<ProgressBar>,
-    shown: AtomicBool,
-}
-
-impl Progress {
-    fn new(len: usize) -> Self {
-        let bar = std::io::stderr().is_terminal().then(|| {
-            let b = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::hidden());
-            if let Ok(style) =
-                ProgressStyle::with_template("{bar:30} {pos}/{len} points, {eta} left")
-            {
-                b.set_style(style);
-            }
-            b
-        });
-        Self {
-            bar,
-            shown: AtomicBool::new(false),
-        }
-    }
-
-    fn inc(&self, n: usize) {
-        if let Some(b) = &self.bar {
-            b.inc(n as u64);
-            if b.elapsed() > Duration::from_secs(1) && !self.shown.swap(true, Ordering::Relaxed) {
-                b.set_draw_target(ProgressDrawTarget::stderr());
-            }
-        }
-    }
-
-    fn finish(&self) {
-        if let Some(b) = &self.bar {
-            b.finish_and_clear();
-        }
-    }
-}
-
 pub fn run(a: Args) -> Result<(), CliError> {
     if let Some(out) = &a.out {
         check_output(out)?;
@@ -238,7 +197,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             .map_err(|e| CliError::run(format!("cannot start worker threads: {e}")))?
     };
     let threads = pool.current_num_threads();
-    let progress = Progress::new(cloud.len());
+    let progress = Progress::new(cloud.len(), "points");
     let start = Instant::now();
     let results = pool.install(|| estimate_normals(&hw, &cloud, &opts, &|n| progress.inc(n)));
     progress.finish();

@@ -2,8 +2,10 @@
 
 mod bench;
 mod cloud;
+mod explore;
 mod neighbourhood;
 mod options;
+mod progress;
 mod thesis;
 mod trace;
 mod vectors;
@@ -73,6 +75,8 @@ enum Command {
     Cloud(cloud::Args),
     /// Measures the models' speed side by side.
     Bench(bench::Args),
+    /// Sweeps a grid of configurations over an input: cycles, accuracy, Pareto front.
+    Explore(explore::Args),
 }
 
 /// Parses the arguments, runs the command, prints errors as one line.
@@ -92,6 +96,7 @@ pub fn main() -> ExitCode {
         Command::Vectors(a) => vectors::run(a),
         Command::Cloud(a) => cloud::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Explore(a) => explore::run(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,231 @@
+//! `normal-rtl explore INPUT --out FILE`: a grid of configurations over one input, one
+//! row per configuration (CSV or JSON), and a picture of cycles against accuracy.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use super::CliError;
+use super::options::GridArgs;
+use super::progress::Progress;
+use normal_rtl::cloud::{Neighbourhoods, runnable};
+use normal_rtl::explore::{Row, TableInfo, explore, plot, sample_evenly, to_csv, to_json};
+use normal_rtl::io::cloud::{Cloud, ReadOptions, read_cloud, write_atomically};
+use normal_rtl::unit::Hardware;
+
+/// The INPUT that names the thesis's 25 x 25 surface.
+const SURFACE: &str = "thesis:surface";
+/// The INPUT that names the thesis's test neighbourhoods (5.2).
+const REGIONS: &str = "thesis:regions";
+
+/// Options of `explore`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// `thesis:surface` (its 529 inner points), `thesis:regions` (the five test
+    /// neighbourhoods of 5.2) or a cloud file (.pcd, .ply, .csv/.xyz/.txt, depth .png).
+    pub input: String,
+    /// The table: .csv (a header, one line per configuration) or .json (an array).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Run N neighbourhoods of the input, spread evenly over it (the same ones every
+    /// run), instead of all.
+    #[arg(long, value_name = "N")]
+    pub sample: Option<usize>,
+    /// The clock for the FPGA time, in MHz.
+    #[arg(long, default_value_t = 200.0)]
+    pub clock_mhz: f64,
+    /// Draw median cycles against accuracy, the Pareto front marked, to this PNG.
+    #[arg(long, value_name = "FILE")]
+    pub png: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Columns of an organized cloud for CSV, XYZ and PLY input.
+    #[arg(long)]
+    pub width: Option<usize>,
+    #[command(flatten)]
+    pub grid: GridArgs,
+}
+
+/// CSV or JSON, by the output's extension.
+fn table_kind(path: &Path) -> Result<bool, CliError> {
+    match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
+        Some("csv") => Ok(false),
+        Some("json") => Ok(true),
+        _ => Err(CliError::input(format!(
+            "{}: the table must end in .csv or .json",
+            path.display()
+        ))),
+    }
+}
+
+/// The input's runnable neighbourhoods.
+fn neighbourhoods(a: &Args) -> Result<Vec<[[f32; 3]; 9]>, CliError> {
+    if a.input == REGIONS {
+        return Ok(normal_rtl::thesis::regions()
+            .iter()
+            .map(|r| r.points)
+            .collect());
+    }
+    let cloud = if a.input == SURFACE {
+        Cloud::thesis_surface()
+    } else {
+        let opts = ReadOptions {
+            width: a.width,
+            ..ReadOptions::default()
+        };
+        read_cloud(Path::new(&a.input), &opts)?
+    };
+    let hoods = Neighbourhoods::new(&cloud);
+    Ok(runnable(&cloud)
+        .into_iter()
+        .filter_map(|i| hoods.get(i).ok())
+        .collect())
+}
+
+fn print_table(rows: &[Row], info: &TableInfo) {
+    let w = rows.iter().map(|r| r.label.len()).max().unwrap_or(5).max(5);
+    println!(
+        "{:<w$}  {:>20}  {:>9}  {:>7} {:>8} {:>8}  {:>9}  {:>9}  pareto",
+        "label",
+        "cycles min/med/max",
+        "FPGA s",
+        "ok",
+        "not_conv",
+        "singular",
+        "accuracy",
+        "median °"
+    );
+    let text = |v: &serde_json::Value, d: usize| match v {
+        serde_json::Value::Null => "-".to_string(),
+        serde_json::Value::Number(n) if n.is_f64() => {
+            format!("{:.d$}", n.as_f64().unwrap_or(f64::NAN))
+        }
+        other => other.to_string(),
+    };
+    for r in rows {
+        let v = normal_rtl::explore::row_values(r, info);
+        let col = |name: &str, d: usize| {
+            let i = normal_rtl::explore::COLUMNS
+                .iter()
+                .position(|c| *c == name)
+                .expect("a column");
+            text(&v[i], d)
+        };
+        let cyc = match r.summary.cycles {
+            Some(c) => format!("{}/{}/{}", c.min, c.median, c.max),
+            None => "-".into(),
+        };
+        println!(
+            "{:<w$}  {:>20}  {:>9}  {:>7} {:>8} {:>8}  {:>8}%  {:>9}  {}",
+            r.label,
+            cyc,
+            col("fpga_seconds_input", 3),
+            col("ok", 0),
+            col("not_converged", 0),
+            col("singular", 0),
+            col("accuracy_pct", 2),
+            col("well_posed_median_deg", 4),
+            if r.pareto { "*" } else { "" }
+        );
+    }
+    println!(
+        "accuracy: well-posed neighbourhoods (lambda2 / lambda3 > 10) given a normal within \
+         1 degree of the f64 reference; median °: over the well-posed ones with a normal"
+    );
+}
+
+pub fn run(a: Args) -> Result<(), CliError> {
+    let json = table_kind(&a.out)?;
+    if !(a.clock_mhz > 0.0 && a.clock_mhz.is_finite()) {
+        return Err(CliError::input(format!(
+            "--clock-mhz must be a positive number, not {}",
+            a.clock_mhz
+        )));
+    }
+    if a.threads == Some(0) {
+        return Err(CliError::input("--threads must be at least 1"));
+    }
+    if a.sample == Some(0) {
+        return Err(CliError::input("--sample must be at least 1"));
+    }
+    // Every configuration is resolved before anything runs, so a bad one costs nothing.
+    let points = a.grid.points();
+    let configs: Vec<(String, Hardware)> = points
+        .into_iter()
+        .map(|p| {
+            Hardware::new(&p.args.config(None))
+                .map(|hw| (p.label.clone(), hw))
+                .map_err(|e| CliError::input(format!("invalid configuration ({}): {e}", p.label)))
+        })
+        .collect::<Result<_, _>>()?;
+    let all = neighbourhoods(&a)?;
+    if all.is_empty() {
+        return Err(CliError::input(format!(
+            "{}: no neighbourhood the unit can take (all points are on the border or \
+             next to a missing one)",
+            a.input
+        )));
+    }
+    let hoods: Vec<[[f32; 3]; 9]> = match a.sample {
+        Some(n) => sample_evenly(all.len(), n)
+            .into_iter()
+            .map(|i| all[i])
+            .collect(),
+        None => all.clone(),
+    };
+    let pool = {
+        let mut b = rayon::ThreadPoolBuilder::new();
+        if let Some(n) = a.threads {
+            b = b.num_threads(n);
+        }
+        b.build()
+            .map_err(|e| CliError::run(format!("cannot start worker threads: {e}")))?
+    };
+    let progress = Progress::new(configs.len() * hoods.len(), "neighbourhoods");
+    let start = Instant::now();
+    let rows = pool.install(|| explore(&configs, &hoods, &|n| progress.inc(n)));
+    progress.finish();
+    let rows = rows.map_err(|e| CliError::run(e.to_string()))?;
+    let wall = start.elapsed().as_secs_f64();
+    let info = TableInfo {
+        clock_mhz: a.clock_mhz,
+        input_neighbourhoods: all.len(),
+    };
+    let table = if json {
+        serde_json::to_string_pretty(&to_json(&rows, &info)).expect("JSON of plain values") + "\n"
+    } else {
+        to_csv(&rows, &info)
+    };
+    write_atomically(&a.out, table.as_bytes()).map_err(|e| CliError::run(e.to_string()))?;
+    if let Some(png) = &a.png {
+        let title = format!("{} ({} NEIGHBOURHOODS)", a.input, hoods.len());
+        let bytes = plot(&rows, &title.to_ascii_uppercase())
+            .encode_png()
+            .map_err(|e| CliError::run(format!("{}: {e}", png.display())))?;
+        write_atomically(png, &bytes).map_err(|e| CliError::run(e.to_string()))?;
+    }
+    println!(
+        "{}: {} configuration{} x {} neighbourhoods{}, untimed model, {} MHz",
+        a.input,
+        rows.len(),
+        if rows.len() == 1 { "" } else { "s" },
+        hoods.len(),
+        if hoods.len() < all.len() {
+            format!(" (sampled from {}; FPGA s scaled to all)", all.len())
+        } else {
+            String::new()
+        },
+        a.clock_mhz
+    );
+    print_table(&rows, &info);
+    println!("wall time {wall:.3} s");
+    for p in std::iter::once(&a.out).chain(a.png.iter()) {
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,736 @@
+//! Design-space exploration: a grid of configurations run over the same neighbourhoods,
+//! one row per configuration (`normal-rtl explore`).
+//!
+//! Each row gives the cycles per normal (min, median, max: the unit's own count, the same
+//! in both models), the FPGA time at a clock, the unit's statuses and its agreement with
+//! the f64 reference: the share of well-posed neighbourhoods
+//! ([`crate::reference::is_well_posed`]) whose normal is within 1 degree, and the median
+//! angle there. A row is on the Pareto front when no other row has at most its median
+//! cycles and at least its accuracy, one of them strictly.
+
+use rayon::prelude::*;
+use serde_json::{Value, json};
+
+use crate::arith::{Backend, Conditioning, Format, Rounding};
+use crate::cloud::{CloudError, CloudOptions, PointStatus, Summary, run_neighbourhoods};
+use crate::picture::{Image, draw_text_scaled, text_width_scaled};
+use crate::reference::reference_of;
+use crate::unit::{
+    Config, Hardware, LatencyFormula, RomCoordinates, SigmaMode, StartVector, Status,
+};
+
+/// One configuration's results.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// The values that distinguish it from the other rows, `name=value` separated by
+    /// spaces.
+    pub label: String,
+    /// The configuration.
+    pub config: Config,
+    /// Its latency formula (from the state table).
+    pub latency: LatencyFormula,
+    /// Statuses, cycles and the comparison with the f64 reference.
+    pub summary: Summary,
+    /// The neighbourhoods run that are well posed by the f64 reference alone (with this
+    /// configuration's d_THR), whether or not the unit gave them a normal.
+    pub well_posed_input: usize,
+    /// Whether no other row is at least as fast and as accurate, one strictly.
+    pub pareto: bool,
+}
+
+impl Row {
+    /// The accuracy the Pareto front and the picture use: the percentage of the
+    /// well-posed neighbourhoods ([`Row::well_posed_input`]) that the unit gave a normal
+    /// within 1 degree of the reference's; a neighbourhood it gave no normal (`singular`,
+    /// `too_few_points`, `non_finite`) counts as a miss. NaN when none is well posed.
+    pub fn accuracy_pct(&self) -> f64 {
+        if self.well_posed_input == 0 {
+            return f64::NAN;
+        }
+        let hits = self
+            .summary
+            .reference
+            .map_or(0, |r| r.well_posed_within_1deg);
+        100.0 * hits as f64 / self.well_posed_input as f64
+    }
+
+    /// The median cycles per normal (NaN when the unit ran on nothing).
+    pub fn median_cycles(&self) -> f64 {
+        self.summary.cycles.map_or(f64::NAN, |c| c.median as f64)
+    }
+}
+
+/// Runs every configuration over the neighbourhoods with the untimed model, rows and
+/// neighbourhoods in parallel on the current rayon pool, and marks the Pareto front.
+/// `progress` is called with the number of neighbourhoods just finished (in all,
+/// `configs.len() * hoods.len()`).
+pub fn explore(
+    configs: &[(String, Hardware)],
+    hoods: &[[[f32; 3]; 9]],
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<Row>, CloudError> {
+    let opts = CloudOptions::default();
+    // Well-posedness is the reference's alone: once per distinct d_THR.
+    let mut d_thrs: Vec<f64> = configs
+        .iter()
+        .map(|(_, hw)| hw.config().params.d_thr)
+        .collect();
+    d_thrs.sort_by(f64::total_cmp);
+    d_thrs.dedup();
+    let posed: Vec<(f64, usize)> = d_thrs
+        .iter()
+        .map(|&d| {
+            let n = hoods
+                .par_iter()
+                .filter(|h| reference_of(h, d).is_some_and(|r| r.well_posed()))
+                .count();
+            (d, n)
+        })
+        .collect();
+    let mut rows: Vec<Row> = configs
+        .par_iter()
+        .map(|(label, hw)| {
+            let results = run_neighbourhoods(hw, hoods, &opts, progress)?;
+            let d = hw.config().params.d_thr;
+            Ok(Row {
+                label: label.clone(),
+                config: hw.config().clone(),
+                latency: hw.latency(),
+                summary: Summary::of(&results),
+                well_posed_input: posed.iter().find(|p| p.0 == d).map_or(0, |p| p.1),
+                pareto: false,
+            })
+        })
+        .collect::<Result<_, CloudError>>()?;
+    let front = pareto_front(
+        &rows
+            .iter()
+            .map(|r| (r.median_cycles(), r.accuracy_pct()))
+            .collect::<Vec<_>>(),
+    );
+    for (r, p) in rows.iter_mut().zip(front) {
+        r.pareto = p;
+    }
+    Ok(rows)
+}
+
+/// For points (cost, quality), whether each is on the Pareto front: no other point has
+/// cost <= and quality >= with one of them strictly. A point with a NaN coordinate is
+/// never on it and dominates nothing; equal points are on it together.
+pub fn pareto_front(points: &[(f64, f64)]) -> Vec<bool> {
+    let valid = |p: &(f64, f64)| !p.0.is_nan() && !p.1.is_nan();
+    points
+        .iter()
+        .map(|p| {
+            valid(p)
+                && !points
+                    .iter()
+                    .any(|q| valid(q) && q.0 <= p.0 && q.1 >= p.1 && (q.0 < p.0 || q.1 > p.1))
+        })
+        .collect()
+}
+
+/// `n` indices spread evenly over `0..len`, ascending (all of them when `n >= len`): a
+/// sample that is the same on every run and covers the whole input.
+pub fn sample_evenly(len: usize, n: usize) -> Vec<usize> {
+    if n >= len {
+        return (0..len).collect();
+    }
+    (0..n).map(|i| i * len / n + len / (2 * n)).collect()
+}
+
+fn format_name(f: Format) -> &'static str {
+    match f {
+        Format::Binary32 => "binary32",
+        Format::Binary16 => "binary16",
+        Format::Bfloat16 => "bfloat16",
+    }
+}
+
+fn rounding_name(r: Rounding) -> &'static str {
+    match r {
+        Rounding::NearestEven => "nearest-even",
+        Rounding::NearestAway => "nearest-away",
+        Rounding::TowardZero => "toward-zero",
+        Rounding::TowardPositive => "toward-positive",
+        Rounding::TowardNegative => "toward-negative",
+    }
+}
+
+fn conditioning_name(c: Conditioning) -> &'static str {
+    if c == Conditioning::INTEL {
+        "intel"
+    } else if c == Conditioning::IEEE {
+        "ieee"
+    } else {
+        "custom"
+    }
+}
+
+/// The columns of [`to_csv`], and the keys of each object of [`to_json`], in order.
+pub const COLUMNS: [&str; 49] = [
+    "label",
+    "format",
+    "rounding",
+    "backend",
+    "conditioning",
+    "rom_coordinates",
+    "start_vector",
+    "stop_rule",
+    "sigma_mode",
+    "sigma",
+    "d_thr",
+    "delta",
+    "n_max",
+    "constant_1",
+    "ev0",
+    "latency_add",
+    "latency_sub",
+    "latency_mul",
+    "latency_div",
+    "latency_cmp",
+    "latency_sqrt",
+    "latency_abs",
+    "latency_overrides",
+    "neighbourhoods",
+    "cycles_min",
+    "cycles_median",
+    "cycles_max",
+    "cycles_total",
+    "latency_l0_k9",
+    "latency_iteration",
+    "clock_mhz",
+    "fpga_seconds",
+    "input_neighbourhoods",
+    "fpga_seconds_input",
+    "ok",
+    "too_few_points",
+    "non_finite",
+    "not_converged",
+    "singular",
+    "compared",
+    "within_1deg_pct",
+    "median_deg",
+    "well_posed",
+    "well_posed_within_1deg",
+    "well_posed_within_1deg_pct",
+    "well_posed_median_deg",
+    "well_posed_input",
+    "accuracy_pct",
+    "pareto",
+];
+
+/// What a table of rows is about: the clock for the FPGA time and the number of
+/// neighbourhoods of the whole input (more than each row's when the input was sampled).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TableInfo {
+    /// Clock in MHz.
+    pub clock_mhz: f64,
+    /// Neighbourhoods of the whole input; `fpga_seconds_input` scales the run's mean
+    /// cycles to them.
+    pub input_neighbourhoods: usize,
+}
+
+fn num(v: f64) -> Value {
+    if v.is_finite() { json!(v) } else { Value::Null }
+}
+
+/// One row's values, in [`COLUMNS`] order (null where there is no value).
+pub fn row_values(r: &Row, info: &TableInfo) -> Vec<Value> {
+    let c = &r.config;
+    let p = &c.params;
+    let l = &c.latencies;
+    let s = &r.summary;
+    let cyc = s.cycles;
+    let period = 1e-6 / info.clock_mhz;
+    let count = |st: Status| s.count(PointStatus::Unit(st));
+    let re = s.reference;
+    let pct = |a: usize, b: usize| {
+        if b == 0 {
+            Value::Null
+        } else {
+            json!(100.0 * a as f64 / b as f64)
+        }
+    };
+    vec![
+        json!(r.label),
+        json!(format_name(c.arith.format)),
+        json!(rounding_name(c.arith.rounding)),
+        json!(match c.arith.backend {
+            Backend::Native => "native",
+            Backend::SoftFloat => "softfloat",
+        }),
+        json!(conditioning_name(c.arith.conditioning)),
+        json!(match p.rom_coordinates {
+            RomCoordinates::Absolute => "absolute",
+            RomCoordinates::Relative => "relative",
+        }),
+        json!(match p.start_vector {
+            StartVector::Fixed => "fixed",
+            StartVector::Data => "data",
+        }),
+        json!(p.stop_rule.name()),
+        json!(match p.sigma_mode {
+            SigmaMode::Fixed => "fixed",
+            SigmaMode::Trace => "trace",
+        }),
+        num(p.sigma),
+        num(p.d_thr),
+        num(p.delta),
+        json!(p.n_max),
+        num(p.inv9),
+        json!(format!("{},{},{}", p.ev0[0], p.ev0[1], p.ev0[2])),
+        json!(l.add),
+        json!(l.sub),
+        json!(l.mul),
+        json!(l.div),
+        json!(l.cmp),
+        json!(l.sqrt),
+        json!(l.abs),
+        json!(
+            l.overrides
+                .iter()
+                .map(|(n, v)| format!("{n}={v}"))
+                .collect::<Vec<_>>()
+                .join(",")
+        ),
+        json!(s.processed),
+        json!(cyc.map(|c| c.min)),
+        json!(cyc.map(|c| c.median)),
+        json!(cyc.map(|c| c.max)),
+        json!(cyc.map(|c| c.total)),
+        json!(r.latency.l0(9)),
+        json!(r.latency.iteration),
+        num(info.clock_mhz),
+        json!(cyc.map(|c| c.total as f64 * period)),
+        json!(info.input_neighbourhoods),
+        json!(cyc.map(|c| {
+            c.total as f64 / s.processed.max(1) as f64 * info.input_neighbourhoods as f64 * period
+        })),
+        json!(count(Status::Ok)),
+        json!(count(Status::TooFewPoints)),
+        json!(count(Status::NonFinite)),
+        json!(count(Status::NotConverged)),
+        json!(count(Status::Singular)),
+        json!(re.map_or(0, |r| r.compared)),
+        re.map_or(Value::Null, |r| pct(r.within_1deg, r.compared)),
+        re.map_or(Value::Null, |r| num(r.median_deg)),
+        json!(re.map_or(0, |r| r.well_posed)),
+        json!(re.map_or(0, |r| r.well_posed_within_1deg)),
+        re.map_or(Value::Null, |r| pct(r.well_posed_within_1deg, r.well_posed)),
+        re.map_or(Value::Null, |r| num(r.well_posed_median_deg)),
+        json!(r.well_posed_input),
+        num(r.accuracy_pct()),
+        json!(r.pareto),
+    ]
+}
+
+fn csv_field(v: &Value) -> String {
+    let s = match v {
+        Value::Null => String::new(),
+        Value::String(s) => s.clone(),
+        other => other.to_string(),
+    };
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s
+    }
+}
+
+/// The rows as CSV: a header of [`COLUMNS`], then one line per row (empty fields where
+/// there is no value; fields with commas quoted).
+pub fn to_csv(rows: &[Row], info: &TableInfo) -> String {
+    let mut out = COLUMNS.join(",");
+    out.push('\n');
+    for r in rows {
+        let line: Vec<String> = row_values(r, info).iter().map(csv_field).collect();
+        out += &line.join(",");
+        out.push('\n');
+    }
+    out
+}
+
+/// The rows as a JSON array of objects keyed by [`COLUMNS`].
+pub fn to_json(rows: &[Row], info: &TableInfo) -> Value {
+    Value::Array(
+        rows.iter()
+            .map(|r| {
+                let m: serde_json::Map<String, Value> = COLUMNS
+                    .iter()
+                    .map(|c| c.to_string())
+                    .zip(row_values(r, info))
+                    .collect();
+                Value::Object(m)
+            })
+            .collect(),
+    )
+}
+
+const WHITE: [u8; 3] = [255, 255, 255];
+const BLACK: [u8; 3] = [0, 0, 0];
+const GRID: [u8; 3] = [225, 225, 225];
+const GRID_DARK: [u8; 3] = [160, 160, 160];
+const FRONT: [u8; 3] = [200, 30, 30];
+const OTHER: [u8; 3] = [90, 90, 90];
+
+/// Plot width and height in pixels.
+pub const PLOT_SIZE: (usize, usize) = (1100, 760);
+const LEFT: usize = 110;
+const RIGHT: usize = 40;
+const TOP: usize = 80;
+const BOTTOM: usize = 80;
+
+/// A round step for about five ticks over `span`.
+fn tick_step(span: f64) -> f64 {
+    let raw = span / 5.0;
+    let mag = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * mag)
+}
+
+fn line(img: &mut Image, a: (i64, i64), b: (i64, i64), c: [u8; 3]) {
+    let (dx, dy) = ((b.0 - a.0).abs(), -(b.1 - a.1).abs());
+    let (sx, sy) = ((b.0 - a.0).signum(), (b.1 - a.1).signum());
+    let (mut x, mut y, mut err) = (a.0, a.1, dx + dy);
+    loop {
+        if x >= 0 && y >= 0 {
+            img.set(x as usize, y as usize, c);
+        }
+        if x == b.0 && y == b.1 {
+            break;
+        }
+        let e2 = 2 * err;
+        if e2 >= dy {
+            err += dy;
+            x += sx;
+        }
+        if e2 <= dx {
+            err += dx;
+            y += sy;
+        }
+    }
+}
+
+/// The plotted ranges: median cycles on x, accuracy in percent on y (up to 100, down to
+/// a round value below the least accurate row).
+#[derive(Clone, Copy, Debug)]
+struct Frame {
+    x: (f64, f64),
+    /// Cycles on a logarithmic axis (when they span more than a factor of 8).
+    log: bool,
+    y: (f64, f64),
+    y_step: f64,
+}
+
+impl Frame {
+    fn of(rows: &[Row]) -> Self {
+        let drawn: Vec<(f64, f64)> = rows
+            .iter()
+            .map(|r| (r.median_cycles(), r.accuracy_pct()))
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+            .collect();
+        let range = |f: fn(&(f64, f64)) -> f64| {
+            drawn
+                .iter()
+                .map(f)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v), b.max(v))
+                })
+        };
+        let (lo, hi) = range(|p| p.0);
+        let log = lo.is_finite() && lo > 0.0 && hi / lo > 8.0;
+        let x = if log {
+            let pad = (hi / lo).powf(0.06);
+            (lo / pad, hi * pad)
+        } else if lo.is_finite() {
+            let pad = ((hi - lo) * 0.08).max(hi.abs() * 0.02).max(1.0);
+            ((lo - pad).max(0.0), hi + pad)
+        } else {
+            (0.0, 1.0)
+        };
+        let (ylo, _) = range(|p| p.1);
+        let ylo = if ylo.is_finite() { ylo } else { 0.0 };
+        let y_step = tick_step((100.0 - ylo).max(10.0));
+        let bottom = (((ylo - 0.02 * (100.0 - ylo)) / y_step).floor() * y_step).max(0.0);
+        let bottom = bottom.min(100.0 - 5.0 * y_step).max(0.0);
+        let top = 100.0 + 0.04 * (100.0 - bottom);
+        Self {
+            x,
+            log,
+            y: (bottom, top),
+            y_step,
+        }
+    }
+
+    fn px(&self, x: f64) -> f64 {
+        let (w, _) = PLOT_SIZE;
+        let t = if self.log {
+            (x / self.x.0).ln() / (self.x.1 / self.x.0).ln()
+        } else {
+            (x - self.x.0) / (self.x.1 - self.x.0)
+        };
+        LEFT as f64 + t * (w - LEFT - RIGHT) as f64
+    }
+
+    /// The x ticks: round values, 1, 2, 5 times a power of ten on a logarithmic axis.
+    fn x_ticks(&self) -> Vec<f64> {
+        let (lo, hi) = self.x;
+        if self.log {
+            let mut t = Vec::new();
+            let mut mag = 10f64.powf(lo.log10().floor());
+            while mag <= hi {
+                for m in [1.0, 2.0, 5.0] {
+                    let v = m * mag;
+                    if v >= lo && v <= hi {
+                        t.push(v);
+                    }
+                }
+                mag *= 10.0;
+            }
+            t
+        } else {
+            let step = tick_step(hi - lo);
+            let first = (lo / step).ceil() as i64;
+            (first..)
+                .map(|k| k as f64 * step)
+                .take_while(|v| *v <= hi)
+                .collect()
+        }
+    }
+
+    fn py(&self, y: f64) -> f64 {
+        let (_, h) = PLOT_SIZE;
+        TOP as f64 + (self.y.1 - y) / (self.y.1 - self.y.0) * (h - TOP - BOTTOM) as f64
+    }
+}
+
+/// Where each row's marker sits: pixel column and row of its centre (`None` for rows
+/// with no accuracy or no cycles, which are not drawn).
+pub fn plot_positions(rows: &[Row]) -> Vec<Option<(usize, usize)>> {
+    let f = Frame::of(rows);
+    rows.iter()
+        .map(|r| {
+            let (x, y) = (r.median_cycles(), r.accuracy_pct());
+            (x.is_finite() && y.is_finite())
+                .then(|| (f.px(x).round() as usize, f.py(y).round() as usize))
+        })
+        .collect()
+}
+
+/// Median cycles per normal (x) against [`Row::accuracy_pct`] (y): each row a square labelled with its label, the
+/// Pareto front filled red and joined by a line, the others hollow grey. Rows without an
+/// accuracy (no well-posed neighbourhood) or no cycles are left out and counted in the
+/// caption.
+pub fn plot(rows: &[Row], title: &str) -> Image {
+    let (w, h) = PLOT_SIZE;
+    let mut img = Image::new(w, h, WHITE);
+    let fr = Frame::of(rows);
+    let (x0, x1, y0, y1) = (LEFT, w - RIGHT, TOP, h - BOTTOM);
+
+    // Grid, ticks and their numbers.
+    let mut v = fr.y.0;
+    while v <= 100.0 + 1e-9 {
+        let y = fr.py(v).round() as usize;
+        img.fill(x0, y, x1 - x0, 1, GRID);
+        let t = if fr.y_step < 1.0 {
+            format!("{v:.1}")
+        } else {
+            format!("{v:.0}")
+        };
+        draw_text_scaled(
+            &mut img,
+            x0 - 10 - text_width_scaled(&t, 2),
+            y - 7,
+            &t,
+            2,
+            BLACK,
+        );
+        v += fr.y_step;
+    }
+    for v in fr.x_ticks() {
+        let x = fr.px(v).round() as usize;
+        img.fill(x, y0, 1, y1 - y0, GRID);
+        let t = format!("{v:.0}");
+        draw_text_scaled(
+            &mut img,
+            x - text_width_scaled(&t, 2) / 2,
+            y1 + 10,
+            &t,
+            2,
+            BLACK,
+        );
+    }
+    img.fill(x0, y0, 2, y1 - y0 + 1, BLACK);
+    img.fill(x0, y1, x1 - x0, 2, BLACK);
+    let xt = if fr.log {
+        "MEDIAN CYCLES PER NORMAL (LOG SCALE)"
+    } else {
+        "MEDIAN CYCLES PER NORMAL"
+    };
+    draw_text_scaled(
+        &mut img,
+        (x0 + x1 - text_width_scaled(xt, 2)) / 2,
+        y1 + 40,
+        xt,
+        2,
+        BLACK,
+    );
+    // The title, then the y axis's title above the axis (the font has no rotation) with
+    // the legend on its right.
+    draw_text_scaled(&mut img, 10, 10, title, 2, BLACK);
+    let yt = "% OF WELL-POSED NEIGHBOURHOODS WITHIN 1 DEG";
+    draw_text_scaled(&mut img, 10, 36, yt, 2, BLACK);
+    let legend = "RED: PARETO FRONT";
+    draw_text_scaled(
+        &mut img,
+        x1 - text_width_scaled(legend, 2),
+        36,
+        legend,
+        2,
+        FRONT,
+    );
+
+    // The front as a line, in cycle order.
+    let at = plot_positions(rows);
+    let mut front: Vec<(usize, usize)> = rows
+        .iter()
+        .zip(&at)
+        .filter_map(|(r, p)| if r.pareto { *p } else { None })
+        .collect();
+    front.sort();
+    for pair in front.windows(2) {
+        let (a, b) = (pair[0], pair[1]);
+        line(
+            &mut img,
+            (a.0 as i64, a.1 as i64),
+            (b.0 as i64, b.1 as i64),
+            FRONT,
+        );
+    }
+
+    // Markers, then labels placed where they overlap no earlier label.
+    let mut boxes: Vec<(usize, usize, usize, usize)> = Vec::new();
+    let mut left_out = 0;
+    for (r, p) in rows.iter().zip(&at) {
+        let Some((cx, cy)) = *p else {
+            left_out += 1;
+            continue;
+        };
+        let c = if r.pareto { FRONT } else { OTHER };
+        img.fill(cx.saturating_sub(4), cy.saturating_sub(4), 9, 9, c);
+        if !r.pareto {
+            img.fill(cx.saturating_sub(2), cy.saturating_sub(2), 5, 5, WHITE);
+        }
+        boxes.push((cx.saturating_sub(4), cy.saturating_sub(4), 9, 9));
+    }
+    for (r, p) in rows.iter().zip(&at) {
+        let Some((cx, cy)) = *p else {
+            continue;
+        };
+        let lw = text_width_scaled(&r.label, 1);
+        let lh = 7;
+        let overlaps = |b: &(usize, usize, usize, usize), x: usize, y: usize| {
+            x < b.0 + b.2 && b.0 < x + lw && y < b.1 + b.3 && b.1 < y + lh
+        };
+        let mut place = None;
+        'search: for k in 0..12usize {
+            let dy = (k / 2 * 10) as i64 * if k % 2 == 0 { 1 } else { -1 };
+            for right in [true, false] {
+                let lx = if right {
+                    cx as i64 + 8
+                } else {
+                    cx as i64 - 8 - lw as i64
+                };
+                let ly = cy as i64 - 3 + dy;
+                // Inside the axes, clear of the tick numbers.
+                if lx < x0 as i64 + 4
+                    || ly < y0 as i64 - 6
+                    || lx as usize + lw > w - 4
+                    || ly as usize + lh > y1 - 2
+                {
+                    continue;
+                }
+                let (lx, ly) = (lx as usize, ly as usize);
+                if boxes.iter().all(|b| !overlaps(b, lx, ly)) {
+                    place = Some((lx, ly));
+                    break 'search;
+                }
+            }
+        }
+        let (lx, ly) = place.unwrap_or((cx + 8, cy.saturating_sub(3)));
+        // A label moved off its marker's row gets a leader line back to it.
+        if ly + 3 != cy {
+            let end = if lx > cx { lx - 1 } else { lx + lw + 1 };
+            line(
+                &mut img,
+                (cx as i64, cy as i64),
+                (end as i64, ly as i64 + 3),
+                GRID_DARK,
+            );
+        }
+        draw_text_scaled(
+            &mut img,
+            lx,
+            ly,
+            &r.label,
+            1,
+            if r.pareto { FRONT } else { BLACK },
+        );
+        boxes.push((lx, ly, lw, lh));
+    }
+    if left_out > 0 {
+        let t = format!("{left_out} ROW(S) WITHOUT A WELL-POSED NEIGHBOURHOOD NOT DRAWN");
+        draw_text_scaled(&mut img, x0, h - 14, &t, 1, BLACK);
+    }
+    img
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_dominated_point_is_off_the_front() {
+        // (cycles, accuracy): b is slower and no more accurate than a.
+        let pts = [(100.0, 90.0), (120.0, 90.0), (150.0, 99.0), (90.0, 10.0)];
+        assert_eq!(pareto_front(&pts), [true, false, true, true]);
+        // Equal points stay together; NaN is never on it and dominates nothing.
+        let pts = [
+            (100.0, 90.0),
+            (100.0, 90.0),
+            (f64::NAN, 100.0),
+            (50.0, f64::NAN),
+        ];
+        assert_eq!(pareto_front(&pts), [true, true, false, false]);
+        // Strictly better in one coordinate, equal in the other, dominates.
+        assert_eq!(pareto_front(&[(1.0, 5.0), (1.0, 6.0)]), [false, true]);
+    }
+
+    #[test]
+    fn samples_are_spread_and_sorted() {
+        assert_eq!(sample_evenly(5, 10), [0, 1, 2, 3, 4]);
+        let s = sample_evenly(1000, 10);
+        assert_eq!(s.len(), 10);
+        assert!(s.windows(2).all(|w| w[1] > w[0] && w[1] - w[0] == 100));
+        assert!(*s.last().unwrap() < 1000);
+        assert_eq!(sample_evenly(0, 3), Vec::<usize>::new());
+    }
+
+    #[test]
+    fn ticks_are_round() {
+        assert_eq!(tick_step(1000.0), 200.0);
+        assert_eq!(tick_step(7.0), 2.0);
+        assert_eq!(tick_step(30_000.0), 10_000.0);
+    }
+
+    #[test]
+    fn csv_quotes_commas() {
+        assert_eq!(csv_field(&json!("a,b")), "\"a,b\"");
+        assert_eq!(csv_field(&Value::Null), "");
+        assert_eq!(csv_field(&json!(2.5)), "2.5");
+    }
+}

@@ -733,4 +733,47 @@ mod tests {
         assert_eq!(csv_field(&Value::Null), "");
         assert_eq!(csv_field(&json!(2.5)), "2.5");
     }
+
+    fn rows_for(latencies: &[u32]) -> Vec<Row> {
+        let configs: Vec<(String, Hardware)> = latencies
+            .iter()
+            .map(|&m| {
+                let mut c = Config::default();
+                c.latencies.mul = m;
+                (format!("mul={m}"), Hardware::new(&c).unwrap())
+            })
+            .collect();
+        let hoods: Vec<_> = crate::thesis::regions().iter().map(|r| r.points).collect();
+        explore(&configs, &hoods, &|_| {}).unwrap()
+    }
+
+    #[test]
+    fn the_picture_marks_the_front_red() {
+        // The same arithmetic with slower multipliers: equally accurate, more cycles.
+        let rows = rows_for(&[5, 9]);
+        assert_eq!(rows[0].accuracy_pct(), rows[1].accuracy_pct());
+        assert!(rows[0].median_cycles() < rows[1].median_cycles());
+        assert!(rows[0].pareto && !rows[1].pareto);
+        let img = plot(&rows, "TEST");
+        let at = plot_positions(&rows);
+        let (fx, fy) = at[0].unwrap();
+        let (ox, oy) = at[1].unwrap();
+        assert_eq!(img.pixel(fx, fy), FRONT);
+        // A dominated row is a hollow grey square: white inside, grey at its edge.
+        assert_eq!(img.pixel(ox, oy), WHITE);
+        assert_eq!(img.pixel(ox - 4, oy), OTHER);
+        assert_ne!(fx, ox);
+    }
+
+    #[test]
+    fn cycles_follow_the_latency_formula() {
+        for r in rows_for(&[3, 9, 20]) {
+            let c = r.summary.cycles.unwrap();
+            for v in [c.min, c.median, c.max] {
+                // Every thesis region keeps k = 9 points.
+                let n = (v - r.latency.l0(9)) / r.latency.iteration;
+                assert_eq!(r.latency.cycles(9, n as u32), v, "{}", r.label);
+            }
+        }
+    }
 }

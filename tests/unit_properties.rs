@@ -73,7 +73,7 @@ proptest! {
         let hw = match Hardware::new(&c) {
             Ok(hw) => hw,
             Err(e) => {
-                prop_assert!(!(d_thr > 0.0), "{e}");
+                prop_assert!(d_thr.is_nan() || d_thr <= 0.0, "{e}");
                 prop_assert!(e.to_string().contains("d_THR"), "{e}");
                 return Ok(());
             }

@@ -141,7 +141,7 @@ fn print_table(rows: &[Row], info: &TableInfo) {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let json = table_kind(&a.out)?;
-    if !(a.clock_mhz > 0.0 && a.clock_mhz.is_finite()) {
+    if !a.clock_mhz.is_finite() || a.clock_mhz <= 0.0 {
         return Err(CliError::input(format!(
             "--clock-mhz must be a positive number, not {}",
             a.clock_mhz

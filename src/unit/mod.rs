@@ -391,7 +391,7 @@ impl Hardware {
         }
         // Only d_THR^2 reaches the hardware, so a negative d_THR would silently act as its
         // magnitude; zero and NaN keep no point at all.
-        if !(p.d_thr > 0.0) {
+        if p.d_thr.is_nan() || p.d_thr <= 0.0 {
             return Err(ConfigError(format!(
                 "d_THR must be a positive distance in metres, not {}",
                 p.d_thr

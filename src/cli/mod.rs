@@ -8,7 +8,9 @@ mod options;
 mod progress;
 mod thesis;
 mod trace;
+mod vcd_diff;
 mod vectors;
+mod vhdl;
 
 use std::process::ExitCode;
 
@@ -77,6 +79,10 @@ enum Command {
     Bench(bench::Args),
     /// Sweeps a grid of configurations over an input: cycles, accuracy, Pareto front.
     Explore(explore::Args),
+    /// Writes the unit's VHDL (datapath, controller, blocks) for the configuration.
+    Vhdl(vhdl::Args),
+    /// Compares a simulator's VCD of the unit with the model's (`trace`), instant by instant.
+    VcdDiff(vcd_diff::Args),
 }
 
 /// Parses the arguments, runs the command, prints errors as one line.
@@ -97,6 +103,8 @@ pub fn main() -> ExitCode {
         Command::Cloud(a) => cloud::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Explore(a) => explore::run(a),
+        Command::Vhdl(a) => vhdl::run(a),
+        Command::VcdDiff(a) => vcd_diff::run(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -134,7 +134,7 @@ fn neighbourhood_runs_the_configuration_given() {
 }
 
 #[test]
-fn trace_vectors_and_cloud_take_the_same_options() {
+fn trace_vectors_cloud_thesis_and_vhdl_take_the_same_options() {
     let d = scratch("others");
     let vcd = d.join("r.vcd");
     let out = bin()
@@ -170,6 +170,13 @@ fn trace_vectors_and_cloud_take_the_same_options() {
     assert_eq!(s["processed"], 529);
     let out = bin().args(["thesis", "--json"]).args(ALL).output().unwrap();
     ok(&out);
+    let vhdl_dir = d.join("vhdl");
+    ok(&bin()
+        .args(["vhdl", "--out", vhdl_dir.to_str().unwrap()])
+        .args(ALL)
+        .output()
+        .unwrap());
+    assert!(std::fs::read_dir(&vhdl_dir).unwrap().count() > 0);
 }
 
 #[test]

@@ -6,9 +6,10 @@
 //! makes the inverse iteration converge, with status `ok`, to the eigenvector whose
 //! eigenvalue lies nearest sigma (the thesis's sigma = 0.001 with d_THR = 0.3 m suits
 //! points about 0.2 m apart; a plane of 2.5 cm spacing comes out 90 degrees off). The
-//! causes looked for, in this order: the shift, the iteration running out (N_MAX), a
-//! start vector nearly perpendicular to the normal, and a number format too coarse for
-//! the coordinates or whose smallest normal number is above the covariance's entries.
+//! causes looked for, in this order: the shift, a start vector nearly perpendicular to
+//! the normal, a number format too coarse for the coordinates or whose smallest normal
+//! number is above the covariance's entries, and the iteration running out (N_MAX, often
+//! the symptom of one of the others).
 
 use crate::arith::Format;
 use crate::reference::{Reference, angle_deg};
@@ -119,12 +120,6 @@ fn causes(hw: &Hardware, points: &[[f32; 3]; 9], out: &Output, r: &Reference) ->
              apart; for other scales try --sigma-mode trace --sigma -0.017)"
         ));
     }
-    if out.status == Status::NotConverged {
-        why.push(format!(
-            "the iteration met no stop rule within N_MAX = {} iterations",
-            p.n_max
-        ));
-    }
     if p.start_vector == StartVector::Fixed {
         let off = 90.0 - angle_deg(p.ev0, r.normal);
         if off < 3.0 {
@@ -165,6 +160,12 @@ fn causes(hw: &Hardware, points: &[[f32; 3]; 9], out: &Output, r: &Reference) ->
             "the covariance's entries (about {l2:.2e}) come near or below {}'s smallest \
              normal number {min_normal:.2e}, which the cores flush to zero",
             format_name(format)
+        ));
+    }
+    if out.status == Status::NotConverged {
+        why.push(format!(
+            "the iteration met no stop rule within N_MAX = {} iterations",
+            p.n_max
         ));
     }
     if why.is_empty() {
@@ -215,5 +216,26 @@ mod tests {
         pts[0][0] = f32::NAN;
         let c = check(&hw, &pts, &hw.untimed(&pts));
         assert!(c.reference.is_none() && c.angle_deg.is_nan() && c.warning.is_none());
+    }
+
+    #[test]
+    fn a_start_vector_in_the_plane_is_named() {
+        // A square grid on the plane x = y: its normal (1, -1, 0) is perpendicular to
+        // EV0 = (1, 1, 1), which lies in the tangents' eigenspace.
+        let hw = Hardware::new(&Config::default()).unwrap();
+        let pts: [[f32; 3]; 9] = std::array::from_fn(|i| {
+            let (a, b) = (0.2 * (i % 3) as f32, 0.2 * (i / 3) as f32);
+            let t = a / std::f32::consts::SQRT_2;
+            [1.0 + t, 1.0 + t, b]
+        });
+        let c = check(&hw, &pts, &hw.untimed(&pts));
+        assert!(c.well_posed);
+        assert!(c.angle_deg > 45.0, "{}", c.angle_deg);
+        let w = c.warning.unwrap();
+        assert!(
+            w.contains("EV0 = (1, 1, 1)") && w.contains("--start-vector data"),
+            "{w}"
+        );
+        assert!(!w.contains("sigma"), "{w}");
     }
 }

@@ -45,6 +45,7 @@ fn exactly_planar_neighbourhoods_are_well_posed() {
         assert_eq!(r.well_posed, r.compared, "tilt {a} {b}");
         assert!(r.well_posed_median_deg.is_finite());
         assert!(!s.to_string().contains("NaN"), "{s}");
+        assert!(s.to_string().contains("lambda2 / lambda3 > 10"), "{s}");
     }
     // The set must contain what the fix is about: residues at or below zero.
     assert!(negative_residues > 0);

@@ -171,12 +171,13 @@ pub fn run(a: Args) -> Result<(), CliError> {
             a.input
         )));
     }
+    let total = all.len();
     let hoods: Vec<[[f32; 3]; 9]> = match a.sample {
-        Some(n) => sample_evenly(all.len(), n)
+        Some(n) => sample_evenly(total, n)
             .into_iter()
             .map(|i| all[i])
             .collect(),
-        None => all.clone(),
+        None => all,
     };
     let pool = {
         let mut b = rayon::ThreadPoolBuilder::new();
@@ -194,7 +195,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let wall = start.elapsed().as_secs_f64();
     let info = TableInfo {
         clock_mhz: a.clock_mhz,
-        input_neighbourhoods: all.len(),
+        input_neighbourhoods: total,
     };
     let table = if json {
         serde_json::to_string_pretty(&to_json(&rows, &info)).expect("JSON of plain values") + "\n"
@@ -215,8 +216,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
         rows.len(),
         if rows.len() == 1 { "" } else { "s" },
         hoods.len(),
-        if hoods.len() < all.len() {
-            format!(" (sampled from {}; FPGA s scaled to all)", all.len())
+        if hoods.len() < total {
+            format!(" (sampled from {total}; FPGA s scaled to all)")
         } else {
             String::new()
         },

@@ -34,11 +34,13 @@
 //! | [`norm`] | NORM_COMPUTATION (4.3.3.5) as a standalone block |
 //! | [`unit`](mod@unit) | the datapath and controller of 4.3.3, the cycle-accurate and untimed models, the latency formula, names |
 //! | [`reference`](mod@reference) | the f64 reference (nalgebra) |
+//! | [`check`](mod@check) | one run against the reference, with a warning naming the likely cause |
 //! | [`thesis`] | the test neighbourhoods of 5.2 and the surface of 3.4 |
 //! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
 //! | [`vcd_diff`] | a simulator's waveform against the model's |
 //! | [`vhdl`] | the unit as VHDL-2008, written from the design tables |
 //! | `io`, `cloud`, `picture` (feature `cloud`) | whole clouds (5.4 future work): readers, writers, normal and slope maps |
+//! | `explore` (feature `cloud`) | a grid of configurations over the same neighbourhoods: cycles, accuracy, Pareto front |
 //! | [`generate`] | seeded neighbourhood generators for tests and benchmarks; edge-biased binary32 operands ([`generate::operands`]) |
 //! | [`report`] | one run's result as JSON |
 //!
@@ -76,8 +78,11 @@
 
 pub mod arith;
 pub mod blocks;
+pub mod check;
 #[cfg(feature = "cloud")]
 pub mod cloud;
+#[cfg(feature = "cloud")]
+pub mod explore;
 pub mod generate;
 #[cfg(feature = "cloud")]
 pub mod io;

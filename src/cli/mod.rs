@@ -2,8 +2,10 @@
 
 mod bench;
 mod cloud;
+mod explore;
 mod neighbourhood;
 mod options;
+mod progress;
 mod thesis;
 mod trace;
 mod vcd_diff;
@@ -75,6 +77,8 @@ enum Command {
     Cloud(cloud::Args),
     /// Measures the models' speed side by side.
     Bench(bench::Args),
+    /// Sweeps a grid of configurations over an input: cycles, accuracy, Pareto front.
+    Explore(explore::Args),
     /// Writes the unit's VHDL (datapath, controller, blocks) for the configuration.
     Vhdl(vhdl::Args),
     /// Compares a simulator's VCD of the unit with the model's (`trace`), instant by instant.
@@ -98,6 +102,7 @@ pub fn main() -> ExitCode {
         Command::Vectors(a) => vectors::run(a),
         Command::Cloud(a) => cloud::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Explore(a) => explore::run(a),
         Command::Vhdl(a) => vhdl::run(a),
         Command::VcdDiff(a) => vcd_diff::run(a),
     };

@@ -416,7 +416,8 @@ fn rom_words_of(arith: &Arith, rel_scale: Option<i32>, points: &[[f32; 3]; 9]) -
 
 impl Hardware {
     /// Resolves a configuration. Fails on an impossible arithmetic configuration, on a
-    /// latency of 0, on an unknown instance in the overrides, or on N_MAX outside 1..=256.
+    /// latency of 0, on an unknown instance in the overrides, on N_MAX outside 1..=256, or
+    /// on a d_THR that is not a positive number.
     pub fn new(config: &Config) -> Result<Self, ConfigError> {
         let arith = Arith::new(config.arith)?;
         let p = &config.params;
@@ -424,6 +425,14 @@ impl Hardware {
             return Err(ConfigError(format!(
                 "N_MAX must be 1..=256 (N_CNT is a Counter8), not {}",
                 p.n_max
+            )));
+        }
+        // Only d_THR^2 reaches the hardware, so a negative d_THR would silently act as its
+        // magnitude; zero and NaN keep no point at all.
+        if p.d_thr.is_nan() || p.d_thr <= 0.0 {
+            return Err(ConfigError(format!(
+                "d_THR must be a positive distance in metres, not {}",
+                p.d_thr
             )));
         }
         let rel_scale = match p.rom_coordinates {
@@ -452,7 +461,29 @@ impl Hardware {
         let norm = design::norm_design();
         for (name, l) in &lat.overrides {
             if design.core_id(name).is_none() {
-                return Err(ConfigError(format!("no IP core instance named {name}")));
+                let upper = name.to_ascii_uppercase();
+                let mut near: Vec<(usize, &str)> = design
+                    .cores
+                    .iter()
+                    .map(|c| {
+                        (
+                            strsim::levenshtein(&c.name.to_ascii_uppercase(), &upper),
+                            c.name,
+                        )
+                    })
+                    .filter(|(d, _)| *d <= 3)
+                    .collect();
+                near.sort();
+                let hint = match &near[..near.len().min(3)] {
+                    [] => String::new(),
+                    n => format!(
+                        " (nearest: {})",
+                        n.iter().map(|(_, s)| *s).collect::<Vec<_>>().join(", ")
+                    ),
+                };
+                return Err(ConfigError(format!(
+                    "no IP core instance named {name}{hint}"
+                )));
             }
             if *l == 0 || *l > 1000 {
                 return Err(ConfigError(format!(

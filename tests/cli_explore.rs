@@ -253,8 +253,14 @@ fn bad_grids_are_refused_before_anything_is_written() {
         ),
         (vec!["thesis:regions", "--d-thr", "0.3,-1"], "d_THR"),
         (
-            vec!["thesis:regions", "--start-vector", "fixed,data"],
-            "not modelled",
+            vec![
+                "thesis:regions",
+                "--rom-coordinates",
+                "absolute,relative",
+                "--d-thr",
+                "1e-40",
+            ],
+            "ROM scale",
         ),
         (vec!["thesis:regions", "--clock-mhz", "0"], "--clock-mhz"),
         (vec!["no/such/file.pcd"], "no/such/file.pcd"),

@@ -221,8 +221,11 @@ fn refused_configurations_are_one_line() {
     let d = scratch("refused");
     let f = regions_file(&d);
     for (args, says) in [
-        (vec!["--rom-coordinates", "relative"], "not modelled"),
-        (vec!["--start-vector", "data"], "not modelled"),
+        // A threshold whose relative-coordinate scale 2^s is beyond binary32's exponents.
+        (
+            vec!["--rom-coordinates", "relative", "--d-thr", "1e-40"],
+            "ROM scale",
+        ),
         (vec!["--latency", "DIV4_9=3"], "DIV4_9"),
         (vec!["--latency", "mul=0"], "1..=1000"),
         (vec!["--n-max", "0"], "N_MAX"),

@@ -25,7 +25,9 @@
 //!   the design gives them), the control signals that drive them
 //!   (`LOAD_XC1`, `EN_ADDER1`) and the status signals computed from them (`I_EQS_9`);
 //! - the scopes `NE1.NORM_COMPUTATION_EV0` and `NE1.NORM_COMPUTATION_VEC_CHECK`: the same
-//!   for each NORM_COMPUTATION instance, with its own `STATE`.
+//!   for each NORM_COMPUTATION instance, with its own `STATE`; its `START` is its input
+//!   port, the unit's `START_NORM_EV0` (`START_NORM_VEC_CHECK`) of the same instant, as
+//!   the VHDL wires it.
 //!
 //! ```
 //! use normal_rtl::trace::trace_neighbourhood;
@@ -282,7 +284,20 @@ impl<W: Write> Tracer<W> {
             // its instance scope.
             w.add_module(spec.name)?;
             let (own, groups) = scoped_items(st);
-            declare(&mut w, own, k + 1, &mut vars)?;
+            // The child's START is its input port: the parent's control signal, decoded
+            // from the parent's state now, as the VHDL's port shows it (the child itself
+            // holds the value it sampled on the last edge).
+            for (name, width, probe) in own {
+                let (probe, machine) = match probe {
+                    Probe::Status(i)
+                        if st.design.statuses[i as usize].expr == StatusExpr::Start =>
+                    {
+                        (Probe::Control(spec.start), 0)
+                    }
+                    p => (p, k + 1),
+                };
+                declare(&mut w, vec![(name, width, probe)], machine, &mut vars)?;
+            }
             for (_, items) in groups {
                 declare(&mut w, items, k + 1, &mut vars)?;
             }

@@ -337,6 +337,40 @@ fn status_and_control_signals_toggle() {
     assert!(d.history(&["NE1", "centroid", "LOAD_XC"]).len() >= 3);
 }
 
+/// Each NORM_COMPUTATION instance with the unit's control signal that drives its START.
+const CHILD_STARTS: [(&str, &str); 2] = [
+    ("NORM_COMPUTATION_EV0", "START_NORM_EV0"),
+    ("NORM_COMPUTATION_VEC_CHECK", "START_NORM_VEC_CHECK"),
+];
+
+#[test]
+fn child_start_is_the_units_signal_of_the_same_cycle() {
+    // A NORM_COMPUTATION's START is its input port, decoded from the unit's state as the
+    // generated VHDL wires it: it reads high in the same cycle as the unit's START_NORM_*,
+    // while the child is still in S0, and the child leaves S0 on the next edge.
+    let d = region1();
+    for (child, start) in CHILD_STARTS {
+        let h = d.history(&["NE1", child, "START"]);
+        assert_eq!(h, d.history(&["NE1", start]), "{child}.START");
+        let rises: Vec<u64> = h
+            .windows(2)
+            .filter(|w| w[0].1 == Val::Bits(0) && w[1].1 == Val::Bits(1))
+            .map(|w| w[1].0)
+            .collect();
+        assert!(!rises.is_empty(), "{child} is started");
+        let state = ["NE1", child, "STATE"];
+        for t in rises {
+            assert_eq!(d.at(&state, t), state_no(true, "S0"), "{child} at {t}");
+            assert_eq!(d.at(&state, t - PERIOD), state_no(true, "S0"));
+            assert_eq!(
+                d.at(&state, t + PERIOD),
+                state_no(true, "N_LOAD"),
+                "{child} one edge after START rose at {t}"
+            );
+        }
+    }
+}
+
 #[test]
 fn only_changes_are_written() {
     let d = region1();
@@ -415,6 +449,15 @@ fn every_cycle_matches_the_unit() {
                 d.bits_at(&["NE1", "centroid", s], t),
                 unit.signal(s).unwrap() as u64,
                 "{s} at cycle {c}"
+            );
+        }
+        for (child, start) in CHILD_STARTS {
+            let now = unit.signal(start).unwrap();
+            assert_eq!(unit.signal(&format!("{child}.START")), Ok(now));
+            assert_eq!(
+                d.bits_at(&["NE1", child, "START"], t),
+                now as u64,
+                "{child}.START at cycle {c}"
             );
         }
         assert_eq!(

@@ -865,10 +865,22 @@ impl Unit {
     /// assert!(matches!(u.signal("XC"), Err(NameError::OtherKind { .. })));
     /// ```
     pub fn signal(&self, name: &str) -> Result<bool, NameError> {
+        let top = &self.m;
         self.find(name, |m, n| {
             let d = m.design();
             d.status_id(n)
-                .map(|i| m.status(i))
+                .map(|i| {
+                    // A child's START is its input port, the parent's control signal as
+                    // the parent's state drives it now; the child holds the value it
+                    // sampled on the last edge.
+                    let child = top.children.iter().position(|c| std::ptr::eq(c, m));
+                    match child {
+                        Some(k) if d.statuses[i as usize].expr == engine::StatusExpr::Start => {
+                            top.control(top.design().children[k].start)
+                        }
+                        _ => m.status(i),
+                    }
+                })
                 .or_else(|| d.signal_id(n).map(|s| m.control(s)))
         })
         .ok_or_else(|| self.name_error(name, NameKind::Control))

@@ -6,8 +6,8 @@
 #   2. the unit (tb_normal_estimation) on every vector of vectors/: NX, NY, NZ bit for
 #      bit, K, N_ITER and the edge of DONE;
 #   3. waveforms of region 1, an outlier and an N_MAX vector: GHDL's VCD against the
-#      model's (`normal-rtl trace`), every register, counter and controller state at
-#      every instant (`normal-rtl vcd-diff`).
+#      model's (`normal-rtl trace`), every register, counter, controller state, control
+#      and status signal and core output at every instant (`normal-rtl vcd-diff --all`).
 # The IP core models are hdl/cores/*.vhd (CORES=DIR takes them from DIR instead, e.g.
 # other simulation models with the same entities). Run from anywhere:
 #   bash hdl/cosim.sh
@@ -103,7 +103,7 @@ for name in region_1 outlier_one nmax_slow; do
     start=$(now)
     run tb_normal_estimation -gFIRST="$i" -gLAST="$i" --vcd="$work/sim.vcd"
     "$nrtl" trace --input vectors/neighbourhoods.txt --index "$i" --vcd "$work/model.vcd" >/dev/null
-    "$nrtl" vcd-diff "$work/model.vcd" "$work/sim.vcd" | sed "s/^/    $name: /"
+    "$nrtl" vcd-diff --all "$work/model.vcd" "$work/sim.vcd" | sed "s/^/    $name: /"
     echo "cosim.sh: waveform of $name equal to the model's ($(elapsed "$start") s)"
     rm -f "$work/sim.vcd" "$work/model.vcd"
 done

@@ -21,26 +21,9 @@ opts=(--std=08 --workdir="$work")
 now() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
 
-# The unit in the order of hdl/gen/compile_order.txt, the core models (packages first,
-# their own test benches left out) where it says so.
-files=()
-while read -r f; do
-    case "$f" in
-    '' | '#'*) ;;
-    ../cores/*)
-        for c in "$cores"/*pkg*.vhd; do
-            [ -e "$c" ] && files+=("$c")
-        done
-        for c in "$cores"/*.vhd; do
-            case "$(basename "$c")" in
-            *pkg* | tb_*) ;;
-            *) files+=("$c") ;;
-            esac
-        done
-        ;;
-    *) files+=("hdl/gen/$f") ;;
-    esac
-done <hdl/gen/compile_order.txt
+# The unit in the order of hdl/gen/compile_order.txt, the core models where it says so.
+mapfile -t files < <(CORES=$cores bash hdl/sources.sh)
+[ "${#files[@]}" -gt 0 ] || { echo "cosim.sh: no VHDL files" >&2; exit 1; }
 files+=(vectors/rom_vectors.vhd vectors/norm_vectors.vhd
     hdl/tb_norm_computation.vhd hdl/tb_normal_estimation.vhd)
 

@@ -39,7 +39,7 @@
 //! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
 //! | [`vcd_diff`] | a simulator's waveform against the model's |
 //! | [`vhdl`] | the unit as VHDL-2008, written from the design tables |
-//! | `io`, `cloud`, `picture` (feature `cloud`) | whole clouds (5.4 future work): readers, writers, normal and slope maps |
+//! | `io`, `cloud`, `point`, `picture` (feature `cloud`) | whole clouds (5.4 future work): readers, writers, normal and slope maps |
 //! | `explore` (feature `cloud`) | a grid of configurations over the same neighbourhoods: cycles, accuracy, Pareto front |
 //! | [`generate`] | seeded neighbourhood generators for tests and benchmarks; edge-biased binary32 operands ([`generate::operands`]) |
 //! | [`report`] | one run's result as JSON |
@@ -90,6 +90,8 @@ pub mod ip;
 pub mod norm;
 #[cfg(feature = "cloud")]
 pub mod picture;
+#[cfg(feature = "cloud")]
+pub mod point;
 pub mod reference;
 pub mod report;
 pub mod thesis;

@@ -14,7 +14,7 @@
 use std::path::{Path, PathBuf};
 
 use super::{InputError, Location};
-use crate::cloud::{PointNormal, PointStatus};
+use crate::point::{PointNormal, PointStatus};
 
 /// A PCD viewpoint: the sensor's position and orientation (PCD `VIEWPOINT tx ty tz qw qx qy
 /// qz`).

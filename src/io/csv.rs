@@ -17,7 +17,7 @@ use std::path::Path;
 
 use super::cloud::Cloud;
 use super::{InputError, Location, NumberError, OUT_OF_RANGE, parse_f32};
-use crate::cloud::{PointNormal, PointStatus};
+use crate::point::{PointNormal, PointStatus};
 
 fn fields(line: &str) -> Vec<&str> {
     if line.contains(',') {

@@ -22,7 +22,7 @@ use pcd_rs::{DataKind, DynReader, DynRecord, Field, ValueKind};
 
 use super::cloud::{Cloud, PcdData, Viewpoint};
 use super::{InputError, Location, NumberError, OUT_OF_RANGE, narrow_f64, parse_f32};
-use crate::cloud::PointNormal;
+use crate::point::PointNormal;
 
 /// LZF turns at most 3 input bytes into 264 output bytes; a declared expansion beyond
 /// that cannot be honest and is refused before its buffer is allocated.
@@ -1449,7 +1449,7 @@ mod tests {
             .map(|_| PointNormal {
                 normal: [v(r), v(r), v(r)],
                 curvature: v(r),
-                ..PointNormal::skipped(crate::cloud::PointStatus::Border)
+                ..PointNormal::skipped(crate::point::PointStatus::Border)
             })
             .collect();
         (cloud, normals)

@@ -22,7 +22,7 @@ use ply_rs_bw::writer::Writer;
 
 use super::cloud::{Cloud, PlyEncoding};
 use super::{InputError, Location, OUT_OF_RANGE, narrow_f64};
-use crate::cloud::PointNormal;
+use crate::point::PointNormal;
 
 /// Property slots: x y z, normal x y z, curvature.
 const NAMES: [&[&str]; 7] = [

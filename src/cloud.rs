@@ -659,6 +659,7 @@ fn finite_or_null(v: f64) -> Value {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::unit::Status;
 
     #[test]
     fn status_words_round_trip() {

@@ -226,6 +226,11 @@ fn refused_configurations_are_one_line() {
             vec!["--rom-coordinates", "relative", "--d-thr", "1e-40"],
             "ROM scale",
         ),
+        // An explicit scale beyond binary32's exponents, likewise.
+        (
+            vec!["--rom-coordinates", "relative", "--rom-scale", "200"],
+            "ROM scale",
+        ),
         (vec!["--latency", "DIV4_9=3"], "DIV4_9"),
         (vec!["--latency", "mul=0"], "1..=1000"),
         (vec!["--n-max", "0"], "N_MAX"),
@@ -299,4 +304,44 @@ fn flag_values_parse_to_the_library_options() {
         .output()
         .unwrap());
     assert_eq!(a, b);
+}
+
+/// `--rom-scale S` sets the relative coordinates' power of two: the command's results are
+/// the library's with `rom_scale_log2 = Some(S)` (thesis regions 3 and 4).
+#[test]
+fn rom_scale_sets_the_power_of_two() {
+    let d = scratch("rom_scale");
+    let f = regions_file(&d);
+    let run = |s: &str| -> serde_json::Value {
+        let out = bin()
+            .args([
+                "neighbourhood",
+                &f,
+                "--json",
+                "--rom-coordinates",
+                "relative",
+            ])
+            .args(["--rom-scale", s])
+            .output()
+            .unwrap();
+        serde_json::from_str(&ok(&out)).unwrap()
+    };
+    for s in ["-2", "0", "4"] {
+        let mut c = Config::default();
+        c.params.rom_coordinates = normal_rtl::unit::RomCoordinates::Relative;
+        c.params.rom_scale_log2 = Some(s.parse().unwrap());
+        let hw = Hardware::new(&c).unwrap();
+        let v = run(s);
+        let regions = &normal_rtl::thesis::regions()[3..5];
+        assert_eq!(v.as_array().unwrap().len(), regions.len());
+        for (o, r) in v.as_array().unwrap().iter().zip(regions) {
+            let u = hw.untimed(&r.points);
+            assert_eq!(
+                o["normal_bits"],
+                serde_json::json!(u.normal_bits.map(|b| format!("0x{b:08x}"))),
+                "--rom-scale {s}: {}",
+                r.id
+            );
+        }
+    }
 }

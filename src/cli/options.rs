@@ -222,6 +222,10 @@ pub struct UnitArgs {
     /// What the ROMs hold [default: absolute, the thesis].
     #[arg(long, value_enum)]
     pub rom_coordinates: Option<RomCoordinatesArg>,
+    /// With relative ROM coordinates, the power of two s they are scaled by (2^s)
+    /// [default: chosen so that d_THR * 2^s lies in [8, 16)].
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub rom_scale: Option<i32>,
     /// Where the inverse power iteration starts [default: fixed, EV0].
     #[arg(long, value_enum)]
     pub start_vector: Option<StartVectorArg>,
@@ -267,6 +271,9 @@ impl UnitArgs {
                 RomCoordinatesArg::Absolute => RomCoordinates::Absolute,
                 RomCoordinatesArg::Relative => RomCoordinates::Relative,
             };
+        }
+        if let Some(v) = self.rom_scale {
+            p.rom_scale_log2 = Some(v);
         }
         if let Some(v) = self.start_vector {
             p.start_vector = match v {
@@ -361,6 +368,14 @@ pub struct GridArgs {
     /// ROM coordinates, e.g. absolute,relative.
     #[arg(long, value_enum, value_delimiter = ',')]
     pub rom_coordinates: Vec<RomCoordinatesArg>,
+    /// Scales of relative ROM coordinates (powers of two), e.g. 6,8,10.
+    #[arg(
+        long,
+        value_name = "S,...",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    pub rom_scale: Vec<i32>,
     /// Start vector options, e.g. fixed,data.
     #[arg(long, value_enum, value_delimiter = ',')]
     pub start_vector: Vec<StartVectorArg>,
@@ -428,6 +443,12 @@ impl GridArgs {
                 &self.rom_coordinates,
                 enum_name,
                 |a, v| a.rom_coordinates = Some(v),
+            ),
+            axis(
+                "rom-scale",
+                &self.rom_scale,
+                |v| v.to_string(),
+                |a, v| a.rom_scale = Some(v),
             ),
             axis("start-vector", &self.start_vector, enum_name, |a, v| {
                 a.start_vector = Some(v)

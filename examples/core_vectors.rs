@@ -34,6 +34,7 @@ use normal_rtl::generate::operands::{
     SPECIALS, cmp_pair, exact_sum, is_midpoint, is_near_midpoint, normal, pair,
 };
 use normal_rtl::ip::{IpCore, thesis_latency};
+use normal_rtl::vhdl::core_entity;
 
 /// Operand pairs per operation unless the command line says otherwise.
 const DEFAULT_COUNT: usize = 100_000;
@@ -44,20 +45,6 @@ const SEED: u64 = 0x00C0_FFEE_0013;
 
 const SIGN: u32 = 0x8000_0000;
 const MIN_NORMAL: u32 = 0x0080_0000;
-
-/// The entity (and file) name of a core.
-fn entity(kind: OpKind) -> &'static str {
-    match kind {
-        OpKind::Add => "fp_add",
-        OpKind::Sub => "fp_sub",
-        OpKind::Mul => "fp_mul",
-        OpKind::Div => "fp_div",
-        OpKind::Sqrt => "fp_sqrt",
-        OpKind::Abs => "fp_abs",
-        OpKind::Lt => "fp_lt",
-        OpKind::Le => "fp_le",
-    }
-}
 
 fn unary(kind: OpKind) -> bool {
     matches!(kind, OpKind::Sqrt | OpKind::Abs)
@@ -292,7 +279,7 @@ fn write_vectors(dir: &Path, kind: OpKind, count: usize, arith: &Arith) -> std::
         let (a, b) = pair(kind, &mut rng);
         pairs.push((a, if unary(kind) { 0 } else { b }));
     }
-    let path = dir.join(format!("{}.txt", entity(kind)));
+    let path = dir.join(format!("{}.txt", core_entity(kind)));
     let mut w = BufWriter::new(File::create(&path)?);
     let mut cov = Coverage::default();
     for &(a, b) in &pairs {
@@ -304,7 +291,7 @@ fn write_vectors(dir: &Path, kind: OpKind, count: usize, arith: &Arith) -> std::
     eprintln!(
         "core_vectors: {} {} pairs: {} ties, {} near ties, {} subnormal operands, \
          {} results flushed, {} rounded up to 2^-126, {} overflows, {} NaN results",
-        entity(kind),
+        core_entity(kind),
         pairs.len(),
         cov.ties,
         cov.near_ties,
@@ -323,7 +310,7 @@ fn write_cycles(dir: &Path, kind: OpKind, arith: &Arith) -> std::io::Result<()> 
     let latency = thesis_latency(kind);
     let mut core = IpCore::new(kind, latency);
     let mut rng = SplitMix64::with_stream(SEED, 0x100 + kind as u64);
-    let path = dir.join(format!("{}.cycles.txt", entity(kind)));
+    let path = dir.join(format!("{}.cycles.txt", core_entity(kind)));
     let mut w = BufWriter::new(File::create(&path)?);
     for cycle in 0..CYCLES {
         let (rst, en) = match cycle {

@@ -1,8 +1,9 @@
 //! The committed test vectors in vectors/: current with the model, and right on their own.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::PathBuf;
+
+mod common;
 
 use normal_rtl::thesis;
 use normal_rtl::unit::{Config, Hardware, Status};
@@ -12,80 +13,13 @@ fn committed() -> PathBuf {
     PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/vectors"))
 }
 
-/// Every file under `dir`, by path relative to it.
-fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    fn walk(base: &Path, dir: &Path, out: &mut BTreeMap<String, Vec<u8>>) {
-        for e in std::fs::read_dir(dir).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                walk(base, &p, out);
-            } else {
-                let rel = p
-                    .strip_prefix(base)
-                    .unwrap()
-                    .to_string_lossy()
-                    .replace('\\', "/");
-                out.insert(rel, std::fs::read(&p).unwrap());
-            }
-        }
-    }
-    let mut out = BTreeMap::new();
-    walk(dir, dir, &mut out);
-    out
-}
-
 fn read(rel: &str) -> String {
     std::fs::read_to_string(committed().join(rel)).unwrap_or_else(|e| panic!("{rel}: {e}"))
 }
 
 #[test]
 fn committed_vectors_are_current() {
-    let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("vectors");
-    let _ = std::fs::remove_dir_all(&tmp);
-    let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
-        .args(["vectors", "--out", tmp.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let fresh = files(&tmp);
-    let old = files(&committed());
-    let mut problems = Vec::new();
-    for (path, new) in &fresh {
-        match old.get(path) {
-            None => problems.push(format!("vectors/{path}: missing")),
-            Some(o) if o != new => {
-                let (o, n) = (String::from_utf8_lossy(o), String::from_utf8_lossy(new));
-                let line = o
-                    .lines()
-                    .zip(n.lines())
-                    .position(|(a, b)| a != b)
-                    .map(|i| {
-                        format!(
-                            "line {}: committed {:?}, now {:?}",
-                            i + 1,
-                            o.lines().nth(i).unwrap(),
-                            n.lines().nth(i).unwrap()
-                        )
-                    })
-                    .unwrap_or_else(|| {
-                        format!(
-                            "{} lines committed, {} now",
-                            o.lines().count(),
-                            n.lines().count()
-                        )
-                    });
-                problems.push(format!("vectors/{path} differs: {line}"));
-            }
-            _ => {}
-        }
-    }
-    for path in old.keys().filter(|p| !fresh.contains_key(*p)) {
-        problems.push(format!("vectors/{path}: not generated any more"));
-    }
+    let problems = common::stale("vectors", &committed(), "vectors");
     assert!(
         problems.is_empty(),
         "the committed test vectors are not what the model gives now:\n  {}\n\

@@ -5,23 +5,14 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::process::Command;
 
+mod common;
+
 use normal_rtl::arith::Format;
 use normal_rtl::unit::{Config, Hardware, NameKind, SigmaMode, StopRule, state_table_markdown};
 use normal_rtl::vhdl::emit;
 
 fn committed() -> PathBuf {
     PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/hdl/gen"))
-}
-
-fn files_in(dir: &std::path::Path) -> BTreeMap<String, String> {
-    std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| {
-            let p = e.unwrap().path();
-            let name = p.file_name().unwrap().to_string_lossy().to_string();
-            (name, std::fs::read_to_string(&p).unwrap())
-        })
-        .collect()
 }
 
 fn emitted(c: &Config) -> BTreeMap<String, String> {
@@ -34,37 +25,7 @@ fn emitted(c: &Config) -> BTreeMap<String, String> {
 
 #[test]
 fn committed_vhdl_is_current() {
-    let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("vhdl_gen");
-    let _ = std::fs::remove_dir_all(&tmp);
-    let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
-        .args(["vhdl", "--out", tmp.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let fresh = files_in(&tmp);
-    let old = files_in(&committed());
-    let mut problems = Vec::new();
-    for (name, new) in &fresh {
-        match old.get(name) {
-            None => problems.push(format!("hdl/gen/{name}: missing")),
-            Some(o) if o != new => {
-                let line = o
-                    .lines()
-                    .zip(new.lines())
-                    .position(|(a, b)| a != b)
-                    .map_or("lengths differ".to_string(), |i| format!("line {}", i + 1));
-                problems.push(format!("hdl/gen/{name} differs ({line})"));
-            }
-            _ => {}
-        }
-    }
-    for name in old.keys().filter(|n| !fresh.contains_key(*n)) {
-        problems.push(format!("hdl/gen/{name}: not generated any more"));
-    }
+    let problems = common::stale("vhdl", &committed(), "hdl/gen");
     assert!(
         problems.is_empty(),
         "the committed VHDL is not what the design tables give now:\n  {}\n\

@@ -118,7 +118,12 @@ fn softfloat_ns(budget: Duration) -> [f64; 8] {
 
 fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliError> {
     let native = hardware(Backend::Native)?;
-    let soft = hardware(Backend::SoftFloat)?;
+    // Without the `softfloat` feature the SoftFloat figures are absent (NaN, null in JSON).
+    let soft = if cfg!(feature = "softfloat") {
+        Some(hardware(Backend::SoftFloat)?)
+    } else {
+        None
+    };
     let bound = native.latency().cycles(9, native.config().params.n_max) + 1;
     let n = hoods.len() as u64;
     let cycle_run = |hw: &Hardware| {
@@ -133,7 +138,9 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
         }
     };
     let cycle_native = rate(budget, cycle_run(&native));
-    let cycle_soft = rate(budget, cycle_run(&soft));
+    let cycle_soft = soft
+        .as_ref()
+        .map_or(f64::NAN, |hw| rate(budget, cycle_run(hw)));
     // Every edge through `Unit::tick`, as a test bench or a waveform sees them.
     let mut u = native.unit();
     let cycle_native_ticked = rate(budget, || {
@@ -167,7 +174,9 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
         }
         n
     });
-    let untimed_soft = rate(budget, untimed_run(&soft));
+    let untimed_soft = soft
+        .as_ref()
+        .map_or(f64::NAN, |hw| rate(budget, untimed_run(hw)));
     let d_thr = native.config().params.d_thr;
     let reference = rate(budget, || {
         for h in hoods {
@@ -189,7 +198,7 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
     #[cfg(feature = "softfloat")]
     let softfloat_ns = softfloat_ns((budget / 7).max(Duration::from_millis(10)));
     #[cfg(not(feature = "softfloat"))]
-    let softfloat_ns = [0.0; 8];
+    let softfloat_ns = [f64::NAN; 8];
     Ok(Figures {
         cycle_native,
         cycle_native_ticked,
@@ -206,8 +215,9 @@ fn measure(hoods: &[[[f32; 3]; 9]], budget: Duration) -> Result<Figures, CliErro
     })
 }
 
+/// `x / y`, NaN (null in JSON) when `y` was not measured.
 fn ratio(x: f64, y: f64) -> f64 {
-    if y > 0.0 { x / y } else { 0.0 }
+    if y > 0.0 { x / y } else { f64::NAN }
 }
 
 impl Figures {
@@ -316,6 +326,13 @@ impl Figures {
             ratio(self.cycle_native, self.cycle_soft),
         );
         let ns = |k: OpKind| self.softfloat_ns[k as usize];
+        if self.untimed_soft.is_nan() {
+            println!(
+                "  {:.0} operations per normal; SoftFloat not built (cargo feature `softfloat`)",
+                self.operations_per_normal()
+            );
+            return;
+        }
         println!(
             "  {:.0} operations per normal; softfloat-wrapper's own calls take {:.1} ns an \
              add, {:.1} a multiply, {:.1} a divide, {:.1} a square root: at most {:.2} k \

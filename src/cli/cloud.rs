@@ -188,14 +188,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         orient: viewpoint,
         no_reference: a.no_reference,
     };
-    let pool = {
-        let mut b = rayon::ThreadPoolBuilder::new();
-        if let Some(n) = a.threads {
-            b = b.num_threads(n);
-        }
-        b.build()
-            .map_err(|e| CliError::run(format!("cannot start worker threads: {e}")))?
-    };
+    let pool = super::thread_pool(a.threads)?;
     let threads = pool.current_num_threads();
     let progress = Progress::new(cloud.len(), "points");
     let start = Instant::now();

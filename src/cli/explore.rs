@@ -179,14 +179,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             .collect(),
         None => all,
     };
-    let pool = {
-        let mut b = rayon::ThreadPoolBuilder::new();
-        if let Some(n) = a.threads {
-            b = b.num_threads(n);
-        }
-        b.build()
-            .map_err(|e| CliError::run(format!("cannot start worker threads: {e}")))?
-    };
+    let pool = super::thread_pool(a.threads)?;
     let progress = Progress::new(configs.len() * hoods.len(), "neighbourhoods");
     let start = Instant::now();
     let rows = pool.install(|| explore(&configs, &hoods, &|n| progress.inc(n)));

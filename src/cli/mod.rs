@@ -54,6 +54,16 @@ impl From<normal_rtl::unit::ConfigError> for CliError {
     }
 }
 
+/// A rayon pool of `threads` workers (all cores when `None`).
+fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        b = b.num_threads(n);
+    }
+    b.build()
+        .map_err(|e| CliError::run(format!("cannot start worker threads: {e}")))
+}
+
 /// A clock-by-clock model of the FPGA normal-estimation unit.
 #[derive(Parser, Debug)]
 #[command(name = "normal-rtl", version, about)]

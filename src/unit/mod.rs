@@ -919,26 +919,38 @@ impl Unit {
     /// A register's word by thesis name (`"XC"`, or `"NORM_COMPUTATION_EV0.NORM"` inside a
     /// NORM_COMPUTATION; an unscoped name not found at the top is looked up in the first).
     pub fn reg(&self, name: &str) -> Result<u32, NameError> {
+        self.reg_word(name)
+            .ok_or_else(|| self.name_error(name, NameKind::Register))
+    }
+
+    fn reg_word(&self, name: &str) -> Option<u32> {
         self.find(name, |m, n| {
             m.design().reg_id(n).map(|i| m.regs[i as usize].q())
         })
-        .ok_or_else(|| self.name_error(name, NameKind::Register))
     }
 
     /// A counter's value by name (`"I_CNT"`, `"OP1_CNT"`, ...).
     pub fn counter(&self, name: &str) -> Result<u32, NameError> {
+        self.counter_value(name)
+            .ok_or_else(|| self.name_error(name, NameKind::Counter))
+    }
+
+    fn counter_value(&self, name: &str) -> Option<u32> {
         self.find(name, |m, n| {
             m.design().counter_id(n).map(|i| m.counters[i as usize].q())
         })
-        .ok_or_else(|| self.name_error(name, NameKind::Counter))
     }
 
     /// An IP core's `q` by instance name (`"ADDx"`, `"EV_CMP_THR"`, ...).
     pub fn core_q(&self, name: &str) -> Result<u32, NameError> {
+        self.core_word(name)
+            .ok_or_else(|| self.name_error(name, NameKind::Core))
+    }
+
+    fn core_word(&self, name: &str) -> Option<u32> {
         self.find(name, |m, n| {
             m.design().core_id(n).map(|i| m.cores[i as usize].q())
         })
-        .ok_or_else(|| self.name_error(name, NameKind::Core))
     }
 
     /// A control or status signal's value now, by thesis name (`"LOAD_XC"`, `"I_EQS_9"`,
@@ -955,6 +967,11 @@ impl Unit {
     /// assert!(matches!(u.signal("XC"), Err(NameError::OtherKind { .. })));
     /// ```
     pub fn signal(&self, name: &str) -> Result<bool, NameError> {
+        self.signal_value(name)
+            .ok_or_else(|| self.name_error(name, NameKind::Control))
+    }
+
+    fn signal_value(&self, name: &str) -> Option<bool> {
         let top = &self.m;
         self.find(name, |m, n| {
             let d = m.design();
@@ -973,7 +990,6 @@ impl Unit {
                 })
                 .or_else(|| d.signal_id(n).map(|s| m.control(s)))
         })
-        .ok_or_else(|| self.name_error(name, NameKind::Control))
     }
 
     /// Every name the lookups answer to, with its kind and width: the registers, counters,
@@ -1072,15 +1088,16 @@ impl Unit {
             .find(|(a, _)| *a == name)
             .map(|(_, b)| *b)
             .unwrap_or(name);
-        if let Ok(v) = self
-            .reg(name)
-            .or_else(|_| self.core_q(name))
-            .or_else(|_| self.counter(name))
+        // The Option lookups: a name that is no register is no error here.
+        if let Some(v) = self
+            .reg_word(name)
+            .or_else(|| self.core_word(name))
+            .or_else(|| self.counter_value(name))
         {
             return Some(v);
         }
         if self.m.design().status_id(name).is_some() {
-            return self.signal(name).ok().map(u32::from);
+            return self.signal_value(name).map(u32::from);
         }
         let m = &self.m;
         let d = m.design();
@@ -1091,11 +1108,7 @@ impl Unit {
             "ROMy" => Some(m.roms[1].q(i_cnt)),
             "ROMz" => Some(m.roms[2].q(i_cnt)),
             "CHANGE_K" => Some(crate::blocks::CHANGE_K::q(self.format, k_cnt)),
-            _ if d
-                .muxes
-                .iter()
-                .any(|x| x.name == name || x.inner == Some(name)) =>
-            {
+            _ => {
                 let mux = d
                     .muxes
                     .iter()
@@ -1112,7 +1125,6 @@ impl Unit {
                     engine::MuxIn::Const(c) => m.statics().cfg.constants[c as usize],
                 })
             }
-            _ => None,
         }
     }
 }

@@ -4,7 +4,7 @@
 
 use normal_rtl::generate::{Kind, SplitMix64, neighbourhood};
 use normal_rtl::io::cloud::{ReadOptions, read_cloud};
-use normal_rtl::unit::{Config, Hardware, Latencies, Output, SigmaMode, StopRule};
+use normal_rtl::unit::{Config, Hardware, Latencies, Output, SigmaMode, StartVector, StopRule};
 use proptest::prelude::*;
 
 fn config(stop_rule: StopRule, sigma_mode: SigmaMode) -> Config {
@@ -66,6 +66,23 @@ fn batches_match_one_at_a_time_on_every_structure() {
         let hw = Hardware::new(&c).unwrap();
         let what = format!("{:?} {:?}", c.params.stop_rule, c.params.sigma_mode);
         assert_batch_matches(&hw, &mixed(4000, 7), &what);
+    }
+}
+
+/// The lanes are emitted from the compiled program, so a structure the design table
+/// gains is followed without an edit to them: the data start vector (another setup
+/// branch on lane data, and another start of the iteration) runs eight lanes too, under
+/// both stop rules and shift options, and gives the one-at-a-time model's outputs.
+#[test]
+fn the_lanes_follow_every_structure_of_the_table() {
+    for mut c in structures() {
+        c.params.start_vector = StartVector::Data;
+        let hw = Hardware::new(&c).unwrap();
+        let what = format!(
+            "data start vector {:?} {:?}",
+            c.params.stop_rule, c.params.sigma_mode
+        );
+        assert_batch_matches(&hw, &mixed(3000, 11), &what);
     }
 }
 

@@ -2609,6 +2609,31 @@ impl Program {
         s.v[ix(self.probes[i])] & 1 == 1
     }
 
+    /// The slot of register `r` (for the lane emitter).
+    pub(crate) fn reg_slot(&self, r: u16) -> Slot {
+        self.layout.regs + r
+    }
+
+    /// The slot of counter `c`.
+    pub(crate) fn counter_slot(&self, c: u16) -> Slot {
+        self.layout.counters + c
+    }
+
+    /// The slot of probe `i`.
+    pub(crate) fn probe_slot(&self, i: usize) -> Slot {
+        self.probes[i]
+    }
+
+    /// The first of the 27 ROM slots (ROMx, ROMy, ROMz, nine words each).
+    pub(crate) fn rom_slot(&self) -> Slot {
+        self.layout.roms
+    }
+
+    /// The slot values of a fresh machine (its and its children's constants).
+    pub(crate) fn init_words(&self) -> &[(Slot, u32)] {
+        &self.init
+    }
+
     /// Runs from S0 to DONE; returns the cycles the cycle-accurate model spends, per
     /// phase (indexed like [`Phase::ALL`]). Uses the generated straight-line kernel when
     /// it applies (the program has its structure and the binary32 native Intel-conditioned

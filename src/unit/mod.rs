@@ -26,8 +26,10 @@
 pub(crate) mod design;
 pub(crate) mod engine;
 mod generated;
+mod generated_lanes;
 mod kernel_gen;
 mod lanes;
+mod lanes_gen;
 #[cfg(test)]
 mod machine_tests;
 pub(crate) mod names;
@@ -551,42 +553,15 @@ impl Hardware {
         let st = Static::new(design, cfg, arith);
         // The untimed model records NORM_VEC_CHECK_LT_THR as P_DECIDE reads it.
         let prog = Arc::new(engine::Program::new(&st, &[(ids.p_decide, ids.lt_thr)]));
-        // The lanes run binary32 and the thesis's start vector only (the rest falls back
-        // to `run`); relative coordinates reach them as points already made relative.
-        let lanes = prog.kernel.as_ref().and_then(|&(kernel, _)| {
-            if p.start_vector != StartVector::Fixed || prog.fast.is_none() {
-                return None;
-            }
-            let c = &st.cfg.constants;
-            use design::konst as k;
-            let words = [
-                k::INV9,
-                k::DTHR2,
-                k::DELTA,
-                k::SIGMA,
-                k::EV0_X,
-                k::EV0_Y,
-                k::EV0_Z,
-                k::TWO,
-                k::ZERO,
-            ]
-            .map(|i| c[i as usize]);
-            // The generated kernels are numbered by stop rule, then shift option.
-            debug_assert_eq!(
-                kernel,
-                usize::from(p.stop_rule == StopRule::Absolute)
-                    + 2 * usize::from(p.sigma_mode == SigmaMode::Trace)
-            );
-            let nan = crate::arith::Binary32Intel::of(&arith).map_or(0, |k| k.nan());
-            lanes::LaneKernel::new(
-                words,
-                p.stop_rule,
-                p.sigma_mode,
-                p.n_max - 1,
-                nan,
-                PhaseCosts::of(&st),
-            )
-        });
+        // The lanes, where the emitter finds the program's shape (binary32, native, Intel
+        // conditioning); relative coordinates reach them as points already made relative.
+        let nan = crate::arith::Binary32Intel::of(&arith).map_or(0, |k| k.nan());
+        let lanes = lanes_gen::lane_kernel(
+            &prog,
+            readout_slots(&prog, &ids),
+            &wait_slots(&st, &prog),
+            nan,
+        );
         Ok(Self {
             st,
             prog,
@@ -647,7 +622,7 @@ impl Hardware {
         UntimedModel {
             s: self.prog.new_state(),
             prog: self.prog.clone(),
-            lanes: self.lanes,
+            lanes: self.lanes.clone(),
             prepared: Vec::new(),
             arith: self.arith,
             format: self.arith.config().format,
@@ -665,6 +640,18 @@ impl Hardware {
     /// point and scaled, under relative ROM coordinates).
     pub fn rom_words(&self, points: &[[f32; 3]; 9]) -> [[u32; 9]; 3] {
         rom_words_of(&self.arith, self.rel_scale, points)
+    }
+
+    /// The slots the status is read from in the compiled program (for the lane emitter).
+    #[cfg(test)]
+    pub(crate) fn readout_slots(&self) -> [engine::Slot; lanes::READOUT] {
+        readout_slots(&self.prog, &self.ids)
+    }
+
+    /// The slots of the counters the wait states count on (for the lane emitter).
+    #[cfg(test)]
+    pub(crate) fn wait_slots(&self) -> Vec<engine::Slot> {
+        wait_slots(&self.st, &self.prog)
     }
 
     /// The latency formula of this configuration, from the state table.
@@ -695,12 +682,56 @@ impl Readout {
 }
 
 fn status_of(r: &Readout, format: crate::arith::Format, converged: bool) -> (Status, u32, u32) {
-    let (k, n) = (r.k, r.n);
+    let input_bad = r.roms.iter().flatten().any(|&w| non_finite(format, w));
+    readout_status(format, input_bad, r.k, r.n, r.det, r.normal_bits, converged)
+}
+
+/// Status, k and iterations from the words a run's status is read from (K_CNT, N_CNT,
+/// the determinant register, NX..NZ and the last stop decision).
+fn readout_status(
+    format: crate::arith::Format,
+    input_bad: bool,
+    k: u32,
+    n: u32,
+    det: u32,
+    normal_bits: [u32; 3],
+    converged: bool,
+) -> (Status, u32, u32) {
     let ran_iteration = crate::blocks::CMP_GT_6::gt(k);
     let iterations = if ran_iteration { n + 1 } else { 0 };
-    let input_bad = r.roms.iter().flatten().any(|&w| non_finite(format, w));
-    let status = decide_status(format, input_bad, k, r.det, r.normal_bits, converged);
+    let status = decide_status(format, input_bad, k, det, normal_bits, converged);
     (status, k, iterations)
+}
+
+/// The slots of the counters the wait states of `st` (and of its children) count on, in
+/// the program compiled from it.
+fn wait_slots(st: &Static, prog: &engine::Program) -> Vec<engine::Slot> {
+    let mut out: Vec<engine::Slot> = st
+        .design
+        .states
+        .iter()
+        .filter_map(|s| match s.next {
+            Next::Wait { counter, .. } => Some(prog.counter_slot(counter)),
+            _ => None,
+        })
+        .collect();
+    for (cs, cp) in st.children().iter().zip(&prog.children) {
+        out.extend(wait_slots(cs, cp));
+    }
+    out
+}
+
+/// The slots [`readout_status`] reads in a compiled program, in the lanes' order.
+fn readout_slots(prog: &engine::Program, ids: &Ids) -> [engine::Slot; lanes::READOUT] {
+    [
+        prog.counter_slot(ids.k_cnt as u16),
+        prog.counter_slot(ids.n_cnt as u16),
+        prog.reg_slot(ids.det as u16),
+        prog.reg_slot(ids.nxyz[0] as u16),
+        prog.reg_slot(ids.nxyz[1] as u16),
+        prog.reg_slot(ids.nxyz[2] as u16),
+        prog.probe_slot(0),
+    ]
 }
 
 /// Whether `bits` is a NaN or an infinity of `format`.
@@ -1149,7 +1180,7 @@ pub struct UntimedModel {
     prog: Arc<engine::Program>,
     s: engine::UntimedState,
     lanes: Option<lanes::LaneKernel>,
-    prepared: Vec<lanes::Prepared>,
+    prepared: Vec<lanes::Record>,
     arith: Arith,
     format: crate::arith::Format,
     ids: Ids,
@@ -1418,21 +1449,6 @@ impl PhaseCosts {
             start_vector: (start - sum(&["E_START"])).0,
             norm_wait: cost("E_NORM").0,
         }
-    }
-
-    /// Cycles per phase of a run with `k` points inside and `iterations` iterations: what
-    /// [`LatencyFormula::cycles`] sums.
-    pub(crate) fn phases(&self, k: u32, iterations: u32) -> [u64; 8] {
-        let (k, n) = (k as i64, iterations as i64);
-        std::array::from_fn(|p| {
-            let base = self.centroid[p] + 9 * self.point[p] + k * self.inside[p];
-            let c = if k > 6 {
-                base + self.setup_and_output[p] + n * self.iteration[p]
-            } else {
-                base + self.too_few_tail[p]
-            };
-            c as u64
-        })
     }
 }
 

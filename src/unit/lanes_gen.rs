@@ -1,0 +1,1530 @@
+//! Lane kernels derived from a compiled untimed [`Program`] (see `lanes.rs`).
+//!
+//! The emitter runs the program symbolically, once, at generation time: every slot holds
+//! either a word the program fixes (a constant, a counter's value, a state slot) or a
+//! lane variable of the emitted code. Operations on lane variables become lane
+//! operations; control the program decides on fixed words (the counters of the point
+//! loop, the states of NORM_COMPUTATION) is decided while emitting, so counter-driven
+//! loops stay unrolled as the program has them; a branch on lane data (the distance test,
+//! too few points, the start vector's choice) becomes a lane mask: both ways run on every
+//! lane, and where the two ways reach the same block their words are merged by selects.
+//!
+//! The program is split at the iteration loop's head: the block that repeats itself
+//! (`P ++ I`, the next estimate and then one iteration) and the blocks that enter it
+//! (`S ++ I`, the setup ending in the first iteration) share their tail `I`. The setup
+//! region runs from S0 to the start of `I` (or to DONE) four lanes at a time and leaves a
+//! [`Record`](super::lanes::Record) per neighbourhood; the iteration region is `I`, the
+//! stop test, and `P`, eight lanes at a time, emitted twice (plain IEEE arithmetic with
+//! its guard, and with the cores' flush); the exit block that writes the normal is a
+//! function of its own, run when a lane stops.
+//!
+//! Cycles come from the program's own accounting: each block's counted cycles and the
+//! waits it does at run time. In the setup they are lane values (a branch's ways cost
+//! differently); in the iteration every trip costs the same (the emitter checks that the
+//! fixed words at the head are the same on every trip), so a lane's cycles are its
+//! setup's, the first trip's, the later trips' and the exit's.
+//!
+//! As with `generated.rs`, only the structure is fixed in the emitted text: every number
+//! the configuration chooses (stored words, counter masks, wait targets, cycles) is read
+//! from a parameter table extracted at run time from the program being run, and a hash
+//! of the text names the structure. Regenerate after changing the design tables, the
+//! compiler or this emitter:
+//! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_lanes_are_current`.
+
+use std::fmt::Write;
+
+use super::engine::{Exit, Op, Program, SLOTS, Slot, Test};
+use super::lanes::{LaneKernel, MAX_CARRIED, MAX_EXIT, READOUT};
+use crate::arith::{Format, OpKind};
+
+type R<T> = Result<T, String>;
+
+/// What a slot holds while emitting.
+#[derive(Clone, Copy, Debug)]
+enum Val {
+    /// A word fixed by the program, and where it came from (so that one constant read
+    /// twice is emitted once, whatever its value).
+    Word(u32, u32),
+    /// A lane variable `v{n}`.
+    Var(u32),
+}
+
+impl Val {
+    /// The same value (fixed words by value, variables by name).
+    fn same(self, o: Val) -> bool {
+        match (self, o) {
+            (Val::Word(a, _), Val::Word(b, _)) => a == b,
+            (Val::Var(a), Val::Var(b)) => a == b,
+            _ => false,
+        }
+    }
+}
+
+/// What the emitter knows of a lane variable's words.
+#[derive(Clone, Copy, Debug, Default)]
+struct Info {
+    /// Not subnormal (flushed, or proved so).
+    flushed: bool,
+    /// Not negative (or a NaN).
+    nonneg: bool,
+    /// Zero, a multiple of 2^-125, or not a number (see `lanes::PLAIN_FLOOR`).
+    m125: bool,
+}
+
+/// Cycles of one phase along a path: a sum fixed while emitting (and a version, so that
+/// two paths that did not touch it since they split keep it fixed), or a lane variable.
+#[derive(Clone, Copy, Debug)]
+enum Cyc {
+    Known(u64, u32),
+    Var(u32),
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// The cores' flush, with the elisions the setup allows.
+    Flush,
+    /// Plain IEEE arithmetic with the guard's checks.
+    Plain,
+}
+
+/// Where cycles go: the lane cycles of a setup path, or a fixed sum.
+enum Sink<'a> {
+    Path(&'a mut [Cyc; 8]),
+    Fixed(&'a mut [u64; 8]),
+}
+
+type State = Vec<Option<Val>>;
+
+#[derive(Clone)]
+struct Path {
+    st: State,
+    cyc: [Cyc; 8],
+    /// The lanes on this path (`None`: all).
+    mask: Option<u32>,
+    /// The next block.
+    at: u32,
+}
+
+/// A test's answer: decided while emitting, or a lane mask.
+enum Tv {
+    Fold(bool),
+    Mask(u32),
+}
+
+/// One emitted function.
+#[derive(Default)]
+struct Func {
+    out: String,
+    info: Vec<Info>,
+    cycles: u32,
+    /// Constants already emitted, by origin and flush.
+    consts: Vec<((u32, bool), u32)>,
+    /// The guard's running least (plain steps).
+    guard: Option<u32>,
+    /// Variables already flushed: (variable, its flush).
+    flushes: Vec<(u32, u32)>,
+}
+
+/// The loop the iteration region is.
+struct Loop {
+    head: u32,
+    exit: u32,
+    entries: Vec<u32>,
+    /// Length of the shared tail `I`, and of its part after the stop test.
+    body: usize,
+    tail: usize,
+}
+
+/// Which words of the loop's head a trip reads.
+struct Track {
+    /// Head variables and fixed words (by origin), with their slots.
+    vars: Vec<(u32, Slot)>,
+    words: Vec<(u32, Slot)>,
+    used: Vec<bool>,
+}
+
+struct Gen<'a> {
+    prog: &'a Program,
+    /// The counters of wait states: their words depend on the latencies, so two ways
+    /// merge them by where they came from, never by value, and the emitted structure does
+    /// not depend on the latencies.
+    wait_counter: Vec<bool>,
+    track: Option<Track>,
+    /// A cycle count overflowed a parameter word.
+    overflow: bool,
+    /// The most cycles any setup path can count (the sum of all it might).
+    bound: u64,
+    params: Vec<u32>,
+    f: Func,
+    mode: Mode,
+    version: u32,
+    origin: u32,
+}
+
+/// What a fixed binary32 word's value proves.
+fn word_info(w: u32) -> Info {
+    let subnormal = w & 0x7F80_0000 == 0 && w & 0x007F_FFFF != 0;
+    Info {
+        flushed: !subnormal,
+        nonneg: !subnormal && w >> 31 == 0,
+        m125: false,
+    }
+}
+
+fn stripped(ops: &[Op]) -> Vec<Op> {
+    ops.iter()
+        .copied()
+        .filter(|o| !matches!(o, Op::Cycles(..)))
+        .collect()
+}
+
+fn static_cycles(ops: &[Op]) -> [u64; 8] {
+    let mut c = [0u64; 8];
+    for o in ops {
+        if let Op::Cycles(p, n) = *o {
+            c[p as usize & 7] += u64::from(n);
+        }
+    }
+    c
+}
+
+fn test_slots(t: Test, out: &mut Vec<Slot>) {
+    match t {
+        Test::Eq(s, _) | Test::Gt6(s) | Test::Bit0(s) => out.push(s),
+        Test::Core(_, a, b) => out.extend([a, b]),
+    }
+}
+
+/// Slots `ops` may read (a child's whole program for a child run), and slots they write.
+fn reads_writes(prog: &Program, ops: &[Op], r: &mut Vec<Slot>, w: &mut Vec<Slot>) {
+    for &o in ops {
+        match o {
+            Op::Add(d, a, b)
+            | Op::Sub(d, a, b)
+            | Op::Mul(d, a, b)
+            | Op::Div(d, a, b)
+            | Op::Lt(d, a, b)
+            | Op::Le(d, a, b) => {
+                r.extend([a, b]);
+                w.push(d);
+            }
+            Op::Sqrt(d, a) | Op::Abs(d, a) | Op::Copy(d, a) | Op::ChangeK(d, a) => {
+                r.push(a);
+                w.push(d);
+            }
+            Op::Set(d, _) => w.push(d),
+            Op::Mask(d, _) | Op::Inc(d, _) => {
+                r.push(d);
+                w.push(d);
+            }
+            Op::Rom(d, base, c) => {
+                r.push(c);
+                r.extend((0..9).map(|i| base + i));
+                w.push(d);
+            }
+            Op::Wait { counter, .. } => {
+                r.push(counter);
+                w.push(counter);
+            }
+            Op::Cycles(..) => {}
+            Op::RunChild(ch, _) => {
+                let child = &prog.children[ch as usize];
+                r.push(child.layout.state);
+                for b in &child.blocks {
+                    reads_writes(child, &b.ops, r, w);
+                    if let Exit::Cond(tests, _) = &b.exit {
+                        for &(t, _) in tests {
+                            test_slots(t, r);
+                        }
+                    }
+                }
+            }
+            Op::Probe(d, t) => {
+                test_slots(t, r);
+                w.push(d);
+            }
+        }
+    }
+}
+
+fn find_loop(prog: &Program) -> R<Loop> {
+    let exit_of = |b: u32| match &prog.blocks[b as usize].exit {
+        Exit::Cond(tests, d) => Some((tests, *d)),
+        _ => None,
+    };
+    let heads: Vec<u32> = (0..prog.blocks.len() as u32)
+        .filter(|&b| exit_of(b).is_some_and(|(_, d)| d == b))
+        .collect();
+    let [head] = heads[..] else {
+        return Err(format!("{} blocks repeat themselves", heads.len()));
+    };
+    let (tests, _) = exit_of(head).expect("a head");
+    let exit = tests.first().ok_or("the loop has no exit")?.1;
+    if tests.iter().any(|&(_, t)| t != exit)
+        || !matches!(prog.blocks[exit as usize].exit, Exit::Done)
+    {
+        return Err("the loop's exits differ".into());
+    }
+    let key = format!("{tests:?}");
+    let entries: Vec<u32> = (0..prog.blocks.len() as u32)
+        .filter(|&b| b != head)
+        .filter(|&b| exit_of(b).is_some_and(|(t, d)| d == head && format!("{t:?}") == key))
+        .collect();
+    if entries.is_empty() {
+        return Err("nothing enters the loop".into());
+    }
+    let ops = |b: u32| stripped(&prog.blocks[b as usize].ops);
+    let split = |b: u32| prog.blocks[b as usize].split.min(ops(b).len());
+    let h = ops(head);
+    let tail = h.len() - split(head);
+    let mut body = h.len();
+    for &e in &entries {
+        let eo = ops(e);
+        let common = h
+            .iter()
+            .rev()
+            .zip(eo.iter().rev())
+            .take_while(|(a, b)| format!("{a:?}") == format!("{b:?}"))
+            .count();
+        body = body.min(common);
+        if eo.len() - split(e) != tail {
+            return Err("the loop's entries test elsewhere".into());
+        }
+    }
+    if body < tail {
+        return Err("the loop's entries share no iteration".into());
+    }
+    Ok(Loop {
+        head,
+        exit,
+        entries,
+        body,
+        tail,
+    })
+}
+
+impl<'a> Gen<'a> {
+    fn param(&mut self, w: u32) -> String {
+        self.params.push(w);
+        format!("p[{}]", self.params.len() - 1)
+    }
+
+    fn var(&mut self, expr: String, info: Info) -> u32 {
+        let n = self.f.info.len() as u32;
+        self.f.info.push(info);
+        let _ = writeln!(self.f.out, "        let v{n} = {expr};");
+        n
+    }
+
+    fn fresh_origin(&mut self) -> u32 {
+        self.origin += 1;
+        self.origin
+    }
+
+    fn word(&mut self, w: u32) -> Val {
+        Val::Word(w, self.fresh_origin())
+    }
+
+    /// A fixed word as a lane variable, flushed if a core reads it.
+    fn konst(&mut self, w: u32, origin: u32, flushed: bool) -> u32 {
+        // A word that is not subnormal needs no flush (the emitted structure then depends
+        // on the value: a configuration whose constant is subnormal gets another kernel).
+        let flushed = flushed && !word_info(w).flushed;
+        if let Some(&(_, v)) = self.f.consts.iter().find(|(k, _)| *k == (origin, flushed)) {
+            return v;
+        }
+        let p = self.param(w);
+        let v = if flushed {
+            self.var(
+                format!("L::splat({p}).fl()"),
+                Info {
+                    flushed: true,
+                    ..Info::default()
+                },
+            )
+        } else {
+            self.var(format!("L::splat({p})"), word_info(w))
+        };
+        self.f.consts.push(((origin, flushed), v));
+        v
+    }
+
+    /// `v` as a core operand: not subnormal.
+    fn fopnd(&mut self, v: Val) -> u32 {
+        match v {
+            Val::Word(w, o) => self.konst(w, o, true),
+            Val::Var(x) if self.f.info[x as usize].flushed => x,
+            Val::Var(x) => {
+                if let Some(&(_, f)) = self.f.flushes.iter().find(|(y, _)| *y == x) {
+                    return f;
+                }
+                let info = Info {
+                    flushed: true,
+                    ..Info::default()
+                };
+                let f = self.var(format!("v{x}.fl()"), info);
+                self.f.flushes.push((x, f));
+                f
+            }
+        }
+    }
+
+    /// `v` as it is.
+    fn wopnd(&mut self, v: Val) -> u32 {
+        match v {
+            Val::Word(w, o) => self.konst(w, o, false),
+            Val::Var(x) => x,
+        }
+    }
+
+    fn info(&self, v: Val) -> Info {
+        match v {
+            Val::Word(w, _) => word_info(w),
+            Val::Var(x) => self.f.info[x as usize],
+        }
+    }
+
+    fn get(&mut self, st: &State, s: Slot) -> R<Val> {
+        let v =
+            st[s as usize & (SLOTS - 1)].ok_or_else(|| format!("slot {s} read before written"))?;
+        if let Some(t) = &mut self.track {
+            let slot = match v {
+                Val::Var(x) => t.vars.iter().find(|&&(y, _)| y == x).map(|&(_, s)| s),
+                Val::Word(_, o) => t.words.iter().find(|&&(y, _)| y == o).map(|&(_, s)| s),
+            };
+            if let Some(s) = slot {
+                t.used[s as usize & (SLOTS - 1)] = true;
+            }
+        }
+        Ok(v)
+    }
+
+    fn set(st: &mut State, s: Slot, v: Val) {
+        st[s as usize & (SLOTS - 1)] = Some(v);
+    }
+
+    fn cyc_var(&mut self, expr: String) -> u32 {
+        let n = self.f.cycles;
+        self.f.cycles += 1;
+        let _ = writeln!(self.f.out, "        let c{n} = {expr};");
+        n
+    }
+
+    fn cyc_opnd(&mut self, c: Cyc) -> R<u32> {
+        match c {
+            Cyc::Var(x) => Ok(x),
+            Cyc::Known(k, _) => {
+                let k = u32::try_from(k).map_err(|_| "a cycle count overflows")?;
+                let p = self.param(k);
+                Ok(self.cyc_var(format!("L::splat({p})")))
+            }
+        }
+    }
+
+    fn add_cycles(&mut self, sink: &mut Sink, phase: usize, n: u64) {
+        match sink {
+            Sink::Fixed(c) => c[phase] += n,
+            Sink::Path(c) => {
+                self.bound += n;
+                self.version += 1;
+                c[phase] = match c[phase] {
+                    Cyc::Known(k, _) => Cyc::Known(k + n, self.version),
+                    Cyc::Var(x) => {
+                        let w = u32::try_from(n).unwrap_or_else(|_| {
+                            self.overflow = true;
+                            0
+                        });
+                        let p = self.param(w);
+                        Cyc::Var(self.cyc_var(format!("c{x}.addk({p})")))
+                    }
+                };
+            }
+        }
+    }
+
+    fn test(&mut self, st: &State, t: Test) -> R<Tv> {
+        let mask = |g: &mut Self, e: String| Tv::Mask(g.var(e, Info::default()));
+        Ok(match t {
+            Test::Eq(s, k) => match self.get(st, s)? {
+                Val::Word(w, _) => Tv::Fold(w == k),
+                Val::Var(x) => {
+                    let k = self.param(k);
+                    mask(self, format!("v{x}.eq_k({k})"))
+                }
+            },
+            Test::Gt6(s) => match self.get(st, s)? {
+                Val::Word(w, _) => Tv::Fold(crate::blocks::CMP_GT_6::gt(w)),
+                Val::Var(x) => mask(self, format!("v{x}.gt6()")),
+            },
+            Test::Bit0(s) => match self.get(st, s)? {
+                Val::Word(w, _) => Tv::Fold(w & 1 == 1),
+                Val::Var(x) => mask(self, format!("v{x}.odd()")),
+            },
+            Test::Core(kind @ (OpKind::Lt | OpKind::Le), a, b) => {
+                let (a, b) = (self.get(st, a)?, self.get(st, b)?);
+                let (a, b) = (self.fopnd(a), self.fopnd(b));
+                let op = if kind == OpKind::Lt { "lt" } else { "le" };
+                mask(self, format!("v{a}.{op}(v{b})"))
+            }
+            Test::Core(kind, ..) => return Err(format!("a {kind:?} core as a test")),
+        })
+    }
+
+    fn arith(&mut self, st: &mut State, kind: OpKind, d: Slot, a: Slot, b: Slot) -> R<()> {
+        let (va, vb) = (self.get(st, a)?, self.get(st, b)?);
+        let r = match kind {
+            OpKind::Lt | OpKind::Le => {
+                let (x, y) = (self.fopnd(va), self.fopnd(vb));
+                let op = if kind == OpKind::Lt { "lt" } else { "le" };
+                self.var(format!("v{x}.{op}(v{y}).bit()"), Info::default())
+            }
+            OpKind::Sqrt => {
+                let x = self.fopnd(va);
+                let info = Info {
+                    flushed: true,
+                    nonneg: true,
+                    m125: true,
+                };
+                self.var(format!("v{x}.sqrt()"), info)
+            }
+            OpKind::Abs => {
+                let x = self.fopnd(va);
+                let m125 = self.f.info[x as usize].m125;
+                let info = Info {
+                    flushed: true,
+                    nonneg: true,
+                    m125,
+                };
+                let r = self.var(format!("v{x}.abs()"), info);
+                if self.mode == Mode::Plain && !m125 {
+                    self.check(r);
+                }
+                r
+            }
+            OpKind::Add | OpKind::Sub | OpKind::Mul | OpKind::Div => {
+                let (x, y) = (self.fopnd(va), self.fopnd(vb));
+                let (ix, iy) = (self.f.info[x as usize], self.f.info[y as usize]);
+                let op = match kind {
+                    OpKind::Add => "fadd",
+                    OpKind::Sub => "fsub",
+                    OpKind::Mul => "fmul",
+                    _ => "fdiv",
+                };
+                let e = format!("v{x}.{op}(v{y})");
+                match self.mode {
+                    Mode::Plain => {
+                        let checked =
+                            matches!(kind, OpKind::Mul | OpKind::Div) || !(ix.m125 && iy.m125);
+                        let info = Info {
+                            flushed: true,
+                            nonneg: false,
+                            m125: true,
+                        };
+                        let r = self.var(e, info);
+                        if checked {
+                            self.check(r);
+                        }
+                        r
+                    }
+                    Mode::Flush => {
+                        // A sum of two words that are zero or normal and not negative is
+                        // zero or at least the larger: nothing to flush.
+                        let sum_nonneg = kind == OpKind::Add && ix.nonneg && iy.nonneg;
+                        let info = Info {
+                            flushed: true,
+                            nonneg: sum_nonneg || (kind == OpKind::Mul && x == y),
+                            m125: false,
+                        };
+                        if sum_nonneg {
+                            self.var(e, info)
+                        } else {
+                            self.var(format!("{e}.fl()"), info)
+                        }
+                    }
+                }
+            }
+        };
+        Self::set(st, d, Val::Var(r));
+        Ok(())
+    }
+
+    /// One more word for the guard to check.
+    fn check(&mut self, r: u32) {
+        let g = match self.f.guard {
+            Some(g) => g,
+            None => self.var("L::unguarded()".into(), Info::default()),
+        };
+        self.f.guard = Some(self.var(format!("v{g}.least(v{r})"), Info::default()));
+    }
+
+    fn ops(&mut self, prog: &Program, st: &mut State, ops: &[Op], sink: &mut Sink) -> R<()> {
+        for &o in ops {
+            match o {
+                Op::Add(d, a, b) => self.arith(st, OpKind::Add, d, a, b)?,
+                Op::Sub(d, a, b) => self.arith(st, OpKind::Sub, d, a, b)?,
+                Op::Mul(d, a, b) => self.arith(st, OpKind::Mul, d, a, b)?,
+                Op::Div(d, a, b) => self.arith(st, OpKind::Div, d, a, b)?,
+                Op::Lt(d, a, b) => self.arith(st, OpKind::Lt, d, a, b)?,
+                Op::Le(d, a, b) => self.arith(st, OpKind::Le, d, a, b)?,
+                Op::Sqrt(d, a) => self.arith(st, OpKind::Sqrt, d, a, a)?,
+                Op::Abs(d, a) => self.arith(st, OpKind::Abs, d, a, a)?,
+                Op::Copy(d, a) => {
+                    let v = self.get(st, a)?;
+                    Self::set(st, d, v);
+                }
+                Op::Set(d, k) => {
+                    let v = self.word(k);
+                    Self::set(st, d, v);
+                }
+                Op::Mask(d, m) => {
+                    let v = match self.get(st, d)? {
+                        Val::Word(w, _) => self.word(w & m),
+                        Val::Var(x) => {
+                            let m = self.param(m);
+                            Val::Var(self.var(format!("v{x}.and_k({m})"), Info::default()))
+                        }
+                    };
+                    Self::set(st, d, v);
+                }
+                Op::Inc(d, m) => {
+                    let v = match self.get(st, d)? {
+                        Val::Word(w, _) => self.word(w.wrapping_add(1) & m),
+                        Val::Var(x) => {
+                            let m = self.param(m);
+                            Val::Var(self.var(format!("v{x}.inc({m})"), Info::default()))
+                        }
+                    };
+                    Self::set(st, d, v);
+                }
+                Op::Rom(d, base, c) => {
+                    let Val::Word(a, _) = self.get(st, c)? else {
+                        return Err("a ROM address from lane data".into());
+                    };
+                    let a = a & 0xF;
+                    let v = if a < 9 {
+                        self.get(st, base + a as Slot)?
+                    } else {
+                        self.word(0)
+                    };
+                    Self::set(st, d, v);
+                }
+                Op::ChangeK(d, c) => {
+                    let v = match self.get(st, c)? {
+                        Val::Word(w, _) => {
+                            self.word(crate::blocks::CHANGE_K::q(Format::Binary32, w))
+                        }
+                        Val::Var(x) => {
+                            // What CHANGE_K can give, whatever the counter holds.
+                            let info = (0..16)
+                                .map(|d| word_info(crate::blocks::CHANGE_K::q(Format::Binary32, d)))
+                                .fold(word_info(0), |a, b| Info {
+                                    flushed: a.flushed && b.flushed,
+                                    nonneg: a.nonneg && b.nonneg,
+                                    m125: false,
+                                });
+                            Val::Var(self.var(format!("v{x}.change_k()"), info))
+                        }
+                    };
+                    Self::set(st, d, v);
+                }
+                Op::Wait {
+                    counter,
+                    target,
+                    forced,
+                    phase,
+                } => {
+                    let phase = phase as usize & 7;
+                    match self.get(st, counter)? {
+                        Val::Word(v, _) => {
+                            self.add_cycles(sink, phase, u64::from(target.wrapping_sub(v)) + 1)
+                        }
+                        Val::Var(x) => {
+                            let Sink::Path(c) = sink else {
+                                return Err("a wait on lane data in the iteration".into());
+                            };
+                            let from = self.cyc_opnd(c[phase])?;
+                            let t = self.param(target);
+                            c[phase] =
+                                Cyc::Var(self.cyc_var(format!("c{from}.add_wait({t}, v{x})")));
+                            self.bound += u64::from(target) + 1;
+                        }
+                    }
+                    let v = self.word(forced);
+                    Self::set(st, counter, v);
+                }
+                Op::Cycles(..) => {}
+                Op::RunChild(ch, phase) => {
+                    let cost = self.child(&prog.children[ch as usize], st)?;
+                    self.add_cycles(sink, phase as usize & 7, cost + 1);
+                }
+                Op::Probe(d, t) => {
+                    let v = match self.test(st, t)? {
+                        Tv::Fold(b) => self.word(u32::from(b)),
+                        Tv::Mask(m) => Val::Var(self.var(format!("v{m}.bit()"), Info::default())),
+                    };
+                    Self::set(st, d, v);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// A child run from the state its state slot holds to DONE; its cycles.
+    fn child(&mut self, child: &Program, st: &mut State) -> R<u64> {
+        let Val::Word(at, _) = self.get(st, child.layout.state)? else {
+            return Err("a child entered in a lane-dependent state".into());
+        };
+        let mut b = *child
+            .state_block
+            .get(at as usize)
+            .filter(|&&b| b != u32::MAX)
+            .ok_or("a child entered in no block")?;
+        let mut c = [0u64; 8];
+        for _ in 0..1000 {
+            let blk = &child.blocks[b as usize];
+            let ops = stripped(&blk.ops);
+            let split = blk.split.min(ops.len());
+            self.ops(child, st, &ops[..split], &mut Sink::Fixed(&mut c))?;
+            let next = match &blk.exit {
+                Exit::Goto(n) => Some(*n),
+                Exit::Done => None,
+                Exit::Cond(tests, d) => {
+                    let mut next = *d;
+                    for &(t, n) in tests {
+                        match self.test(st, t)? {
+                            Tv::Fold(false) => {}
+                            Tv::Fold(true) => {
+                                next = n;
+                                break;
+                            }
+                            Tv::Mask(_) => return Err("a child branches on lane data".into()),
+                        }
+                    }
+                    Some(next)
+                }
+            };
+            self.ops(child, st, &ops[split..], &mut Sink::Fixed(&mut c))?;
+            for (s, k) in c.iter_mut().zip(static_cycles(&blk.ops)) {
+                *s += k;
+            }
+            match next {
+                Some(n) => b = n,
+                None => return Ok(c.iter().sum()),
+            }
+        }
+        Err("a child runs too long".into())
+    }
+
+    fn and_mask(&mut self, m: Option<u32>, t: u32) -> u32 {
+        match m {
+            None => t,
+            Some(m) => self.var(format!("v{m}.and(v{t})"), Info::default()),
+        }
+    }
+
+    fn andnot_mask(&mut self, m: Option<u32>, t: u32) -> u32 {
+        match m {
+            None => self.var(format!("L::splat(!0).andnot(v{t})"), Info::default()),
+            Some(m) => self.var(format!("v{m}.andnot(v{t})"), Info::default()),
+        }
+    }
+
+    /// One block of a setup path: the paths it continues as, or where it ends.
+    fn step_path(
+        &mut self,
+        lp: &Loop,
+        mut path: Path,
+        next: &mut Vec<Path>,
+        finished: &mut Vec<Path>,
+        entered: &mut Vec<Path>,
+    ) -> R<()> {
+        let prog = self.prog;
+        let blk = &prog.blocks[path.at as usize];
+        let ops = stripped(&blk.ops);
+        let stat = static_cycles(&blk.ops);
+        let add_static = |g: &mut Self, path: &mut Path| {
+            for (q, &k) in stat.iter().enumerate() {
+                if k > 0 {
+                    g.add_cycles(&mut Sink::Path(&mut path.cyc), q, k);
+                }
+            }
+        };
+        if lp.entries.contains(&path.at) {
+            let s = &ops[..ops.len() - lp.body];
+            self.ops(prog, &mut path.st, s, &mut Sink::Path(&mut path.cyc))?;
+            add_static(self, &mut path);
+            entered.push(path);
+            return Ok(());
+        }
+        if path.at == lp.head {
+            return Err("the setup reaches the loop's head".into());
+        }
+        let split = blk.split.min(ops.len());
+        self.ops(
+            prog,
+            &mut path.st,
+            &ops[..split],
+            &mut Sink::Path(&mut path.cyc),
+        )?;
+        let mut options = Vec::new();
+        match &blk.exit {
+            Exit::Goto(n) => options.push((path.mask, *n)),
+            Exit::Done => {}
+            Exit::Cond(tests, d) => {
+                let mut rest = path.mask;
+                let mut open = true;
+                for &(t, n) in tests {
+                    match self.test(&path.st, t)? {
+                        Tv::Fold(false) => {}
+                        Tv::Fold(true) => {
+                            options.push((rest, n));
+                            open = false;
+                            break;
+                        }
+                        Tv::Mask(m) => {
+                            options.push((Some(self.and_mask(rest, m)), n));
+                            rest = Some(self.andnot_mask(rest, m));
+                        }
+                    }
+                }
+                if open {
+                    options.push((rest, *d));
+                }
+            }
+        }
+        self.ops(
+            prog,
+            &mut path.st,
+            &ops[split..],
+            &mut Sink::Path(&mut path.cyc),
+        )?;
+        add_static(self, &mut path);
+        if matches!(blk.exit, Exit::Done) {
+            finished.push(path);
+            return Ok(());
+        }
+        let last = options.len() - 1;
+        for (i, (mask, at)) in options.into_iter().enumerate() {
+            let p = if i == last {
+                Path {
+                    mask,
+                    at,
+                    ..std::mem::replace(
+                        &mut path,
+                        Path {
+                            st: Vec::new(),
+                            cyc: [Cyc::Known(0, 0); 8],
+                            mask: None,
+                            at: 0,
+                        },
+                    )
+                }
+            } else {
+                Path {
+                    mask,
+                    at,
+                    ..path.clone()
+                }
+            };
+            next.push(p);
+        }
+        Ok(())
+    }
+
+    /// Two paths as one: their lanes together, their words selected.
+    fn merge(&mut self, a: Path, b: Path) -> R<Path> {
+        let (Some(ma), Some(mb)) = (a.mask, b.mask) else {
+            return Err("a path of every lane merges".into());
+        };
+        let mask = Some(self.var(format!("v{ma}.or(v{mb})"), Info::default()));
+        let mut st = vec![None; SLOTS];
+        for (i, (s, (x, y))) in st.iter_mut().zip(a.st.iter().zip(&b.st)).enumerate() {
+            let same = |x: Val, y: Val| match (x, y) {
+                (Val::Word(_, o), Val::Word(_, p)) if self.wait_counter[i] => o == p,
+                _ => x.same(y),
+            };
+            *s = match (*x, *y) {
+                (Some(x), Some(y)) if same(x, y) => Some(x),
+                (Some(x), Some(y)) => {
+                    let (ix, iy) = (self.info(x), self.info(y));
+                    let (x, y) = (self.wopnd(x), self.wopnd(y));
+                    let info = Info {
+                        flushed: ix.flushed && iy.flushed,
+                        nonneg: ix.nonneg && iy.nonneg,
+                        m125: false,
+                    };
+                    Some(Val::Var(
+                        self.var(format!("L::select(v{ma}, v{x}, v{y})"), info),
+                    ))
+                }
+                _ => None,
+            };
+        }
+        let mut cyc = a.cyc;
+        for (c, (x, y)) in cyc.iter_mut().zip(a.cyc.iter().zip(&b.cyc)) {
+            *c = match (*x, *y) {
+                (Cyc::Known(_, vx), Cyc::Known(_, vy)) if vx == vy => *x,
+                (Cyc::Var(p), Cyc::Var(q)) if p == q => *x,
+                _ => {
+                    let (x, y) = (self.cyc_opnd(*x)?, self.cyc_opnd(*y)?);
+                    Cyc::Var(self.cyc_var(format!("L::select(v{ma}, c{x}, c{y})")))
+                }
+            };
+        }
+        Ok(Path {
+            st,
+            cyc,
+            mask,
+            at: a.at,
+        })
+    }
+
+    fn merge_all(&mut self, paths: Vec<Path>) -> R<Option<Path>> {
+        let mut it = paths.into_iter();
+        let Some(mut m) = it.next() else {
+            return Ok(None);
+        };
+        for p in it {
+            m = self.merge(m, p)?;
+        }
+        Ok(Some(m))
+    }
+
+    /// The setup region: the paths that reach DONE, merged, and those that reach the
+    /// loop's head, merged.
+    fn setup(&mut self, lp: &Loop) -> R<(Option<Path>, Path)> {
+        let prog = self.prog;
+        let mut st: State = vec![None; SLOTS];
+        for &(s, w) in prog.init_words() {
+            st[s as usize & (SLOTS - 1)] = Some(Val::Word(w, self.fresh_origin()));
+        }
+        for j in 0..27 {
+            let info = Info {
+                flushed: true,
+                ..Info::default()
+            };
+            let v = self.var(format!("rom[{j}]"), info);
+            st[(prog.rom_slot() as usize + j) & (SLOTS - 1)] = Some(Val::Var(v));
+        }
+        let mut live = vec![Path {
+            st,
+            cyc: [Cyc::Known(0, 0); 8],
+            mask: None,
+            at: prog.state_block[0],
+        }];
+        let (mut finished, mut entered) = (Vec::new(), Vec::new());
+        for _ in 0..10_000 {
+            if live.is_empty() {
+                let fin = self.merge_all(finished)?;
+                let ent = self.merge_all(entered)?.ok_or("no path enters the loop")?;
+                return Ok((fin, ent));
+            }
+            let mut next = Vec::new();
+            for p in std::mem::take(&mut live) {
+                self.step_path(lp, p, &mut next, &mut finished, &mut entered)?;
+            }
+            next.sort_by_key(|p| p.at);
+            let mut group: Vec<Path> = Vec::new();
+            for p in next {
+                if group.last().is_some_and(|g| g.at != p.at) {
+                    let m = self.merge_all(std::mem::take(&mut group))?;
+                    live.extend(m);
+                }
+                group.push(p);
+            }
+            live.extend(self.merge_all(group)?);
+            if live.len() > 16 {
+                return Err("too many paths in flight".into());
+            }
+        }
+        Err("the setup does not end".into())
+    }
+}
+
+/// The emitted body of a lane kernel, its parameters and its iteration's cycles.
+pub(crate) struct Emitted {
+    pub(crate) body: String,
+    pub(crate) params: Vec<u32>,
+    pub(crate) first: [u64; 8],
+    pub(crate) trip: [u64; 8],
+    pub(crate) exit: [u64; 8],
+}
+
+/// What one trip through the iteration leaves.
+struct Trip {
+    /// The words after `I` (what the exit reads) and after `P` (the next head).
+    after_i: State,
+    after_p: State,
+    /// `I`'s and `P`'s run-time cycles.
+    i_dyn: [u64; 8],
+    p_dyn: [u64; 8],
+    done: u32,
+}
+
+impl Gen<'_> {
+    /// One trip from the head state `head` (the carried words are `s[j]`).
+    fn trip(&mut self, lp: &Loop, head: &State) -> R<Trip> {
+        let prog = self.prog;
+        let blk = &prog.blocks[lp.head as usize];
+        let ops = stripped(&blk.ops);
+        let n = ops.len();
+        let (p_ops, i_ops) = ops.split_at(n - lp.body);
+        let (i_pre, i_post) = i_ops.split_at(lp.body - lp.tail);
+        let mut st = head.clone();
+        let mut i_dyn = [0u64; 8];
+        self.ops(prog, &mut st, i_pre, &mut Sink::Fixed(&mut i_dyn))?;
+        let Exit::Cond(tests, _) = &blk.exit else {
+            unreachable!("the head tests")
+        };
+        let mut done = None;
+        for &(t, _) in tests {
+            match self.test(&st, t)? {
+                Tv::Fold(false) => {}
+                Tv::Fold(true) => {
+                    done = Some(self.var("L::splat(!0)".into(), Info::default()));
+                    break;
+                }
+                Tv::Mask(m) => {
+                    done = Some(match done {
+                        None => m,
+                        Some(d) => self.var(format!("v{d}.or(v{m})"), Info::default()),
+                    })
+                }
+            }
+        }
+        let done = match done {
+            Some(d) => d,
+            None => self.var("L::zero()".into(), Info::default()),
+        };
+        self.ops(prog, &mut st, i_post, &mut Sink::Fixed(&mut i_dyn))?;
+        let after_i = st.clone();
+        let mut p_dyn = [0u64; 8];
+        self.ops(prog, &mut st, p_ops, &mut Sink::Fixed(&mut p_dyn))?;
+        Ok(Trip {
+            after_i,
+            after_p: st,
+            i_dyn,
+            p_dyn,
+            done,
+        })
+    }
+
+    /// The head state: fixed words where every trip starts with the same, the carried
+    /// words `s[j]` elsewhere (`flushed[j]`: known not subnormal).
+    fn head(&mut self, ent: &State, carried: &[(Slot, bool)], aliases: &[(Slot, usize)]) -> State {
+        let mut head: State = ent
+            .iter()
+            .map(|v| match v {
+                Some(Val::Word(..)) => *v,
+                _ => None,
+            })
+            .collect();
+        for (j, &(s, flushed)) in carried.iter().enumerate() {
+            let info = Info {
+                flushed,
+                ..Info::default()
+            };
+            let v = self.var(format!("s[{j}]"), info);
+            head[s as usize & (SLOTS - 1)] = Some(Val::Var(v));
+        }
+        for &(s, j) in aliases {
+            head[s as usize & (SLOTS - 1)] = head[carried[j].0 as usize & (SLOTS - 1)];
+        }
+        head
+    }
+}
+
+/// The lane kernel of `prog`'s structure: `readout` are the slots of K_CNT, N_CNT, the
+/// determinant, NX, NY, NZ and the stop decision's probe, `waits` the slots of the
+/// counters wait states count on.
+pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> R<Emitted> {
+    let lp = find_loop(prog)?;
+    let mut wait_counter = vec![false; SLOTS];
+    for &w in waits {
+        wait_counter[w as usize & (SLOTS - 1)] = true;
+    }
+    let mut g = Gen {
+        prog,
+        wait_counter,
+        track: None,
+        overflow: false,
+        bound: 0,
+        params: Vec::new(),
+        f: Func::default(),
+        mode: Mode::Flush,
+        version: 0,
+        origin: 0,
+    };
+    let (fin, ent) = g.setup(&lp)?;
+    let setup_info = std::mem::take(&mut g.f.info);
+    let setup_f = Func {
+        info: setup_info.clone(),
+        ..std::mem::take(&mut g.f)
+    };
+    let ent_info = |v: Option<Val>| match v {
+        Some(Val::Var(x)) => setup_info[x as usize],
+        _ => Info::default(),
+    };
+
+    let ix = |s: Slot| s as usize & (SLOTS - 1);
+    let exit_ops = stripped(&prog.blocks[lp.exit as usize].ops);
+    let head_blk = &prog.blocks[lp.head as usize];
+    let mut writes_d = Vec::new();
+    reads_writes(prog, &exit_ops, &mut Vec::new(), &mut writes_d);
+    let mut written_d = vec![false; SLOTS];
+    for s in writes_d {
+        written_d[ix(s)] = true;
+    }
+
+    // The carried words: the lane words a trip reads from the head, and the fixed words a
+    // trip reads and changes; repeated until every trip starts from the same fixed words.
+    let params_at = g.params.len();
+    let mut promoted = vec![false; SLOTS];
+    let mut unflushed = vec![false; SLOTS];
+    // Promoted words a trip replaces by flushed results: the record holds them flushed.
+    let mut float_word = vec![false; SLOTS];
+    let mut used_before: Option<Vec<bool>> = None;
+    let (carried, head, trip, from_loop) = loop {
+        g.params.truncate(params_at);
+        g.f = Func::default();
+        let carried: Vec<(Slot, bool)> = (0..SLOTS)
+            .filter(|&s| used_before.as_ref().is_none_or(|u| u[s]))
+            .filter(|&s| match ent.st[s] {
+                Some(Val::Var(_)) => true,
+                Some(Val::Word(..)) => promoted[s],
+                None => false,
+            })
+            .map(|s| {
+                let flushed = match ent.st[s] {
+                    Some(Val::Word(..)) => float_word[s],
+                    v => ent_info(v).flushed,
+                };
+                (s as Slot, flushed && !unflushed[s])
+            })
+            .collect();
+        let head = g.head(&ent.st, &carried, &[]);
+        g.track = Some(Track {
+            vars: carried
+                .iter()
+                .map(|&(s, _)| match head[ix(s)] {
+                    Some(Val::Var(x)) => (x, s),
+                    _ => unreachable!("a carried word is a variable"),
+                })
+                .collect(),
+            words: (0..SLOTS)
+                .filter_map(|s| match head[s] {
+                    Some(Val::Word(_, o)) => Some((o, s as Slot)),
+                    _ => None,
+                })
+                .collect(),
+            used: vec![false; SLOTS],
+        });
+        let t = g.trip(&lp, &head)?;
+        let mut st = t.after_i.clone();
+        g.ops(prog, &mut st, &exit_ops, &mut Sink::Fixed(&mut [0; 8]))?;
+        // A status word comes from the loop when the exit writes it or a trip changes it.
+        let from_loop: [bool; READOUT] = readout.map(|r| {
+            let same = |v: Option<Val>| match (v, head[ix(r)]) {
+                (Some(a), Some(b)) => a.same(b),
+                (None, None) => true,
+                _ => false,
+            };
+            written_d[ix(r)] || !same(t.after_i[ix(r)]) || !same(t.after_p[ix(r)])
+        });
+        for (j, &r) in readout.iter().enumerate() {
+            if from_loop[j] {
+                g.get(&st, r)?;
+            }
+        }
+        let used = g.track.take().expect("tracking").used;
+        let mut again = false;
+        for s in 0..SLOTS {
+            match (head[s], t.after_p[s]) {
+                (Some(a @ Val::Word(..)), b)
+                    if used[s] && g.wait_counter[s] && !b.is_some_and(|b| a.same(b)) =>
+                {
+                    return Err("a wait counter differs between trips".into());
+                }
+                (Some(a @ Val::Word(..)), b) if used[s] && !b.is_some_and(|b| a.same(b)) => {
+                    promoted[s] = true;
+                    float_word[s] =
+                        b.is_some_and(|b| matches!(b, Val::Var(_)) && g.info(b).flushed);
+                    again = true;
+                }
+                (Some(Val::Var(x)), b) if used[s] => {
+                    let ok = b.is_some_and(|b| g.info(b).flushed);
+                    if g.f.info[x as usize].flushed && !ok {
+                        unflushed[s] = true;
+                        again = true;
+                    }
+                }
+                _ => {}
+            }
+        }
+        let settled = used_before.as_ref().is_some_and(|u| {
+            carried.iter().all(|&(s, _)| used[ix(s)]) && (0..SLOTS).all(|s| !used[s] || u[s])
+        });
+        if !again && settled {
+            break (carried, head, t, from_loop);
+        }
+        used_before = Some(match used_before {
+            Some(u) if !again => u.iter().zip(&used).map(|(a, b)| *a && *b).collect(),
+            _ => used,
+        });
+    };
+    // Carried words that start alike and that a trip replaces by the same result are one
+    // word throughout (a register and the copy NORM_COMPUTATION reads).
+    let mut aliases: Vec<(Slot, usize)> = Vec::new();
+    let mut reps: Vec<(Slot, bool)> = Vec::new();
+    for &(s, fl) in &carried {
+        let same = |a: Option<Val>, b: Option<Val>| a.zip(b).is_some_and(|(a, b)| a.same(b));
+        let rep = reps.iter().position(|&(r, rfl)| {
+            rfl == fl
+                && same(ent.st[ix(r)], ent.st[ix(s)])
+                && same(trip.after_p[ix(r)], trip.after_p[ix(s)])
+                && matches!(trip.after_p[ix(s)], Some(Val::Var(_)))
+        });
+        match rep {
+            Some(j) => aliases.push((s, j)),
+            None => reps.push((s, fl)),
+        }
+    }
+    let carried = reps;
+    if carried.len() > MAX_CARRIED {
+        return Err(format!("{} carried words", carried.len()));
+    }
+    let head_stat = static_cycles(&head_blk.ops);
+    let exit_stat = static_cycles(&prog.blocks[lp.exit as usize].ops);
+
+    // The exit reads the words after `I`.
+    let mut exit_in: Vec<Slot> = Vec::new();
+    {
+        let mut r = Vec::new();
+        reads_writes(prog, &exit_ops, &mut r, &mut Vec::new());
+        for (j, &s) in readout.iter().enumerate() {
+            if from_loop[j] && !written_d[ix(s)] {
+                r.push(s);
+            }
+        }
+        for s in r {
+            if matches!(trip.after_i[ix(s)], Some(Val::Var(_))) && !exit_in.contains(&s) {
+                exit_in.push(s);
+            }
+        }
+    }
+    if exit_in.len() > MAX_EXIT {
+        return Err(format!("{} words into the exit", exit_in.len()));
+    }
+    let _ = head;
+
+    // The two steps, emitted for good.
+    g.params.truncate(params_at);
+    let mut steps = String::new();
+    let mut cycles = None;
+    for (mode, name) in [(Mode::Plain, "step_plain"), (Mode::Flush, "step_flush")] {
+        g.mode = mode;
+        g.f = Func::default();
+        let head = g.head(&ent.st, &carried, &aliases);
+        let t = g.trip(&lp, &head)?;
+        let ok = match (mode, g.f.guard) {
+            (Mode::Plain, Some(gd)) => g.var(format!("v{gd}.clear()"), Info::default()),
+            _ => g.var("L::splat(!0)".into(), Info::default()),
+        };
+        let mut s_out = Vec::new();
+        for &(s, _) in &carried {
+            let v = t.after_p[ix(s)].ok_or("a carried word is lost")?;
+            s_out.push(format!("v{}", g.wopnd(v)));
+        }
+        let mut e_out = Vec::new();
+        for &s in &exit_in {
+            let v = t.after_i[ix(s)].expect("a lane word");
+            e_out.push(format!("v{}", g.wopnd(v)));
+        }
+        let pad = |mut v: Vec<String>, n: usize| {
+            v.resize(n, "L::zero()".into());
+            v.join(", ")
+        };
+        let _ = write!(
+            steps,
+            "    #[inline(always)]\n    \
+             fn {name}(p: &[u32], s: [Iter; MAX_CARRIED]) -> Step {{\n        \
+             let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
+             type L = Iter;\n{}        \
+             Step {{\n            s: [{}],\n            done: v{},\n            ok: v{ok},\n            e: [{}],\n        }}\n    }}\n\n",
+            g.f.out,
+            pad(s_out, MAX_CARRIED),
+            t.done,
+            pad(e_out, MAX_EXIT),
+        );
+        if mode == Mode::Flush {
+            cycles = Some((t.i_dyn, t.p_dyn, t.after_i));
+        }
+    }
+    let (i_dyn, p_dyn, after_i) = cycles.expect("the flushing step");
+
+    // The exit.
+    g.mode = Mode::Flush;
+    g.f = Func::default();
+    let mut st: State = after_i
+        .iter()
+        .map(|v| match v {
+            Some(Val::Word(..)) => *v,
+            _ => None,
+        })
+        .collect();
+    for (j, &s) in exit_in.iter().enumerate() {
+        let v = g.var(
+            format!("e[{j}]"),
+            Info {
+                flushed: true,
+                ..Info::default()
+            },
+        );
+        st[ix(s)] = Some(Val::Var(v));
+    }
+    let mut d_dyn = [0u64; 8];
+    g.ops(prog, &mut st, &exit_ops, &mut Sink::Fixed(&mut d_dyn))?;
+    let mut outs = Vec::new();
+    for (j, &r) in readout.iter().enumerate() {
+        outs.push(match (from_loop[j], st[ix(r)]) {
+            (true, Some(v)) => format!("v{}", g.wopnd(v)),
+            _ => "L::zero()".into(),
+        });
+    }
+    let finish = format!(
+        "    fn finish(p: &[u32], e: &[Iter; MAX_EXIT]) -> [Iter; READOUT] {{\n        \
+         let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
+         type L = Iter;\n{}        [{}]\n    }}\n",
+        g.f.out,
+        outs.join(", ")
+    );
+
+    // The setup's records.
+    g.f = setup_f;
+    let mut cy_out = Vec::new();
+    let mut ro_out = Vec::new();
+    let fin_mask = match &fin {
+        Some(f) => Some(f.mask.ok_or("every lane finishes in the setup")?),
+        None => None,
+    };
+    for q in 0..8 {
+        let c = match &fin {
+            Some(f) => {
+                let (a, b) = (g.cyc_opnd(f.cyc[q])?, g.cyc_opnd(ent.cyc[q])?);
+                g.cyc_var(format!(
+                    "L::select(v{}, c{a}, c{b})",
+                    fin_mask.expect("a mask")
+                ))
+            }
+            None => g.cyc_opnd(ent.cyc[q])?,
+        };
+        cy_out.push(format!("u64::from(c{c}.word(l))"));
+    }
+    for &r in &readout {
+        let zero = |g: &mut Gen| g.word(0);
+        let e = ent.st[ix(r)].unwrap_or_else(|| zero(&mut g));
+        let v = match &fin {
+            Some(f) => {
+                let fv = f.st[ix(r)].unwrap_or_else(|| zero(&mut g));
+                let (a, b) = (g.wopnd(fv), g.wopnd(e));
+                g.var(
+                    format!("L::select(v{}, v{a}, v{b})", fin_mask.expect("a mask")),
+                    Info::default(),
+                )
+            }
+            None => g.wopnd(e),
+        };
+        ro_out.push(format!("v{v}.word(l)"));
+    }
+    let mut ca_out = Vec::new();
+    for &(s, flushed) in &carried {
+        let v = ent.st[ix(s)].expect("a carried word");
+        let v = if flushed { g.fopnd(v) } else { g.wopnd(v) };
+        ca_out.push(format!("v{v}.word(l)"));
+    }
+    ca_out.resize(MAX_CARRIED, "0".into());
+    let finished = match fin_mask {
+        Some(m) => format!("v{m}.word(l) != 0"),
+        None => "false".into(),
+    };
+    let setup = format!(
+        "    #[inline(never)]\n    \
+         fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES] {{\n        \
+         let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
+         type L = Setup;\n{}        \
+         std::array::from_fn(|l| Record {{\n            \
+         finished: {finished},\n            \
+         bad: false,\n            \
+         cycles: [{}],\n            \
+         carried: [{}],\n            \
+         readout: [{}],\n        \
+         }})\n    }}\n\n",
+        g.f.out,
+        cy_out.join(", "),
+        ca_out.join(", "),
+        ro_out.join(", "),
+    );
+
+    let body = format!(
+        "/// Parameter words the kernel reads.\npub(crate) const PARAMS: usize = {};\n\n\
+         /// The kernel.\npub(crate) struct K;\n\n\
+         impl Shape for K {{\n    \
+         const CARRIED: usize = {};\n    \
+         const FROM_LOOP: [bool; READOUT] = {from_loop:?};\n\n{setup}{steps}{finish}}}\n",
+        g.params.len(),
+        carried.len(),
+    );
+    // The setup counts cycles in 32-bit lanes.
+    if g.overflow || g.bound >= u64::from(u32::MAX) {
+        return Err("a cycle count overflows".into());
+    }
+    let add = |a: [u64; 8], b: [u64; 8]| std::array::from_fn(|q| a[q] + b[q]);
+    Ok(Emitted {
+        body,
+        params: g.params,
+        first: i_dyn,
+        trip: add(add(head_stat, p_dyn), i_dyn),
+        exit: add(exit_stat, d_dyn),
+    })
+}
+
+/// The whole text of `src/unit/generated_lanes.rs`: one lane kernel per program.
+#[cfg(test)]
+pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<String> {
+    let mut mods = String::new();
+    let mut shapes = Vec::new();
+    let (mut arms, mut step_arms, mut carried_arms) = (String::new(), String::new(), String::new());
+    for (i, (prog, readout, waits)) in progs.iter().enumerate() {
+        let e = emit(prog, *readout, waits)?;
+        let h = super::kernel_gen::shape_hash(&e.body);
+        shapes.push(format!("lk{i}::SHAPE"));
+        let _ = writeln!(
+            arms,
+            "        {i} => drive::<lk{i}::K>(lk, hoods, out, recs),"
+        );
+        let _ = writeln!(
+            step_arms,
+            "        {i} => (<lk{i}::K as Shape>::step_plain, <lk{i}::K as Shape>::step_flush),"
+        );
+        let _ = writeln!(carried_arms, "        {i} => <lk{i}::K as Shape>::CARRIED,");
+        let body = e.body.replace('\n', "\n    ").replace("    \n", "\n");
+        let _ = write!(
+            mods,
+            "/// Lane kernel {i}.\n\
+             pub(crate) mod lk{i} {{\n    \
+             use super::*;\n\n    \
+             /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).\n    \
+             pub(crate) const SHAPE: u64 = {h:#018x};\n\n    \
+             {}\n}}\n\n",
+            body.trim_end()
+        );
+    }
+    Ok(format!(
+        "//! The thesis design's untimed model, several neighbourhoods at a time, for the\n\
+         //! binary32 Intel-conditioned arithmetic (see `lanes.rs` and `lanes_gen.rs`).\n\
+         //!\n\
+         //! Generated from the design tables: do not edit. Regenerate with\n\
+         //! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_lanes_are_current`.\n\
+         #![cfg_attr(rustfmt, rustfmt::skip)]\n\
+         #![allow(clippy::all)]\n\
+         // Merged words a later block overwrites before reading are left to the compiler.\n\
+         #![allow(unused_variables)]\n\n\
+         use super::lanes::{{drive, Iter, LaneKernel, Record, Setup, Shape, Step, MAX_CARRIED, MAX_EXIT, READOUT, SETUP_LANES}};\n\
+         use super::Output;\n\n\
+         /// The structure of each lane kernel.\n\
+         pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
+         /// Runs `lk`'s kernel on every neighbourhood of `hoods`.\n\
+         pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Record>) {{\n    \
+         match lk.kernel {{\n{arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
+         }}\n\n\
+         /// A kernel's plain and flushing steps.\n\
+         #[cfg(test)]\n\
+         #[allow(clippy::type_complexity)]\n\
+         pub(crate) fn steps(kernel: usize) -> (fn(&[u32], [Iter; MAX_CARRIED]) -> Step, fn(&[u32], [Iter; MAX_CARRIED]) -> Step) {{\n    \
+         match kernel {{\n{step_arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
+         }}\n\n\
+         /// A kernel's carried words.\n\
+         #[cfg(test)]\n\
+         pub(crate) fn carried(kernel: usize) -> usize {{\n    \
+         match kernel {{\n{carried_arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
+         }}\n\n{mods}",
+        n = progs.len(),
+        shapes = shapes.join(", "),
+    )
+    .trim_end()
+    .to_string()
+        + "\n")
+}
+
+/// The lane kernel that runs `prog` exactly, or `None` when `prog` has another structure
+/// or another arithmetic.
+pub(crate) fn lane_kernel(
+    prog: &Program,
+    readout: [Slot; READOUT],
+    waits: &[Slot],
+    nan: u32,
+) -> Option<LaneKernel> {
+    prog.fast?;
+    let e = emit(prog, readout, waits).ok()?;
+    let h = super::kernel_gen::shape_hash(&e.body);
+    let kernel = super::generated_lanes::SHAPES
+        .iter()
+        .position(|&s| s == h)?;
+    Some(LaneKernel {
+        kernel,
+        params: e.params.into(),
+        first: e.first,
+        trip: e.trip,
+        exit: e.exit,
+        nan,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::unit::{Config, Hardware, SigmaMode, StartVector, StopRule};
+
+    /// The structures with a lane kernel: stop rule x shift option x start vector.
+    pub(crate) fn variants() -> Vec<Config> {
+        let mut v = Vec::new();
+        for start_vector in [StartVector::Fixed, StartVector::Data] {
+            for (stop_rule, sigma_mode) in [
+                (StopRule::Relative, SigmaMode::Fixed),
+                (StopRule::Absolute, SigmaMode::Fixed),
+                (StopRule::Relative, SigmaMode::Trace),
+                (StopRule::Absolute, SigmaMode::Trace),
+            ] {
+                let mut c = Config::default();
+                c.params.stop_rule = stop_rule;
+                c.params.sigma_mode = sigma_mode;
+                c.params.start_vector = start_vector;
+                v.push(c);
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn generated_lanes_are_current() {
+        let hws: Vec<Hardware> = variants()
+            .iter()
+            .map(|c| Hardware::new(c).unwrap())
+            .collect();
+        let progs: Vec<(&Program, [Slot; READOUT], Vec<Slot>)> = hws
+            .iter()
+            .map(|h| (&*h.prog, h.readout_slots(), h.wait_slots()))
+            .collect();
+        let now = file_text(&progs).expect("the thesis programs have lane kernels");
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/unit/generated_lanes.rs");
+        if std::env::var_os("NORMAL_RTL_REGENERATE").is_some() {
+            std::fs::write(path, &now).unwrap();
+        }
+        let file = std::fs::read_to_string(path).unwrap();
+        assert!(
+            file == now,
+            "src/unit/generated_lanes.rs is stale: regenerate with \
+             `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_lanes_are_current`"
+        );
+    }
+}

@@ -24,10 +24,12 @@ use std::path::Path;
 
 use serde_json::{Map, Value, json};
 
-use crate::arith::Format;
+use crate::arith::{Backend, Conditioning, Format, Rounding};
 use crate::thesis;
 use crate::unit::engine::Phase;
-use crate::unit::{Config, Hardware, Output};
+use crate::unit::{
+    Config, Hardware, Latencies, Output, RomCoordinates, SigmaMode, StartVector, StopRule,
+};
 
 /// One test neighbourhood.
 #[derive(Clone, Debug, PartialEq)]
@@ -264,8 +266,163 @@ pub fn word_bits(f: Format) -> u32 {
     }
 }
 
-/// The command that regenerates the committed vectors.
+/// The command that regenerates the committed vectors of the default configuration.
 pub const COMMAND: &str = "cargo run --release -- vectors --out vectors/";
+
+/// The committed vector sets: the directory `--out` names (relative to the repository) and
+/// the configuration. `vectors/` is the thesis's unit; `vectors/options` switches on both
+/// options beyond the thesis (relative ROM coordinates, the data start vector) in binary32,
+/// so that it co-simulates with `normal-rtl vhdl`; `vectors/binary16` is the same in
+/// binary16, with 16-bit words, for a 16-bit datapath (which the VHDL emitter does not
+/// build).
+pub fn committed_sets() -> Vec<(&'static str, Config)> {
+    let mut options = Config::default();
+    options.params.rom_coordinates = RomCoordinates::Relative;
+    options.params.start_vector = StartVector::Data;
+    let mut binary16 = options.clone();
+    binary16.arith.format = Format::Binary16;
+    vec![
+        ("vectors/", Config::default()),
+        ("vectors/options", options),
+        ("vectors/binary16", binary16),
+    ]
+}
+
+/// The command-line options that select `c` (those of `neighbourhood`, `trace`,
+/// `vectors`, `cloud`, `vhdl`), one argument per element: every option whose value is not
+/// the default, in the order of `explore`'s grid; none for the default. Numbers are written
+/// so that they parse back to the same value. An error names what no option can give (a
+/// conditioning other than `intel` and `ieee`).
+pub fn config_flags(c: &Config) -> Result<Vec<String>, String> {
+    let (p, a, l) = (&c.params, &c.arith, &c.latencies);
+    let d = Config::default();
+    let mut f: Vec<String> = Vec::new();
+    let mut flag = |name: &str, value: String| {
+        f.push(format!("--{name}"));
+        f.push(value);
+    };
+    if a.format != d.arith.format {
+        let v = match a.format {
+            Format::Binary32 => "binary32",
+            Format::Binary16 => "binary16",
+            Format::Bfloat16 => "bfloat16",
+        };
+        flag("format", v.into());
+    }
+    if a.rounding != d.arith.rounding {
+        let v = match a.rounding {
+            Rounding::NearestEven => "nearest-even",
+            Rounding::NearestAway => "nearest-away",
+            Rounding::TowardZero => "toward-zero",
+            Rounding::TowardPositive => "toward-positive",
+            Rounding::TowardNegative => "toward-negative",
+        };
+        flag("rounding", v.into());
+    }
+    if a.backend != d.arith.backend {
+        let v = match a.backend {
+            Backend::Native => "native",
+            Backend::SoftFloat => "softfloat",
+        };
+        flag("backend", v.into());
+    }
+    if a.conditioning != d.arith.conditioning {
+        if a.conditioning == Conditioning::IEEE {
+            flag("conditioning", "ieee".into());
+        } else {
+            return Err(format!(
+                "no option gives the conditioning {:?} (only intel and ieee)",
+                a.conditioning
+            ));
+        }
+    }
+    if p.rom_coordinates != d.params.rom_coordinates {
+        let v = match p.rom_coordinates {
+            RomCoordinates::Absolute => "absolute",
+            RomCoordinates::Relative => "relative",
+        };
+        flag("rom-coordinates", v.into());
+    }
+    if let Some(s) = p.rom_scale_log2 {
+        flag("rom-scale", s.to_string());
+    }
+    if p.start_vector != d.params.start_vector {
+        let v = match p.start_vector {
+            StartVector::Fixed => "fixed",
+            StartVector::Data => "data",
+        };
+        flag("start-vector", v.into());
+    }
+    if p.stop_rule != d.params.stop_rule {
+        flag("stop-rule", p.stop_rule.name().into());
+    }
+    if p.sigma_mode != d.params.sigma_mode {
+        let v = match p.sigma_mode {
+            SigmaMode::Fixed => "fixed",
+            SigmaMode::Trace => "trace",
+        };
+        flag("sigma-mode", v.into());
+    }
+    // Rust prints the shortest decimal that reads back as the same f64.
+    let num = |v: f64| format!("{v}");
+    for (name, v, dv) in [
+        ("sigma", p.sigma, d.params.sigma),
+        ("d-thr", p.d_thr, d.params.d_thr),
+        ("delta", p.delta, d.params.delta),
+    ] {
+        if v.to_bits() != dv.to_bits() {
+            flag(name, num(v));
+        }
+    }
+    if p.n_max != d.params.n_max {
+        flag("n-max", p.n_max.to_string());
+    }
+    if p.inv9.to_bits() != d.params.inv9.to_bits() {
+        flag("constant-1", num(p.inv9));
+    }
+    if p.ev0.map(f64::to_bits) != d.params.ev0.map(f64::to_bits) {
+        flag(
+            "ev0",
+            format!("{},{},{}", num(p.ev0[0]), num(p.ev0[1]), num(p.ev0[2])),
+        );
+    }
+    let dl = Latencies::default();
+    let mut lat: Vec<String> = [
+        ("add", l.add, dl.add),
+        ("sub", l.sub, dl.sub),
+        ("mul", l.mul, dl.mul),
+        ("div", l.div, dl.div),
+        ("cmp", l.cmp, dl.cmp),
+        ("sqrt", l.sqrt, dl.sqrt),
+        ("abs", l.abs, dl.abs),
+    ]
+    .iter()
+    .filter(|(_, v, dv)| v != dv)
+    .map(|(n, v, _)| format!("{n}={v}"))
+    .collect();
+    lat.extend(l.overrides.iter().map(|(n, v)| format!("{n}={v}")));
+    if !lat.is_empty() {
+        flag("latency", lat.join(","));
+    }
+    Ok(f)
+}
+
+/// The command that writes the vectors of `c`: for a committed set (see
+/// [`committed_sets`]) `cargo run --release -- vectors --out <its directory>` with
+/// [`config_flags`], else `normal-rtl vectors --out DIR` with them; `None` when no option
+/// gives `c`.
+pub fn command(c: &Config) -> Option<String> {
+    let flags = config_flags(c).ok()?;
+    let mut s = match committed_sets().into_iter().find(|(_, sc)| sc == c) {
+        Some((dir, _)) => format!("cargo run --release -- vectors --out {dir}"),
+        None => "normal-rtl vectors --out DIR".to_string(),
+    };
+    for f in &flags {
+        s.push(' ');
+        s.push_str(f);
+    }
+    Some(s)
+}
 
 /// An Intel Memory Initialization File of one ROM (Quartus: WIDTH, DEPTH, radixes,
 /// CONTENT BEGIN ... END;), preceded by `--` comment lines.
@@ -294,12 +451,62 @@ pub fn readmemh(words: &[u32], width: u32) -> String {
     words.iter().map(|w| format!("{w:0digits$X}\n")).collect()
 }
 
-/// The configuration in words, one `key = value` per entry, for file headers.
+/// The configuration in words, one `key = value` per entry, for file headers. The options
+/// beyond the thesis (sigma mode, ROM coordinates and scale, start vector) appear only when
+/// switched on, so that the thesis's configuration reads as the thesis gives it.
 pub fn describe_config(c: &Config) -> Vec<(String, String)> {
     let p = &c.params;
     let a = &c.arith;
     let l = &c.latencies;
-    vec![
+    let mut options: Vec<(String, String)> = Vec::new();
+    if p.sigma_mode == SigmaMode::Trace {
+        options.push((
+            "sigma mode".into(),
+            "trace: the shift is sigma times the covariance's trace (ADDtrace1, ADDtrace2, \
+             MULTsigma)"
+                .into(),
+        ));
+    }
+    if p.rom_coordinates == RomCoordinates::Relative {
+        let s = p.rom_scale();
+        options.push((
+            "ROM coordinates".into(),
+            "relative: REL_COORD writes each point minus the centre point (ROM address 4), \
+             subtracted in binary32, times the ROM scale, rounded to the format"
+                .into(),
+        ));
+        options.push((
+            "ROM scale".into(),
+            format!(
+                "2^{s} = {}{}; CONSTANT_2 = (d_THR 2^s)^2{}{}",
+                2f64.powi(s),
+                if p.rom_scale_log2.is_some() {
+                    " (--rom-scale)"
+                } else {
+                    " (chosen so that d_THR 2^s lies in [8, 16))"
+                },
+                if p.sigma_mode == SigmaMode::Fixed {
+                    ", CONSTANT_6 = sigma 4^s"
+                } else {
+                    ""
+                },
+                if p.stop_rule == StopRule::Absolute {
+                    ", CONSTANT_5 = delta 4^-s"
+                } else {
+                    ""
+                }
+            ),
+        ));
+    }
+    if p.start_vector == StartVector::Data {
+        options.push((
+            "start vector".into(),
+            "data: the column of the inverse with the largest |diagonal| entry (ABSdiag1..3, \
+             CMPdiag12/13/23, MUX_SV_1..3), not EV0"
+                .into(),
+        ));
+    }
+    let mut v = vec![
         ("d_THR".into(), format!("{} m", p.d_thr)),
         ("sigma".into(), format!("{}", p.sigma)),
         ("delta".into(), format!("{}", p.delta)),
@@ -351,7 +558,56 @@ pub fn describe_config(c: &Config) -> Vec<(String, String)> {
                 }
             ),
         ),
-    ]
+    ];
+    // After the stop rule, the last of the algorithm's entries.
+    let at = v
+        .iter()
+        .position(|(k, _)| k == "stop rule")
+        .map_or(0, |i| i + 1);
+    v.splice(at..at, options);
+    v
+}
+
+/// Where a set of vectors lives and how it is made, for the texts that refer to it.
+struct SetInfo {
+    /// The command that writes it ([`command`]).
+    command: Option<String>,
+    /// The configuration's options ([`config_flags`]), each after a space.
+    flags: String,
+    /// Its directory, without a final `/` (`DIR` for a set that is not committed).
+    dir: String,
+    /// The way from that directory to the repository root (`../`, `../../`; empty when
+    /// not committed: paths are then from the root).
+    up: String,
+    /// Whether it is the default configuration.
+    default: bool,
+    /// Whether REL_COORD writes the ROMs.
+    relative: bool,
+    /// Whether the iteration starts from the data.
+    data_start: bool,
+}
+
+impl SetInfo {
+    fn of(c: &Config) -> Self {
+        let flags: String = config_flags(c)
+            .unwrap_or_default()
+            .iter()
+            .map(|f| format!(" {f}"))
+            .collect();
+        let committed = committed_sets()
+            .into_iter()
+            .find(|(_, sc)| sc == c)
+            .map(|(d, _)| d.trim_end_matches('/'));
+        Self {
+            command: command(c),
+            flags,
+            dir: committed.unwrap_or("DIR").to_string(),
+            up: committed.map_or(String::new(), |d| "../".repeat(d.split('/').count())),
+            default: *c == Config::default(),
+            relative: c.params.rom_coordinates == RomCoordinates::Relative,
+            data_start: c.params.start_vector == StartVector::Data,
+        }
+    }
 }
 
 /// One vector with its ROM words and result.
@@ -359,29 +615,59 @@ struct Row<'a> {
     v: &'a TestVector,
     roms: [[u32; 9]; 3],
     out: Output,
+    /// With the data start vector, the column of the inverse EV0 was loaded from (1, 2, 3;
+    /// `None` when the iteration never started).
+    start: Option<u8>,
+}
+
+/// The column the data start vector takes for `roms`, from the states the cycle-accurate
+/// controller passes through (E_START_X, E_START_Y or E_START_Z).
+fn start_column(hw: &Hardware, roms: [[u32; 9]; 3]) -> Option<u8> {
+    let mut unit = hw.unit();
+    unit.load_roms(roms[0], roms[1], roms[2]);
+    unit.reset();
+    while !unit.is_done() {
+        match unit.state_name() {
+            "E_START_X" => return Some(1),
+            "E_START_Y" => return Some(2),
+            "E_START_Z" => return Some(3),
+            _ => unit.tick(),
+        }
+    }
+    None
 }
 
 /// Makes every file of the test vectors for `set` under the configuration of `hw`.
 pub fn generate(hw: &Hardware, set: &[TestVector]) -> Vec<GeneratedFile> {
     let width = word_bits(hw.arith().config().format);
     let mut model = hw.untimed_model();
+    let info = SetInfo::of(hw.config());
     let rows: Vec<Row> = set
         .iter()
         .map(|v| {
             let roms = hw.rom_words(&v.points);
             let out = model.run_roms(roms);
-            Row { v, roms, out }
+            let start = if info.data_start {
+                start_column(hw, roms)
+            } else {
+                None
+            };
+            Row {
+                v,
+                roms,
+                out,
+                start,
+            }
         })
         .collect();
     let config = describe_config(hw.config());
-    let default = *hw.config() == Config::default();
+    let set = info;
     let mut files = Vec::new();
-    let origin = if default {
-        format!("Generated by `{COMMAND}`; do not edit.")
-    } else {
-        "Generated by `normal-rtl vectors` with a configuration other than the default; do \
-         not edit."
-            .to_string()
+    let origin = match &set.command {
+        Some(c) => format!("Generated by `{c}`; do not edit."),
+        None => "Generated by `normal-rtl vectors` with a configuration no command-line option \
+                 gives; do not edit."
+            .to_string(),
     };
     for r in &rows {
         for (axis, (rom, _, c)) in ROMS.iter().enumerate() {
@@ -423,7 +709,7 @@ pub fn generate(hw: &Hardware, set: &[TestVector]) -> Vec<GeneratedFile> {
     });
     files.push(GeneratedFile {
         path: "expected.csv".into(),
-        contents: csv(&rows),
+        contents: csv(&rows, set.data_start),
     });
     files.push(GeneratedFile {
         path: "expected.json".into(),
@@ -431,7 +717,7 @@ pub fn generate(hw: &Hardware, set: &[TestVector]) -> Vec<GeneratedFile> {
     });
     files.push(GeneratedFile {
         path: "README.md".into(),
-        contents: readme(&rows, width, &config, &origin, default),
+        contents: readme(&rows, width, &config, &origin, &set),
     });
     files
 }
@@ -686,10 +972,13 @@ fn norm_package(hw: &Hardware, config: &[(String, String)], origin: &str) -> Str
     s
 }
 
-fn csv(rows: &[Row]) -> String {
+fn csv(rows: &[Row], data_start: bool) -> String {
     let mut s = String::from("name,status,k,iterations,NX,NY,NZ,NX_value,NY_value,NZ_value,cycles");
     for p in Phase::ALL {
         let _ = write!(s, ",cycles_{}", p.name());
+    }
+    if data_start {
+        s.push_str(",start_column");
     }
     s.push('\n');
     for r in rows {
@@ -712,6 +1001,9 @@ fn csv(rows: &[Row]) -> String {
         );
         for p in Phase::ALL {
             let _ = write!(s, ",{}", o.cycles.phase(p));
+        }
+        if data_start {
+            let _ = write!(s, ",{}", r.start.map_or(0, u8::from));
         }
         s.push('\n');
     }
@@ -742,6 +1034,9 @@ fn json_file(rows: &[Row], config: &[(String, String)], origin: &str) -> String 
                 );
             }
             m.insert("roms".into(), Value::Object(roms));
+            if let Some(c) = r.start {
+                m.insert("start_column".into(), json!(c));
+            }
             Value::Object(m)
         })
         .collect();
@@ -760,10 +1055,18 @@ fn readme(
     width: u32,
     config: &[(String, String)],
     origin: &str,
-    default: bool,
+    set: &SetInfo,
 ) -> String {
+    let SetInfo { flags, dir, up, .. } = set;
     let mut s = String::from("# Test vectors\n\n");
-    let _ = writeln!(s, "{origin} Regenerate with:\n\n    {COMMAND}\n");
+    match &set.command {
+        Some(c) => {
+            let _ = writeln!(s, "{origin} Regenerate with:\n\n    {c}\n");
+        }
+        None => {
+            let _ = writeln!(s, "{origin}\n");
+        }
+    }
     s.push_str(
         "`cargo test --release --test vectors` fails when these files differ from what the \
          model produces.\n\n",
@@ -775,18 +1078,37 @@ fn readme(
          model, which is bit- and cycle-identical to the cycle-accurate one.\n\n",
     );
     s.push_str("## Configuration\n\n");
-    if default {
+    if set.default {
         s.push_str(
             "The default configuration: the thesis's parameters (3.4) and IP latencies \
              (4.3.2), the stop rule as chapter 4 builds it (relative), binary32:\n\n",
         );
-    } else {
+    } else if flags.is_empty() {
         s.push_str("Not the default configuration:\n\n");
+    } else {
+        let _ = writeln!(
+            s,
+            "The thesis's unit with the options `{}`, which every command takes \
+             (`neighbourhood`, `trace`, `cloud`, `vhdl`, ...):\n",
+            flags.trim_start()
+        );
     }
     for (k, v) in config {
         let _ = writeln!(s, "- {k} = {v}");
     }
     let digits = width / 4;
+    let types = if set.default || width != 32 {
+        format!(
+            "for binary32 the type of `{up}hdl/gen/normal_rtl_types.vhd`, which must be \
+             analysed first"
+        )
+    } else {
+        format!(
+            "the type of `normal_rtl_types.vhd` as `normal-rtl vhdl --out DIR{flags}` writes \
+             it (the same package as `{up}hdl/gen/normal_rtl_types.vhd`), which must be \
+             analysed first"
+        )
+    };
     let _ = write!(
         s,
         "\n## Files\n\n\
@@ -799,41 +1121,111 @@ fn readme(
          | `hex/<name>_ROMx.hex`, `_ROMy`, `_ROMz` | the same words, one per line, {digits} \
          hexadecimal digits, address 0 first: for `$readmemh` or VHDL `hread` |\n\
          | `rom_vectors.vhd` | VHDL package `rom_vectors`: with `ROM_ARRAY` (9 words of {} \
-         downto 0; for binary32 the type of `../hdl/gen/normal_rtl_types.vhd`, which must be \
-         analysed first), per vector `X_ROM_<name>`, `Y_ROM_<name>`, \
+         downto 0; {types}), per vector `X_ROM_<name>`, `Y_ROM_<name>`, \
          `Z_ROM_<name>`, `NX_<name>`, `NY_<name>`, `NZ_<name>`, `K_<name>`, \
          `ITERATIONS_<name>`, `CYCLES_<name>`, `STATUS_<name>`, and tables indexed by vector \
-         number (`X_ROMS`, `EXPECTED_NX`, `EXPECTED_CYCLES`, `VECTOR_NAMES`, ...) |\n\
-         | `norm_vectors.vhd` | VHDL package `norm_vectors` (binary32 only): NORM_COMPUTATION \
-         test cases, inputs, NORM and the edges from START to DONE, from the standalone \
-         block model; `../hdl/tb_norm_computation.vhd` runs them |\n\
-         | `neighbourhoods.txt` | every vector's nine points as `x y z` lines, for \
-         `normal-rtl trace --input vectors/neighbourhoods.txt --index <n>` |\n\
-         | `expected.csv` | one row per vector: status, k, iterations, NX, NY, NZ as bits \
-         and as numbers, total cycles from reset to DONE and the cycles of each phase |\n\
-         | `expected.json` | the same with the ROM words and this configuration, one object \
-         per vector as `normal-rtl neighbourhood --json` prints it plus `name`, \
-         `description` and `roms` |\n\n",
+         number (`X_ROMS`, `EXPECTED_NX`, `EXPECTED_CYCLES`, `VECTOR_NAMES`, ...) |\n",
         width - 1
     );
-    s.push_str(
-        "Words are the raw bits of the points' coordinates (IEEE binary32 unless the \
-         configuration says otherwise), the coordinates computed in f64 from the formulas \
-         below and rounded once.\n\n",
+    if width == 32 {
+        let _ = writeln!(
+            s,
+            "| `norm_vectors.vhd` | VHDL package `norm_vectors` (binary32 only): \
+             NORM_COMPUTATION test cases, inputs, NORM and the edges from START to DONE, from \
+             the standalone block model; `{up}hdl/tb_norm_computation.vhd` runs them |"
+        );
+    }
+    let _ = write!(
+        s,
+        "| `neighbourhoods.txt` | every vector's nine points as `x y z` lines{}, for \
+         `normal-rtl trace --input {dir}/neighbourhoods.txt --index <n>{flags}` |\n\
+         | `expected.csv` | one row per vector: status, k, iterations, NX, NY, NZ as bits \
+         and as numbers, total cycles from reset to DONE and the cycles of each phase{} |\n\
+         | `expected.json` | the same with the ROM words and this configuration, one object \
+         per vector as `normal-rtl neighbourhood --json{flags}` prints it plus `name`, \
+         `description`{} and `roms` |\n\n",
+        if set.relative {
+            " as the sensor gives them (before REL_COORD)"
+        } else {
+            ""
+        },
+        if set.data_start {
+            "; `start_column`: the inverse's column EV0 starts from (1, 2 or 3; 0 when the \
+             iteration does not run)"
+        } else {
+            ""
+        },
+        if set.data_start {
+            ", `start_column`"
+        } else {
+            ""
+        },
     );
-    s.push_str(
-        "## Using them in a test bench\n\n\
-         - VHDL, package: compile `rom_vectors.vhd` and set the ROM constants from it, e.g. \
+    if set.relative {
+        let _ = write!(
+            s,
+            "The words in `mif/`, `hex/`, `rom_vectors.vhd` and `expected.json` are the \
+             words the unit's ROMs hold, written by REL_COORD (`src/blocks.rs`, in front of \
+             X_ROM, Y_ROM and Z_ROM, upstream of the unit): each point minus the centre \
+             point (ROM address 4), subtracted in binary32, times the ROM scale above \
+             (exact), rounded to {}. They are not the sensor's coordinates: those are in \
+             `neighbourhoods.txt` (binary32, computed in f64 from the formulas below and \
+             rounded once), from which `normal-rtl trace --input {dir}/neighbourhoods.txt \
+             --index <n>{flags}` forms the same words and reproduces vector n.\n\n",
+            if width == 32 {
+                "binary32 (the format of this set)"
+            } else {
+                "the format of this set"
+            }
+        );
+    } else {
+        s.push_str(
+            "Words are the raw bits of the points' coordinates (IEEE binary32 unless the \
+             configuration says otherwise), the coordinates computed in f64 from the formulas \
+             below and rounded once.\n\n",
+        );
+    }
+    s.push_str("## Using them in a test bench\n\n");
+    let _ = write!(
+        s,
+        "- VHDL, package: compile `rom_vectors.vhd` and set the ROM constants from it, e.g. \
          `constant ROMx : ROM_ARRAY := X_ROM_region_1;` in X_ROM; after DONE compare NX with \
          `NX_region_1`, and the cycles since reset with `CYCLES_region_1`.\n\
          - VHDL, files: read `hex/<name>_ROMx.hex` with `std.textio` (`readline`) and \
-         `ieee.std_logic_textio` (`hread`) into a `ROM_ARRAY` signal; `../hdl/tb_rom_vectors.vhd` \
+         `ieee.std_logic_textio` (`hread`) into a `ROM_ARRAY` signal; `{up}hdl/tb_rom_vectors.vhd` \
          does this for every vector and checks each word against the package (run it with \
-         `bash hdl/run_ghdl.sh`).\n\
-         - Verilog/SystemVerilog: `reg [31:0] romx [0:8]; initial $readmemh(\"vectors/hex/\
+         `bash hdl/run_ghdl.sh`{}).\n\
+         - Verilog/SystemVerilog: `reg [{}:0] romx [0:8]; initial $readmemh(\"{dir}/hex/\
          region_1_ROMx.hex\", romx);`.\n\
-         - Quartus: point the ROM's memory initialization file at `mif/<name>_ROMx.mif`.\n\n",
+         - Quartus: point the ROM's memory initialization file at `mif/<name>_ROMx.mif`.\n",
+        if set.default {
+            ""
+        } else {
+            " on `vectors/`; `-gDIR=` names another directory"
+        },
+        width - 1
     );
+    if !set.default && width == 32 && set.command.is_some() {
+        let _ = writeln!(
+            s,
+            "- Co-simulation: `bash hdl/cosim.sh` emits the unit with `normal-rtl vhdl --out \
+             DIR{flags}`, runs `{up}hdl/tb_normal_estimation.vhd` on every vector of this set \
+             (NX, NY, NZ bit for bit, K, N_ITER, the edge of DONE) and compares one vector's \
+             waveform with `normal-rtl trace --vcd{flags}`."
+        );
+    } else if width != 32 {
+        s.push_str(
+            "- `normal-rtl vhdl` emits binary32 only (the cores are single precision): these \
+             words are for a 16-bit datapath built otherwise.\n",
+        );
+    }
+    s.push('\n');
+    if set.data_start {
+        s.push_str(
+            "With the data start vector, EV0 is the column of the inverse whose diagonal entry \
+             is largest in magnitude; the table below names it (`start`: 1, 2 or 3).\n\n",
+        );
+    }
     s.push_str(
         "Cycles count the rising clock edges from reset (state S0) until the controller is \
          in DONE, at 5 ns per cycle (thesis 5.3: 200 MHz). Status is `ok` (converged), \
@@ -842,11 +1234,29 @@ fn readme(
          (a NaN or an infinity in the input or the output) or `singular` (the shifted \
          covariance matrix has a zero determinant).\n\n",
     );
-    s.push_str("## Vectors\n\n| # | name | status | k | N | cycles | built from |\n|---|---|---|---|---|---|---|\n");
+    s.push_str("## Vectors\n\n");
+    if !set.default {
+        s.push_str(
+            "The descriptions say how each vector is built and what it tests in the thesis's \
+             configuration (`vectors/`); the results are this configuration's.\n\n",
+        );
+    }
+    let start_head = if set.data_start { " start |" } else { "" };
+    let _ = write!(
+        s,
+        "| # | name | status | k | N | cycles |{start_head} built from |\n\
+         |---|---|---|---|---|---|{}---|\n",
+        if set.data_start { "---|" } else { "" }
+    );
     for (i, r) in rows.iter().enumerate() {
+        let start = match (set.data_start, r.start) {
+            (false, _) => String::new(),
+            (true, Some(c)) => format!(" {c} |"),
+            (true, None) => " - |".to_string(),
+        };
         let _ = writeln!(
             s,
-            "| {i} | `{}` | {} | {} | {} | {} | {} |",
+            "| {i} | `{}` | {} | {} | {} | {} |{start} {} |",
             r.v.name,
             r.out.status.name(),
             r.out.k,

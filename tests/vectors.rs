@@ -7,26 +7,391 @@ mod common;
 
 use normal_rtl::thesis;
 use normal_rtl::unit::{Config, Hardware, Status};
-use normal_rtl::vectors::vector_set;
+use normal_rtl::vectors::{committed_sets, config_flags, describe_config, vector_set};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
 
 fn committed() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/vectors"))
+    root().join("vectors")
 }
 
 fn read(rel: &str) -> String {
     std::fs::read_to_string(committed().join(rel)).unwrap_or_else(|e| panic!("{rel}: {e}"))
 }
 
+/// A file of the set in `dir` (relative to the repository, e.g. `vectors/options`).
+fn read_in(dir: &str, rel: &str) -> String {
+    let p = root().join(dir).join(rel);
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// The committed option sets, by directory: ROM coordinates relative to the centre point
+/// and the data start vector, in binary32 and in binary16.
+const OPTION_SETS: [(&str, &[&str]); 2] = [
+    (
+        "vectors/options",
+        &["--rom-coordinates", "relative", "--start-vector", "data"],
+    ),
+    (
+        "vectors/binary16",
+        &[
+            "--format",
+            "binary16",
+            "--rom-coordinates",
+            "relative",
+            "--start-vector",
+            "data",
+        ],
+    ),
+];
+
 #[test]
 fn committed_vectors_are_current() {
-    let problems = common::stale("vectors", &committed(), "vectors");
+    let sets = committed_sets();
+    let dirs: Vec<&str> = sets.iter().map(|(d, _)| d.trim_end_matches('/')).collect();
+    assert_eq!(dirs, ["vectors", "vectors/options", "vectors/binary16"]);
+    let mut report = Vec::new();
+    for (dir, config) in &sets {
+        let dir = dir.trim_end_matches('/');
+        // The other sets inside this one's directory are checked on their own.
+        let inner: Vec<&str> = dirs
+            .iter()
+            .filter_map(|d| d.strip_prefix(dir)?.strip_prefix('/'))
+            .collect();
+        let flags = config_flags(config).unwrap();
+        let problems = common::stale_with("vectors", &flags, &root().join(dir), dir, &inner);
+        if !problems.is_empty() {
+            report.push(format!(
+                "the committed test vectors in {dir}/ are not what the model gives now:\n  {}\n\
+                 Regenerate them with `{}` (and delete the files no longer generated).",
+                problems.join("\n  "),
+                normal_rtl::vectors::command(config).unwrap()
+            ));
+        }
+    }
+    assert!(report.is_empty(), "{}", report.join("\n"));
+}
+
+#[test]
+fn the_option_sets_name_their_command_and_options() {
+    // The READMEs give the command that regenerates each set with its options, the way
+    // `trace` reproduces a vector, and say what the ROM words are.
+    for (dir, flags) in OPTION_SETS {
+        let flags = flags.join(" ");
+        let readme = read_in(dir, "README.md");
+        let regenerate = format!("    cargo run --release -- vectors --out {dir} {flags}\n");
+        assert!(readme.contains(&regenerate), "{dir}: no {regenerate:?}");
+        let trace =
+            format!("`normal-rtl trace --input {dir}/neighbourhoods.txt --index <n> {flags}`");
+        assert!(readme.contains(&trace), "{dir}: no {trace}");
+        assert!(readme.contains("the words the unit's ROMs hold, written by REL_COORD"));
+        // The configuration shows the options: ROM coordinates, the scale, the start vector.
+        let json: serde_json::Value = serde_json::from_str(&read_in(dir, "expected.json")).unwrap();
+        let c = &json["configuration"];
+        assert!(
+            c["ROM coordinates"]
+                .as_str()
+                .unwrap()
+                .starts_with("relative")
+        );
+        assert!(c["ROM scale"].as_str().unwrap().starts_with("2^5 = 32 "));
+        assert!(c["start vector"].as_str().unwrap().starts_with("data"));
+    }
+    // The thesis's set mentions none of them.
+    let json: serde_json::Value = serde_json::from_str(&read("expected.json")).unwrap();
+    for k in ["ROM coordinates", "ROM scale", "start vector", "sigma mode"] {
+        assert!(json["configuration"].get(k).is_none(), "{k}");
+    }
+}
+
+/// Runs the binary, failing on an error; its standard output.
+fn run_cli(args: &[String]) -> String {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
+        .args(args)
+        .output()
+        .unwrap();
     assert!(
-        problems.is_empty(),
-        "the committed test vectors are not what the model gives now:\n  {}\n\
-         Regenerate them with `{}` (and delete the files no longer generated).",
-        problems.join("\n  "),
-        normal_rtl::vectors::COMMAND
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
     );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn strings(a: &[&str]) -> Vec<String> {
+    a.iter().map(|s| s.to_string()).collect()
+}
+
+#[test]
+fn the_cli_reproduces_every_set_from_its_neighbourhoods() {
+    // The points of neighbourhoods.txt, as the sensor gives them, with each set's options
+    // on the command line: the cycle-accurate model gives expected.csv's results.
+    for (dir, config) in committed_sets() {
+        let dir = dir.trim_end_matches('/');
+        let mut args = strings(&["neighbourhood", "--json", "--model", "cycle"]);
+        args.push(format!("{dir}/neighbourhoods.txt"));
+        args.extend(config_flags(&config).unwrap());
+        let runs: Vec<serde_json::Value> =
+            serde_json::from_str(&run_cli(&args_in_root(&args))).unwrap();
+        let rows = csv_in(dir);
+        let names: Vec<String> = read_in(dir, "index.txt").lines().map(Into::into).collect();
+        assert_eq!(runs.len(), names.len(), "{dir}");
+        for (run, name) in runs.iter().zip(&names) {
+            let row = &rows[name];
+            for (i, c) in ["NX", "NY", "NZ"].iter().enumerate() {
+                assert_eq!(
+                    bits(run["normal_bits"][i].as_str().unwrap()),
+                    bits(&row[*c]),
+                    "{dir} {name} {c}"
+                );
+            }
+            assert_eq!(run["k"].to_string(), row["k"], "{dir} {name}");
+            assert_eq!(
+                run["iterations"].to_string(),
+                row["iterations"],
+                "{dir} {name}"
+            );
+            assert_eq!(run["status"], row["status"].as_str(), "{dir} {name}");
+            assert_eq!(
+                run["cycles"]["total"].to_string(),
+                row["cycles"],
+                "{dir} {name}"
+            );
+        }
+    }
+    // `trace`, as the README gives it, on the vector cosim.sh compares waveforms of.
+    let names: Vec<String> = read_in("vectors/options", "index.txt")
+        .lines()
+        .map(Into::into)
+        .collect();
+    let i = names
+        .iter()
+        .position(|n| n == "shift_at_eigenvalue")
+        .unwrap();
+    let vcd = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("options_trace.vcd");
+    let mut args = strings(&["trace", "--input", "vectors/options/neighbourhoods.txt"]);
+    args.extend(strings(&["--index", &i.to_string(), "--json", "--vcd"]));
+    args.push(vcd.to_str().unwrap().to_string());
+    args.extend(strings(OPTION_SETS[0].1));
+    let run: serde_json::Value = serde_json::from_str(&run_cli(&args_in_root(&args))).unwrap();
+    let row = &csv_in("vectors/options")["shift_at_eigenvalue"];
+    assert_eq!(
+        bits(run["normal_bits"][1].as_str().unwrap()),
+        bits(&row["NY"])
+    );
+    assert_eq!(run["cycles"]["total"].to_string(), row["cycles"]);
+    assert!(std::fs::metadata(&vcd).unwrap().len() > 0);
+}
+
+/// `args` with each path under `vectors/` made absolute, so that the binary finds it from
+/// any working directory.
+fn args_in_root(args: &[String]) -> Vec<String> {
+    args.iter()
+        .map(|a| {
+            if a.starts_with("vectors/") {
+                root().join(a).to_string_lossy().into_owned()
+            } else {
+                a.clone()
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn config_flags_parse_back_to_the_same_configuration() {
+    // Every option the flags can name, away from its default; the `vectors` command parses
+    // them and writes the configuration it built and the command that gives it.
+    let mut c = Config::default();
+    let p = &mut c.params;
+    p.d_thr = 0.05;
+    p.sigma = -0.017;
+    p.delta = 0.015625;
+    p.n_max = 40;
+    p.inv9 = 0.11;
+    p.ev0 = [-1.0, 0.5, 2.0];
+    p.stop_rule = normal_rtl::unit::StopRule::Absolute;
+    p.sigma_mode = normal_rtl::unit::SigmaMode::Trace;
+    p.rom_coordinates = normal_rtl::unit::RomCoordinates::Relative;
+    p.rom_scale_log2 = Some(-3);
+    p.start_vector = normal_rtl::unit::StartVector::Data;
+    c.arith.format = normal_rtl::unit::Format::Bfloat16;
+    c.arith.conditioning = normal_rtl::unit::Conditioning::IEEE;
+    c.latencies.add = 3;
+    c.latencies.abs = 2;
+    c.latencies.overrides = vec![("DIV4_1".into(), 20)];
+    let mut configs = vec![c];
+    configs.extend(committed_sets().into_iter().map(|(_, c)| c));
+    for (n, c) in configs.iter().enumerate() {
+        let flags = config_flags(c).unwrap();
+        let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("flags_{n}"));
+        let _ = std::fs::remove_dir_all(&tmp);
+        let mut args = strings(&["vectors", "--out", tmp.to_str().unwrap()]);
+        args.extend(flags.iter().cloned());
+        run_cli(&args);
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(tmp.join("expected.json")).unwrap())
+                .unwrap();
+        let parsed: Vec<(String, String)> = json["configuration"]
+            .as_object()
+            .unwrap()
+            .iter()
+            .map(|(k, v)| (k.clone(), v.as_str().unwrap().to_string()))
+            .collect();
+        let mut want = describe_config(c);
+        want.sort();
+        assert_eq!(parsed, want, "{flags:?}");
+        let generated = json["generated"].as_str().unwrap();
+        let command = normal_rtl::vectors::command(c).unwrap();
+        assert!(generated.contains(&format!("`{command}`")), "{generated}");
+        assert!(command.ends_with(&flags.join(" ")), "{command}");
+    }
+    // A conditioning between Intel's and IEEE's has no option.
+    let mut odd = Config::default();
+    odd.arith.conditioning.nan_bits = None;
+    let e = config_flags(&odd).unwrap_err();
+    assert!(e.contains("conditioning"), "{e}");
+    assert_eq!(normal_rtl::vectors::command(&odd), None);
+    assert_eq!(
+        config_flags(&configs[0]).unwrap().join(" "),
+        "--format bfloat16 --conditioning ieee --rom-coordinates relative --rom-scale -3 \
+         --start-vector data --stop-rule absolute --sigma-mode trace --sigma -0.017 \
+         --d-thr 0.05 --delta 0.015625 --n-max 40 --constant-1 0.11 --ev0 -1,0.5,2 \
+         --latency add=3,abs=2,DIV4_1=20"
+    );
+}
+
+/// The words of a .mif file of the set in `dir`, `width` bits each, checking its header.
+fn mif_words_in(dir: &str, rel: &str, width: u32) -> Vec<u32> {
+    let text = read_in(dir, rel);
+    let body: Vec<&str> = text
+        .lines()
+        .filter(|l| !l.starts_with("--") && !l.trim().is_empty())
+        .collect();
+    let head = format!("WIDTH={width};");
+    assert_eq!(
+        &body[..5],
+        &[
+            head.as_str(),
+            "DEPTH=9;",
+            "ADDRESS_RADIX=UNS;",
+            "DATA_RADIX=HEX;",
+            "CONTENT BEGIN"
+        ],
+        "{dir}/{rel}"
+    );
+    assert_eq!(*body.last().unwrap(), "END;", "{dir}/{rel}");
+    body[5..body.len() - 1]
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            let (addr, word) = l.trim().split_once(':').unwrap();
+            assert_eq!(addr.trim().parse::<usize>().unwrap(), i, "{rel}: address");
+            let word = word.trim().strip_suffix(';').unwrap();
+            assert_eq!(word.len() as u32, width / 4, "{dir}/{rel}");
+            u32::from_str_radix(word, 16).unwrap()
+        })
+        .collect()
+}
+
+/// The points of neighbourhoods.txt of the set in `dir`, parsed here.
+fn neighbourhoods_in(dir: &str) -> Vec<[[f32; 3]; 9]> {
+    let pts: Vec<[f32; 3]> = read_in(dir, "neighbourhoods.txt")
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| {
+            let v: Vec<f32> = l.split_whitespace().map(|t| t.parse().unwrap()).collect();
+            [v[0], v[1], v[2]]
+        })
+        .collect();
+    pts.chunks(9).map(|c| c.try_into().unwrap()).collect()
+}
+
+#[test]
+fn option_set_roms_hold_the_centre_relative_scaled_words() {
+    // Relative ROM coordinates: each ROM word is the point minus the centre point (ROM
+    // address 4), subtracted in binary32, times 2^5 (d_THR = 0.3 m: 0.3 * 32 = 9.6 lies in
+    // [8, 16)), rounded to the set's format; the sensor's points are neighbourhoods.txt's.
+    // The thesis's points are those of vectors/ too.
+    let bits_of = |dir| -> Vec<[[u32; 3]; 9]> {
+        neighbourhoods_in(dir)
+            .iter()
+            .map(|h| h.map(|p| p.map(f32::to_bits)))
+            .collect()
+    };
+    assert!(bits_of("vectors") == bits_of("vectors/options"));
+    for (dir, width) in [("vectors/options", 32), ("vectors/binary16", 16)] {
+        let names: Vec<String> = read_in(dir, "index.txt").lines().map(Into::into).collect();
+        let hoods = neighbourhoods_in(dir);
+        assert_eq!(hoods.len(), names.len());
+        let vhd = read_in(dir, "rom_vectors.vhd");
+        for (name, pts) in names.iter().zip(&hoods) {
+            if pts.iter().flatten().any(|c| !c.is_finite()) {
+                continue;
+            }
+            for (axis, rom) in ["ROMx", "ROMy", "ROMz"].iter().enumerate() {
+                let words = mif_words_in(dir, &format!("mif/{name}_{rom}.mif"), width);
+                let hex: Vec<u32> = read_in(dir, &format!("hex/{name}_{rom}.hex"))
+                    .lines()
+                    .map(|l| {
+                        assert_eq!(l.len() as u32, width / 4);
+                        u32::from_str_radix(l, 16).unwrap()
+                    })
+                    .collect();
+                assert_eq!(hex, words, "{dir} {name} {rom}");
+                for (i, &w) in words.iter().enumerate() {
+                    let rel = (pts[i][axis] - pts[4][axis]) * 32.0;
+                    let want = if width == 32 {
+                        rel.to_bits()
+                    } else {
+                        half::f16::from_f32(rel).to_bits() as u32
+                    };
+                    assert_eq!(w, want, "{dir} {name} {rom}[{i}]: {rel}");
+                }
+                // The centre point is the origin.
+                assert_eq!(words[4], 0, "{dir} {name} {rom}");
+                let digits = (width / 4) as usize;
+                let decl = format!(
+                    "constant {}_ROM_{name} : ROM_ARRAY := (\n    x\"{:0digits$X}\"",
+                    &rom[3..].to_uppercase(),
+                    words[0]
+                );
+                assert!(vhd.contains(&decl), "{dir}: no {decl}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_data_start_takes_the_column_of_the_dominant_eigenvector() {
+    // The inverse of the shifted covariance is dominated by v v^T / (lambda - sigma) for
+    // the eigenvector v whose eigenvalue is nearest sigma, so its largest diagonal entry
+    // lies on the axis of v's largest component, which is where the converged normal
+    // points most (a tie keeps the first column: the coincident points). Every start
+    // column occurs.
+    for dir in ["vectors/options", "vectors/binary16"] {
+        let rows = csv_in(dir);
+        let mut seen = std::collections::BTreeSet::new();
+        for (name, row) in &rows {
+            let column: usize = row["start_column"].parse().unwrap();
+            if row["status"] != "ok" {
+                continue;
+            }
+            let n: Vec<f64> = ["NX_value", "NY_value", "NZ_value"]
+                .iter()
+                .map(|c| row[*c].parse::<f64>().unwrap().abs())
+                .collect();
+            let largest = (0..3).fold(0, |b, i| if n[i] > n[b] { i } else { b });
+            assert_eq!(column, largest + 1, "{dir} {name}: normal {n:?}");
+            seen.insert(column);
+        }
+        assert_eq!(seen.len(), 3, "{dir}: start columns {seen:?}");
+        // No start without the iteration.
+        for row in rows.values().filter(|r| r["iterations"] == "0") {
+            assert_eq!(row["start_column"], "0", "{dir} {}", row["name"]);
+        }
+    }
 }
 
 /// The words of an Intel .mif file, checking its header; parsed here, independently of the
@@ -165,7 +530,12 @@ fn hex_files_and_package_hold_the_mif_words() {
 
 /// The rows of expected.csv by name, as column -> value.
 fn csv() -> BTreeMap<String, BTreeMap<String, String>> {
-    let text = read("expected.csv");
+    csv_in("vectors")
+}
+
+/// The rows of expected.csv of the set in `dir`.
+fn csv_in(dir: &str) -> BTreeMap<String, BTreeMap<String, String>> {
+    let text = read_in(dir, "expected.csv");
     let mut lines = text.lines();
     let head: Vec<&str> = lines.next().unwrap().split(',').collect();
     lines

@@ -30,11 +30,26 @@ pub fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
 /// Runs `normal-rtl SUBCOMMAND --out SCRATCH` and compares what it writes with the
 /// committed directory `committed` (shown as `shown/...`): one line per missing,
 /// differing (with the first differing line) or no longer generated file.
+#[allow(dead_code)] // not every test binary that includes this module calls it
 pub fn stale(subcommand: &str, committed: &Path, shown: &str) -> Vec<String> {
-    let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("stale_{subcommand}"));
+    stale_with(subcommand, &[], committed, shown, &[])
+}
+
+/// [`stale`] with `options` after `--out SCRATCH`, leaving the committed files under the
+/// subdirectories `skip` (other generated sets) out of the comparison.
+pub fn stale_with(
+    subcommand: &str,
+    options: &[String],
+    committed: &Path,
+    shown: &str,
+    skip: &[&str],
+) -> Vec<String> {
+    let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("stale_{subcommand}_{}", shown.replace('/', "_")));
     let _ = std::fs::remove_dir_all(&tmp);
     let out = Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
         .args([subcommand, "--out", tmp.to_str().unwrap()])
+        .args(options)
         .output()
         .unwrap();
     assert!(
@@ -43,7 +58,8 @@ pub fn stale(subcommand: &str, committed: &Path, shown: &str) -> Vec<String> {
         String::from_utf8_lossy(&out.stderr)
     );
     let fresh = files(&tmp);
-    let old = files(committed);
+    let mut old = files(committed);
+    old.retain(|p, _| !skip.iter().any(|d| p.starts_with(&format!("{d}/"))));
     let mut problems = Vec::new();
     for (path, new) in &fresh {
         match old.get(path) {

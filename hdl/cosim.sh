@@ -10,8 +10,9 @@
 #      and status signal and core output at every instant (`normal-rtl vcd-diff --all`);
 #   4. the options beyond the thesis: the unit emitted by `normal-rtl vhdl
 #      --rom-coordinates relative --start-vector data` into the temporary directory, on
-#      every vector of vectors/options/ (the same checks as 2), and the waveforms of two
-#      vectors whose data start vector is not the inverse's first column (as 3).
+#      every vector of vectors/options/ (the same checks as 2, after tb_rom_vectors has
+#      checked the set's hex files against its package), and the waveforms of two vectors
+#      whose data start vector is not the inverse's first column (as 3).
 # The IP core models are hdl/cores/*.vhd (CORES=DIR takes them from DIR instead, e.g.
 # other simulation models with the same entities). Run from anywhere:
 #   bash hdl/cosim.sh
@@ -132,9 +133,20 @@ while read -r f; do
     esac
 done <"$work/options/compile_order.txt"
 ghdl -a --std=08 --workdir="$lib" "${opt_files[@]}" vectors/options/rom_vectors.vhd \
-    hdl/tb_normal_estimation.vhd
-ghdl -e --std=08 --workdir="$lib" -o "$lib/tb_normal_estimation" tb_normal_estimation
+    hdl/tb_rom_vectors.vhd hdl/tb_normal_estimation.vhd
+for tb in tb_rom_vectors tb_normal_estimation; do
+    ghdl -e --std=08 --workdir="$lib" -o "$lib/$tb" "$tb"
+done
 echo "cosim.sh: options ${options[*]}: emitted, analysed and elaborated in $(elapsed "$start") s"
+# The set's hex files hold its package's ROM words.
+words=$((27 * $(grep -c . vectors/options/index.txt)))
+run tb_rom_vectors -gDIR=vectors/options
+grep -q "tb_rom_vectors: $words of $words ROM words matched" "$work/log" || {
+    cat "$work/log"
+    echo "cosim.sh: expected $words ROM words of vectors/options/hex to match" >&2
+    exit 1
+}
+echo "cosim.sh: vectors/options/hex: $words of $words ROM words equal to the package's"
 check_vectors vectors/options "unit with ${options[*]}"
 # The start column 2 (MUX_SV_x's input SEL_SV = 10) and 3 (SEL_SV = 11) of the data start
 # vector, the latter with the most iterations of the set; expected.csv says which.

@@ -1192,16 +1192,24 @@ fn readme(
          `constant ROMx : ROM_ARRAY := X_ROM_region_1;` in X_ROM; after DONE compare NX with \
          `NX_region_1`, and the cycles since reset with `CYCLES_region_1`.\n\
          - VHDL, files: read `hex/<name>_ROMx.hex` with `std.textio` (`readline`) and \
-         `ieee.std_logic_textio` (`hread`) into a `ROM_ARRAY` signal; `{up}hdl/tb_rom_vectors.vhd` \
-         does this for every vector and checks each word against the package (run it with \
-         `bash hdl/run_ghdl.sh`{}).\n\
+         `ieee.std_logic_textio` (`hread`) into a `ROM_ARRAY` signal{}.\n\
          - Verilog/SystemVerilog: `reg [{}:0] romx [0:8]; initial $readmemh(\"{dir}/hex/\
          region_1_ROMx.hex\", romx);`.\n\
          - Quartus: point the ROM's memory initialization file at `mif/<name>_ROMx.mif`.\n",
         if set.default {
-            ""
+            format!(
+                "; `{up}hdl/tb_rom_vectors.vhd` does this for every vector and checks each \
+                 word against the package (run it with `bash hdl/run_ghdl.sh`)"
+            )
+        } else if width == 32 {
+            // The bench reads the directory its DIR generic names, relative to the root.
+            format!(
+                "; `{up}hdl/tb_rom_vectors.vhd` does this for every vector and checks each \
+                 word against the package: analyse it after this `rom_vectors.vhd` and run it \
+                 with `-gDIR={dir}` (`bash hdl/run_ghdl.sh` does so for `vectors/`)"
+            )
         } else {
-            " on `vectors/`; `-gDIR=` names another directory"
+            String::new()
         },
         width - 1
     );

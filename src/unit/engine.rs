@@ -2663,6 +2663,27 @@ impl Program {
         (cycles, ops.get())
     }
 
+    /// The generated kernel on `s` (which must apply), counting the IP-core operations
+    /// it performs by kind: fewer than [`Program::run_counting`]'s where it skips a
+    /// periodic tail (`periodic.rs`).
+    #[cfg(test)]
+    pub(crate) fn run_kernel_counting(&self, s: &mut UntimedState) -> ([u64; 8], [u64; 8]) {
+        let (i, p) = self.kernel.as_ref().expect("a generated kernel applies");
+        let ops = std::cell::Cell::new([0; 8]);
+        let mut cycles = [0u64; 8];
+        let ran = match (self.fast, self.arith.intel16()) {
+            (Some(f), _) => {
+                super::generated::run(*i, Counting { alu: f, ops: &ops }, p, &mut s.v, &mut cycles)
+            }
+            (None, Some(f)) => {
+                super::generated::run(*i, Counting { alu: f, ops: &ops }, p, &mut s.v, &mut cycles)
+            }
+            (None, None) => false,
+        };
+        assert!(ran, "the kernel's parameter table fits");
+        (cycles, ops.get())
+    }
+
     /// The interpreter from S0 to DONE with `alu`; the cycles per phase.
     fn run_from_s0<A: Alu>(&self, alu: A, s: &mut UntimedState) -> [u64; 8] {
         let mut cycles = [0u64; 8];

@@ -9,6 +9,7 @@
 use crate::arith::OpKind;
 use crate::blocks::{CHANGE_K, CMP_GT_6};
 use super::engine::{Alu, SLOTS};
+use super::periodic::Periodic;
 
 /// The structure of each kernel.
 pub(crate) const SHAPES: [u64; 8] = [k0::SHAPE, k1::SHAPE, k2::SHAPE, k3::SHAPE, k4::SHAPE, k5::SHAPE, k6::SHAPE, k7::SHAPE];
@@ -66,10 +67,10 @@ pub(crate) mod k0 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x08c785043ad1d813;
+    pub(crate) const SHAPE: u64 = 0x37e66d105744ab9e;
 
     /// Parameter words the kernel reads.
-    pub(crate) const PARAMS: usize = 318;
+    pub(crate) const PARAMS: usize = 320;
 
     const M_0_ENTRY: [u32; 11] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
 
@@ -353,6 +354,8 @@ pub(crate) mod k0 {
 
     pub(super) fn m<K: Alu>(k: K, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {
         let mut b = M_ENTRY[0];
+        const R8: [usize; 25] = [92, 93, 94, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210];
+        let mut r8 = Periodic::new();
         loop {
             match b {
                 0 => {
@@ -736,16 +739,17 @@ pub(crate) mod k0 {
                     return;
                 }
                 8 => {
-                    c[5] += u64::from(p[305]);
+                    r8.visit(v, c, &R8, 120, p[305], p[306]);
+                    c[5] += u64::from(p[307]);
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[306];
+                    v[120] = v[120].wrapping_add(1) & p[308];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[307];
-                    v[241] = p[308];
+                    v[199] = p[309];
+                    v[241] = p[310];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -780,20 +784,20 @@ pub(crate) mod k0 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[309];
-                    v[199] = p[310];
-                    v[116] = p[311];
-                    v[115] = p[312];
+                    v[117] = p[311];
+                    v[199] = p[312];
+                    v[116] = p[313];
+                    v[115] = p[314];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[108]) & 1 == 1);
-                    v[115] = p[313];
-                    v[241] = p[314];
-                    v[116] = p[315];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[316] { 7 } else { 8 };
-                    v[117] = p[317];
+                    v[115] = p[315];
+                    v[241] = p[316];
+                    v[116] = p[317];
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[318] { 7 } else { 8 };
+                    v[117] = p[319];
                 }
                 _ => unreachable!("no block {b}"),
             }
@@ -806,10 +810,10 @@ pub(crate) mod k1 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0xbecf4d3a7144bec7;
+    pub(crate) const SHAPE: u64 = 0x13a2cc6ee907f5c6;
 
     /// Parameter words the kernel reads.
-    pub(crate) const PARAMS: usize = 318;
+    pub(crate) const PARAMS: usize = 320;
 
     const M_0_ENTRY: [u32; 11] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
 
@@ -1093,6 +1097,8 @@ pub(crate) mod k1 {
 
     pub(super) fn m<K: Alu>(k: K, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {
         let mut b = M_ENTRY[0];
+        const R8: [usize; 25] = [92, 93, 94, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210];
+        let mut r8 = Periodic::new();
         loop {
             match b {
                 0 => {
@@ -1476,16 +1482,17 @@ pub(crate) mod k1 {
                     return;
                 }
                 8 => {
-                    c[5] += u64::from(p[305]);
+                    r8.visit(v, c, &R8, 120, p[305], p[306]);
+                    c[5] += u64::from(p[307]);
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[306];
+                    v[120] = v[120].wrapping_add(1) & p[308];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[307];
-                    v[241] = p[308];
+                    v[199] = p[309];
+                    v[241] = p[310];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -1520,20 +1527,20 @@ pub(crate) mod k1 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[309];
-                    v[199] = p[310];
-                    v[116] = p[311];
-                    v[115] = p[312];
+                    v[117] = p[311];
+                    v[199] = p[312];
+                    v[116] = p[313];
+                    v[115] = p[314];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[123]) & 1 == 1);
-                    v[115] = p[313];
-                    v[241] = p[314];
-                    v[116] = p[315];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[316] { 7 } else { 8 };
-                    v[117] = p[317];
+                    v[115] = p[315];
+                    v[241] = p[316];
+                    v[116] = p[317];
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[318] { 7 } else { 8 };
+                    v[117] = p[319];
                 }
                 _ => unreachable!("no block {b}"),
             }
@@ -1546,10 +1553,10 @@ pub(crate) mod k2 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0xbade213042864489;
+    pub(crate) const SHAPE: u64 = 0x6b3c52505ee3faba;
 
     /// Parameter words the kernel reads.
-    pub(crate) const PARAMS: usize = 318;
+    pub(crate) const PARAMS: usize = 320;
 
     const M_0_ENTRY: [u32; 11] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
 
@@ -1833,6 +1840,8 @@ pub(crate) mod k2 {
 
     pub(super) fn m<K: Alu>(k: K, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {
         let mut b = M_ENTRY[0];
+        const R8: [usize; 25] = [92, 93, 94, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210];
+        let mut r8 = Periodic::new();
         loop {
             match b {
                 0 => {
@@ -2219,16 +2228,17 @@ pub(crate) mod k2 {
                     return;
                 }
                 8 => {
-                    c[5] += u64::from(p[305]);
+                    r8.visit(v, c, &R8, 120, p[305], p[306]);
+                    c[5] += u64::from(p[307]);
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[306];
+                    v[120] = v[120].wrapping_add(1) & p[308];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[307];
-                    v[241] = p[308];
+                    v[199] = p[309];
+                    v[241] = p[310];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -2263,20 +2273,20 @@ pub(crate) mod k2 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[309];
-                    v[199] = p[310];
-                    v[116] = p[311];
-                    v[115] = p[312];
+                    v[117] = p[311];
+                    v[199] = p[312];
+                    v[116] = p[313];
+                    v[115] = p[314];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[108]) & 1 == 1);
-                    v[115] = p[313];
-                    v[241] = p[314];
-                    v[116] = p[315];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[316] { 7 } else { 8 };
-                    v[117] = p[317];
+                    v[115] = p[315];
+                    v[241] = p[316];
+                    v[116] = p[317];
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[318] { 7 } else { 8 };
+                    v[117] = p[319];
                 }
                 _ => unreachable!("no block {b}"),
             }
@@ -2289,10 +2299,10 @@ pub(crate) mod k3 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x5495368331739fe5;
+    pub(crate) const SHAPE: u64 = 0x46dacb742ead06d2;
 
     /// Parameter words the kernel reads.
-    pub(crate) const PARAMS: usize = 318;
+    pub(crate) const PARAMS: usize = 320;
 
     const M_0_ENTRY: [u32; 11] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
 
@@ -2576,6 +2586,8 @@ pub(crate) mod k3 {
 
     pub(super) fn m<K: Alu>(k: K, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {
         let mut b = M_ENTRY[0];
+        const R8: [usize; 25] = [92, 93, 94, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210];
+        let mut r8 = Periodic::new();
         loop {
             match b {
                 0 => {
@@ -2962,16 +2974,17 @@ pub(crate) mod k3 {
                     return;
                 }
                 8 => {
-                    c[5] += u64::from(p[305]);
+                    r8.visit(v, c, &R8, 120, p[305], p[306]);
+                    c[5] += u64::from(p[307]);
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[306];
+                    v[120] = v[120].wrapping_add(1) & p[308];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[307];
-                    v[241] = p[308];
+                    v[199] = p[309];
+                    v[241] = p[310];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -3006,20 +3019,20 @@ pub(crate) mod k3 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[309];
-                    v[199] = p[310];
-                    v[116] = p[311];
-                    v[115] = p[312];
+                    v[117] = p[311];
+                    v[199] = p[312];
+                    v[116] = p[313];
+                    v[115] = p[314];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[123]) & 1 == 1);
-                    v[115] = p[313];
-                    v[241] = p[314];
-                    v[116] = p[315];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[316] { 7 } else { 8 };
-                    v[117] = p[317];
+                    v[115] = p[315];
+                    v[241] = p[316];
+                    v[116] = p[317];
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[318] { 7 } else { 8 };
+                    v[117] = p[319];
                 }
                 _ => unreachable!("no block {b}"),
             }
@@ -3032,10 +3045,10 @@ pub(crate) mod k4 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x32bdd83705a87286;
+    pub(crate) const SHAPE: u64 = 0x2ccb8ed55cb53dc0;
 
     /// Parameter words the kernel reads.
-    pub(crate) const PARAMS: usize = 345;
+    pub(crate) const PARAMS: usize = 347;
 
     const M_0_ENTRY: [u32; 11] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
 
@@ -3319,6 +3332,8 @@ pub(crate) mod k4 {
 
     pub(super) fn m<K: Alu>(k: K, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {
         let mut b = M_ENTRY[0];
+        const R12: [usize; 25] = [92, 93, 94, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210];
+        let mut r12 = Periodic::new();
         loop {
             match b {
                 0 => {
@@ -3782,16 +3797,17 @@ pub(crate) mod k4 {
                     return;
                 }
                 12 => {
-                    c[5] += u64::from(p[320]);
+                    r12.visit(v, c, &R12, 120, p[320], p[321]);
+                    c[5] += u64::from(p[322]);
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[321];
+                    v[120] = v[120].wrapping_add(1) & p[323];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[322];
-                    v[241] = p[323];
+                    v[199] = p[324];
+                    v[241] = p[325];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -3826,31 +3842,31 @@ pub(crate) mod k4 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[324];
-                    v[199] = p[325];
-                    v[116] = p[326];
-                    v[115] = p[327];
+                    v[117] = p[326];
+                    v[199] = p[327];
+                    v[116] = p[328];
+                    v[115] = p[329];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[108]) & 1 == 1);
-                    v[115] = p[328];
-                    v[241] = p[329];
-                    v[116] = p[330];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[331] { 11 } else { 12 };
-                    v[117] = p[332];
+                    v[115] = p[330];
+                    v[241] = p[331];
+                    v[116] = p[332];
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[333] { 11 } else { 12 };
+                    v[117] = p[334];
                 }
                 13 => {
-                    c[5] += u64::from(p[333]);
+                    c[5] += u64::from(p[335]);
                     v[73] = v[70];
                     v[74] = v[68];
                     v[75] = v[72];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[334];
-                    v[241] = p[335];
+                    v[199] = p[336];
+                    v[241] = p[337];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -3885,20 +3901,20 @@ pub(crate) mod k4 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[336];
-                    v[199] = p[337];
-                    v[116] = p[338];
-                    v[115] = p[339];
+                    v[117] = p[338];
+                    v[199] = p[339];
+                    v[116] = p[340];
+                    v[115] = p[341];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[108]) & 1 == 1);
-                    v[115] = p[340];
-                    v[241] = p[341];
-                    v[116] = p[342];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[343] { 11 } else { 12 };
-                    v[117] = p[344];
+                    v[115] = p[342];
+                    v[241] = p[343];
+                    v[116] = p[344];
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[345] { 11 } else { 12 };
+                    v[117] = p[346];
                 }
                 _ => unreachable!("no block {b}"),
             }
@@ -3911,10 +3927,10 @@ pub(crate) mod k5 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0xe9558edc445ba62e;
+    pub(crate) const SHAPE: u64 = 0x7b44847f0c0c18d0;
 
     /// Parameter words the kernel reads.
-    pub(crate) const PARAMS: usize = 345;
+    pub(crate) const PARAMS: usize = 347;
 
     const M_0_ENTRY: [u32; 11] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
 
@@ -4198,6 +4214,8 @@ pub(crate) mod k5 {
 
     pub(super) fn m<K: Alu>(k: K, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {
         let mut b = M_ENTRY[0];
+        const R12: [usize; 25] = [92, 93, 94, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210];
+        let mut r12 = Periodic::new();
         loop {
             match b {
                 0 => {
@@ -4661,16 +4679,17 @@ pub(crate) mod k5 {
                     return;
                 }
                 12 => {
-                    c[5] += u64::from(p[320]);
+                    r12.visit(v, c, &R12, 120, p[320], p[321]);
+                    c[5] += u64::from(p[322]);
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[321];
+                    v[120] = v[120].wrapping_add(1) & p[323];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[322];
-                    v[241] = p[323];
+                    v[199] = p[324];
+                    v[241] = p[325];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -4705,31 +4724,31 @@ pub(crate) mod k5 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[324];
-                    v[199] = p[325];
-                    v[116] = p[326];
-                    v[115] = p[327];
+                    v[117] = p[326];
+                    v[199] = p[327];
+                    v[116] = p[328];
+                    v[115] = p[329];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[123]) & 1 == 1);
-                    v[115] = p[328];
-                    v[241] = p[329];
-                    v[116] = p[330];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[331] { 11 } else { 12 };
-                    v[117] = p[332];
+                    v[115] = p[330];
+                    v[241] = p[331];
+                    v[116] = p[332];
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[333] { 11 } else { 12 };
+                    v[117] = p[334];
                 }
                 13 => {
-                    c[5] += u64::from(p[333]);
+                    c[5] += u64::from(p[335]);
                     v[73] = v[70];
                     v[74] = v[68];
                     v[75] = v[72];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[334];
-                    v[241] = p[335];
+                    v[199] = p[336];
+                    v[241] = p[337];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -4764,20 +4783,20 @@ pub(crate) mod k5 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[336];
-                    v[199] = p[337];
-                    v[116] = p[338];
-                    v[115] = p[339];
+                    v[117] = p[338];
+                    v[199] = p[339];
+                    v[116] = p[340];
+                    v[115] = p[341];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[123]) & 1 == 1);
-                    v[115] = p[340];
-                    v[241] = p[341];
-                    v[116] = p[342];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[343] { 11 } else { 12 };
-                    v[117] = p[344];
+                    v[115] = p[342];
+                    v[241] = p[343];
+                    v[116] = p[344];
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[345] { 11 } else { 12 };
+                    v[117] = p[346];
                 }
                 _ => unreachable!("no block {b}"),
             }
@@ -4790,10 +4809,10 @@ pub(crate) mod k6 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x725f502466a3a3c4;
+    pub(crate) const SHAPE: u64 = 0x94baba06a0b13d22;
 
     /// Parameter words the kernel reads.
-    pub(crate) const PARAMS: usize = 345;
+    pub(crate) const PARAMS: usize = 347;
 
     const M_0_ENTRY: [u32; 11] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
 
@@ -5077,6 +5096,8 @@ pub(crate) mod k6 {
 
     pub(super) fn m<K: Alu>(k: K, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {
         let mut b = M_ENTRY[0];
+        const R12: [usize; 25] = [92, 93, 94, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210];
+        let mut r12 = Periodic::new();
         loop {
             match b {
                 0 => {
@@ -5543,16 +5564,17 @@ pub(crate) mod k6 {
                     return;
                 }
                 12 => {
-                    c[5] += u64::from(p[320]);
+                    r12.visit(v, c, &R12, 120, p[320], p[321]);
+                    c[5] += u64::from(p[322]);
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[321];
+                    v[120] = v[120].wrapping_add(1) & p[323];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[322];
-                    v[241] = p[323];
+                    v[199] = p[324];
+                    v[241] = p[325];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -5587,31 +5609,31 @@ pub(crate) mod k6 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[324];
-                    v[199] = p[325];
-                    v[116] = p[326];
-                    v[115] = p[327];
+                    v[117] = p[326];
+                    v[199] = p[327];
+                    v[116] = p[328];
+                    v[115] = p[329];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[108]) & 1 == 1);
-                    v[115] = p[328];
-                    v[241] = p[329];
-                    v[116] = p[330];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[331] { 11 } else { 12 };
-                    v[117] = p[332];
+                    v[115] = p[330];
+                    v[241] = p[331];
+                    v[116] = p[332];
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[333] { 11 } else { 12 };
+                    v[117] = p[334];
                 }
                 13 => {
-                    c[5] += u64::from(p[333]);
+                    c[5] += u64::from(p[335]);
                     v[73] = v[70];
                     v[74] = v[68];
                     v[75] = v[72];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[334];
-                    v[241] = p[335];
+                    v[199] = p[336];
+                    v[241] = p[337];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -5646,20 +5668,20 @@ pub(crate) mod k6 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[336];
-                    v[199] = p[337];
-                    v[116] = p[338];
-                    v[115] = p[339];
+                    v[117] = p[338];
+                    v[199] = p[339];
+                    v[116] = p[340];
+                    v[115] = p[341];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[108]) & 1 == 1);
-                    v[115] = p[340];
-                    v[241] = p[341];
-                    v[116] = p[342];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[343] { 11 } else { 12 };
-                    v[117] = p[344];
+                    v[115] = p[342];
+                    v[241] = p[343];
+                    v[116] = p[344];
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[345] { 11 } else { 12 };
+                    v[117] = p[346];
                 }
                 _ => unreachable!("no block {b}"),
             }
@@ -5672,10 +5694,10 @@ pub(crate) mod k7 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x8b1513e836f37c74;
+    pub(crate) const SHAPE: u64 = 0x0fe092b80310cee2;
 
     /// Parameter words the kernel reads.
-    pub(crate) const PARAMS: usize = 345;
+    pub(crate) const PARAMS: usize = 347;
 
     const M_0_ENTRY: [u32; 11] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
 
@@ -5959,6 +5981,8 @@ pub(crate) mod k7 {
 
     pub(super) fn m<K: Alu>(k: K, p: &[u32; PARAMS], v: &mut [u32; SLOTS], c: &mut [u64; 8]) {
         let mut b = M_ENTRY[0];
+        const R12: [usize; 25] = [92, 93, 94, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 200, 201, 202, 203, 204, 205, 206, 207, 208, 209, 210];
+        let mut r12 = Periodic::new();
         loop {
             match b {
                 0 => {
@@ -6425,16 +6449,17 @@ pub(crate) mod k7 {
                     return;
                 }
                 12 => {
-                    c[5] += u64::from(p[320]);
+                    r12.visit(v, c, &R12, 120, p[320], p[321]);
+                    c[5] += u64::from(p[322]);
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[321];
+                    v[120] = v[120].wrapping_add(1) & p[323];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[322];
-                    v[241] = p[323];
+                    v[199] = p[324];
+                    v[241] = p[325];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -6469,31 +6494,31 @@ pub(crate) mod k7 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[324];
-                    v[199] = p[325];
-                    v[116] = p[326];
-                    v[115] = p[327];
+                    v[117] = p[326];
+                    v[199] = p[327];
+                    v[116] = p[328];
+                    v[115] = p[329];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[123]) & 1 == 1);
-                    v[115] = p[328];
-                    v[241] = p[329];
-                    v[116] = p[330];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[331] { 11 } else { 12 };
-                    v[117] = p[332];
+                    v[115] = p[330];
+                    v[241] = p[331];
+                    v[116] = p[332];
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[333] { 11 } else { 12 };
+                    v[117] = p[334];
                 }
                 13 => {
-                    c[5] += u64::from(p[333]);
+                    c[5] += u64::from(p[335]);
                     v[73] = v[70];
                     v[74] = v[68];
                     v[75] = v[72];
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
-                    v[199] = p[334];
-                    v[241] = p[335];
+                    v[199] = p[336];
+                    v[241] = p[337];
                     c[6] += m_0(k, p, v) + 1;
                     v[76] = v[166];
                     v[77] = k.op(OpKind::Div, v[73], v[76]);
@@ -6528,20 +6553,20 @@ pub(crate) mod k7 {
                     v[238] = v[103];
                     v[239] = v[104];
                     v[240] = v[105];
-                    v[117] = p[336];
-                    v[199] = p[337];
-                    v[116] = p[338];
-                    v[115] = p[339];
+                    v[117] = p[338];
+                    v[199] = p[339];
+                    v[116] = p[340];
+                    v[115] = p[341];
                     c[6] += m_1(k, p, v) + 1;
                     v[106] = v[208];
                     v[107] = k.op(OpKind::Abs, v[99], v[99]);
                     v[108] = k.op(OpKind::Mul, v[107], v[123]);
                     v[242] = u32::from(k.op(OpKind::Le, v[106], v[123]) & 1 == 1);
-                    v[115] = p[340];
-                    v[241] = p[341];
-                    v[116] = p[342];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[343] { 11 } else { 12 };
-                    v[117] = p[344];
+                    v[115] = p[342];
+                    v[241] = p[343];
+                    v[116] = p[344];
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[345] { 11 } else { 12 };
+                    v[117] = p[346];
                 }
                 _ => unreachable!("no block {b}"),
             }

@@ -181,9 +181,35 @@ impl Emitter {
         } else {
             "return;"
         };
+        // The top level's self-looping blocks skip their periodic tails (`periodic.rs`).
+        let mut skips = Vec::new();
+        if !child {
+            for bi in 0..prog.blocks.len() {
+                if let Some(shape) = super::periodic::carried(prog, bi) {
+                    let slots: Vec<String> = shape.carried.iter().map(|s| s.to_string()).collect();
+                    let _ = writeln!(
+                        self.out,
+                        "    const R{bi}: [usize; {}] = [{}];\n    \
+                         let mut r{bi} = Periodic::new();",
+                        slots.len(),
+                        slots.join(", ")
+                    );
+                    skips.push((bi, shape));
+                }
+            }
+        }
         let _ = writeln!(self.out, "    loop {{\n        match b {{");
         for (bi, blk) in prog.blocks.iter().enumerate() {
             let _ = writeln!(self.out, "            {bi} => {{");
+            if let Some((_, shape)) = skips.iter().find(|(b, _)| *b == bi) {
+                let t = self.param(shape.target);
+                let m = self.param(shape.mask);
+                let _ = writeln!(
+                    self.out,
+                    "                r{bi}.visit(v, c, &R{bi}, {}, {t}, {m});",
+                    shape.counter
+                );
+            }
             let mut sums = [None::<u64>; 8];
             for o in &blk.ops {
                 if let Op::Cycles(ph, n) = *o {
@@ -300,7 +326,8 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
          #![allow(clippy::all)]\n\n\
          use crate::arith::OpKind;\n\
          use crate::blocks::{{CHANGE_K, CMP_GT_6}};\n\
-         use super::engine::{{Alu, SLOTS}};\n\n\
+         use super::engine::{{Alu, SLOTS}};\n\
+         use super::periodic::Periodic;\n\n\
          /// The structure of each kernel.\n\
          pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
          /// ROM word at the address a counter holds (0 past the nine words).\n\

@@ -31,6 +31,7 @@ mod lanes;
 #[cfg(test)]
 mod machine_tests;
 pub(crate) mod names;
+mod periodic;
 
 use std::fmt;
 use std::sync::Arc;

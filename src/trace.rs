@@ -147,9 +147,9 @@ fn signal_group(d: &Design, s: SigId) -> Option<&'static str> {
 /// The group of what a status signal compares.
 fn status_group(d: &Design, e: StatusExpr) -> Option<&'static str> {
     match e {
-        StatusExpr::CounterEq(c, _) | StatusExpr::CounterEqLatency(c, _) => {
-            Some(d.counters[c as usize].group)
-        }
+        StatusExpr::CounterEq(c, _)
+        | StatusExpr::CounterEqLatency(c, _)
+        | StatusExpr::CounterEqNLast(c) => Some(d.counters[c as usize].group),
         StatusExpr::CounterGt6(c) => Some(d.counters[c as usize].group),
         StatusExpr::RegIsOne(r) => Some(d.regs[r as usize].group),
         StatusExpr::CoreBit(c) => Some(d.cores[c as usize].group),

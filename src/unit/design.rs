@@ -190,11 +190,13 @@ struct Row {
     name: &'static str,
     phase: Phase,
     asserts: &'static [&'static str],
-    next: NextByName,
+    next: RowNext,
     doc: &'static str,
 }
 
-enum NextByName {
+/// A [`Row`]'s transition by state, counter and status names, resolved to a [`Next`] of
+/// the table once every state exists.
+enum RowNext {
     Go(&'static str),
     Wait(&'static str, &'static str),
     Cond(&'static [(&'static str, &'static str)], &'static str),
@@ -215,22 +217,22 @@ fn add_states(b: &mut Builder, rows: &[Row]) {
     }
     for (i, row) in rows.iter().enumerate() {
         let next = match &row.next {
-            NextByName::Go(s) => Next::Go(b.st_id(s)),
-            NextByName::Wait(c, s) => Next::Wait {
+            RowNext::Go(s) => Next::Go(b.st_id(s)),
+            RowNext::Wait(c, s) => Next::Wait {
                 counter: b.cnt_id(c),
                 then: b.st_id(s),
             },
-            NextByName::Cond(list, d) => Next::Cond(
+            RowNext::Cond(list, d) => Next::Cond(
                 list.iter()
                     .map(|(st, to)| (b.status_id(st), b.st_id(to)))
                     .collect(),
                 b.st_id(d),
             ),
-            NextByName::WaitChild(c, s) => Next::WaitChild {
+            RowNext::WaitChild(c, s) => Next::WaitChild {
                 child: *c,
                 then: b.st_id(s),
             },
-            NextByName::Halt => Next::Halt,
+            RowNext::Halt => Next::Halt,
         };
         b.d.states[i].next = next;
     }
@@ -244,8 +246,8 @@ pub fn norm_design() -> Arc<Design> {
 }
 
 fn build_norm() -> Design {
-    use NextByName::*;
     use OpKind::*;
+    use RowNext::*;
     let mut b = Builder::new("NORM_COMPUTATION", true);
     let g = "norm";
     for (r, l, c) in [
@@ -1060,7 +1062,7 @@ fn build_unit() -> Design {
     b.status("OP2_EQS_9", StatusExpr::CounterEqLatency(op2, Mul));
     b.status("OP2_EQS_10", StatusExpr::CounterEqLatency(op2, Sub));
     b.status("OP3_EQS_16", StatusExpr::CounterEqLatency(op3, Div));
-    b.status("N_EQS_255", StatusExpr::CounterEq(n_cnt, 255));
+    b.status("N_EQS_255", StatusExpr::CounterEqNLast(n_cnt));
     let r1 = b.reg_id("RESULT_1");
     b.status("RESULT1_EQS_1", StatusExpr::RegIsOne(r1));
     let cmp = b.core_id("EV_CMP_THR");
@@ -1085,8 +1087,8 @@ fn build_unit() -> Design {
 }
 
 fn unit_rows(b: &mut Builder) -> Vec<Row> {
-    use NextByName::*;
     use Phase::*;
+    use RowNext::*;
     // S0 asserts every clear signal of the unit (4.3.3.1: "the clear signals of all
     // registers and counters equal to '1'").
     let mut clears: Vec<&'static str> =

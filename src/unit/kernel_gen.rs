@@ -15,7 +15,7 @@
 
 use std::fmt::Write;
 
-use super::engine::{Exit, Op, Program, SLOTS, Slot, Test};
+use super::engine::{BlockExit, Op, Program, SLOTS, Slot, SlotTest};
 use crate::arith::OpKind;
 
 /// The emitted body of a kernel and the parameters it reads, in order.
@@ -56,15 +56,15 @@ impl Emitter {
         format!("p[{}]", self.params.len() - 1)
     }
 
-    fn test(&mut self, t: Test) -> String {
+    fn test(&mut self, t: SlotTest) -> String {
         match t {
-            Test::Eq(s, k) => {
+            SlotTest::Eq(s, k) => {
                 let k = self.param(k);
                 format!("v[{}] == {k}", slot(s))
             }
-            Test::Gt6(s) => format!("CMP_GT_6::gt(v[{}])", slot(s)),
-            Test::Bit0(s) => format!("v[{}] & 1 == 1", slot(s)),
-            Test::Core(kind, a, b) => format!(
+            SlotTest::Gt6(s) => format!("CMP_GT_6::gt(v[{}])", slot(s)),
+            SlotTest::Bit0(s) => format!("v[{}] & 1 == 1", slot(s)),
+            SlotTest::Core(kind, a, b) => format!(
                 "k.op(OpKind::{}, v[{}], v[{}]) & 1 == 1",
                 kind_name(kind),
                 slot(a),
@@ -156,7 +156,10 @@ impl Emitter {
             entry.len(),
             entry.join(", ")
         );
-        let loops = prog.blocks.iter().any(|b| !matches!(b.exit, Exit::Done));
+        let loops = prog
+            .blocks
+            .iter()
+            .any(|b| !matches!(b.exit, BlockExit::Done));
         let mut_b = if loops { "let mut b" } else { "let b" };
         if child {
             let _ = writeln!(
@@ -205,8 +208,8 @@ impl Emitter {
                 self.op(o, name);
             }
             let next = match &blk.exit {
-                Exit::Goto(n) => format!("b = {n};"),
-                Exit::Cond(tests, d) => {
+                BlockExit::Goto(n) => format!("b = {n};"),
+                BlockExit::Cond(tests, d) => {
                     let mut s = String::from("b = ");
                     for &(t, n) in tests {
                         let t = self.test(t);
@@ -215,7 +218,7 @@ impl Emitter {
                     let _ = write!(s, "{{ {d} }};");
                     s
                 }
-                Exit::Done => String::new(),
+                BlockExit::Done => String::new(),
             };
             if !next.is_empty() {
                 let _ = writeln!(self.out, "                {next}");
@@ -223,7 +226,7 @@ impl Emitter {
             for &o in &blk.ops[blk.split..] {
                 self.op(o, name);
             }
-            if matches!(blk.exit, Exit::Done) {
+            if matches!(blk.exit, BlockExit::Done) {
                 let _ = writeln!(self.out, "                {done}");
             }
             let _ = writeln!(self.out, "            }}");

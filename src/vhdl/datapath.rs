@@ -468,7 +468,9 @@ impl Net<'_> {
         let _ = writeln!(self.body, "\n  -- Status signals.");
         for s in &d.statuses {
             match s.expr {
-                StatusExpr::CounterEq(..) | StatusExpr::CounterEqLatency(..) => {
+                StatusExpr::CounterEq(..)
+                | StatusExpr::CounterEqLatency(..)
+                | StatusExpr::CounterEqNLast(_) => {
                     let (c, k) = self
                         .b
                         .status_constant(s.expr)

@@ -34,7 +34,7 @@ use std::sync::Arc;
 
 use crate::arith::{Conditioning, Format, OpKind, Rounding};
 use crate::unit::Hardware;
-use crate::unit::engine::{Design, Next, Src, Static, StatusExpr};
+use crate::unit::engine::{Design, Next, PlanStatus, Src, Static, StatusExpr};
 use crate::vectors::GeneratedFile;
 
 pub use names::is_basic_identifier;
@@ -249,14 +249,8 @@ impl Block<'_> {
     /// The constant a status comparator compares its counter with under this
     /// configuration, as the engine resolves it.
     pub fn status_constant(&self, e: StatusExpr) -> Option<(u16, u32)> {
-        let cfg = &self.st.cfg;
-        match e {
-            // N_CMP_255 follows the configured N_MAX.
-            StatusExpr::CounterEq(c, 255) => Some((c, cfg.n_last)),
-            StatusExpr::CounterEq(c, k) => Some((c, k)),
-            StatusExpr::CounterEqLatency(c, kind) => {
-                Some((c, cfg.per_kind[crate::unit::engine::kind_index(kind)]))
-            }
+        match e.resolve(&self.st.cfg) {
+            PlanStatus::CounterEq(c, k) => Some((c, k)),
             _ => None,
         }
     }

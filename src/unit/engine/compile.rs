@@ -1,0 +1,680 @@
+//! The compiler of the untimed program: walks a [`Static`]'s state table from S0 (a
+//! child's from every state), propagating what the tables fix, and emits each chain of
+//! states without a data-dependent decision as one [`Block`] of slot operations.
+
+use super::machine::{PlanStatus, Static, counter_mask};
+use super::program::{Block, BlockExit, Inst, Layout, Op, Program, SLOTS, Slot, SlotTest};
+use super::table::{Next, Operand, Src};
+use crate::arith::{Binary32Intel, OpKind};
+use crate::blocks::{CHANGE_K, CMP_GT_6};
+
+/// The slot an operation writes, for the arithmetic and copy operations.
+fn op_dst(o: &Op) -> Option<Slot> {
+    match *o {
+        Op::Add(d, ..)
+        | Op::Sub(d, ..)
+        | Op::Mul(d, ..)
+        | Op::Div(d, ..)
+        | Op::Lt(d, ..)
+        | Op::Le(d, ..)
+        | Op::Sqrt(d, _)
+        | Op::Abs(d, _)
+        | Op::Copy(d, _)
+        | Op::Rom(d, ..)
+        | Op::ChangeK(d, _) => Some(d),
+        _ => None,
+    }
+}
+
+/// Sort key grouping independent operations by kind.
+fn op_rank(o: &Op) -> u8 {
+    match o {
+        Op::Copy(..) => 0,
+        Op::Add(..) => 1,
+        Op::Sub(..) => 2,
+        Op::Mul(..) => 3,
+        Op::Div(..) => 4,
+        Op::Sqrt(..) => 5,
+        Op::Abs(..) => 6,
+        Op::Lt(..) => 7,
+        Op::Le(..) => 8,
+        _ => 9,
+    }
+}
+
+/// Lowers a block's operations to instructions over `args` and `sets`.
+fn lower(ops: &[Op], args: &mut Vec<[Slot; 3]>, sets: &mut Vec<(Slot, u32)>) -> Vec<Inst> {
+    let mut out: Vec<Inst> = Vec::new();
+    for &o in ops {
+        let bin = match o {
+            Op::Add(d, a, b) => Some((OpKind::Add, [d, a, b])),
+            Op::Sub(d, a, b) => Some((OpKind::Sub, [d, a, b])),
+            Op::Mul(d, a, b) => Some((OpKind::Mul, [d, a, b])),
+            Op::Div(d, a, b) => Some((OpKind::Div, [d, a, b])),
+            Op::Lt(d, a, b) => Some((OpKind::Lt, [d, a, b])),
+            Op::Le(d, a, b) => Some((OpKind::Le, [d, a, b])),
+            Op::Sqrt(d, a) => Some((OpKind::Sqrt, [d, a, a])),
+            Op::Abs(d, a) => Some((OpKind::Abs, [d, a, a])),
+            _ => None,
+        };
+        let end = args.len() as u32;
+        match (bin, o, out.last_mut()) {
+            (Some((k, t)), _, Some(Inst::Bin(lk, _, e))) if *lk == k && *e == end => {
+                args.push(t);
+                *e += 1;
+            }
+            (Some((k, t)), _, _) => {
+                args.push(t);
+                out.push(Inst::Bin(k, end, end + 1));
+            }
+            (None, Op::Copy(d, a), Some(Inst::Copy(_, e))) if *e == end => {
+                args.push([d, a, a]);
+                *e += 1;
+            }
+            (None, Op::Copy(d, a), _) => {
+                args.push([d, a, a]);
+                out.push(Inst::Copy(end, end + 1));
+            }
+            (None, Op::Set(d, k), last) => {
+                let se = sets.len() as u32;
+                sets.push((d, k));
+                match last {
+                    Some(Inst::Set(_, e)) if *e == se => *e += 1,
+                    _ => out.push(Inst::Set(se, se + 1)),
+                }
+            }
+            (None, o, _) => out.push(Inst::One(o)),
+        }
+    }
+    out
+}
+
+/// Most states a block unrolls before it jumps to a fresh one.
+const MAX_BLOCK_STATES: usize = 2048;
+
+struct Compiler<'a> {
+    st: &'a Static,
+    lay: &'a Layout,
+    /// Whether START is held high (a child run by its parent).
+    started: bool,
+    /// The value of each slot where compile-time knowledge fixes it, and whether the
+    /// slot still has to be written.
+    known: Vec<Option<(u32, bool)>>,
+    dirty: Vec<Slot>,
+    temp_base: usize,
+    temp_next: usize,
+    temp_max: usize,
+    blocks: Vec<Block>,
+    state_block: Vec<u32>,
+    work: Vec<(u16, u32)>,
+    probes: &'a [(u16, u16, Slot)],
+    cycles: [u64; 8],
+}
+
+/// A compiled source: a slot and, if known, its value.
+#[derive(Clone, Copy)]
+struct SlotVal {
+    slot: Slot,
+    known: Option<u32>,
+}
+
+impl<'a> Compiler<'a> {
+    fn fresh_knowledge(&mut self) {
+        for k in self.known.iter_mut() {
+            *k = None;
+        }
+        self.dirty.clear();
+        self.mark_consts(self.lay.clone(), self.st);
+    }
+
+    fn mark_consts(&mut self, lay: Layout, st: &Static) {
+        for (i, &c) in st.cfg.constants.iter().enumerate() {
+            self.known[lay.consts as usize + i] = Some((c, false));
+        }
+        for (cl, cs) in lay.children.iter().zip(&st.children) {
+            self.mark_consts(cl.clone(), cs);
+        }
+    }
+
+    fn block_for(&mut self, state: u16) -> u32 {
+        let b = self.state_block[state as usize];
+        if b != u32::MAX {
+            return b;
+        }
+        let id = self.blocks.len() as u32;
+        self.blocks.push(Block {
+            ops: vec![],
+            split: 0,
+            exit: BlockExit::Done,
+            pre: vec![],
+            post: vec![],
+        });
+        self.state_block[state as usize] = id;
+        self.work.push((state, id));
+        id
+    }
+
+    fn temp(&mut self) -> Slot {
+        let s = self.temp_base + self.temp_next;
+        self.temp_next += 1;
+        self.temp_max = self.temp_max.max(self.temp_next);
+        assert!(s < SLOTS, "design too large for the compiled untimed model");
+        s as Slot
+    }
+
+    fn value(&self, s: Slot) -> Option<u32> {
+        self.known[s as usize].map(|(v, _)| v)
+    }
+
+    fn val(&self, s: Slot) -> SlotVal {
+        SlotVal {
+            slot: s,
+            known: self.value(s),
+        }
+    }
+
+    /// Records that `dst` holds `v` from here on, written at the block's end.
+    fn set_known(&mut self, dst: Slot, v: u32) {
+        if self.known[dst as usize] == Some((v, false)) {
+            return;
+        }
+        if !matches!(self.known[dst as usize], Some((_, true))) {
+            self.dirty.push(dst);
+        }
+        self.known[dst as usize] = Some((v, true));
+    }
+
+    /// A slot an operation reads from memory: a pending write of it goes first.
+    fn need(&mut self, ops: &mut Vec<Op>, s: Slot) -> Slot {
+        if let Some((v, true)) = self.known[s as usize] {
+            ops.push(Op::Set(s, v));
+            self.known[s as usize] = Some((v, false));
+        }
+        s
+    }
+
+    fn forget(&mut self, dst: Slot) {
+        self.known[dst as usize] = None;
+    }
+
+    fn flush(&mut self, ops: &mut Vec<Op>) {
+        for s in std::mem::take(&mut self.dirty) {
+            if let Some((v, true)) = self.known[s as usize] {
+                ops.push(Op::Set(s, v));
+                self.known[s as usize] = Some((v, false));
+            }
+        }
+    }
+
+    /// A source evaluated as the untimed model does, into `dst` (a fresh temporary when
+    /// `None`), in the state `state`.
+    fn src(&mut self, ops: &mut Vec<Op>, state: u16, s: Src, dst: Option<Slot>) -> SlotVal {
+        let lay = self.lay;
+        let st = self.st;
+        let op = s.operand(&st.design, &st.cfg.cfg_bits, |sel| st.asserts(state, sel));
+        // Sources that are plain slots.
+        let plain = match op {
+            Operand::Reg(r) => Some(lay.regs + r),
+            Operand::Const(k) => Some(lay.consts + k),
+            Operand::Input(k) => Some(lay.inputs + k as Slot),
+            Operand::Child(ch, r) => Some(lay.children[ch as usize].regs + r),
+            Operand::Rom(..) | Operand::ChangeK(_) | Operand::Core(_) => None,
+        };
+        if let Some(p) = plain {
+            return match dst {
+                None => self.val(p),
+                Some(d) => self.src_copy(ops, d, p),
+            };
+        }
+        let d = match dst {
+            Some(d) => d,
+            None => self.temp(),
+        };
+        match op {
+            Operand::Rom(axis, cnt) => {
+                let c = lay.counters + cnt;
+                let base = lay.roms + 9 * axis as Slot;
+                match self.value(c) {
+                    Some(a) => {
+                        let a = a & 0xF;
+                        if a < 9 {
+                            return self.src_copy(ops, d, base + a as Slot);
+                        }
+                        self.set_known(d, 0);
+                    }
+                    None => {
+                        ops.push(Op::Rom(d, base, c));
+                        self.forget(d);
+                    }
+                }
+            }
+            Operand::ChangeK(cnt) => {
+                let c = lay.counters + cnt;
+                match self.value(c) {
+                    Some(k) => self.set_known(d, CHANGE_K::q(st.arith.config().format, k)),
+                    None => {
+                        ops.push(Op::ChangeK(d, c));
+                        self.forget(d);
+                    }
+                }
+            }
+            Operand::Core(c) => {
+                let spec = &st.design.cores[c as usize];
+                let a = self.src(ops, state, spec.a, None);
+                let b = self.src(ops, state, spec.b, None);
+                if let (Some(x), Some(y)) = (a.known, b.known) {
+                    self.set_known(d, st.arith.op(spec.kind, x, y));
+                } else {
+                    let (a, b) = (self.need(ops, a.slot), self.need(ops, b.slot));
+                    ops.push(match spec.kind {
+                        OpKind::Add => Op::Add(d, a, b),
+                        OpKind::Sub => Op::Sub(d, a, b),
+                        OpKind::Mul => Op::Mul(d, a, b),
+                        OpKind::Div => Op::Div(d, a, b),
+                        OpKind::Sqrt => Op::Sqrt(d, a),
+                        OpKind::Abs => Op::Abs(d, a),
+                        OpKind::Lt => Op::Lt(d, a, b),
+                        OpKind::Le => Op::Le(d, a, b),
+                    });
+                    self.forget(d);
+                }
+            }
+            _ => unreachable!("plain sources are handled above"),
+        }
+        self.val(d)
+    }
+
+    fn src_copy(&mut self, ops: &mut Vec<Op>, d: Slot, p: Slot) -> SlotVal {
+        match self.value(p) {
+            Some(v) => self.set_known(d, v),
+            None => {
+                ops.push(Op::Copy(d, p));
+                self.forget(d);
+            }
+        }
+        self.val(d)
+    }
+
+    /// The slots a source reads in state `state` (through cores), for the same-state
+    /// hazard check.
+    fn reads(&self, state: u16, s: Src, out: &mut Vec<Slot>) {
+        let lay = self.lay;
+        let st = self.st;
+        match s.operand(&st.design, &st.cfg.cfg_bits, |sel| st.asserts(state, sel)) {
+            Operand::Reg(r) => out.push(lay.regs + r),
+            Operand::Core(c) => {
+                let spec = &st.design.cores[c as usize];
+                self.reads(state, spec.a, out);
+                self.reads(state, spec.b, out);
+            }
+            Operand::Rom(axis, cnt) => {
+                out.push(lay.counters + cnt);
+                out.extend((0..9).map(|i| lay.roms + 9 * axis as Slot + i));
+            }
+            Operand::ChangeK(cnt) => out.push(lay.counters + cnt),
+            Operand::Input(k) => out.push(lay.inputs + k as Slot),
+            Operand::Child(ch, r) => out.push(lay.children[ch as usize].regs + r),
+            Operand::Const(_) => {}
+        }
+    }
+
+    /// A status as a test, or its value when compile-time knowledge fixes it.
+    fn test(&mut self, ops: &mut Vec<Op>, state: u16, i: u16) -> Result<SlotTest, bool> {
+        let st = self.st;
+        let lay = self.lay;
+        let known = |this: &Self, s: Slot, t: SlotTest, holds: fn(u32, u32) -> bool, k: u32| {
+            this.value(s).map_or(Ok(t), |v| Err(holds(v, k)))
+        };
+        match st.design.statuses[i as usize].expr.resolve(&st.cfg) {
+            PlanStatus::CounterEq(c, k) => {
+                let s = lay.counters + c;
+                known(self, s, SlotTest::Eq(s, k), |v, k| v == k, k)
+            }
+            PlanStatus::CounterGt6(c) => {
+                let s = lay.counters + c;
+                known(self, s, SlotTest::Gt6(s), |v, _| CMP_GT_6::gt(v), 0)
+            }
+            PlanStatus::RegIsOne(r) => {
+                let s = lay.regs + r;
+                known(self, s, SlotTest::Bit0(s), |v, _| v & 1 == 1, 0)
+            }
+            PlanStatus::CoreBit(c) => {
+                let spec = &st.design.cores[c as usize];
+                let a = self.src(ops, state, spec.a, None);
+                let b = self.src(ops, state, spec.b, None);
+                match (a.known, b.known) {
+                    (Some(x), Some(y)) => Err(st.arith.op(spec.kind, x, y) & 1 == 1),
+                    _ => {
+                        let (a, b) = (self.need(ops, a.slot), self.need(ops, b.slot));
+                        Ok(SlotTest::Core(spec.kind, a, b))
+                    }
+                }
+            }
+            PlanStatus::ChildDone(ch) => {
+                let s = lay.children[ch as usize].state;
+                let done = st.children[ch as usize].design.done_state as u32;
+                known(self, s, SlotTest::Eq(s, done), |v, k| v == k, done)
+            }
+            PlanStatus::Start => Err(self.started),
+            PlanStatus::Fixed(b) => Err(b),
+        }
+    }
+
+    /// The operations of state `s` after its transition is decided (`step_untimed`'s
+    /// loads, clears, counter updates and child resets).
+    fn state_ops(&mut self, ops: &mut Vec<Op>, s: u16, is_wait: bool) {
+        let st = self.st;
+        let lay = self.lay;
+        let plan = &st.plans[s as usize];
+        // Every load reads the values before the edge: when one load writes what another
+        // reads, all go through temporaries.
+        let dsts: Vec<Slot> = plan.loads.iter().map(|&(r, _)| lay.regs + r).collect();
+        let mut hazard = false;
+        for (j, &(_, src)) in plan.loads.iter().enumerate() {
+            let mut r = Vec::new();
+            self.reads(s, src, &mut r);
+            if dsts
+                .iter()
+                .enumerate()
+                .any(|(i, d)| i != j && r.contains(d))
+            {
+                hazard = true;
+            }
+        }
+        let mut staged = Vec::new();
+        let mark = ops.len();
+        for &(r, src) in &plan.loads {
+            let dst = lay.regs + r;
+            let into = if hazard { self.temp() } else { dst };
+            let v = self.src(ops, s, src, Some(into));
+            staged.push((dst, v));
+        }
+        if !hazard {
+            // The loads are independent: operations of one kind go together, so that the
+            // lowered block runs them as one batch. What writes a temporary or a pending
+            // value (read by the loads) goes first.
+            let temp_base = self.temp_base as Slot;
+            let mut tail = ops.split_off(mark);
+            let is_prep =
+                |o: &Op| matches!(o, Op::Set(..)) || op_dst(o).is_some_and(|d| d >= temp_base);
+            let (mut prep, mut fin): (Vec<Op>, Vec<Op>) = tail.drain(..).partition(is_prep);
+            fin.sort_by_key(op_rank);
+            ops.append(&mut prep);
+            ops.append(&mut fin);
+        }
+        for (i, &(dst, v)) in staged.iter().enumerate() {
+            let r = plan.loads[i].0 as usize;
+            let mask = st.design.regs[r].bits;
+            let mask = if mask == 32 {
+                u32::MAX
+            } else {
+                (1 << mask) - 1
+            };
+            match v.known {
+                Some(x) => self.set_known(dst, x & mask),
+                None => {
+                    if v.slot != dst {
+                        ops.push(Op::Copy(dst, v.slot));
+                    }
+                    if mask != u32::MAX {
+                        ops.push(Op::Mask(dst, mask));
+                    }
+                    self.forget(dst);
+                }
+            }
+        }
+        for &r in &plan.clears {
+            self.set_known(lay.regs + r, 0);
+        }
+        for &c in &plan.counter_clears {
+            self.set_known(lay.counters + c, 0);
+        }
+        if !is_wait {
+            for &c in &plan.incs {
+                let slot = lay.counters + c;
+                let mask = counter_mask(st.counter_bits[c as usize]);
+                match self.value(slot) {
+                    Some(v) => self.set_known(slot, (v + 1) & mask),
+                    None => ops.push(Op::Inc(slot, mask)),
+                }
+            }
+        }
+        for (i, cl) in lay.children.iter().enumerate() {
+            if !plan.starts.contains(&(i as u8)) {
+                self.set_known(cl.state, 0);
+            }
+        }
+        self.temp_next = 0;
+    }
+
+    fn build(&mut self, start: u16, id: u32) {
+        self.fresh_knowledge();
+        self.cycles = [0; 8];
+        let st = self.st;
+        let lay = self.lay;
+        let mut ops = Vec::new();
+        let mut cur = start;
+        let mut count = 0;
+        let (split, exit) = loop {
+            if cur == st.design.done_state {
+                self.set_known(lay.state, cur as u32);
+                break (usize::MAX, BlockExit::Done);
+            }
+            if count == MAX_BLOCK_STATES {
+                let b = self.block_for(cur);
+                break (usize::MAX, BlockExit::Goto(b));
+            }
+            count += 1;
+            let spec = &st.design.states[cur as usize];
+            let phase = spec.phase as usize;
+            for &(ps, status, slot) in self.probes {
+                if ps == cur {
+                    match self.test(&mut ops, cur, status) {
+                        Ok(t) => {
+                            ops.push(Op::Probe(slot, t));
+                            self.forget(slot);
+                        }
+                        Err(v) => self.set_known(slot, v as u32),
+                    }
+                }
+            }
+            match &spec.next {
+                Next::Go(n) => {
+                    self.cycles[phase] += 1;
+                    self.state_ops(&mut ops, cur, false);
+                    cur = *n;
+                }
+                Next::Wait { counter, then } => {
+                    let slot = lay.counters + counter;
+                    let target = st.plans[cur as usize].wait_target;
+                    let forced = target & counter_mask(st.counter_bits[*counter as usize]);
+                    match self.value(slot) {
+                        Some(v) => self.cycles[phase] += target.wrapping_sub(v) as u64 + 1,
+                        None => {
+                            ops.push(Op::Wait {
+                                counter: slot,
+                                target,
+                                forced,
+                                phase: phase as u8,
+                            });
+                            self.known[slot as usize] = Some((forced, false));
+                        }
+                    }
+                    self.set_known(slot, forced);
+                    self.state_ops(&mut ops, cur, true);
+                    cur = *then;
+                }
+                Next::WaitChild { child, then } => {
+                    let ch = *child as usize;
+                    let cl = &lay.children[ch];
+                    for (k, &src) in st.design.children[ch].inputs.iter().enumerate() {
+                        self.src(&mut ops, cur, src, Some(cl.inputs + k as Slot));
+                    }
+                    self.temp_next = 0;
+                    self.flush(&mut ops);
+                    ops.push(Op::RunChild(*child, phase as u8));
+                    for s in cl.regs as usize..=cl.state as usize {
+                        self.known[s] = None;
+                    }
+                    self.mark_consts(cl.clone(), &st.children[ch]);
+                    let done = st.children[ch].design.done_state as u32;
+                    self.known[cl.state as usize] = Some((done, false));
+                    self.state_ops(&mut ops, cur, false);
+                    cur = *then;
+                }
+                Next::Cond(list, default) => {
+                    let mut tests = Vec::new();
+                    let mut fallback = *default;
+                    for &(status, to) in list {
+                        match self.test(&mut ops, cur, status) {
+                            Ok(t) => tests.push((t, to)),
+                            Err(false) => {}
+                            Err(true) => {
+                                fallback = to;
+                                break;
+                            }
+                        }
+                    }
+                    self.temp_next = 0;
+                    self.cycles[phase] += 1;
+                    if tests.is_empty() {
+                        self.state_ops(&mut ops, cur, false);
+                        cur = fallback;
+                        continue;
+                    }
+                    // Pending writes go before the decision, which reads memory.
+                    self.flush(&mut ops);
+                    let split = ops.len();
+                    self.state_ops(&mut ops, cur, false);
+                    let tests = tests
+                        .into_iter()
+                        .map(|(t, to)| (t, self.block_for(to)))
+                        .collect();
+                    let d = self.block_for(fallback);
+                    break (split, BlockExit::Cond(tests, d));
+                }
+                Next::Halt => {
+                    self.cycles[phase] += 1;
+                    self.state_ops(&mut ops, cur, false);
+                    let b = self.block_for(cur);
+                    break (usize::MAX, BlockExit::Goto(b));
+                }
+            }
+        };
+        self.flush(&mut ops);
+        for (p, &c) in self.cycles.iter().enumerate() {
+            if c > 0 {
+                ops.push(Op::Cycles(p as u8, c as u32));
+            }
+        }
+        let split = split.min(ops.len());
+        self.blocks[id as usize] = Block {
+            ops,
+            split,
+            exit,
+            pre: vec![],
+            post: vec![],
+        };
+    }
+}
+
+impl Program {
+    /// Compiles a machine's design under its configuration. `probes` are (state, status)
+    /// pairs: each time the model enters the state, the status's value (as 0 or 1) is
+    /// recorded, readable with [`Program::probe`].
+    pub fn new(st: &Static, probes: &[(u16, u16)]) -> Self {
+        let mut next = 0;
+        let layout = Layout::of(st, 0, &mut next);
+        let probe_slots: Vec<Slot> = probes
+            .iter()
+            .map(|_| {
+                next += 1;
+                (next - 1) as Slot
+            })
+            .collect();
+        let mut temp_base = next;
+        let prog = Self::compile(st, &layout, false, probes, &probe_slots, &mut temp_base);
+        let mut init = Vec::new();
+        fn consts(st: &Static, lay: &Layout, init: &mut Vec<(Slot, u32)>) {
+            for (i, &c) in st.cfg.constants.iter().enumerate() {
+                init.push((lay.consts + i as Slot, c));
+            }
+            for (cs, cl) in st.children.iter().zip(&lay.children) {
+                consts(cs, cl, init);
+            }
+        }
+        consts(st, &layout, &mut init);
+        let mut prog = Self { init, ..prog };
+        prog.kernel = crate::unit::kernel_gen::kernel_params(&prog);
+        prog
+    }
+
+    fn compile(
+        st: &Static,
+        lay: &Layout,
+        started: bool,
+        probes: &[(u16, u16)],
+        probe_slots: &[Slot],
+        temp_base: &mut usize,
+    ) -> Self {
+        let children: Vec<Program> = st
+            .children
+            .iter()
+            .zip(&lay.children)
+            .map(|(cs, cl)| Self::compile(cs, cl, true, &[], &[], temp_base))
+            .collect();
+        let probes: Vec<(u16, u16, Slot)> = probes
+            .iter()
+            .zip(probe_slots)
+            .map(|(&(s, t), &slot)| (s, t, slot))
+            .collect();
+        let n = st.design.states.len();
+        let mut c = Compiler {
+            st,
+            lay,
+            started,
+            known: vec![None; SLOTS],
+            dirty: Vec::new(),
+            temp_base: *temp_base,
+            temp_next: 0,
+            temp_max: 0,
+            blocks: Vec::new(),
+            state_block: vec![u32::MAX; n],
+            work: Vec::new(),
+            probes: &probes,
+            cycles: [0; 8],
+        };
+        // A parent enters its children in whatever state they are in: every state of a
+        // child starts a block; a top-level machine starts in S0.
+        if started {
+            for s in 0..n as u16 {
+                c.block_for(s);
+            }
+        } else {
+            c.block_for(0);
+        }
+        while let Some((s, id)) = c.work.pop() {
+            c.build(s, id);
+        }
+        *temp_base += c.temp_max;
+        let (mut args, mut sets) = (Vec::new(), Vec::new());
+        let mut blocks = c.blocks;
+        for b in &mut blocks {
+            b.pre = lower(&b.ops[..b.split], &mut args, &mut sets);
+            b.post = lower(&b.ops[b.split..], &mut args, &mut sets);
+        }
+        Self {
+            arith: st.arith,
+            fast: Binary32Intel::of(&st.arith),
+            args,
+            sets,
+            blocks,
+            state_block: c.state_block,
+            children,
+            layout: lay.clone(),
+            init: Vec::new(),
+            probes: probe_slots.to_vec(),
+            kernel: None,
+        }
+    }
+}

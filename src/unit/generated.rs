@@ -65,8 +65,8 @@ pub(crate) fn run<K: Alu>(kernel: usize, k: K, p: &[u32], v: &mut [u32; SLOTS], 
 pub(crate) mod k0 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x08c785043ad1d813;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0x334407818580ab5f;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 318;
@@ -805,8 +805,8 @@ pub(crate) mod k0 {
 pub(crate) mod k1 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0xbecf4d3a7144bec7;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0x319cd11b6c678a3f;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 318;
@@ -1545,8 +1545,8 @@ pub(crate) mod k1 {
 pub(crate) mod k2 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0xbade213042864489;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0xc5f6da7120e4f35d;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 318;
@@ -2288,8 +2288,8 @@ pub(crate) mod k2 {
 pub(crate) mod k3 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x5495368331739fe5;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0xb9f46b68f9271f3d;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 318;
@@ -3031,8 +3031,8 @@ pub(crate) mod k3 {
 pub(crate) mod k4 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x32bdd83705a87286;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0x26abb87af7b7a686;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 345;
@@ -3910,8 +3910,8 @@ pub(crate) mod k4 {
 pub(crate) mod k5 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0xe9558edc445ba62e;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0x7578a28527f560d6;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 345;
@@ -4789,8 +4789,8 @@ pub(crate) mod k5 {
 pub(crate) mod k6 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x725f502466a3a3c4;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0xbdbd5b6441ff1e6a;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 345;
@@ -5671,8 +5671,8 @@ pub(crate) mod k6 {
 pub(crate) mod k7 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x8b1513e836f37c74;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0xc8337c89b0166b7a;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 345;

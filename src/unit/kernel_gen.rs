@@ -7,18 +7,161 @@
 //! every number the configuration chooses (stored words, counter masks, wait targets, the
 //! cycles a block costs per phase) is read from a parameter table extracted at run time
 //! from the program being run, so any latencies and parameters whose compiled program has
-//! the generated structure use it. A hash of the emitted code identifies that structure;
-//! a program with another structure (or another arithmetic) keeps the interpreter.
+//! the generated structure use it. A hash of the compiled program's structure ([`shape`],
+//! written into each kernel as `SHAPE`) identifies it without emitting any code; a program
+//! with another structure (or another arithmetic) keeps the interpreter.
 //!
 //! Regenerate after changing the design tables or the compiler:
 //! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.
 
+#[cfg(test)]
 use std::fmt::Write;
+use std::hash::{Hash, Hasher};
 
-use super::engine::{BlockExit, Op, Program, SLOTS, Slot, SlotTest};
+use super::engine::{Block, BlockExit, Op, Program, SlotTest};
+#[cfg(test)]
+use super::engine::{SLOTS, Slot};
+#[cfg(test)]
 use crate::arith::OpKind;
 
+/// FNV-1a with every integer written little-endian and every length as a `u64`, so that
+/// a shape's hash is the same on every platform.
+struct Fnv(u64);
+
+impl Hasher for Fnv {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    fn write_u16(&mut self, i: u16) {
+        self.write(&i.to_le_bytes());
+    }
+    fn write_u32(&mut self, i: u32) {
+        self.write(&i.to_le_bytes());
+    }
+    fn write_u64(&mut self, i: u64) {
+        self.write(&i.to_le_bytes());
+    }
+    fn write_usize(&mut self, i: usize) {
+        self.write_u64(i as u64);
+    }
+    fn write_isize(&mut self, i: isize) {
+        self.write(&(i as i64).to_le_bytes());
+    }
+}
+
+/// A compiled program's kernel structure and the words its kernel reads.
+pub(crate) struct Shape {
+    /// The hash of everything the kernel's code depends on: entry tables, blocks, their
+    /// operations' slots and kinds, their exits, and where each parameter is read.
+    pub(crate) hash: u64,
+    /// The parameter table (`p[i]` in the kernel), in the order the kernel reads it.
+    pub(crate) params: Vec<u32>,
+}
+
+/// Each phase's cycles that block `blk` adds at compile-time-known cost.
+fn phase_sums(blk: &Block) -> [Option<u64>; 8] {
+    let mut sums = [None::<u64>; 8];
+    for o in &blk.ops {
+        if let Op::Cycles(ph, n) = *o {
+            *sums[ph as usize & 7].get_or_insert(0) += u64::from(n);
+        }
+    }
+    sums
+}
+
+/// `t` with its parameter word moved to `params`.
+fn lift_test(t: SlotTest, params: &mut Vec<u32>) -> SlotTest {
+    match t {
+        SlotTest::Eq(s, k) => {
+            params.push(k);
+            SlotTest::Eq(s, 0)
+        }
+        t => t,
+    }
+}
+
+/// `o` with its parameter words moved to `params`; `None` for the cycles a block's
+/// per-phase sums hold.
+fn lift_op(o: Op, params: &mut Vec<u32>) -> Option<Op> {
+    let mut p = |v: u32| {
+        params.push(v);
+        0
+    };
+    Some(match o {
+        Op::Set(d, k) => Op::Set(d, p(k)),
+        Op::Mask(d, m) => Op::Mask(d, p(m)),
+        Op::Inc(d, m) => Op::Inc(d, p(m)),
+        Op::Wait {
+            counter,
+            target,
+            forced,
+            phase,
+        } => Op::Wait {
+            counter,
+            target: p(target),
+            forced: p(forced),
+            phase,
+        },
+        Op::Cycles(..) => return None,
+        Op::Probe(d, t) => Op::Probe(d, lift_test(t, params)),
+        o => o,
+    })
+}
+
+fn walk(prog: &Program, h: &mut Fnv, params: &mut Vec<u32>) -> Option<()> {
+    for ch in &prog.children {
+        walk(ch, h, params)?;
+    }
+    prog.state_block.hash(h);
+    prog.layout.state.hash(h);
+    prog.blocks.len().hash(h);
+    for blk in &prog.blocks {
+        for (ph, s) in phase_sums(blk).iter().enumerate() {
+            if let Some(s) = *s {
+                ph.hash(h);
+                params.push(u32::try_from(s).ok()?);
+            }
+        }
+        blk.split.hash(h);
+        for &o in &blk.ops[..blk.split] {
+            lift_op(o, params).hash(h);
+        }
+        match &blk.exit {
+            BlockExit::Cond(tests, d) => {
+                let tests: Vec<_> = tests
+                    .iter()
+                    .map(|&(t, n)| (lift_test(t, params), n))
+                    .collect();
+                BlockExit::Cond(tests, *d).hash(h);
+            }
+            e => e.hash(h),
+        }
+        for &o in &blk.ops[blk.split..] {
+            lift_op(o, params).hash(h);
+        }
+    }
+    Some(())
+}
+
+/// The kernel structure of `prog` and its parameters, read from the program without
+/// emitting code; `None` when a per-block cycle sum does not fit a parameter word.
+pub(crate) fn shape(prog: &Program) -> Option<Shape> {
+    let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+    let mut params = Vec::new();
+    walk(prog, &mut h, &mut params)?;
+    Some(Shape {
+        hash: h.finish(),
+        params,
+    })
+}
+
 /// The emitted body of a kernel and the parameters it reads, in order.
+#[cfg(test)]
 pub(crate) struct Emitted {
     /// Rust source of the kernel's functions.
     pub(crate) body: String,
@@ -26,10 +169,12 @@ pub(crate) struct Emitted {
     pub(crate) params: Vec<u32>,
 }
 
+#[cfg(test)]
 fn slot(s: Slot) -> usize {
     s as usize & (SLOTS - 1)
 }
 
+#[cfg(test)]
 fn kind_name(k: OpKind) -> &'static str {
     match k {
         OpKind::Add => "Add",
@@ -43,6 +188,7 @@ fn kind_name(k: OpKind) -> &'static str {
     }
 }
 
+#[cfg(test)]
 struct Emitter {
     out: String,
     params: Vec<u32>,
@@ -50,6 +196,7 @@ struct Emitter {
     overflow: bool,
 }
 
+#[cfg(test)]
 impl Emitter {
     fn param(&mut self, v: u32) -> String {
         self.params.push(v);
@@ -187,14 +334,7 @@ impl Emitter {
         let _ = writeln!(self.out, "    loop {{\n        match b {{");
         for (bi, blk) in prog.blocks.iter().enumerate() {
             let _ = writeln!(self.out, "            {bi} => {{");
-            let mut sums = [None::<u64>; 8];
-            for o in &blk.ops {
-                if let Op::Cycles(ph, n) = *o {
-                    let s = sums[ph as usize & 7].get_or_insert(0);
-                    *s += u64::from(n);
-                }
-            }
-            for (ph, s) in sums.iter().enumerate() {
+            for (ph, s) in phase_sums(blk).iter().enumerate() {
                 if let Some(s) = *s {
                     let w = u32::try_from(s).unwrap_or_else(|_| {
                         self.overflow = true;
@@ -239,6 +379,7 @@ impl Emitter {
 }
 
 /// The kernel of `prog`'s structure and its parameters.
+#[cfg(test)]
 pub(crate) fn emit(prog: &Program) -> Option<Emitted> {
     let mut e = Emitter {
         out: String::new(),
@@ -257,13 +398,6 @@ pub(crate) fn emit(prog: &Program) -> Option<Emitted> {
     })
 }
 
-/// FNV-1a, to name a kernel structure by its code.
-pub(crate) fn shape_hash(body: &str) -> u64 {
-    body.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
-}
-
 /// The whole text of `src/unit/generated.rs`: one kernel module per program of `progs`
 /// (structures that the stop rule and the shift option select).
 #[cfg(test)]
@@ -273,7 +407,12 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
     let mut arms = String::new();
     for (i, prog) in progs.iter().enumerate() {
         let e = emit(prog)?;
-        let h = shape_hash(&e.body);
+        let sh = shape(prog)?;
+        assert_eq!(
+            e.params, sh.params,
+            "the kernel reads its parameters in shape's order"
+        );
+        let h = sh.hash;
         shapes.push(format!("k{i}::SHAPE"));
         let _ = writeln!(
             arms,
@@ -287,7 +426,7 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
             "/// Kernel {i}.\n\
              pub(crate) mod k{i} {{\n    \
              use super::*;\n\n    \
-             /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).\n    \
+             /// The hash of this kernel's structure (see `kernel_gen::shape`).\n    \
              pub(crate) const SHAPE: u64 = {h:#018x};\n\n    \
              {}\n}}\n\n",
             body.trim_end()
@@ -329,10 +468,11 @@ pub(crate) fn kernel_params(prog: &Program) -> Option<(usize, Box<[u32]>)> {
     if prog.fast.is_none() && prog.arith.intel16().is_none() {
         return None;
     }
-    let e = emit(prog)?;
-    let h = shape_hash(&e.body);
-    let i = super::generated::SHAPES.iter().position(|&s| s == h)?;
-    Some((i, e.params.into_boxed_slice()))
+    let sh = shape(prog)?;
+    let i = super::generated::SHAPES
+        .iter()
+        .position(|&s| s == sh.hash)?;
+    Some((i, sh.params.into_boxed_slice()))
 }
 
 #[cfg(test)]
@@ -383,6 +523,11 @@ mod tests {
             "src/unit/generated.rs is stale: regenerate with \
              `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`"
         );
+        // Each structure selects its own kernel, by the hash of the program alone.
+        for (i, hw) in hws.iter().enumerate() {
+            let chosen = hw.prog.kernel.as_ref().map(|k| k.0);
+            assert_eq!(chosen, Some(i), "variant {i} selects kernel {chosen:?}");
+        }
     }
 
     /// Configurations of the binary32 native Intel arithmetic that differ in every

@@ -75,7 +75,7 @@ impl Layout {
 }
 
 /// A status as a compiled block tests it: on slots of the word array.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub(crate) enum SlotTest {
     /// `v[slot] == k`.
     Eq(Slot, u32),
@@ -88,7 +88,7 @@ pub(crate) enum SlotTest {
 }
 
 /// One slot operation of a compiled block.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub(crate) enum Op {
     Add(Slot, Slot, Slot),
     Sub(Slot, Slot, Slot),
@@ -202,7 +202,7 @@ impl<A: Alu> Alu for Counting<'_, A> {
 }
 
 /// How a compiled block ends: the compiled program's transition.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub(crate) enum BlockExit {
     Goto(u32),
     /// The first true test wins, else the default; evaluated before the last state's

@@ -27,18 +27,47 @@ pub mod default_latency {
     pub const ABS: u32 = 1;
 }
 
+/// One operation kind per IP core type (Le is the comparator, like Lt), in the order of
+/// [`core_type`] and of [`THESIS_LATENCIES`].
+pub const CORE_KINDS: [OpKind; 7] = [
+    OpKind::Add,
+    OpKind::Sub,
+    OpKind::Mul,
+    OpKind::Div,
+    OpKind::Lt,
+    OpKind::Sqrt,
+    OpKind::Abs,
+];
+
+/// The thesis's latency of each core type, indexed like [`CORE_KINDS`].
+pub const THESIS_LATENCIES: [u32; 7] = {
+    use default_latency::*;
+    [ADD, SUB, MUL, DIV, CMP, SQRT, ABS]
+};
+
+/// The core type that performs `kind` (its index into [`CORE_KINDS`]): the one place
+/// where Lt and Le share the comparator and its latency.
+pub fn core_type(kind: OpKind) -> usize {
+    match kind {
+        OpKind::Add => 0,
+        OpKind::Sub => 1,
+        OpKind::Mul => 2,
+        OpKind::Div => 3,
+        OpKind::Lt | OpKind::Le => 4,
+        OpKind::Sqrt => 5,
+        OpKind::Abs => 6,
+    }
+}
+
+/// The index of `kind` into every per-kind array (latencies, operation counts, figures):
+/// its place in [`OpKind::ALL`].
+pub fn kind_index(kind: OpKind) -> usize {
+    kind as usize
+}
+
 /// The thesis's latency of an operation kind.
 pub fn thesis_latency(kind: OpKind) -> u32 {
-    use default_latency::*;
-    match kind {
-        OpKind::Add => ADD,
-        OpKind::Sub => SUB,
-        OpKind::Mul => MUL,
-        OpKind::Div => DIV,
-        OpKind::Lt | OpKind::Le => CMP,
-        OpKind::Sqrt => SQRT,
-        OpKind::Abs => ABS,
-    }
+    THESIS_LATENCIES[core_type(kind)]
 }
 
 /// One pipelined floating-point IP core instance.

@@ -12,6 +12,21 @@ use crate::unit::design::norm_design;
 use crate::unit::engine::{Machine, MachineConfig, Static};
 use crate::unit::{Name, NameError, NameKind};
 
+/// The configuration of a NORM_COMPUTATION whose cores take the per-kind latencies of
+/// `latencies`: the block alone and each of the unit's two children.
+pub(crate) fn norm_config(latencies: &Latencies) -> MachineConfig {
+    let design = norm_design();
+    MachineConfig {
+        constants: vec![0; design.constants.len()],
+        cfg_bits: vec![],
+        latencies: design.cores.iter().map(|c| latencies.of(c.kind)).collect(),
+        per_kind: latencies.per_kind(),
+        // The block has no N_CNT; the value is never compared.
+        n_last: 255,
+        children: vec![],
+    }
+}
+
 /// The NORM_COMPUTATION block of thesis 4.3.3.5: `NORM = sqrt((X^2 + Y^2) + Z^2)`, each
 /// operation rounded by its IP core (MULT1..3, ADDER1, ADDER2, SQR_ROOT1).
 ///
@@ -82,16 +97,7 @@ impl NORM_COMPUTATION {
     /// stage; [`crate::unit::Hardware::new`] rejects such a configuration with an error).
     pub fn new(arith: Arith, latencies: &Latencies) -> Self {
         let design = norm_design();
-        let per_kind = latencies.per_kind();
-        // The same configuration the unit gives its NORM_COMPUTATION children.
-        let cfg = MachineConfig {
-            constants: vec![0; design.constants.len()],
-            cfg_bits: vec![],
-            latencies: design.cores.iter().map(|c| latencies.of(c.kind)).collect(),
-            per_kind,
-            n_last: 255,
-            children: vec![],
-        };
+        let cfg = norm_config(latencies);
         let norm = design.reg_id("NORM").expect("NORM_COMPUTATION has NORM") as usize;
         Self {
             m: Machine::new(Static::new(design, cfg, arith)),

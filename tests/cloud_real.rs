@@ -12,6 +12,7 @@ use std::path::Path;
 
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use normal_rtl::cloud::{CloudOptions, Knn, PointStatus, estimate_normals, orient_towards};
+use normal_rtl::generate::SplitMix64;
 use normal_rtl::io::cloud::{Cloud, ReadOptions, read_cloud};
 use normal_rtl::reference::{angle_deg, reference_normal, reference_normal_unfiltered};
 use normal_rtl::unit::{Config, Hardware, SigmaMode, Status};
@@ -66,16 +67,11 @@ fn full_windows(c: &Cloud) -> Vec<(usize, usize)> {
     v
 }
 
-/// A fixed pseudo-random sample of `n` items (xorshift64).
+/// A fixed pseudo-random sample of `n` items.
 fn sample<T: Copy>(v: &[T], n: usize) -> Vec<T> {
-    let mut s = 0x9E37_79B9_7F4A_7C15u64;
+    let mut rng = SplitMix64(0x9E37_79B9_7F4A_7C15);
     (0..n)
-        .map(|_| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            v[(s % v.len() as u64) as usize]
-        })
+        .map(|_| v[rng.below(v.len() as u32) as usize])
         .collect()
 }
 

@@ -2,6 +2,7 @@
 //! binary32 arithmetic, and its cycle-exact handshake (START, DONE).
 
 use normal_rtl::arith::{Arith, ArithConfig, Backend, Format};
+use normal_rtl::generate::SplitMix64;
 use normal_rtl::norm::NORM_COMPUTATION;
 use normal_rtl::unit::{Latencies, NameError};
 
@@ -10,20 +11,14 @@ fn f32_norm(x: f32, y: f32, z: f32) -> f32 {
     ((x * x + y * y) + z * z).sqrt()
 }
 
-/// A small xorshift generator, so the vectors are the same on every run.
-struct Rng(u64);
+/// The crate's seeded generator, so the vectors are the same on every run.
+struct Rng(SplitMix64);
 
 impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
     /// A binary32 of either sign with magnitude in [2^-9, 2^11): squares and sums stay
     /// normal, so Intel's subnormal flushing never applies.
     fn f32(&mut self) -> f32 {
-        let r = self.next();
+        let r = self.0.next_u64();
         let sign = ((r >> 63) as u32) << 31;
         let exp = 118 + (r >> 32) as u32 % 20;
         let frac = r as u32 & 0x007F_FFFF;
@@ -97,7 +92,7 @@ fn three_four_twelve_in_the_16_bit_formats() {
 fn random_vectors_match_binary32_rounding_at_each_step() {
     let lat = Latencies::default();
     let mut n = NORM_COMPUTATION::new(Arith::default(), &lat);
-    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    let mut rng = Rng(SplitMix64(0x9E37_79B9_7F4A_7C15));
     let mut inexact = 0;
     for i in 0..2000 {
         let (x, y, z) = (rng.f32(), rng.f32(), rng.f32());
@@ -131,7 +126,7 @@ fn softfloat_backend_gives_the_same_bits() {
     })
     .unwrap();
     let mut n = NORM_COMPUTATION::new(arith, &Latencies::default());
-    let mut rng = Rng(12345);
+    let mut rng = Rng(SplitMix64(12345));
     for _ in 0..200 {
         let v = [rng.f32(), rng.f32(), rng.f32()];
         let [x, y, z] = bits(v);
@@ -340,7 +335,7 @@ fn other_latencies_follow_the_formula() {
             42,
         ),
     ];
-    let mut rng = Rng(77);
+    let mut rng = Rng(SplitMix64(77));
     for (l, want) in cases {
         assert_eq!(NORM_COMPUTATION::cycles_to_done(&l), want, "{l:?}");
         let mut n = NORM_COMPUTATION::new(Arith::default(), &l);

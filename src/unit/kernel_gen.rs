@@ -594,16 +594,6 @@ mod tests {
         n
     }
 
-    fn words(points: &[[f32; 3]; 9]) -> [[u32; 9]; 3] {
-        let mut w = [[0u32; 9]; 3];
-        for (i, p) in points.iter().enumerate() {
-            for ax in 0..3 {
-                w[ax][i] = p[ax].to_bits();
-            }
-        }
-        w
-    }
-
     /// The generated kernel and the interpreter agree bit for bit, cycle for cycle, on
     /// generated neighbourhoods and on arbitrary bit patterns (NaNs, infinities,
     /// subnormals), under latencies and parameters other than the thesis's.
@@ -618,7 +608,7 @@ mod tests {
             let count = if ci == 0 { 10_000 } else { 2_000 };
             let mut rng = SplitMix64(17 + ci as u64);
             let hoods: Vec<_> = (0..count)
-                .map(|i| words(&neighbourhood(Kind::ALL[i % 4], &mut rng).points))
+                .map(|i| hw.rom_words(&neighbourhood(Kind::ALL[i % 4], &mut rng).points))
                 .collect();
             assert_eq!(compare_on(&hw.prog, hoods.into_iter()), count);
             let mut rng = SplitMix64(99 + ci as u64);

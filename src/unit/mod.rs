@@ -38,7 +38,7 @@ use std::sync::Arc;
 use crate::arith::{Arith, ArithError, OpKind};
 use crate::blocks::Rom9;
 use crate::ip::default_latency;
-use engine::{Machine, MachineConfig, Next, Static, kind_index};
+use engine::{Machine, MachineConfig, Next, Static};
 
 pub use crate::arith::{ArithConfig, Backend, Conditioning, Format, Rounding};
 pub use engine::Phase;
@@ -199,37 +199,20 @@ impl Default for Latencies {
     }
 }
 
-/// One operation kind per IP core type (Le is the comparator, like Lt).
-const LATENCY_KINDS: [OpKind; 7] = [
-    OpKind::Add,
-    OpKind::Sub,
-    OpKind::Mul,
-    OpKind::Div,
-    OpKind::Lt,
-    OpKind::Sqrt,
-    OpKind::Abs,
-];
-
 impl Latencies {
+    /// One latency per core type, indexed like [`crate::ip::CORE_KINDS`].
+    fn by_type(&self) -> [u32; 7] {
+        [
+            self.add, self.sub, self.mul, self.div, self.cmp, self.sqrt, self.abs,
+        ]
+    }
     /// The latency of a kind.
     pub fn of(&self, kind: OpKind) -> u32 {
-        match kind {
-            OpKind::Add => self.add,
-            OpKind::Sub => self.sub,
-            OpKind::Mul => self.mul,
-            OpKind::Div => self.div,
-            OpKind::Lt | OpKind::Le => self.cmp,
-            OpKind::Sqrt => self.sqrt,
-            OpKind::Abs => self.abs,
-        }
+        self.by_type()[crate::ip::core_type(kind)]
     }
-    /// The latencies indexed by [`engine::kind_index`].
+    /// The latencies per kind, indexed by [`kind_index`](crate::ip::kind_index).
     pub(crate) fn per_kind(&self) -> [u32; 8] {
-        let mut k = [0; 8];
-        for op in LATENCY_KINDS {
-            k[kind_index(op)] = self.of(op);
-        }
-        k
+        OpKind::ALL.map(|k| self.of(k))
     }
 }
 
@@ -449,7 +432,7 @@ impl Hardware {
             }
         };
         let lat = &config.latencies;
-        for op in LATENCY_KINDS {
+        for op in crate::ip::CORE_KINDS {
             if lat.of(op) == 0 || lat.of(op) > 1000 {
                 return Err(ConfigError(format!(
                     "latency of {op:?} must be 1..=1000, not {}",
@@ -458,7 +441,6 @@ impl Hardware {
             }
         }
         let design = design::unit_design();
-        let norm = design::norm_design();
         for (name, l) in &lat.overrides {
             if design.core_id(name).is_none() {
                 let upper = name.to_ascii_uppercase();
@@ -523,14 +505,7 @@ impl Hardware {
         constants[design::konst::EV0_Z as usize] = f(p.ev0[2]);
         constants[design::konst::ZERO as usize] = 0;
         constants[design::konst::TWO as usize] = f(2.0);
-        let norm_cfg = MachineConfig {
-            constants: vec![0; norm.constants.len()],
-            cfg_bits: vec![],
-            latencies: norm.cores.iter().map(|c| lat.of(c.kind)).collect(),
-            per_kind: lat.per_kind(),
-            n_last: 255,
-            children: vec![],
-        };
+        let norm_cfg = crate::norm::norm_config(lat);
         let cfg = MachineConfig {
             constants,
             cfg_bits: vec![

@@ -11,7 +11,7 @@ use std::sync::Arc;
 use super::table::{Design, Next, Operand, Phase, SigId, Src, StateSpec, StatusExpr};
 use crate::arith::{Arith, OpKind};
 use crate::blocks::{CHANGE_K, CMP_GT_6, CounterN, RegN, Rom9};
-use crate::ip::IpCore;
+use crate::ip::{IpCore, kind_index};
 
 /// A state's actions, resolved to indices once per machine.
 #[derive(Clone, Debug)]
@@ -183,25 +183,12 @@ pub struct MachineConfig {
     pub cfg_bits: Vec<bool>,
     /// Latency of each core, indexed like [`Design::cores`].
     pub latencies: Vec<u32>,
-    /// The thesis's default latencies, overridden per kind.
+    /// The latency of each kind, indexed by [`kind_index`].
     pub per_kind: [u32; 8],
     /// The value `N_EQS_255` compares N_CNT with (N_MAX - 1).
     pub n_last: u32,
     /// The child machines' configurations.
     pub children: Vec<MachineConfig>,
-}
-
-/// Index of an op kind into [`MachineConfig::per_kind`].
-pub fn kind_index(k: OpKind) -> usize {
-    match k {
-        OpKind::Add => 0,
-        OpKind::Sub => 1,
-        OpKind::Mul => 2,
-        OpKind::Div => 3,
-        OpKind::Lt | OpKind::Le => 4,
-        OpKind::Sqrt => 5,
-        OpKind::Abs => 6,
-    }
 }
 
 /// The parts of a machine that do not change while it runs.

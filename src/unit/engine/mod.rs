@@ -35,7 +35,7 @@ mod table;
 mod tests;
 
 pub(crate) use machine::PlanStatus;
-pub use machine::{Machine, MachineConfig, Static, kind_index};
+pub use machine::{Machine, MachineConfig, Static};
 pub use program::{Program, UntimedState};
 // The compiled program's whole shape, for the emitters that read it (`kernel_gen.rs`).
 #[allow(unused_imports)]

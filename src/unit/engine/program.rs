@@ -16,6 +16,7 @@
 use super::machine::Static;
 use crate::arith::{Arith, Binary32Intel, Format, Narrow16Intel, OpKind};
 use crate::blocks::{CHANGE_K, CMP_GT_6};
+use crate::ip::kind_index;
 
 /// Number of word slots of a compiled program (registers, counters, constants, ROMs,
 /// ports and temporaries of the machine and its children). A power of two, so that a
@@ -192,7 +193,7 @@ impl<A: Alu> Alu for Counting<'_, A> {
     #[inline(always)]
     fn op(&self, kind: OpKind, a: u32, b: u32) -> u32 {
         let mut n = self.ops.get();
-        n[kind as usize] += 1;
+        n[kind_index(kind)] += 1;
         self.ops.set(n);
         self.alu.op(kind, a, b)
     }

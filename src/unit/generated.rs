@@ -66,8 +66,8 @@ pub(crate) fn run<K: Alu>(kernel: usize, k: K, p: &[u32], v: &mut [u32; SLOTS], 
 pub(crate) mod k0 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x37e66d105744ab9e;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0x9601540cbd76597b;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -809,8 +809,8 @@ pub(crate) mod k0 {
 pub(crate) mod k1 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x13a2cc6ee907f5c6;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0xc1d477093b24dc1b;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -1552,8 +1552,8 @@ pub(crate) mod k1 {
 pub(crate) mod k2 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x6b3c52505ee3faba;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0x2b39f9ab830a1579;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -2298,8 +2298,8 @@ pub(crate) mod k2 {
 pub(crate) mod k3 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x46dacb742ead06d2;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0x789989b08bcd2a99;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -3044,8 +3044,8 @@ pub(crate) mod k3 {
 pub(crate) mod k4 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x2ccb8ed55cb53dc0;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0x4eeda3e63cbaa7a2;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;
@@ -3926,8 +3926,8 @@ pub(crate) mod k4 {
 pub(crate) mod k5 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x7b44847f0c0c18d0;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0x35f559c9099d12f2;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;
@@ -4808,8 +4808,8 @@ pub(crate) mod k5 {
 pub(crate) mod k6 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x94baba06a0b13d22;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0x2babf21e193304ce;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;
@@ -5693,8 +5693,8 @@ pub(crate) mod k6 {
 pub(crate) mod k7 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
-    pub(crate) const SHAPE: u64 = 0x0fe092b80310cee2;
+    /// The hash of this kernel's structure (see `kernel_gen::shape`).
+    pub(crate) const SHAPE: u64 = 0xc243c59f0986131e;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;

@@ -17,7 +17,7 @@
 //! tested. The interpreter ([`Program::run_interpreted`](super::engine::Program::run_interpreted))
 //! runs every pass; the tests of `kernel_gen` compare the two.
 
-use super::engine::{Block, Exit, Op, Program, SLOTS, Slot, Test};
+use super::engine::{Block, BlockExit, Op, Program, SLOTS, Slot, SlotTest};
 
 /// A loop block's skip: the carried slots (without the counter), the counter, the
 /// parameters of its exit test and increment.
@@ -38,10 +38,10 @@ fn ix(s: Slot) -> usize {
 }
 
 /// The slots `t` reads.
-fn test_reads(t: Test, r: &mut Vec<usize>) {
+fn test_reads(t: SlotTest, r: &mut Vec<usize>) {
     match t {
-        Test::Eq(s, _) | Test::Gt6(s) | Test::Bit0(s) => r.push(ix(s)),
-        Test::Core(_, a, b) => r.extend([ix(a), ix(b)]),
+        SlotTest::Eq(s, _) | SlotTest::Gt6(s) | SlotTest::Bit0(s) => r.push(ix(s)),
+        SlotTest::Core(_, a, b) => r.extend([ix(a), ix(b)]),
     }
 }
 
@@ -53,7 +53,7 @@ fn program_slots(prog: &Program, reads: &mut Vec<usize>, writes: &mut Vec<usize>
         for &o in &b.ops {
             op_slots(o, Some(prog), reads, writes);
         }
-        if let Exit::Cond(tests, _) = &b.exit {
+        if let BlockExit::Cond(tests, _) = &b.exit {
             for &(t, _) in tests {
                 test_reads(t, reads);
             }
@@ -112,7 +112,7 @@ fn op_slots(o: Op, parent: Option<&Program>, r: &mut Vec<usize>, w: &mut Vec<usi
 /// counter does more than count.
 pub(crate) fn carried(prog: &Program, bi: usize) -> Option<LoopShape> {
     let blk: &Block = prog.blocks.get(bi)?;
-    let Exit::Cond(tests, default) = &blk.exit else {
+    let BlockExit::Cond(tests, default) = &blk.exit else {
         return None;
     };
     let me = u32::try_from(bi).ok()?;
@@ -121,7 +121,7 @@ pub(crate) fn carried(prog: &Program, bi: usize) -> Option<LoopShape> {
     }
     // The counter: the one equality test that leaves the loop.
     let mut counters = tests.iter().filter_map(|&(t, n)| match t {
-        Test::Eq(s, k) if n != me => Some((ix(s), k)),
+        SlotTest::Eq(s, k) if n != me => Some((ix(s), k)),
         _ => None,
     });
     let (counter, target) = counters.next()?;
@@ -135,7 +135,7 @@ pub(crate) fn carried(prog: &Program, bi: usize) -> Option<LoopShape> {
     let mut may_write = Vec::new();
     let mut mask = None;
     let mut counter_uses = 0;
-    let mut visit = |o: Option<Op>, t: Option<Test>, written: &mut Vec<bool>| -> bool {
+    let mut visit = |o: Option<Op>, t: Option<SlotTest>, written: &mut Vec<bool>| -> bool {
         let (mut r, mut w) = (Vec::new(), Vec::new());
         if let Some(o) = o {
             if let Op::Inc(d, m) = o
@@ -150,7 +150,7 @@ pub(crate) fn carried(prog: &Program, bi: usize) -> Option<LoopShape> {
             op_slots(o, Some(prog), &mut r, &mut w);
         }
         if let Some(t) = t {
-            if let Test::Eq(s, _) = t
+            if let SlotTest::Eq(s, _) = t
                 && ix(s) == counter
             {
                 counter_uses += 1;

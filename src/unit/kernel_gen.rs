@@ -7,18 +7,166 @@
 //! every number the configuration chooses (stored words, counter masks, wait targets, the
 //! cycles a block costs per phase) is read from a parameter table extracted at run time
 //! from the program being run, so any latencies and parameters whose compiled program has
-//! the generated structure use it. A hash of the emitted code identifies that structure;
-//! a program with another structure (or another arithmetic) keeps the interpreter.
+//! the generated structure use it. A hash of the compiled program's structure ([`shape`],
+//! written into each kernel as `SHAPE`) identifies it without emitting any code; a program
+//! with another structure (or another arithmetic) keeps the interpreter.
 //!
 //! Regenerate after changing the design tables or the compiler:
 //! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.
 
+#[cfg(test)]
 use std::fmt::Write;
+use std::hash::{Hash, Hasher};
 
-use super::engine::{Exit, Op, Program, SLOTS, Slot, Test};
+use super::engine::{Block, BlockExit, Op, Program, SlotTest};
+#[cfg(test)]
+use super::engine::{SLOTS, Slot};
+#[cfg(test)]
 use crate::arith::OpKind;
 
+/// FNV-1a with every integer written little-endian and every length as a `u64`, so that
+/// a shape's hash is the same on every platform.
+struct Fnv(u64);
+
+impl Hasher for Fnv {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    fn write_u16(&mut self, i: u16) {
+        self.write(&i.to_le_bytes());
+    }
+    fn write_u32(&mut self, i: u32) {
+        self.write(&i.to_le_bytes());
+    }
+    fn write_u64(&mut self, i: u64) {
+        self.write(&i.to_le_bytes());
+    }
+    fn write_usize(&mut self, i: usize) {
+        self.write_u64(i as u64);
+    }
+    fn write_isize(&mut self, i: isize) {
+        self.write(&(i as i64).to_le_bytes());
+    }
+}
+
+/// A compiled program's kernel structure and the words its kernel reads.
+pub(crate) struct Shape {
+    /// The hash of everything the kernel's code depends on: entry tables, blocks, their
+    /// operations' slots and kinds, their exits, and where each parameter is read.
+    pub(crate) hash: u64,
+    /// The parameter table (`p[i]` in the kernel), in the order the kernel reads it.
+    pub(crate) params: Vec<u32>,
+}
+
+/// Each phase's cycles that block `blk` adds at compile-time-known cost.
+fn phase_sums(blk: &Block) -> [Option<u64>; 8] {
+    let mut sums = [None::<u64>; 8];
+    for o in &blk.ops {
+        if let Op::Cycles(ph, n) = *o {
+            *sums[ph as usize & 7].get_or_insert(0) += u64::from(n);
+        }
+    }
+    sums
+}
+
+/// `t` with its parameter word moved to `params`.
+fn lift_test(t: SlotTest, params: &mut Vec<u32>) -> SlotTest {
+    match t {
+        SlotTest::Eq(s, k) => {
+            params.push(k);
+            SlotTest::Eq(s, 0)
+        }
+        t => t,
+    }
+}
+
+/// `o` with its parameter words moved to `params`; `None` for the cycles a block's
+/// per-phase sums hold.
+fn lift_op(o: Op, params: &mut Vec<u32>) -> Option<Op> {
+    let mut p = |v: u32| {
+        params.push(v);
+        0
+    };
+    Some(match o {
+        Op::Set(d, k) => Op::Set(d, p(k)),
+        Op::Mask(d, m) => Op::Mask(d, p(m)),
+        Op::Inc(d, m) => Op::Inc(d, p(m)),
+        Op::Wait {
+            counter,
+            target,
+            forced,
+            phase,
+        } => Op::Wait {
+            counter,
+            target: p(target),
+            forced: p(forced),
+            phase,
+        },
+        Op::Cycles(..) => return None,
+        Op::Probe(d, t) => Op::Probe(d, lift_test(t, params)),
+        o => o,
+    })
+}
+
+fn walk(prog: &Program, h: &mut Fnv, params: &mut Vec<u32>, top: bool) -> Option<()> {
+    for ch in &prog.children {
+        walk(ch, h, params, false)?;
+    }
+    prog.state_block.hash(h);
+    prog.layout.state.hash(h);
+    prog.blocks.len().hash(h);
+    for (bi, blk) in prog.blocks.iter().enumerate() {
+        // The periodic-tail skip the emitter writes at the top level's loop blocks.
+        if let Some(l) = top.then(|| super::periodic::carried(prog, bi)).flatten() {
+            (&l.carried, l.counter).hash(h);
+            params.extend([l.target, l.mask]);
+        }
+        for (ph, s) in phase_sums(blk).iter().enumerate() {
+            if let Some(s) = *s {
+                ph.hash(h);
+                params.push(u32::try_from(s).ok()?);
+            }
+        }
+        blk.split.hash(h);
+        for &o in &blk.ops[..blk.split] {
+            lift_op(o, params).hash(h);
+        }
+        match &blk.exit {
+            BlockExit::Cond(tests, d) => {
+                let tests: Vec<_> = tests
+                    .iter()
+                    .map(|&(t, n)| (lift_test(t, params), n))
+                    .collect();
+                BlockExit::Cond(tests, *d).hash(h);
+            }
+            e => e.hash(h),
+        }
+        for &o in &blk.ops[blk.split..] {
+            lift_op(o, params).hash(h);
+        }
+    }
+    Some(())
+}
+
+/// The kernel structure of `prog` and its parameters, read from the program without
+/// emitting code; `None` when a per-block cycle sum does not fit a parameter word.
+pub(crate) fn shape(prog: &Program) -> Option<Shape> {
+    let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+    let mut params = Vec::new();
+    walk(prog, &mut h, &mut params, true)?;
+    Some(Shape {
+        hash: h.finish(),
+        params,
+    })
+}
+
 /// The emitted body of a kernel and the parameters it reads, in order.
+#[cfg(test)]
 pub(crate) struct Emitted {
     /// Rust source of the kernel's functions.
     pub(crate) body: String,
@@ -26,10 +174,12 @@ pub(crate) struct Emitted {
     pub(crate) params: Vec<u32>,
 }
 
+#[cfg(test)]
 fn slot(s: Slot) -> usize {
     s as usize & (SLOTS - 1)
 }
 
+#[cfg(test)]
 fn kind_name(k: OpKind) -> &'static str {
     match k {
         OpKind::Add => "Add",
@@ -43,6 +193,7 @@ fn kind_name(k: OpKind) -> &'static str {
     }
 }
 
+#[cfg(test)]
 struct Emitter {
     out: String,
     params: Vec<u32>,
@@ -50,21 +201,22 @@ struct Emitter {
     overflow: bool,
 }
 
+#[cfg(test)]
 impl Emitter {
     fn param(&mut self, v: u32) -> String {
         self.params.push(v);
         format!("p[{}]", self.params.len() - 1)
     }
 
-    fn test(&mut self, t: Test) -> String {
+    fn test(&mut self, t: SlotTest) -> String {
         match t {
-            Test::Eq(s, k) => {
+            SlotTest::Eq(s, k) => {
                 let k = self.param(k);
                 format!("v[{}] == {k}", slot(s))
             }
-            Test::Gt6(s) => format!("CMP_GT_6::gt(v[{}])", slot(s)),
-            Test::Bit0(s) => format!("v[{}] & 1 == 1", slot(s)),
-            Test::Core(kind, a, b) => format!(
+            SlotTest::Gt6(s) => format!("CMP_GT_6::gt(v[{}])", slot(s)),
+            SlotTest::Bit0(s) => format!("v[{}] & 1 == 1", slot(s)),
+            SlotTest::Core(kind, a, b) => format!(
                 "k.op(OpKind::{}, v[{}], v[{}]) & 1 == 1",
                 kind_name(kind),
                 slot(a),
@@ -156,7 +308,10 @@ impl Emitter {
             entry.len(),
             entry.join(", ")
         );
-        let loops = prog.blocks.iter().any(|b| !matches!(b.exit, Exit::Done));
+        let loops = prog
+            .blocks
+            .iter()
+            .any(|b| !matches!(b.exit, BlockExit::Done));
         let mut_b = if loops { "let mut b" } else { "let b" };
         if child {
             let _ = writeln!(
@@ -181,17 +336,36 @@ impl Emitter {
         } else {
             "return;"
         };
+        // The top level's self-looping blocks skip their periodic tails (`periodic.rs`).
+        let mut skips = Vec::new();
+        if !child {
+            for bi in 0..prog.blocks.len() {
+                if let Some(shape) = super::periodic::carried(prog, bi) {
+                    let slots: Vec<String> = shape.carried.iter().map(|s| s.to_string()).collect();
+                    let _ = writeln!(
+                        self.out,
+                        "    const R{bi}: [usize; {}] = [{}];\n    \
+                         let mut r{bi} = Periodic::new();",
+                        slots.len(),
+                        slots.join(", ")
+                    );
+                    skips.push((bi, shape));
+                }
+            }
+        }
         let _ = writeln!(self.out, "    loop {{\n        match b {{");
         for (bi, blk) in prog.blocks.iter().enumerate() {
             let _ = writeln!(self.out, "            {bi} => {{");
-            let mut sums = [None::<u64>; 8];
-            for o in &blk.ops {
-                if let Op::Cycles(ph, n) = *o {
-                    let s = sums[ph as usize & 7].get_or_insert(0);
-                    *s += u64::from(n);
-                }
+            if let Some((_, shape)) = skips.iter().find(|(b, _)| *b == bi) {
+                let t = self.param(shape.target);
+                let m = self.param(shape.mask);
+                let _ = writeln!(
+                    self.out,
+                    "                r{bi}.visit(v, c, &R{bi}, {}, {t}, {m});",
+                    shape.counter
+                );
             }
-            for (ph, s) in sums.iter().enumerate() {
+            for (ph, s) in phase_sums(blk).iter().enumerate() {
                 if let Some(s) = *s {
                     let w = u32::try_from(s).unwrap_or_else(|_| {
                         self.overflow = true;
@@ -205,8 +379,8 @@ impl Emitter {
                 self.op(o, name);
             }
             let next = match &blk.exit {
-                Exit::Goto(n) => format!("b = {n};"),
-                Exit::Cond(tests, d) => {
+                BlockExit::Goto(n) => format!("b = {n};"),
+                BlockExit::Cond(tests, d) => {
                     let mut s = String::from("b = ");
                     for &(t, n) in tests {
                         let t = self.test(t);
@@ -215,7 +389,7 @@ impl Emitter {
                     let _ = write!(s, "{{ {d} }};");
                     s
                 }
-                Exit::Done => String::new(),
+                BlockExit::Done => String::new(),
             };
             if !next.is_empty() {
                 let _ = writeln!(self.out, "                {next}");
@@ -223,7 +397,7 @@ impl Emitter {
             for &o in &blk.ops[blk.split..] {
                 self.op(o, name);
             }
-            if matches!(blk.exit, Exit::Done) {
+            if matches!(blk.exit, BlockExit::Done) {
                 let _ = writeln!(self.out, "                {done}");
             }
             let _ = writeln!(self.out, "            }}");
@@ -236,6 +410,7 @@ impl Emitter {
 }
 
 /// The kernel of `prog`'s structure and its parameters.
+#[cfg(test)]
 pub(crate) fn emit(prog: &Program) -> Option<Emitted> {
     let mut e = Emitter {
         out: String::new(),
@@ -254,13 +429,6 @@ pub(crate) fn emit(prog: &Program) -> Option<Emitted> {
     })
 }
 
-/// FNV-1a, to name a kernel structure by its code.
-pub(crate) fn shape_hash(body: &str) -> u64 {
-    body.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
-}
-
 /// The whole text of `src/unit/generated.rs`: one kernel module per program of `progs`
 /// (structures that the stop rule and the shift option select).
 #[cfg(test)]
@@ -270,7 +438,12 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
     let mut arms = String::new();
     for (i, prog) in progs.iter().enumerate() {
         let e = emit(prog)?;
-        let h = shape_hash(&e.body);
+        let sh = shape(prog)?;
+        assert_eq!(
+            e.params, sh.params,
+            "the kernel reads its parameters in shape's order"
+        );
+        let h = sh.hash;
         shapes.push(format!("k{i}::SHAPE"));
         let _ = writeln!(
             arms,
@@ -284,7 +457,7 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
             "/// Kernel {i}.\n\
              pub(crate) mod k{i} {{\n    \
              use super::*;\n\n    \
-             /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).\n    \
+             /// The hash of this kernel's structure (see `kernel_gen::shape`).\n    \
              pub(crate) const SHAPE: u64 = {h:#018x};\n\n    \
              {}\n}}\n\n",
             body.trim_end()
@@ -300,7 +473,8 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
          #![allow(clippy::all)]\n\n\
          use crate::arith::OpKind;\n\
          use crate::blocks::{{CHANGE_K, CMP_GT_6}};\n\
-         use super::engine::{{Alu, SLOTS}};\n\n\
+         use super::engine::{{Alu, SLOTS}};\n\
+         use super::periodic::Periodic;\n\n\
          /// The structure of each kernel.\n\
          pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
          /// ROM word at the address a counter holds (0 past the nine words).\n\
@@ -326,10 +500,11 @@ pub(crate) fn kernel_params(prog: &Program) -> Option<(usize, Box<[u32]>)> {
     if prog.fast.is_none() && prog.arith.intel16().is_none() {
         return None;
     }
-    let e = emit(prog)?;
-    let h = shape_hash(&e.body);
-    let i = super::generated::SHAPES.iter().position(|&s| s == h)?;
-    Some((i, e.params.into_boxed_slice()))
+    let sh = shape(prog)?;
+    let i = super::generated::SHAPES
+        .iter()
+        .position(|&s| s == sh.hash)?;
+    Some((i, sh.params.into_boxed_slice()))
 }
 
 #[cfg(test)]
@@ -380,6 +555,11 @@ mod tests {
             "src/unit/generated.rs is stale: regenerate with \
              `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`"
         );
+        // Each structure selects its own kernel, by the hash of the program alone.
+        for (i, hw) in hws.iter().enumerate() {
+            let chosen = hw.prog.kernel.as_ref().map(|k| k.0);
+            assert_eq!(chosen, Some(i), "variant {i} selects kernel {chosen:?}");
+        }
     }
 
     /// Configurations of the binary32 native Intel arithmetic that differ in every
@@ -446,16 +626,6 @@ mod tests {
         n
     }
 
-    fn words(points: &[[f32; 3]; 9]) -> [[u32; 9]; 3] {
-        let mut w = [[0u32; 9]; 3];
-        for (i, p) in points.iter().enumerate() {
-            for ax in 0..3 {
-                w[ax][i] = p[ax].to_bits();
-            }
-        }
-        w
-    }
-
     /// The generated kernel and the interpreter agree bit for bit, cycle for cycle, on
     /// generated neighbourhoods and on arbitrary bit patterns (NaNs, infinities,
     /// subnormals), under latencies and parameters other than the thesis's.
@@ -470,7 +640,7 @@ mod tests {
             let count = if ci == 0 { 10_000 } else { 2_000 };
             let mut rng = SplitMix64(17 + ci as u64);
             let hoods: Vec<_> = (0..count)
-                .map(|i| words(&neighbourhood(Kind::ALL[i % 4], &mut rng).points))
+                .map(|i| hw.rom_words(&neighbourhood(Kind::ALL[i % 4], &mut rng).points))
                 .collect();
             assert_eq!(compare_on(&hw.prog, hoods.into_iter()), count);
             let mut rng = SplitMix64(99 + ci as u64);

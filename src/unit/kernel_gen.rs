@@ -475,35 +475,38 @@ pub(crate) fn kernel_params(prog: &Program) -> Option<(usize, Box<[u32]>)> {
     Some((i, sh.params.into_boxed_slice()))
 }
 
+/// The configurations whose structures have a generated kernel, kernel `i` for
+/// `variants()[i]`: the thesis's configuration under each stop rule x shift option x start
+/// vector (latencies and the other parameters select no other structure; the lanes rely
+/// on the first four's order).
+#[cfg(test)]
+pub(crate) fn variants() -> Vec<crate::unit::Config> {
+    use crate::unit::{Config, SigmaMode, StartVector, StopRule};
+    let mut v = Vec::new();
+    for start_vector in [StartVector::Fixed, StartVector::Data] {
+        for (stop_rule, sigma_mode) in [
+            (StopRule::Relative, SigmaMode::Fixed),
+            (StopRule::Absolute, SigmaMode::Fixed),
+            (StopRule::Relative, SigmaMode::Trace),
+            (StopRule::Absolute, SigmaMode::Trace),
+        ] {
+            let mut c = Config::default();
+            c.params.stop_rule = stop_rule;
+            c.params.sigma_mode = sigma_mode;
+            c.params.start_vector = start_vector;
+            v.push(c);
+        }
+    }
+    v
+}
+
 #[cfg(test)]
 mod tests {
+    use super::variants;
     use super::*;
     use crate::arith::{ArithConfig, Backend, Format};
     use crate::generate::{Kind, SplitMix64, neighbourhood};
     use crate::unit::{Config, Hardware, Latencies, SigmaMode, StartVector, StopRule};
-
-    /// The thesis's configuration under each stop rule and shift option, which select
-    /// different structures; latencies and the other parameters do not.
-    /// The structures with a kernel: stop rule x shift option x start vector (the lanes
-    /// rely on the first four's order).
-    fn variants() -> Vec<Config> {
-        let mut v = Vec::new();
-        for start_vector in [StartVector::Fixed, StartVector::Data] {
-            for (stop_rule, sigma_mode) in [
-                (StopRule::Relative, SigmaMode::Fixed),
-                (StopRule::Absolute, SigmaMode::Fixed),
-                (StopRule::Relative, SigmaMode::Trace),
-                (StopRule::Absolute, SigmaMode::Trace),
-            ] {
-                let mut c = Config::default();
-                c.params.stop_rule = stop_rule;
-                c.params.sigma_mode = sigma_mode;
-                c.params.start_vector = start_vector;
-                v.push(c);
-            }
-        }
-        v
-    }
 
     #[test]
     fn generated_kernel_is_current() {

@@ -1,6 +1,7 @@
-//! The clocking discipline of the engine's machine on a design of one register and one
-//! core: what a register loaded from an advancing core sees (tests of crate internals, so
-//! they live beside the engine rather than under `tests/`).
+//! Tests of crate internals, so they live beside the engine rather than under `tests/`:
+//! the clocking discipline of the engine's machine on a design of one register and one
+//! core (what a register loaded from an advancing core sees), and every generated kernel
+//! against the interpreter of its program and the cycle model.
 
 use std::sync::Arc;
 
@@ -98,4 +99,133 @@ fn register_loaded_from_an_advancing_core_sees_the_old_q() {
     }
     assert_eq!(rs, [0.0, 1.0, 1.0, 2.0, 2.0, 3.0]);
     assert_eq!(qs, [1.0, 1.0, 2.0, 2.0, 3.0, 3.0]);
+}
+
+/// Neighbourhoods that reach every ending: generated ones of every kind, arbitrary bits,
+/// too few
+/// points inside d_THR, nine identical points, collinear points, a flat grid (singular
+/// when sigma is its COVXX), a NaN coordinate and points far out.
+fn every_ending(rng: &mut crate::generate::SplitMix64) -> Vec<[[f32; 3]; 9]> {
+    use crate::generate::{Kind, neighbourhood};
+    let mut v: Vec<_> = (0..400)
+        .map(|i| neighbourhood(Kind::ALL[i % 4], rng).points)
+        .collect();
+    // Arbitrary bits: NaNs, infinities, subnormals.
+    v.extend((0..32).map(|_| [(); 9].map(|_| [(); 3].map(|_| f32::from_bits(rng.next_u32())))));
+    v.push(std::array::from_fn(|i| {
+        if i < 5 {
+            [0.0, 0.0, 1.0]
+        } else {
+            [100.0, 0.0, 1.0]
+        }
+    }));
+    v.push([[0.5, -0.25, 2.0]; 9]);
+    v.push(std::array::from_fn(|i| {
+        [0.1 * i as f32, 0.2 * i as f32, 0.3]
+    }));
+    v.push(flat_grid());
+    let mut nan = flat_grid();
+    nan[3][1] = f32::NAN;
+    v.push(nan);
+    v.push(flat_grid().map(|p| p.map(|c| c + 1e6)));
+    v
+}
+
+/// A 3 x 3 grid on z = 0.
+fn flat_grid() -> [[f32; 3]; 9] {
+    std::array::from_fn(|i| [(i / 3) as f32 * 0.2 - 0.2, (i % 3) as f32 * 0.1 - 0.1, 0.0])
+}
+
+/// Every structure of `generated.rs` (kernel `i` for `kernel_gen::variants()[i]`), under
+/// its own parameters, N_MAX = 3 and other latencies, and a sigma that makes the flat grid
+/// singular: the generated kernel leaves every slot word as the interpreter of the same
+/// program does and counts the same cycles per phase, and the cycle model gives the same
+/// output (bits, k, iterations, status, cycles per phase) and leaves the same registers
+/// (the wait counters' last counts are the cycle model's own). Every ending (ok, too few points, non-finite, N_MAX, singular) is reached.
+#[test]
+fn every_generated_kernel_equals_the_interpreter_and_the_cycle_model() {
+    use crate::generate::SplitMix64;
+    use crate::unit::{Hardware, Latencies, SigmaMode, Status};
+    let mut rng = SplitMix64(0x5EED_0015);
+    let hoods = every_ending(&mut rng);
+    for (i, base) in super::kernel_gen::variants().into_iter().enumerate() {
+        let mut short = base.clone();
+        short.params.n_max = 3;
+        short.latencies = Latencies {
+            add: 3,
+            sub: 1,
+            mul: 5,
+            div: 20,
+            cmp: 1,
+            sqrt: 12,
+            abs: 2,
+            overrides: vec![("DIV4_3".into(), 31)],
+        };
+        // sigma at the flat grid's COVXX (Fixed) or a trace share of 0 (Trace) makes
+        // its shifted matrix singular.
+        let mut singular = base.clone();
+        if base.params.sigma_mode == SigmaMode::Fixed {
+            let mut u = Hardware::new(&base).unwrap().unit();
+            u.load_points(&flat_grid());
+            u.run(1 << 22).unwrap();
+            singular.params.sigma = f32::from_bits(u.reg("COVXX").unwrap()) as f64;
+        } else {
+            singular.params.sigma = 0.0;
+        }
+        let mut seen = std::collections::BTreeSet::new();
+        for (ci, cfg) in [base, short, singular].iter().enumerate() {
+            let hw = Hardware::new(cfg).unwrap();
+            let prog = &hw.prog;
+            let chosen = prog.kernel.as_ref().map(|k| k.0);
+            assert_eq!(
+                chosen,
+                Some(i),
+                "variant {i}, config {ci}: kernel {chosen:?}"
+            );
+            let (mut kernel, mut interp) = (prog.new_state(), prog.new_state());
+            let mut model = hw.untimed_model();
+            let mut unit = hw.unit();
+            let bound = 2 * hw.latency().cycles(9, cfg.params.n_max) + 1000;
+            for (h, pts) in hoods.iter().enumerate() {
+                let at = format!("variant {i}, config {ci}, neighbourhood {h}");
+                let roms = hw.rom_words(pts);
+                prog.set_roms(&mut kernel, &roms);
+                prog.set_roms(&mut interp, &roms);
+                let mut ck = [0u64; 8];
+                assert!(prog.run_kernel(kernel.words_mut(), &mut ck), "{at}");
+                let ci = prog.run_interpreted(&mut interp);
+                assert_eq!(ck, ci, "{at}: cycles per phase");
+                assert!(kernel.words() == interp.words(), "{at}: slot words");
+                let untimed = model.run(pts);
+                unit.load_points(pts);
+                let timed = unit.run(bound).unwrap();
+                assert_eq!(timed, untimed, "{at}: output");
+                assert_eq!(timed.cycles.phases, ck, "{at}");
+                let m = unit.machine();
+                for (r, reg) in m.regs.iter().enumerate() {
+                    let name = m.design().regs[r].name;
+                    assert_eq!(reg.q(), prog.reg(&kernel, r as u16), "{at}: {name}");
+                }
+                seen.insert(format!("{:?}", timed.status));
+                if timed.iterations == cfg.params.n_max {
+                    seen.insert("N_MAX".into());
+                }
+            }
+        }
+        for s in [
+            Status::Ok,
+            Status::TooFewPoints,
+            Status::NonFinite,
+            Status::Singular,
+        ] {
+            assert!(
+                seen.contains(&format!("{s:?}")),
+                "variant {i} never {s:?}: {seen:?}"
+            );
+        }
+        assert!(
+            seen.contains("N_MAX"),
+            "variant {i} never ran N_MAX iterations"
+        );
+    }
 }

@@ -1,4 +1,8 @@
-//! The basic blocks of thesis 4.3.1, one Rust type per VHDL entity.
+//! The basic blocks of thesis 4.3.1 that the unit is built from, one Rust type per block
+//! kind, and [`BlockKind`], the one list of them: the design tables name its kinds
+//! (`StatusExpr::block`), the machine evaluates
+//! these types, and the VHDL emitter instantiates the entities each kind lists from the
+//! library file it names.
 //!
 //! Clocking discipline (the same for every block and for the whole unit): a block's
 //! outputs (`q`, comparator results, mux outputs) are functions of its current state and
@@ -48,50 +52,10 @@ impl RegN {
     }
 }
 
-/// `Counter3`, `Counter4`, `Counter5`, `Counter8` (4.3.1.2): an n-bit up counter with
-/// synchronous reset `Rst` (priority) and increment `Ld`, wrapping at 2^n.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Counter<const BITS: u32> {
-    q: u32,
-}
-
-/// 3-bit counter (counts 0..=7): OP1_CNT.
-pub type Counter3 = Counter<3>;
-/// 4-bit counter (0..=15): OP2_CNT, I_CNT, K_CNT.
-pub type Counter4 = Counter<4>;
-/// 5-bit counter (0..=31): OP3_CNT.
-pub type Counter5 = Counter<5>;
-/// 8-bit counter (0..=255): N_CNT.
-pub type Counter8 = Counter<8>;
-
-impl<const BITS: u32> Counter<BITS> {
-    const MASK: u32 = if BITS >= 32 {
-        u32::MAX
-    } else {
-        (1 << BITS) - 1
-    };
-    /// A cleared counter.
-    pub fn new() -> Self {
-        Self { q: 0 }
-    }
-    /// The count `I`.
-    #[inline]
-    pub fn q(&self) -> u32 {
-        self.q
-    }
-    /// Rising edge: `Rst` clears, otherwise `Ld` adds one modulo 2^BITS.
-    #[inline]
-    pub fn clock(&mut self, rst: bool, ld: bool) {
-        if rst {
-            self.q = 0;
-        } else if ld {
-            self.q = (self.q + 1) & Self::MASK;
-        }
-    }
-}
-
-/// A counter whose width is chosen when the unit is built: the thesis's widths are the
-/// defaults, and a wait counter grows when a configured IP latency does not fit in it.
+/// `Counter3`, `Counter4`, `Counter5`, `Counter8` (4.3.1.2): an up counter with synchronous
+/// reset `Rst` (priority) and increment `Ld`, wrapping at 2^bits. Its width is chosen when
+/// the unit is built: the thesis's widths are the defaults, and a wait counter grows when a
+/// configured IP latency does not fit in it (the VHDL `CounterN`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct CounterN {
     q: u32,
@@ -99,6 +63,18 @@ pub struct CounterN {
 }
 
 impl CounterN {
+    /// The thesis's widths (4.3.1.2), each its own entity `Counter<bits>`.
+    pub const THESIS_WIDTHS: [u32; 4] = [3, 4, 5, 8];
+
+    /// The VHDL entity of a counter `bits` wide.
+    pub fn entity(bits: u32) -> String {
+        if Self::THESIS_WIDTHS.contains(&bits) {
+            format!("Counter{bits}")
+        } else {
+            "CounterN".into()
+        }
+    }
+
     /// A cleared counter of `bits` bits (1..=31).
     pub fn new(bits: u32) -> Self {
         assert!(
@@ -135,47 +111,42 @@ impl CounterN {
     }
 }
 
-/// `CMP_<K>` (4.3.1.3): an equality comparator with a constant; output `D_EQS_<K>`.
+/// `CMP_0` ... `CMP_255` (4.3.1.3): an equality comparator of a counter (or of bit 0 of
+/// a register, CMP_1 on RESULT_1) with a constant `K`; output `D_EQS_<K>`. The constant
+/// is the configuration's (a latency, N_MAX - 1), so a comparator with another constant
+/// is the VHDL `CMP_EQ`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct CmpEq<const K: u32>;
+pub struct CMP_EQ;
 
-impl<const K: u32> CmpEq<K> {
-    /// `D_EQS_K`: whether `d` equals K.
+impl CMP_EQ {
+    /// The constants the thesis names a comparator for, each its own entity `CMP_<K>`.
+    pub const THESIS: [u32; 9] = [0, 1, 2, 7, 8, 9, 10, 16, 255];
+
+    /// `D_EQS_K`: whether `d` equals `k`.
     #[inline]
-    pub fn eqs(d: u32) -> bool {
-        d == K
+    pub fn eqs(d: u32, k: u32) -> bool {
+        d == k
+    }
+
+    /// The VHDL entity of a comparator with the constant `k`.
+    pub fn entity(k: u32) -> String {
+        if Self::THESIS.contains(&k) {
+            format!("CMP_{k}")
+        } else {
+            "CMP_EQ".into()
+        }
     }
 }
 
-/// `CMP_0`.
-pub type CMP_0 = CmpEq<0>;
-/// `CMP_1`: RESULT1_CMP_1 turns RESULT_1 into RESULT1_EQS_1.
-pub type CMP_1 = CmpEq<1>;
-/// `CMP_2`: OP1_CMP_2, the comparator core's latency.
-pub type CMP_2 = CmpEq<2>;
-/// `CMP_7`: OP1_CMP_7, the adder's latency.
-pub type CMP_7 = CmpEq<7>;
-/// `CMP_8`.
-pub type CMP_8 = CmpEq<8>;
-/// `CMP_9`: OP2_CMP_9 (multiplier and square root latency) and I_CMP_9 (nine points).
-pub type CMP_9 = CmpEq<9>;
-/// `CMP_10`: OP2_CMP_10, the subtractor's latency.
-pub type CMP_10 = CmpEq<10>;
-/// `CMP_16`: OP3_CMP_16, the divider's latency.
-pub type CMP_16 = CmpEq<16>;
-/// `CMP_255`: N_CMP_255, the last of N_MAX = 256 iterations.
-pub type CMP_255 = CmpEq<255>;
-
-/// `CMP_1_D8BIT` (4.3.1.3): equality with 1 on an 8-bit input (bits above 8 are not wired).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct CMP_1_D8BIT;
-
-impl CMP_1_D8BIT {
-    /// `D_EQS_1` of the low 8 bits of `d`.
-    #[inline]
-    pub fn eqs(d: u32) -> bool {
-        d & 0xFF == 1
+/// The name of the comparator that drives status `status`: the thesis names `I_CMP_9`
+/// for I_EQS_9 and `K_CMP_6` for K_GT_6.
+pub fn comparator_name(status: &str) -> String {
+    for pat in ["_EQS_", "_GT_", "_LT_"] {
+        if let Some(i) = status.rfind(pat) {
+            return format!("{}_CMP_{}", &status[..i], &status[i + pat.len()..]);
+        }
     }
+    format!("{status}_CMP")
 }
 
 /// `CMP_GT_6` (4.3.1.3): whether a 4-bit input is greater than six (K_CMP_6 -> K_GT_6).
@@ -198,18 +169,6 @@ impl MUX_2TO1 {
     /// `Q`.
     #[inline]
     pub fn q(sel: bool, d1: u32, d2: u32) -> u32 {
-        if sel { d2 } else { d1 }
-    }
-}
-
-/// `MUX_2TO1_1BIT` (4.3.1.4): one-bit two-way multiplexer.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct MUX_2TO1_1BIT;
-
-impl MUX_2TO1_1BIT {
-    /// `Q`.
-    #[inline]
-    pub fn q(sel: bool, d1: bool, d2: bool) -> bool {
         if sel { d2 } else { d1 }
     }
 }
@@ -258,6 +217,74 @@ impl Rom9 {
     pub fn q(&self, address: u32) -> u32 {
         let a = (address & 0xF) as usize;
         if a < 9 { self.words[a] } else { 0 }
+    }
+}
+
+/// The kinds of basic block the unit is built from (4.3.1), the one list the design
+/// tables, the machine and the VHDL emitter share. The thesis's CMP_1_D8BIT and
+/// MUX_2TO1_1BIT are not among them: no part of the unit uses them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BlockKind {
+    /// [`RegN`].
+    RegN,
+    /// [`CounterN`].
+    Counter,
+    /// [`CMP_EQ`].
+    CmpEq,
+    /// [`CMP_GT_6`].
+    CmpGt6,
+    /// [`MUX_2TO1`].
+    Mux2To1,
+    /// [`MUX_4TO1`].
+    Mux4To1,
+    /// [`Rom9`].
+    Rom,
+    /// [`CHANGE_K`].
+    ChangeK,
+}
+
+impl BlockKind {
+    /// Every kind.
+    pub const ALL: [BlockKind; 8] = [
+        BlockKind::RegN,
+        BlockKind::Counter,
+        BlockKind::CmpEq,
+        BlockKind::CmpGt6,
+        BlockKind::Mux2To1,
+        BlockKind::Mux4To1,
+        BlockKind::Rom,
+        BlockKind::ChangeK,
+    ];
+
+    /// The VHDL entities of the kind, its generic one first.
+    pub fn entities(self) -> Vec<String> {
+        let named = |v: &[&str]| v.iter().map(|s| s.to_string()).collect();
+        match self {
+            BlockKind::RegN => named(&["RegN"]),
+            BlockKind::Counter => std::iter::once("CounterN".to_string())
+                .chain(CounterN::THESIS_WIDTHS.iter().map(|&b| CounterN::entity(b)))
+                .collect(),
+            BlockKind::CmpEq => std::iter::once("CMP_EQ".to_string())
+                .chain(CMP_EQ::THESIS.iter().map(|&k| CMP_EQ::entity(k)))
+                .collect(),
+            BlockKind::CmpGt6 => named(&["CMP_GT_6"]),
+            BlockKind::Mux2To1 => named(&["MUX_2TO1"]),
+            BlockKind::Mux4To1 => named(&["MUX_4TO1"]),
+            BlockKind::Rom => named(&["X_ROM", "Y_ROM", "Z_ROM"]),
+            BlockKind::ChangeK => named(&["CHANGE_K"]),
+        }
+    }
+
+    /// The file of the VHDL library that holds the kind's entities.
+    pub fn vhdl_file(self) -> &'static str {
+        match self {
+            BlockKind::RegN => "regn.vhd",
+            BlockKind::Counter => "counters.vhd",
+            BlockKind::CmpEq | BlockKind::CmpGt6 => "comparators.vhd",
+            BlockKind::Mux2To1 | BlockKind::Mux4To1 => "multiplexers.vhd",
+            BlockKind::Rom => "roms.vhd",
+            BlockKind::ChangeK => "change_k.vhd",
+        }
     }
 }
 

@@ -2,9 +2,7 @@
 
 use normal_rtl::arith::Format;
 use normal_rtl::blocks::{
-    CHANGE_K, CMP_0, CMP_1, CMP_1_D8BIT, CMP_2, CMP_7, CMP_8, CMP_9, CMP_10, CMP_16, CMP_255,
-    CMP_GT_6, Counter, Counter3, Counter4, Counter5, Counter8, CounterN, MUX_2TO1, MUX_2TO1_1BIT,
-    MUX_4TO1, RegN, Rom9, X_ROM, Y_ROM, Z_ROM,
+    CHANGE_K, CMP_EQ, CMP_GT_6, CounterN, MUX_2TO1, MUX_4TO1, RegN, Rom9, X_ROM, Y_ROM, Z_ROM,
 };
 
 // --- RegN (4.3.1.1) ---
@@ -62,11 +60,11 @@ fn regn_of_33_bits_is_refused() {
     let _ = RegN::new(33);
 }
 
-// --- Counter3, Counter4, Counter5, Counter8 (4.3.1.2) ---
+// --- Counter3, Counter4, Counter5, Counter8: CounterN (4.3.1.2) ---
 
 /// Counts `2^bits + 3` times from reset: 0, 1, ..., 2^bits - 1, 0, 1, 2, 3.
 fn check_counter<const B: u32>(top: u32) {
-    let mut c = Counter::<B>::new();
+    let mut c = CounterN::new(B);
     assert_eq!(c.q(), 0);
     let mut want = 0u32;
     for step in 1..=(top + 4) {
@@ -104,12 +102,17 @@ fn counters_count_to_their_top_and_wrap() {
     check_counter::<4>(15);
     check_counter::<5>(31);
     check_counter::<8>(255);
-    // The aliases are the thesis's four widths.
-    let _: Counter3 = Counter::<3>::new();
-    let _: Counter4 = Counter::<4>::new();
-    let _: Counter5 = Counter::<5>::new();
-    let _: Counter8 = Counter::<8>::new();
-    let mut c8 = Counter8::new();
+    // The thesis's four widths are its four entities.
+    for (bits, name) in [
+        (3, "Counter3"),
+        (4, "Counter4"),
+        (5, "Counter5"),
+        (8, "Counter8"),
+    ] {
+        assert_eq!(CounterN::entity(bits), name);
+    }
+    assert_eq!(CounterN::entity(6), "CounterN");
+    let mut c8 = CounterN::new(8);
     for _ in 0..256 {
         c8.clock(false, true);
     }
@@ -141,23 +144,15 @@ fn counter_n_behaves_like_the_fixed_counters() {
 
 // --- Comparators (4.3.1.3) ---
 
-/// A comparator's `D_EQS_K` output as a function of its input.
-type Eqs = fn(u32) -> bool;
-
 #[test]
 fn equality_comparators_at_and_around_their_constant() {
-    let cases: [(u32, Eqs); 9] = [
-        (0, CMP_0::eqs),
-        (1, CMP_1::eqs),
-        (2, CMP_2::eqs),
-        (7, CMP_7::eqs),
-        (8, CMP_8::eqs),
-        (9, CMP_9::eqs),
-        (10, CMP_10::eqs),
-        (16, CMP_16::eqs),
-        (255, CMP_255::eqs),
-    ];
-    for (k, eqs) in cases {
+    assert_eq!(CMP_EQ::THESIS, [0, 1, 2, 7, 8, 9, 10, 16, 255]);
+    for k in CMP_EQ::THESIS {
+        assert_eq!(CMP_EQ::entity(k), format!("CMP_{k}"));
+    }
+    assert_eq!(CMP_EQ::entity(3), "CMP_EQ");
+    for k in CMP_EQ::THESIS {
+        let eqs = |d: u32| CMP_EQ::eqs(d, k);
         assert!(eqs(k), "CMP_{k}({k})");
         assert!(!eqs(k + 1), "CMP_{k}({})", k + 1);
         if k > 0 {
@@ -167,19 +162,6 @@ fn equality_comparators_at_and_around_their_constant() {
             assert_eq!(eqs(d), d == k, "CMP_{k}({d})");
         }
     }
-}
-
-#[test]
-fn cmp_1_d8bit_sees_only_the_low_8_bits() {
-    assert!(CMP_1_D8BIT::eqs(1));
-    assert!(!CMP_1_D8BIT::eqs(0));
-    assert!(!CMP_1_D8BIT::eqs(2));
-    assert!(!CMP_1_D8BIT::eqs(0xFF));
-    // Bits 8 and up are not wired.
-    assert!(CMP_1_D8BIT::eqs(0x101));
-    assert!(CMP_1_D8BIT::eqs(0xFFFF_FF01));
-    assert!(!CMP_1_D8BIT::eqs(0x100));
-    assert!(!CMP_1_D8BIT::eqs(0x102));
 }
 
 #[test]
@@ -206,14 +188,6 @@ fn mux_2to1_selects_d1_on_0_and_d2_on_1() {
     assert_eq!(MUX_2TO1::q(true, 0xAAAA_AAAA, 0x5555_5555), 0x5555_5555);
     assert_eq!(MUX_2TO1::q(false, 0, u32::MAX), 0);
     assert_eq!(MUX_2TO1::q(true, 0, u32::MAX), u32::MAX);
-    for sel in [false, true] {
-        for d1 in [false, true] {
-            for d2 in [false, true] {
-                let want = if sel { d2 } else { d1 };
-                assert_eq!(MUX_2TO1_1BIT::q(sel, d1, d2), want, "{sel} {d1} {d2}");
-            }
-        }
-    }
 }
 
 #[test]

@@ -1,8 +1,8 @@
 -- Comparators (thesis 4.3.1.3). CMP_<K> compares an input D of N bits with the constant
--- K: D_EQS_<K> is '1' when they are equal. CMP_1_D8BIT does the same for 1 on an 8-bit
--- input, CMP_GT_6 tells whether a 4-bit input is greater than six. CMP_EQ is the
--- equality comparator for a constant the thesis has no CMP_<K> for (an IP latency of
--- another configuration).
+-- K: D_EQS_<K> is '1' when they are equal. CMP_GT_6 tells whether a 4-bit input is
+-- greater than six. CMP_EQ is the equality comparator for a constant the thesis has no
+-- CMP_<K> for (an IP latency of another configuration). The thesis's CMP_1_D8BIT is not
+-- here: no part of the unit uses it.
 
 library ieee;
 use ieee.std_logic_1164.all;
@@ -162,21 +162,6 @@ end entity CMP_255;
 architecture rtl of CMP_255 is
 begin
   D_EQS_255 <= '1' when unsigned(D) = 255 else '0';
-end architecture rtl;
-
-library ieee;
-use ieee.std_logic_1164.all;
-use ieee.numeric_std.all;
-
-entity CMP_1_D8BIT is
-  port (
-    D       : in  std_logic_vector(7 downto 0);
-    D_EQS_1 : out std_logic);
-end entity CMP_1_D8BIT;
-
-architecture rtl of CMP_1_D8BIT is
-begin
-  D_EQS_1 <= '1' when unsigned(D) = 1 else '0';
 end architecture rtl;
 
 library ieee;

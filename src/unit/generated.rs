@@ -7,7 +7,7 @@
 #![allow(clippy::all)]
 
 use crate::arith::OpKind;
-use crate::blocks::{CHANGE_K, CMP_GT_6};
+use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6};
 use super::engine::{Alu, SLOTS};
 
 /// The structure of each kernel.
@@ -536,7 +536,7 @@ pub(crate) mod k0 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -556,7 +556,7 @@ pub(crate) mod k0 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -567,7 +567,7 @@ pub(crate) mod k0 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -597,7 +597,7 @@ pub(crate) mod k0 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -711,7 +711,7 @@ pub(crate) mod k0 {
                     v[115] = p[287];
                     v[241] = p[288];
                     v[116] = p[289];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[290] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[290]) { 7 } else { 8 };
                     v[117] = p[291];
                 }
                 6 => {
@@ -792,7 +792,7 @@ pub(crate) mod k0 {
                     v[115] = p[313];
                     v[241] = p[314];
                     v[116] = p[315];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[316] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[316]) { 7 } else { 8 };
                     v[117] = p[317];
                 }
                 _ => unreachable!("no block {b}"),
@@ -1276,7 +1276,7 @@ pub(crate) mod k1 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -1296,7 +1296,7 @@ pub(crate) mod k1 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -1307,7 +1307,7 @@ pub(crate) mod k1 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -1337,7 +1337,7 @@ pub(crate) mod k1 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -1451,7 +1451,7 @@ pub(crate) mod k1 {
                     v[115] = p[287];
                     v[241] = p[288];
                     v[116] = p[289];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[290] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[290]) { 7 } else { 8 };
                     v[117] = p[291];
                 }
                 6 => {
@@ -1532,7 +1532,7 @@ pub(crate) mod k1 {
                     v[115] = p[313];
                     v[241] = p[314];
                     v[116] = p[315];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[316] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[316]) { 7 } else { 8 };
                     v[117] = p[317];
                 }
                 _ => unreachable!("no block {b}"),
@@ -2016,7 +2016,7 @@ pub(crate) mod k2 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -2036,7 +2036,7 @@ pub(crate) mod k2 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -2047,7 +2047,7 @@ pub(crate) mod k2 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -2077,7 +2077,7 @@ pub(crate) mod k2 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -2194,7 +2194,7 @@ pub(crate) mod k2 {
                     v[115] = p[287];
                     v[241] = p[288];
                     v[116] = p[289];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[290] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[290]) { 7 } else { 8 };
                     v[117] = p[291];
                 }
                 6 => {
@@ -2275,7 +2275,7 @@ pub(crate) mod k2 {
                     v[115] = p[313];
                     v[241] = p[314];
                     v[116] = p[315];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[316] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[316]) { 7 } else { 8 };
                     v[117] = p[317];
                 }
                 _ => unreachable!("no block {b}"),
@@ -2759,7 +2759,7 @@ pub(crate) mod k3 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -2779,7 +2779,7 @@ pub(crate) mod k3 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -2790,7 +2790,7 @@ pub(crate) mod k3 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -2820,7 +2820,7 @@ pub(crate) mod k3 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -2937,7 +2937,7 @@ pub(crate) mod k3 {
                     v[115] = p[287];
                     v[241] = p[288];
                     v[116] = p[289];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[290] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[290]) { 7 } else { 8 };
                     v[117] = p[291];
                 }
                 6 => {
@@ -3018,7 +3018,7 @@ pub(crate) mod k3 {
                     v[115] = p[313];
                     v[241] = p[314];
                     v[116] = p[315];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[316] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[316]) { 7 } else { 8 };
                     v[117] = p[317];
                 }
                 _ => unreachable!("no block {b}"),
@@ -3502,7 +3502,7 @@ pub(crate) mod k4 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -3522,7 +3522,7 @@ pub(crate) mod k4 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -3533,7 +3533,7 @@ pub(crate) mod k4 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -3563,7 +3563,7 @@ pub(crate) mod k4 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -3708,7 +3708,7 @@ pub(crate) mod k4 {
                     v[115] = p[297];
                     v[241] = p[298];
                     v[116] = p[299];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[300] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[300]) { 11 } else { 12 };
                     v[117] = p[301];
                 }
                 10 => {
@@ -3767,7 +3767,7 @@ pub(crate) mod k4 {
                     v[115] = p[309];
                     v[241] = p[310];
                     v[116] = p[311];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[312] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[312]) { 11 } else { 12 };
                     v[117] = p[313];
                 }
                 11 => {
@@ -3838,7 +3838,7 @@ pub(crate) mod k4 {
                     v[115] = p[328];
                     v[241] = p[329];
                     v[116] = p[330];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[331] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[331]) { 11 } else { 12 };
                     v[117] = p[332];
                 }
                 13 => {
@@ -3897,7 +3897,7 @@ pub(crate) mod k4 {
                     v[115] = p[340];
                     v[241] = p[341];
                     v[116] = p[342];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[343] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[343]) { 11 } else { 12 };
                     v[117] = p[344];
                 }
                 _ => unreachable!("no block {b}"),
@@ -4381,7 +4381,7 @@ pub(crate) mod k5 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -4401,7 +4401,7 @@ pub(crate) mod k5 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -4412,7 +4412,7 @@ pub(crate) mod k5 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -4442,7 +4442,7 @@ pub(crate) mod k5 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -4587,7 +4587,7 @@ pub(crate) mod k5 {
                     v[115] = p[297];
                     v[241] = p[298];
                     v[116] = p[299];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[300] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[300]) { 11 } else { 12 };
                     v[117] = p[301];
                 }
                 10 => {
@@ -4646,7 +4646,7 @@ pub(crate) mod k5 {
                     v[115] = p[309];
                     v[241] = p[310];
                     v[116] = p[311];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[312] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[312]) { 11 } else { 12 };
                     v[117] = p[313];
                 }
                 11 => {
@@ -4717,7 +4717,7 @@ pub(crate) mod k5 {
                     v[115] = p[328];
                     v[241] = p[329];
                     v[116] = p[330];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[331] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[331]) { 11 } else { 12 };
                     v[117] = p[332];
                 }
                 13 => {
@@ -4776,7 +4776,7 @@ pub(crate) mod k5 {
                     v[115] = p[340];
                     v[241] = p[341];
                     v[116] = p[342];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[343] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[343]) { 11 } else { 12 };
                     v[117] = p[344];
                 }
                 _ => unreachable!("no block {b}"),
@@ -5260,7 +5260,7 @@ pub(crate) mod k6 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -5280,7 +5280,7 @@ pub(crate) mod k6 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -5291,7 +5291,7 @@ pub(crate) mod k6 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -5321,7 +5321,7 @@ pub(crate) mod k6 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -5469,7 +5469,7 @@ pub(crate) mod k6 {
                     v[115] = p[297];
                     v[241] = p[298];
                     v[116] = p[299];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[300] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[300]) { 11 } else { 12 };
                     v[117] = p[301];
                 }
                 10 => {
@@ -5528,7 +5528,7 @@ pub(crate) mod k6 {
                     v[115] = p[309];
                     v[241] = p[310];
                     v[116] = p[311];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[312] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[312]) { 11 } else { 12 };
                     v[117] = p[313];
                 }
                 11 => {
@@ -5599,7 +5599,7 @@ pub(crate) mod k6 {
                     v[115] = p[328];
                     v[241] = p[329];
                     v[116] = p[330];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[331] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[331]) { 11 } else { 12 };
                     v[117] = p[332];
                 }
                 13 => {
@@ -5658,7 +5658,7 @@ pub(crate) mod k6 {
                     v[115] = p[340];
                     v[241] = p[341];
                     v[116] = p[342];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[343] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[343]) { 11 } else { 12 };
                     v[117] = p[344];
                 }
                 _ => unreachable!("no block {b}"),
@@ -6142,7 +6142,7 @@ pub(crate) mod k7 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -6162,7 +6162,7 @@ pub(crate) mod k7 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -6173,7 +6173,7 @@ pub(crate) mod k7 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -6203,7 +6203,7 @@ pub(crate) mod k7 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -6351,7 +6351,7 @@ pub(crate) mod k7 {
                     v[115] = p[297];
                     v[241] = p[298];
                     v[116] = p[299];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[300] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[300]) { 11 } else { 12 };
                     v[117] = p[301];
                 }
                 10 => {
@@ -6410,7 +6410,7 @@ pub(crate) mod k7 {
                     v[115] = p[309];
                     v[241] = p[310];
                     v[116] = p[311];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[312] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[312]) { 11 } else { 12 };
                     v[117] = p[313];
                 }
                 11 => {
@@ -6481,7 +6481,7 @@ pub(crate) mod k7 {
                     v[115] = p[328];
                     v[241] = p[329];
                     v[116] = p[330];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[331] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[331]) { 11 } else { 12 };
                     v[117] = p[332];
                 }
                 13 => {
@@ -6540,7 +6540,7 @@ pub(crate) mod k7 {
                     v[115] = p[340];
                     v[241] = p[341];
                     v[116] = p[342];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[343] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[343]) { 11 } else { 12 };
                     v[117] = p[344];
                 }
                 _ => unreachable!("no block {b}"),

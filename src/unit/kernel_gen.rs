@@ -207,10 +207,10 @@ impl Emitter {
         match t {
             SlotTest::Eq(s, k) => {
                 let k = self.param(k);
-                format!("v[{}] == {k}", slot(s))
+                format!("CMP_EQ::eqs(v[{}], {k})", slot(s))
             }
             SlotTest::Gt6(s) => format!("CMP_GT_6::gt(v[{}])", slot(s)),
-            SlotTest::Bit0(s) => format!("v[{}] & 1 == 1", slot(s)),
+            SlotTest::Bit0(s) => format!("CMP_EQ::eqs(v[{}] & 1, 1)", slot(s)),
             SlotTest::Core(kind, a, b) => format!(
                 "k.op(OpKind::{}, v[{}], v[{}]) & 1 == 1",
                 kind_name(kind),
@@ -441,7 +441,7 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
          #![cfg_attr(rustfmt, rustfmt::skip)]\n\
          #![allow(clippy::all)]\n\n\
          use crate::arith::OpKind;\n\
-         use crate::blocks::{{CHANGE_K, CMP_GT_6}};\n\
+         use crate::blocks::{{CHANGE_K, CMP_EQ, CMP_GT_6}};\n\
          use super::engine::{{Alu, SLOTS}};\n\n\
          /// The structure of each kernel.\n\
          pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\

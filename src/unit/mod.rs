@@ -37,6 +37,7 @@ use std::sync::Arc;
 
 use crate::arith::{Arith, ArithError, OpKind};
 use crate::blocks::Rom9;
+use crate::blocks::comparator_name;
 use crate::ip::default_latency;
 use engine::{Machine, MachineConfig, Next, Static};
 
@@ -999,12 +1000,11 @@ impl Unit {
             v.push(comp(mux.name, 32));
             v.extend(mux.inner.map(|n| comp(n, 32)));
         }
+        for (name, _) in comparators(d) {
+            v.push(comp(&name, 1));
+        }
         for (alias, target) in BLOCK_ALIASES {
-            let width = if d.status_id(target).is_some() {
-                1
-            } else {
-                d.reg_id(target).map_or(32, |i| d.regs[i as usize].bits)
-            };
+            let width = d.reg_id(target).map_or(32, |i| d.regs[i as usize].bits);
             v.push(comp(alias, width));
         }
         v
@@ -1015,20 +1015,10 @@ impl Unit {
     }
 }
 
-/// Thesis component names that are not a register, core or counter of the engine: the
-/// equality comparators (their output is the status they drive), the ROMs, the EV0
-/// multiplexers, CHANGE_K, and two names the OCR prints differently from the prose.
-const BLOCK_ALIASES: [(&str, &str); 14] = [
-    ("I_CMP_9", "I_EQS_9"),
-    ("K_CMP_6", "K_GT_6"),
-    ("N_CMP_255", "N_EQS_255"),
-    ("OP1_CMP_7", "OP1_EQS_7"),
-    ("OP1_CMP_2", "OP1_EQS_2"),
-    ("OP1_CMP_1", "OP1_EQS_1"),
-    ("OP2_CMP_9", "OP2_EQS_9"),
-    ("OP2_CMP_10", "OP2_EQS_10"),
-    ("OP3_CMP_16", "OP3_EQS_16"),
-    ("RESULT1_CMP_1", "RESULT1_EQS_1"),
+/// Thesis component names that are not a register, core or counter of the engine, beside
+/// the comparators (named by [`comparator_name`] after the status they drive), the ROMs,
+/// the EV0 multiplexers and CHANGE_K: names the OCR prints differently from the prose.
+const BLOCK_ALIASES: [(&str, &str); 4] = [
     // Table 11 prints THETAxDELTA for the register its signals call FINAL_THR.
     ("THETAxDELTA", "FINAL_THR"),
     // Table 11 prints MULTtheta_1, MULTtheta_2, MULTtheta3 and MULTpartcheck three times.
@@ -1036,6 +1026,17 @@ const BLOCK_ALIASES: [(&str, &str); 14] = [
     ("MULTtheta_2", "MULTtheta2"),
     ("MULTpartcheck", "MULTpartcheck1"),
 ];
+
+/// Each comparator block of design `d` (a status that [`StatusExpr::block`] computes with
+/// a comparator) under its thesis name, with the status it drives.
+///
+/// [`StatusExpr::block`]: engine::StatusExpr::block
+fn comparators(d: &engine::Design) -> impl Iterator<Item = (String, &'static str)> + '_ {
+    d.statuses
+        .iter()
+        .filter(|s| s.expr.block().is_some())
+        .map(|s| (comparator_name(s.name), s.name))
+}
 
 impl Unit {
     /// The output of any named block of the datapath: a register's `Q`, a core's `q`, a
@@ -1062,6 +1063,11 @@ impl Unit {
             .iter()
             .find(|(a, _)| *a == name)
             .map(|(_, b)| *b)
+            .or_else(|| {
+                comparators(self.m.design())
+                    .find(|(c, _)| c == name)
+                    .map(|(_, s)| s)
+            })
             .unwrap_or(name);
         // The Option lookups: a name that is no register is no error here.
         if let Some(v) = self

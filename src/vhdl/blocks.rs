@@ -1,6 +1,6 @@
-//! The basic blocks of thesis 4.3.1 as fixed VHDL: one entity per block type, written by
-//! hand in `src/vhdl/blocks/` and copied into every emitted set, since they do not depend
-//! on the configuration.
+//! The basic blocks of thesis 4.3.1 as fixed VHDL: the entities of every
+//! [`BlockKind`](crate::blocks::BlockKind), written by hand in `src/vhdl/blocks/` and
+//! copied into every emitted set, since they do not depend on the configuration.
 
 /// File name and text of each basic-block file, the package first (the ROMs use it).
 pub const FILES: [(&str, &str); 7] = [
@@ -13,10 +13,35 @@ pub const FILES: [(&str, &str); 7] = [
     ("change_k.vhd", include_str!("blocks/change_k.vhd")),
 ];
 
-/// The equality comparators the thesis names (4.3.1.3), `CMP_<K>`; another constant
-/// takes the generic `CMP_EQ`.
-pub const THESIS_CMP: [u32; 9] = [0, 1, 2, 7, 8, 9, 10, 16, 255];
+#[cfg(test)]
+mod tests {
+    use super::FILES;
+    use crate::blocks::BlockKind;
 
-/// The thesis's counter widths (4.3.1.2), `Counter<N>`; another width takes the generic
-/// `CounterN`.
-pub const THESIS_COUNTERS: [u32; 4] = [3, 4, 5, 8];
+    /// The library holds exactly the entities of the block kinds, each in its kind's file.
+    #[test]
+    fn the_library_is_the_block_kinds() {
+        let mut in_files = Vec::new();
+        for (file, text) in FILES {
+            for line in text.lines() {
+                if let Some(e) = line
+                    .strip_prefix("entity ")
+                    .and_then(|l| l.strip_suffix(" is"))
+                {
+                    in_files.push((file.to_string(), e.to_string()));
+                }
+            }
+        }
+        let mut listed: Vec<(String, String)> = BlockKind::ALL
+            .iter()
+            .flat_map(|k| {
+                k.entities()
+                    .into_iter()
+                    .map(|e| (k.vhdl_file().to_string(), e))
+            })
+            .collect();
+        in_files.sort();
+        listed.sort();
+        assert_eq!(in_files, listed);
+    }
+}

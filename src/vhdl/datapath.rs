@@ -12,10 +12,11 @@ use std::fmt::Write as _;
 
 use super::names::Region;
 use super::{
-    Block, VhdlError, blocks, comparator_label, core_entity, datapath_controls, datapath_statuses,
-    has_b, port_list, q_bits, slv,
+    Block, VhdlError, core_entity, datapath_controls, datapath_statuses, has_b, port_list, q_bits,
+    slv,
 };
 use crate::arith::OpKind;
+use crate::blocks::{CMP_EQ, CounterN, comparator_name};
 use crate::unit::engine::{Design, MuxIn, MuxSpec, Src, StatusExpr};
 use crate::vectors::ROMS;
 
@@ -426,10 +427,11 @@ impl Net<'_> {
         for (i, c) in d.counters.iter().enumerate() {
             self.region.declare(c.name)?;
             let bits = cbits[i];
-            let ent = if blocks::THESIS_COUNTERS.contains(&bits) {
-                format!("Counter{bits}")
+            let ent = CounterN::entity(bits);
+            let ent = if CounterN::THESIS_WIDTHS.contains(&bits) {
+                ent
             } else {
-                format!("CounterN generic map (N => {bits})")
+                format!("{ent} generic map (N => {bits})")
             };
             let _ = writeln!(
                 self.body,
@@ -445,19 +447,20 @@ impl Net<'_> {
     /// An equality comparator of a counter with a constant, driving `status`.
     fn equality(&mut self, status: &str, counter: u16, k: u32) -> Result<(), VhdlError> {
         let d = self.b.st.design.clone();
-        let label = comparator_label(status);
+        let label = comparator_name(status);
         self.region.declare(&label)?;
         let bits = self.b.st.counter_bits()[counter as usize];
         let cnt = format!("{}_Q", d.counters[counter as usize].name);
-        if blocks::THESIS_CMP.contains(&k) {
+        let ent = CMP_EQ::entity(k);
+        if CMP_EQ::THESIS.contains(&k) {
             let _ = writeln!(
                 self.body,
-                "  {label} : entity work.CMP_{k} generic map (N => {bits})\n    port map (D => {cnt}, D_EQS_{k} => {status});"
+                "  {label} : entity work.{ent} generic map (N => {bits})\n    port map (D => {cnt}, D_EQS_{k} => {status});"
             );
         } else {
             let _ = writeln!(
                 self.body,
-                "  {label} : entity work.CMP_EQ generic map (N => {bits}, K => {k})\n    port map (D => {cnt}, D_EQS => {status});"
+                "  {label} : entity work.{ent} generic map (N => {bits}, K => {k})\n    port map (D => {cnt}, D_EQS => {status});"
             );
         }
         Ok(())
@@ -478,7 +481,7 @@ impl Net<'_> {
                     self.equality(s.name, c, k)?;
                 }
                 StatusExpr::CounterGt6(c) => {
-                    let label = comparator_label(s.name);
+                    let label = comparator_name(s.name);
                     self.region.declare(&label)?;
                     let bits = self.b.st.counter_bits()[c as usize];
                     let cnt = format!("{}_Q", d.counters[c as usize].name);
@@ -491,7 +494,7 @@ impl Net<'_> {
                 }
                 StatusExpr::RegIsOne(r) => {
                     // Bit 0 of the register equals 1.
-                    let label = comparator_label(s.name);
+                    let label = comparator_name(s.name);
                     self.region.declare(&label)?;
                     let reg = d.regs[r as usize].name;
                     let _ = writeln!(

@@ -403,17 +403,6 @@ fn resolve_waits(b: &mut Block) -> Result<(), VhdlError> {
     Ok(())
 }
 
-/// The label of the comparator that drives status `status`: the thesis names
-/// `I_CMP_9` for I_EQS_9 and `K_CMP_6` for K_GT_6.
-pub(crate) fn comparator_label(status: &str) -> String {
-    for pat in ["_EQS_", "_GT_", "_LT_"] {
-        if let Some(i) = status.rfind(pat) {
-            return format!("{}_CMP_{}", &status[..i], &status[i + pat.len()..]);
-        }
-    }
-    format!("{status}_CMP")
-}
-
 /// The control signals a block's datapath reads (the others only leave the block, as
 /// DONE does).
 pub(crate) fn datapath_controls(d: &Design) -> Vec<u16> {

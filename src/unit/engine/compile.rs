@@ -6,7 +6,7 @@ use super::machine::{PlanStatus, Static, counter_mask};
 use super::program::{Block, BlockExit, Inst, Layout, Op, Program, SLOTS, Slot, SlotTest};
 use super::table::{Next, Operand, Src};
 use crate::arith::{Binary32Intel, OpKind};
-use crate::blocks::{CHANGE_K, CMP_GT_6};
+use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6};
 
 /// The slot an operation writes, for the arithmetic and copy operations.
 fn op_dst(o: &Op) -> Option<Slot> {
@@ -328,7 +328,7 @@ impl<'a> Compiler<'a> {
         match st.design.statuses[i as usize].expr.resolve(&st.cfg) {
             PlanStatus::CounterEq(c, k) => {
                 let s = lay.counters + c;
-                known(self, s, SlotTest::Eq(s, k), |v, k| v == k, k)
+                known(self, s, SlotTest::Eq(s, k), CMP_EQ::eqs, k)
             }
             PlanStatus::CounterGt6(c) => {
                 let s = lay.counters + c;
@@ -336,7 +336,7 @@ impl<'a> Compiler<'a> {
             }
             PlanStatus::RegIsOne(r) => {
                 let s = lay.regs + r;
-                known(self, s, SlotTest::Bit0(s), |v, _| v & 1 == 1, 0)
+                known(self, s, SlotTest::Bit0(s), |v, _| CMP_EQ::eqs(v & 1, 1), 0)
             }
             PlanStatus::CoreBit(c) => {
                 let spec = &st.design.cores[c as usize];
@@ -353,7 +353,7 @@ impl<'a> Compiler<'a> {
             PlanStatus::ChildDone(ch) => {
                 let s = lay.children[ch as usize].state;
                 let done = st.children[ch as usize].design.done_state as u32;
-                known(self, s, SlotTest::Eq(s, done), |v, k| v == k, done)
+                known(self, s, SlotTest::Eq(s, done), CMP_EQ::eqs, done)
             }
             PlanStatus::Start => Err(self.started),
             PlanStatus::Fixed(b) => Err(b),

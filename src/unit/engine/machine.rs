@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use super::table::{Design, Next, Operand, Phase, SigId, Src, StateSpec, StatusExpr};
 use crate::arith::{Arith, OpKind};
-use crate::blocks::{CHANGE_K, CMP_GT_6, CounterN, RegN, Rom9};
+use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6, CounterN, RegN, Rom9};
 use crate::ip::{IpCore, kind_index};
 
 /// A state's actions, resolved to indices once per machine.
@@ -774,9 +774,9 @@ impl Machine {
     #[inline]
     fn test(&self, t: PlanStatus) -> bool {
         match t {
-            PlanStatus::CounterEq(c, k) => self.counters[c as usize].q() == k,
+            PlanStatus::CounterEq(c, k) => CMP_EQ::eqs(self.counters[c as usize].q(), k),
             PlanStatus::CounterGt6(c) => CMP_GT_6::gt(self.counters[c as usize].q()),
-            PlanStatus::RegIsOne(r) => self.regs[r as usize].q() & 1 == 1,
+            PlanStatus::RegIsOne(r) => CMP_EQ::eqs(self.regs[r as usize].q() & 1, 1),
             PlanStatus::CoreBit(c) if self.untimed => self.eval_untimed(Src::Core(c)) & 1 == 1,
             PlanStatus::CoreBit(c) => self.cores[c as usize].q() & 1 == 1,
             PlanStatus::ChildDone(ch) => self.children[ch as usize].is_done(),

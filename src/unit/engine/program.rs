@@ -15,7 +15,7 @@
 
 use super::machine::Static;
 use crate::arith::{Arith, Binary32Intel, Format, Narrow16Intel, OpKind};
-use crate::blocks::{CHANGE_K, CMP_GT_6};
+use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6};
 use crate::ip::kind_index;
 
 /// Number of word slots of a compiled program (registers, counters, constants, ROMs,
@@ -463,9 +463,9 @@ impl Program {
 #[inline(always)]
 fn eval_test<A: Alu>(alu: A, v: &[u32; SLOTS], t: SlotTest) -> bool {
     match t {
-        SlotTest::Eq(s, k) => v[ix(s)] == k,
+        SlotTest::Eq(s, k) => CMP_EQ::eqs(v[ix(s)], k),
         SlotTest::Gt6(s) => CMP_GT_6::gt(v[ix(s)]),
-        SlotTest::Bit0(s) => v[ix(s)] & 1 == 1,
+        SlotTest::Bit0(s) => CMP_EQ::eqs(v[ix(s)] & 1, 1),
         SlotTest::Core(kind, a, b) => alu.op(kind, v[ix(a)], v[ix(b)]) & 1 == 1,
     }
 }

@@ -9,6 +9,7 @@
 use std::sync::Arc;
 
 use crate::arith::OpKind;
+use crate::blocks::BlockKind;
 
 /// A control signal's index in its design.
 pub type SigId = u16;
@@ -191,6 +192,24 @@ pub enum StatusExpr {
     Start,
     /// A static configuration bit (a build option of the unit).
     CfgBit(u8),
+}
+
+impl StatusExpr {
+    /// The basic block that computes the status, if one does (a core's bit, a child's
+    /// DONE, START and a configuration bit are wires).
+    pub fn block(self) -> Option<BlockKind> {
+        match self {
+            StatusExpr::CounterEq(..)
+            | StatusExpr::CounterEqLatency(..)
+            | StatusExpr::CounterEqNLast(_)
+            | StatusExpr::RegIsOne(_) => Some(BlockKind::CmpEq),
+            StatusExpr::CounterGt6(_) => Some(BlockKind::CmpGt6),
+            StatusExpr::CoreBit(_)
+            | StatusExpr::ChildDone(_)
+            | StatusExpr::Start
+            | StatusExpr::CfgBit(_) => None,
+        }
+    }
 }
 
 /// Which step of the algorithm a state belongs to, for per-phase cycle counts.

@@ -1,6 +1,6 @@
--- Multiplexers (thesis 4.3.1.4). MUX_2TO1 and MUX_2TO1_1BIT give D1 when SEL is '0' and
--- D2 when it is '1', on N bits and on one bit; MUX_4TO1 gives D1 to D4 for SEL = "00"
--- to "11".
+-- Multiplexers (thesis 4.3.1.4). MUX_2TO1 gives D1 when SEL is '0' and D2 when it is
+-- '1', on N bits; MUX_4TO1 gives D1 to D4 for SEL = "00" to "11". The thesis's
+-- MUX_2TO1_1BIT is not here: no part of the unit uses it.
 
 library ieee;
 use ieee.std_logic_1164.all;
@@ -15,22 +15,6 @@ entity MUX_2TO1 is
 end entity MUX_2TO1;
 
 architecture rtl of MUX_2TO1 is
-begin
-  Q <= D2 when SEL = '1' else D1;
-end architecture rtl;
-
-library ieee;
-use ieee.std_logic_1164.all;
-
-entity MUX_2TO1_1BIT is
-  port (
-    SEL : in  std_logic;
-    D1  : in  std_logic;
-    D2  : in  std_logic;
-    Q   : out std_logic);
-end entity MUX_2TO1_1BIT;
-
-architecture rtl of MUX_2TO1_1BIT is
 begin
   Q <= D2 when SEL = '1' else D1;
 end architecture rtl;

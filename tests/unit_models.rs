@@ -34,14 +34,9 @@ fn ten_thousand_random_neighbourhoods_agree_bit_for_bit() {
 fn models_agree_with_other_latencies() {
     let c = Config {
         latencies: Latencies {
-            add: 3,
             sub: 4,
-            mul: 5,
-            div: 20,
-            cmp: 1,
-            sqrt: 12,
-            abs: 2,
             overrides: vec![("DIV4_3".into(), 31), ("ADDx".into(), 1)],
+            ..normal_rtl::generate::other_latencies()
         },
         ..Config::default()
     };

@@ -4,6 +4,25 @@
 
 pub mod operands;
 
+use crate::unit::Latencies;
+
+/// Latencies unlike the thesis's in every kind (a subtractor faster than the adder,
+/// one-cycle comparators, a divider past OP3_CNT's five bits) and one divider instance
+/// slower than its kind: what tests run to show that nothing depends on the thesis's
+/// numbers.
+pub fn other_latencies() -> Latencies {
+    Latencies {
+        add: 3,
+        sub: 1,
+        mul: 5,
+        div: 20,
+        cmp: 1,
+        sqrt: 12,
+        abs: 2,
+        overrides: vec![("DIV4_3".into(), 31)],
+    }
+}
+
 /// SplitMix64: a tiny, well-mixed, seedable generator (Steele, Lea and Flood, 2014), so
 /// that every figure built from random neighbourhoods can be reproduced from its seed.
 #[derive(Clone, Debug)]

@@ -537,16 +537,7 @@ mod tests {
     /// runtime value the kernel reads from its parameters.
     fn intel_configs() -> Vec<Config> {
         let mut slow = Config {
-            latencies: Latencies {
-                add: 3,
-                sub: 1,
-                mul: 5,
-                div: 20,
-                cmp: 1,
-                sqrt: 12,
-                abs: 2,
-                overrides: vec![("DIV4_3".into(), 31)],
-            },
+            latencies: crate::generate::other_latencies(),
             ..Config::default()
         };
         slow.params.n_max = 3;

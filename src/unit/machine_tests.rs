@@ -145,22 +145,13 @@ fn flat_grid() -> [[f32; 3]; 9] {
 #[test]
 fn every_generated_kernel_equals_the_interpreter_and_the_cycle_model() {
     use crate::generate::SplitMix64;
-    use crate::unit::{Hardware, Latencies, SigmaMode, Status};
+    use crate::unit::{Hardware, SigmaMode, Status};
     let mut rng = SplitMix64(0x5EED_0015);
     let hoods = every_ending(&mut rng);
     for (i, base) in super::kernel_gen::variants().into_iter().enumerate() {
         let mut short = base.clone();
         short.params.n_max = 3;
-        short.latencies = Latencies {
-            add: 3,
-            sub: 1,
-            mul: 5,
-            div: 20,
-            cmp: 1,
-            sqrt: 12,
-            abs: 2,
-            overrides: vec![("DIV4_3".into(), 31)],
-        };
+        short.latencies = crate::generate::other_latencies();
         // sigma at the flat grid's COVXX (Fixed) or a trace share of 0 (Trace) makes
         // its shifted matrix singular.
         let mut singular = base.clone();

@@ -378,47 +378,37 @@ pub struct ChildSpec {
     pub inputs: Vec<Src>,
 }
 
+/// The index of the item of `items` named `name`.
+fn index_of<T>(items: &[T], name: &str, name_of: impl Fn(&T) -> &str) -> Option<u16> {
+    items
+        .iter()
+        .position(|x| name_of(x) == name)
+        .map(|i| i as u16)
+}
+
 impl Design {
     /// Looks a control signal up by name.
     pub fn signal_id(&self, name: &str) -> Option<SigId> {
-        self.signals
-            .iter()
-            .position(|&s| s == name)
-            .map(|i| i as SigId)
+        index_of(&self.signals, name, |s| s)
     }
     /// Looks a register up by name.
     pub fn reg_id(&self, name: &str) -> Option<u16> {
-        self.regs
-            .iter()
-            .position(|r| r.name == name)
-            .map(|i| i as u16)
+        index_of(&self.regs, name, |r| r.name)
     }
     /// Looks a core up by name.
     pub fn core_id(&self, name: &str) -> Option<u16> {
-        self.cores
-            .iter()
-            .position(|r| r.name == name)
-            .map(|i| i as u16)
+        index_of(&self.cores, name, |c| c.name)
     }
     /// Looks a counter up by name.
     pub fn counter_id(&self, name: &str) -> Option<u16> {
-        self.counters
-            .iter()
-            .position(|r| r.name == name)
-            .map(|i| i as u16)
+        index_of(&self.counters, name, |c| c.name)
     }
     /// Looks a state up by name.
     pub fn state_id(&self, name: &str) -> Option<u16> {
-        self.states
-            .iter()
-            .position(|r| r.name == name)
-            .map(|i| i as u16)
+        index_of(&self.states, name, |s| s.name)
     }
     /// Looks a status up by name.
     pub fn status_id(&self, name: &str) -> Option<u16> {
-        self.statuses
-            .iter()
-            .position(|r| r.name == name)
-            .map(|i| i as u16)
+        index_of(&self.statuses, name, |s| s.name)
     }
 }

@@ -53,16 +53,7 @@ fn tick_to_done(u: &mut crate::unit::Unit) -> crate::unit::Output {
 #[test]
 fn batched_wait_edges_equal_single_ticks() {
     let other = crate::unit::Config {
-        latencies: crate::unit::Latencies {
-            add: 3,
-            sub: 1,
-            mul: 5,
-            div: 20,
-            cmp: 1,
-            sqrt: 12,
-            abs: 2,
-            overrides: vec![("DIV4_3".into(), 31)],
-        },
+        latencies: crate::generate::other_latencies(),
         ..Config::default()
     };
     let mut rng = SplitMix64(5);
@@ -138,14 +129,8 @@ fn assert_same(a: &Machine, b: &Machine, at: &str) {
 fn corner_configs() -> Vec<Config> {
     use crate::unit::{Latencies, SigmaMode, StopRule};
     let other = Latencies {
-        add: 3,
-        sub: 1,
-        mul: 5,
-        div: 20,
-        cmp: 1,
-        sqrt: 12,
-        abs: 2,
         overrides: vec![("DIV4_3".into(), 31), ("ADDx".into(), 1)],
+        ..crate::generate::other_latencies()
     };
     let mut cs = vec![
         Config::default(),
@@ -192,6 +177,13 @@ fn corner_roms(hw: &Hardware, rng: &mut SplitMix64, n: usize) -> Vec<[[u32; 9]; 
     v
 }
 
+/// Loads the same ROM words into two units.
+fn load_both(a: &mut crate::unit::Unit, b: &mut crate::unit::Unit, roms: [[u32; 9]; 3]) {
+    let [x, y, z] = roms;
+    a.load_roms(x, y, z);
+    b.load_roms(x, y, z);
+}
+
 /// `Unit::run` (whole visits through `Machine::advance`) ends in exactly the state
 /// of ticking every edge, with the same output and per-phase cycles, in every
 /// corner configuration.
@@ -203,9 +195,7 @@ fn advance_equals_ticking_in_corner_configurations() {
         let bound = 2 * hw.latency().cycles(9, cfg.params.n_max) + 1000;
         let (mut a, mut b) = (hw.unit(), hw.unit());
         for (i, roms) in corner_roms(&hw, &mut rng, 80).into_iter().enumerate() {
-            let [x, y, z] = roms;
-            a.load_roms(x, y, z);
-            b.load_roms(x, y, z);
+            load_both(&mut a, &mut b, roms);
             a.reset();
             while !a.is_done() && a.cycles().total < bound {
                 a.tick();
@@ -228,9 +218,7 @@ fn advance_stops_and_resumes_anywhere() {
         let hw = Hardware::new(cfg).unwrap();
         let (mut a, mut b) = (hw.unit(), hw.unit());
         for (i, roms) in corner_roms(&hw, &mut rng, 8).into_iter().enumerate() {
-            let [x, y, z] = roms;
-            a.load_roms(x, y, z);
-            b.load_roms(x, y, z);
+            load_both(&mut a, &mut b, roms);
             a.reset();
             b.reset();
             let mut step = 0;

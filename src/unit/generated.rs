@@ -7,7 +7,7 @@
 #![allow(clippy::all)]
 
 use crate::arith::OpKind;
-use crate::blocks::{CHANGE_K, CMP_GT_6};
+use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6};
 use super::engine::{Alu, SLOTS};
 use super::periodic::Periodic;
 
@@ -539,7 +539,7 @@ pub(crate) mod k0 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -559,7 +559,7 @@ pub(crate) mod k0 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -570,7 +570,7 @@ pub(crate) mod k0 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -600,7 +600,7 @@ pub(crate) mod k0 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -714,7 +714,7 @@ pub(crate) mod k0 {
                     v[115] = p[287];
                     v[241] = p[288];
                     v[116] = p[289];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[290] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[290]) { 7 } else { 8 };
                     v[117] = p[291];
                 }
                 6 => {
@@ -796,7 +796,7 @@ pub(crate) mod k0 {
                     v[115] = p[315];
                     v[241] = p[316];
                     v[116] = p[317];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[318] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[318]) { 7 } else { 8 };
                     v[117] = p[319];
                 }
                 _ => unreachable!("no block {b}"),
@@ -1282,7 +1282,7 @@ pub(crate) mod k1 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -1302,7 +1302,7 @@ pub(crate) mod k1 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -1313,7 +1313,7 @@ pub(crate) mod k1 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -1343,7 +1343,7 @@ pub(crate) mod k1 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -1457,7 +1457,7 @@ pub(crate) mod k1 {
                     v[115] = p[287];
                     v[241] = p[288];
                     v[116] = p[289];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[290] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[290]) { 7 } else { 8 };
                     v[117] = p[291];
                 }
                 6 => {
@@ -1539,7 +1539,7 @@ pub(crate) mod k1 {
                     v[115] = p[315];
                     v[241] = p[316];
                     v[116] = p[317];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[318] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[318]) { 7 } else { 8 };
                     v[117] = p[319];
                 }
                 _ => unreachable!("no block {b}"),
@@ -2025,7 +2025,7 @@ pub(crate) mod k2 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -2045,7 +2045,7 @@ pub(crate) mod k2 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -2056,7 +2056,7 @@ pub(crate) mod k2 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -2086,7 +2086,7 @@ pub(crate) mod k2 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -2203,7 +2203,7 @@ pub(crate) mod k2 {
                     v[115] = p[287];
                     v[241] = p[288];
                     v[116] = p[289];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[290] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[290]) { 7 } else { 8 };
                     v[117] = p[291];
                 }
                 6 => {
@@ -2285,7 +2285,7 @@ pub(crate) mod k2 {
                     v[115] = p[315];
                     v[241] = p[316];
                     v[116] = p[317];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if v[120] == p[318] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[318]) { 7 } else { 8 };
                     v[117] = p[319];
                 }
                 _ => unreachable!("no block {b}"),
@@ -2771,7 +2771,7 @@ pub(crate) mod k3 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -2791,7 +2791,7 @@ pub(crate) mod k3 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -2802,7 +2802,7 @@ pub(crate) mod k3 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -2832,7 +2832,7 @@ pub(crate) mod k3 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -2949,7 +2949,7 @@ pub(crate) mod k3 {
                     v[115] = p[287];
                     v[241] = p[288];
                     v[116] = p[289];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[290] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[290]) { 7 } else { 8 };
                     v[117] = p[291];
                 }
                 6 => {
@@ -3031,7 +3031,7 @@ pub(crate) mod k3 {
                     v[115] = p[315];
                     v[241] = p[316];
                     v[116] = p[317];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if v[120] == p[318] { 7 } else { 8 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 7 } else if CMP_EQ::eqs(v[120], p[318]) { 7 } else { 8 };
                     v[117] = p[319];
                 }
                 _ => unreachable!("no block {b}"),
@@ -3517,7 +3517,7 @@ pub(crate) mod k4 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -3537,7 +3537,7 @@ pub(crate) mod k4 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -3548,7 +3548,7 @@ pub(crate) mod k4 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -3578,7 +3578,7 @@ pub(crate) mod k4 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -3723,7 +3723,7 @@ pub(crate) mod k4 {
                     v[115] = p[297];
                     v[241] = p[298];
                     v[116] = p[299];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[300] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[300]) { 11 } else { 12 };
                     v[117] = p[301];
                 }
                 10 => {
@@ -3782,7 +3782,7 @@ pub(crate) mod k4 {
                     v[115] = p[309];
                     v[241] = p[310];
                     v[116] = p[311];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[312] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[312]) { 11 } else { 12 };
                     v[117] = p[313];
                 }
                 11 => {
@@ -3854,7 +3854,7 @@ pub(crate) mod k4 {
                     v[115] = p[330];
                     v[241] = p[331];
                     v[116] = p[332];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[333] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[333]) { 11 } else { 12 };
                     v[117] = p[334];
                 }
                 13 => {
@@ -3913,7 +3913,7 @@ pub(crate) mod k4 {
                     v[115] = p[342];
                     v[241] = p[343];
                     v[116] = p[344];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[345] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[345]) { 11 } else { 12 };
                     v[117] = p[346];
                 }
                 _ => unreachable!("no block {b}"),
@@ -4399,7 +4399,7 @@ pub(crate) mod k5 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -4419,7 +4419,7 @@ pub(crate) mod k5 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -4430,7 +4430,7 @@ pub(crate) mod k5 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -4460,7 +4460,7 @@ pub(crate) mod k5 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -4605,7 +4605,7 @@ pub(crate) mod k5 {
                     v[115] = p[297];
                     v[241] = p[298];
                     v[116] = p[299];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[300] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[300]) { 11 } else { 12 };
                     v[117] = p[301];
                 }
                 10 => {
@@ -4664,7 +4664,7 @@ pub(crate) mod k5 {
                     v[115] = p[309];
                     v[241] = p[310];
                     v[116] = p[311];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[312] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[312]) { 11 } else { 12 };
                     v[117] = p[313];
                 }
                 11 => {
@@ -4736,7 +4736,7 @@ pub(crate) mod k5 {
                     v[115] = p[330];
                     v[241] = p[331];
                     v[116] = p[332];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[333] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[333]) { 11 } else { 12 };
                     v[117] = p[334];
                 }
                 13 => {
@@ -4795,7 +4795,7 @@ pub(crate) mod k5 {
                     v[115] = p[342];
                     v[241] = p[343];
                     v[116] = p[344];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[345] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[345]) { 11 } else { 12 };
                     v[117] = p[346];
                 }
                 _ => unreachable!("no block {b}"),
@@ -5281,7 +5281,7 @@ pub(crate) mod k6 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -5301,7 +5301,7 @@ pub(crate) mod k6 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -5312,7 +5312,7 @@ pub(crate) mod k6 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -5342,7 +5342,7 @@ pub(crate) mod k6 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -5490,7 +5490,7 @@ pub(crate) mod k6 {
                     v[115] = p[297];
                     v[241] = p[298];
                     v[116] = p[299];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[300] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[300]) { 11 } else { 12 };
                     v[117] = p[301];
                 }
                 10 => {
@@ -5549,7 +5549,7 @@ pub(crate) mod k6 {
                     v[115] = p[309];
                     v[241] = p[310];
                     v[116] = p[311];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[312] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[312]) { 11 } else { 12 };
                     v[117] = p[313];
                 }
                 11 => {
@@ -5621,7 +5621,7 @@ pub(crate) mod k6 {
                     v[115] = p[330];
                     v[241] = p[331];
                     v[116] = p[332];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[333] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[333]) { 11 } else { 12 };
                     v[117] = p[334];
                 }
                 13 => {
@@ -5680,7 +5680,7 @@ pub(crate) mod k6 {
                     v[115] = p[342];
                     v[241] = p[343];
                     v[116] = p[344];
-                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if v[120] == p[345] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[108]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[345]) { 11 } else { 12 };
                     v[117] = p[346];
                 }
                 _ => unreachable!("no block {b}"),
@@ -6166,7 +6166,7 @@ pub(crate) mod k7 {
                     v[120] = p[234];
                     v[199] = p[235];
                     v[241] = p[236];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 1 => {
                     c[1] += u64::from(p[237]);
@@ -6186,7 +6186,7 @@ pub(crate) mod k7 {
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
-                    b = if v[118] == p[246] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -6197,7 +6197,7 @@ pub(crate) mod k7 {
                     v[118] = v[118].wrapping_add(1) & p[249];
                     v[199] = p[250];
                     v[241] = p[251];
-                    b = if v[118] == p[252] { 3 } else { 4 };
+                    b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
                     v[0] = rom(v, 130, v[118]);
                     v[1] = rom(v, 139, v[118]);
                     v[2] = rom(v, 148, v[118]);
@@ -6227,7 +6227,7 @@ pub(crate) mod k7 {
                     v[241] = p[263];
                     v[116] = p[264];
                     v[115] = p[265];
-                    b = if v[17] & 1 == 1 { 1 } else { 2 };
+                    b = if CMP_EQ::eqs(v[17] & 1, 1) { 1 } else { 2 };
                 }
                 5 => {
                     c[2] += u64::from(p[266]);
@@ -6375,7 +6375,7 @@ pub(crate) mod k7 {
                     v[115] = p[297];
                     v[241] = p[298];
                     v[116] = p[299];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[300] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[300]) { 11 } else { 12 };
                     v[117] = p[301];
                 }
                 10 => {
@@ -6434,7 +6434,7 @@ pub(crate) mod k7 {
                     v[115] = p[309];
                     v[241] = p[310];
                     v[116] = p[311];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[312] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[312]) { 11 } else { 12 };
                     v[117] = p[313];
                 }
                 11 => {
@@ -6506,7 +6506,7 @@ pub(crate) mod k7 {
                     v[115] = p[330];
                     v[241] = p[331];
                     v[116] = p[332];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[333] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[333]) { 11 } else { 12 };
                     v[117] = p[334];
                 }
                 13 => {
@@ -6565,7 +6565,7 @@ pub(crate) mod k7 {
                     v[115] = p[342];
                     v[241] = p[343];
                     v[116] = p[344];
-                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if v[120] == p[345] { 11 } else { 12 };
+                    b = if k.op(OpKind::Le, v[106], v[123]) & 1 == 1 { 11 } else if CMP_EQ::eqs(v[120], p[345]) { 11 } else { 12 };
                     v[117] = p[346];
                 }
                 _ => unreachable!("no block {b}"),

@@ -212,10 +212,10 @@ impl Emitter {
         match t {
             SlotTest::Eq(s, k) => {
                 let k = self.param(k);
-                format!("v[{}] == {k}", slot(s))
+                format!("CMP_EQ::eqs(v[{}], {k})", slot(s))
             }
             SlotTest::Gt6(s) => format!("CMP_GT_6::gt(v[{}])", slot(s)),
-            SlotTest::Bit0(s) => format!("v[{}] & 1 == 1", slot(s)),
+            SlotTest::Bit0(s) => format!("CMP_EQ::eqs(v[{}] & 1, 1)", slot(s)),
             SlotTest::Core(kind, a, b) => format!(
                 "k.op(OpKind::{}, v[{}], v[{}]) & 1 == 1",
                 kind_name(kind),
@@ -472,7 +472,7 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
          #![cfg_attr(rustfmt, rustfmt::skip)]\n\
          #![allow(clippy::all)]\n\n\
          use crate::arith::OpKind;\n\
-         use crate::blocks::{{CHANGE_K, CMP_GT_6}};\n\
+         use crate::blocks::{{CHANGE_K, CMP_EQ, CMP_GT_6}};\n\
          use super::engine::{{Alu, SLOTS}};\n\
          use super::periodic::Periodic;\n\n\
          /// The structure of each kernel.\n\
@@ -507,35 +507,38 @@ pub(crate) fn kernel_params(prog: &Program) -> Option<(usize, Box<[u32]>)> {
     Some((i, sh.params.into_boxed_slice()))
 }
 
+/// The configurations whose structures have a generated kernel, kernel `i` for
+/// `variants()[i]`: the thesis's configuration under each stop rule x shift option x start
+/// vector (latencies and the other parameters select no other structure; the lanes rely
+/// on the first four's order).
+#[cfg(test)]
+pub(crate) fn variants() -> Vec<crate::unit::Config> {
+    use crate::unit::{Config, SigmaMode, StartVector, StopRule};
+    let mut v = Vec::new();
+    for start_vector in [StartVector::Fixed, StartVector::Data] {
+        for (stop_rule, sigma_mode) in [
+            (StopRule::Relative, SigmaMode::Fixed),
+            (StopRule::Absolute, SigmaMode::Fixed),
+            (StopRule::Relative, SigmaMode::Trace),
+            (StopRule::Absolute, SigmaMode::Trace),
+        ] {
+            let mut c = Config::default();
+            c.params.stop_rule = stop_rule;
+            c.params.sigma_mode = sigma_mode;
+            c.params.start_vector = start_vector;
+            v.push(c);
+        }
+    }
+    v
+}
+
 #[cfg(test)]
 mod tests {
+    use super::variants;
     use super::*;
     use crate::arith::{ArithConfig, Backend, Format};
     use crate::generate::{Kind, SplitMix64, neighbourhood};
     use crate::unit::{Config, Hardware, Latencies, SigmaMode, StartVector, StopRule};
-
-    /// The thesis's configuration under each stop rule and shift option, which select
-    /// different structures; latencies and the other parameters do not.
-    /// The structures with a kernel: stop rule x shift option x start vector (the lanes
-    /// rely on the first four's order).
-    fn variants() -> Vec<Config> {
-        let mut v = Vec::new();
-        for start_vector in [StartVector::Fixed, StartVector::Data] {
-            for (stop_rule, sigma_mode) in [
-                (StopRule::Relative, SigmaMode::Fixed),
-                (StopRule::Absolute, SigmaMode::Fixed),
-                (StopRule::Relative, SigmaMode::Trace),
-                (StopRule::Absolute, SigmaMode::Trace),
-            ] {
-                let mut c = Config::default();
-                c.params.stop_rule = stop_rule;
-                c.params.sigma_mode = sigma_mode;
-                c.params.start_vector = start_vector;
-                v.push(c);
-            }
-        }
-        v
-    }
 
     #[test]
     fn generated_kernel_is_current() {
@@ -566,16 +569,7 @@ mod tests {
     /// runtime value the kernel reads from its parameters.
     fn intel_configs() -> Vec<Config> {
         let mut slow = Config {
-            latencies: Latencies {
-                add: 3,
-                sub: 1,
-                mul: 5,
-                div: 20,
-                cmp: 1,
-                sqrt: 12,
-                abs: 2,
-                overrides: vec![("DIV4_3".into(), 31)],
-            },
+            latencies: crate::generate::other_latencies(),
             ..Config::default()
         };
         slow.params.n_max = 3;

@@ -9,6 +9,7 @@
 use std::sync::Arc;
 
 use crate::arith::OpKind;
+use crate::blocks::BlockKind;
 
 /// A control signal's index in its design.
 pub type SigId = u16;
@@ -193,6 +194,24 @@ pub enum StatusExpr {
     CfgBit(u8),
 }
 
+impl StatusExpr {
+    /// The basic block that computes the status, if one does (a core's bit, a child's
+    /// DONE, START and a configuration bit are wires).
+    pub fn block(self) -> Option<BlockKind> {
+        match self {
+            StatusExpr::CounterEq(..)
+            | StatusExpr::CounterEqLatency(..)
+            | StatusExpr::CounterEqNLast(_)
+            | StatusExpr::RegIsOne(_) => Some(BlockKind::CmpEq),
+            StatusExpr::CounterGt6(_) => Some(BlockKind::CmpGt6),
+            StatusExpr::CoreBit(_)
+            | StatusExpr::ChildDone(_)
+            | StatusExpr::Start
+            | StatusExpr::CfgBit(_) => None,
+        }
+    }
+}
+
 /// Which step of the algorithm a state belongs to, for per-phase cycle counts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Phase {
@@ -359,47 +378,37 @@ pub struct ChildSpec {
     pub inputs: Vec<Src>,
 }
 
+/// The index of the item of `items` named `name`.
+fn index_of<T>(items: &[T], name: &str, name_of: impl Fn(&T) -> &str) -> Option<u16> {
+    items
+        .iter()
+        .position(|x| name_of(x) == name)
+        .map(|i| i as u16)
+}
+
 impl Design {
     /// Looks a control signal up by name.
     pub fn signal_id(&self, name: &str) -> Option<SigId> {
-        self.signals
-            .iter()
-            .position(|&s| s == name)
-            .map(|i| i as SigId)
+        index_of(&self.signals, name, |s| s)
     }
     /// Looks a register up by name.
     pub fn reg_id(&self, name: &str) -> Option<u16> {
-        self.regs
-            .iter()
-            .position(|r| r.name == name)
-            .map(|i| i as u16)
+        index_of(&self.regs, name, |r| r.name)
     }
     /// Looks a core up by name.
     pub fn core_id(&self, name: &str) -> Option<u16> {
-        self.cores
-            .iter()
-            .position(|r| r.name == name)
-            .map(|i| i as u16)
+        index_of(&self.cores, name, |c| c.name)
     }
     /// Looks a counter up by name.
     pub fn counter_id(&self, name: &str) -> Option<u16> {
-        self.counters
-            .iter()
-            .position(|r| r.name == name)
-            .map(|i| i as u16)
+        index_of(&self.counters, name, |c| c.name)
     }
     /// Looks a state up by name.
     pub fn state_id(&self, name: &str) -> Option<u16> {
-        self.states
-            .iter()
-            .position(|r| r.name == name)
-            .map(|i| i as u16)
+        index_of(&self.states, name, |s| s.name)
     }
     /// Looks a status up by name.
     pub fn status_id(&self, name: &str) -> Option<u16> {
-        self.statuses
-            .iter()
-            .position(|r| r.name == name)
-            .map(|i| i as u16)
+        index_of(&self.statuses, name, |s| s.name)
     }
 }

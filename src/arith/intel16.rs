@@ -142,13 +142,8 @@ mod tests {
 
     #[test]
     fn equals_the_general_path() {
-        let mut seed = 0x1234_5678_9abc_def0u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut rng = crate::generate::SplitMix64(0x1234_5678_9abc_def0);
+        let mut next = move || rng.next_u64();
         for format in [Format::Binary16, Format::Bfloat16] {
             let slow = general(format);
             let fast = Arith::new(ArithConfig {

@@ -157,17 +157,7 @@ mod tests {
 
     const ALL: [Rounding; 5] = Rounding::ALL;
 
-    /// splitmix64.
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^ (z >> 31)
-        }
-    }
+    use crate::generate::SplitMix64 as Rng;
 
     /// Binary64 values around every binade boundary, tie and subnormal edge of `f`.
     fn f64_near_grid(rng: &mut Rng, f: Format) -> u64 {
@@ -177,7 +167,7 @@ mod tests {
             Format::Bfloat16 => (8, 7),
         };
         let bias = (1i64 << (eb - 1)) - 1;
-        let r = rng.next();
+        let r = rng.next_u64();
         let sign = r & (1 << 63);
         // Exponents from below the subnormals to above the largest finite number.
         let lo = 1 - bias - i64::from(fb) - 3;
@@ -185,7 +175,7 @@ mod tests {
         let exp = lo + (r >> 8) as i64 % (hi - lo + 1);
         // Fraction: a target-precision pattern, then a tail that is a tie, just above or
         // below one, or random.
-        let head = rng.next() & ((1 << fb) - 1);
+        let head = rng.next_u64() & ((1 << fb) - 1);
         let below = 52 - fb;
         let tail = match r & 7 {
             0 => 1 << (below - 1),
@@ -194,16 +184,16 @@ mod tests {
             3 => 0,
             4 => (1 << below) - 1,
             5 => 1,
-            _ => rng.next() & ((1 << below) - 1),
+            _ => rng.next_u64() & ((1 << below) - 1),
         };
         let frac = (head << below) | tail;
-        match rng.next() % 16 {
-            0 => sign | (0x7FF << 52) | (rng.next() & F64_FRAC_MASK),
-            1 => sign | (rng.next() & F64_FRAC_MASK),
+        match rng.next_u64() % 16 {
+            0 => sign | (0x7FF << 52) | (rng.next_u64() & F64_FRAC_MASK),
+            1 => sign | (rng.next_u64() & F64_FRAC_MASK),
             2 => {
                 // An odd multiple of half the smallest subnormal: ties and near-ties of
                 // the subnormal grid.
-                let k = (rng.next() & ((1 << (fb + 2)) - 1)) | 1;
+                let k = (rng.next_u64() & ((1 << (fb + 2)) - 1)) | 1;
                 let v = k as f64 * 2f64.powi((1 - bias - i64::from(fb) - 1) as i32);
                 sign | v.to_bits()
             }
@@ -258,7 +248,7 @@ mod tests {
             0xBC00, 0x3BFF, 0x3C01,
         ];
         let pick = |rng: &mut Rng| -> u32 {
-            let r = rng.next();
+            let r = rng.next_u64();
             match r % 4 {
                 0 => specials[(r >> 8) as usize % specials.len()] ^ ((r >> 40) as u32 & 0x8000),
                 _ => (r >> 16) as u32 & 0xFFFF,
@@ -268,9 +258,10 @@ mod tests {
             for _ in 0..60_000 {
                 let a = pick(&mut rng);
                 let mut b = pick(&mut rng);
-                if rng.next().is_multiple_of(4) {
+                if rng.next_u64().is_multiple_of(4) {
                     // Close operands: cancellation and ties.
-                    b = (a ^ (rng.next() as u32 & 0x8000)).wrapping_add(rng.next() as u32 % 5)
+                    b = (a ^ (rng.next_u64() as u32 & 0x8000))
+                        .wrapping_add(rng.next_u64() as u32 % 5)
                         & 0xFFFF;
                 }
                 for rnd in ALL {

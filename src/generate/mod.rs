@@ -50,6 +50,14 @@ impl SplitMix64 {
     pub fn below(&mut self, n: u32) -> u32 {
         ((u64::from(self.next_u32()) * u64::from(n)) >> 32) as u32
     }
+    /// Uniform in `0..n` for an index into `n` things (`n >= 1`).
+    pub fn index(&mut self, n: usize) -> usize {
+        (self.next_u64() % n as u64) as usize
+    }
+    /// One of `v` (not empty), uniformly.
+    pub fn pick<T: Copy>(&mut self, v: &[T]) -> T {
+        v[self.index(v.len())]
+    }
     /// A fair coin: the top bit of the next 64.
     pub fn bit(&mut self) -> bool {
         self.next_u64() >> 63 != 0

@@ -1179,25 +1179,8 @@ mod tests {
         );
     }
 
-    /// A small xorshift generator: the same files every run.
-    struct Rng(u64);
-
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-
-        fn below(&mut self, n: usize) -> usize {
-            (self.next() % n as u64) as usize
-        }
-
-        fn pick<T: Copy>(&mut self, v: &[T]) -> T {
-            v[self.below(v.len())]
-        }
-    }
+    // The tests' generator: the same files every run.
+    use crate::generate::SplitMix64 as Rng;
 
     /// A cloud with its floats as bits, so that NaNs compare by payload.
     type Bits = (
@@ -1305,14 +1288,14 @@ mod tests {
             ("gap", b'U', 1, r.pick(&[1usize, 5])),
         ];
         for e in extras {
-            if r.below(2) == 0 {
-                let at = r.below(fields.len() + 1);
+            if r.index(2) == 0 {
+                let at = r.index(fields.len() + 1);
                 fields.insert(at, e);
             }
         }
-        if fields.iter().any(|f| f.0 == "normal_y") && r.below(4) != 0 {
+        if fields.iter().any(|f| f.0 == "normal_y") && r.index(4) != 0 {
             for n in ["normal_x", "normal_z"] {
-                let at = r.below(fields.len() + 1);
+                let at = r.index(fields.len() + 1);
                 fields.insert(at, (n, b'F', r.pick(&[4u8, 8]), 1));
             }
         }
@@ -1334,11 +1317,11 @@ mod tests {
         )
         .into_bytes();
         // Few distinct values, so that LZF finds matches.
-        let too_big = r.below(8) == 0;
+        let too_big = r.index(8) == 0;
         let value = |r: &mut Rng, kind: u8, size: u8| -> Vec<u8> {
             match (kind, size) {
                 (b'F', 4) => r.pick(&F4).to_le_bytes().to_vec(),
-                (b'F', _) if too_big && r.below(50) == 0 => F8_TOO_BIG.to_le_bytes().to_vec(),
+                (b'F', _) if too_big && r.index(50) == 0 => F8_TOO_BIG.to_le_bytes().to_vec(),
                 (b'F', _) => r.pick(&F8).to_le_bytes().to_vec(),
                 _ => (0..size).map(|_| r.pick(&[0u8, 1, 0xff])).collect(),
             }
@@ -1363,10 +1346,10 @@ mod tests {
             .flat_map(|f| records.iter().flat_map(move |rec| rec[f].clone()))
             .collect();
         let mut lzf = lzf_compress(&columns);
-        if !lzf.is_empty() && r.below(6) == 0 {
+        if !lzf.is_empty() && r.index(6) == 0 {
             // Damaged LZF: pcd-rs may refuse it or read other values.
-            let at = r.below(lzf.len());
-            lzf[at] ^= 1 << r.below(8);
+            let at = r.index(lzf.len());
+            lzf[at] ^= 1 << r.index(8);
         }
         out.extend((lzf.len() as u32).to_le_bytes());
         out.extend((columns.len() as u32).to_le_bytes());
@@ -1441,7 +1424,7 @@ mod tests {
             (cloud.width, cloud.height, cloud.organized) = (n / 2, 2, true);
         }
         let vp = [0.0, -0.0, 0.1, 1e-7, 123456789.125, -2.5e300, 1.0];
-        cloud.viewpoint = (r.below(4) != 0).then(|| Viewpoint {
+        cloud.viewpoint = (r.index(4) != 0).then(|| Viewpoint {
             translation: [r.pick(&vp), r.pick(&vp), r.pick(&vp)],
             rotation: [r.pick(&vp), r.pick(&vp), r.pick(&vp), r.pick(&vp)],
         });
@@ -1460,7 +1443,7 @@ mod tests {
         let mut r = Rng(0x2545_f491_4f6c_dd1d);
         let mut sizes = vec![(0, 0), (1, 1), (3, 2), (2, 3), (300, 300), (3000, 3000)];
         sizes.extend((0..40).map(|_| {
-            let n = r.below(200);
+            let n = r.index(200);
             (n, n)
         }));
         for (n, m) in sizes {

@@ -66,7 +66,7 @@ pub(crate) fn carried(kernel: usize) -> usize {
 pub(crate) mod lk0 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
+    /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
     pub(crate) const SHAPE: u64 = 0x1118a17fde516608;
 
     /// Parameter words the kernel reads.
@@ -883,7 +883,7 @@ pub(crate) mod lk0 {
 pub(crate) mod lk1 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
+    /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
     pub(crate) const SHAPE: u64 = 0xc83a44d4c85198b4;
 
     /// Parameter words the kernel reads.
@@ -1700,7 +1700,7 @@ pub(crate) mod lk1 {
 pub(crate) mod lk2 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
+    /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
     pub(crate) const SHAPE: u64 = 0x2d67a6ef93c7c8a6;
 
     /// Parameter words the kernel reads.
@@ -2520,7 +2520,7 @@ pub(crate) mod lk2 {
 pub(crate) mod lk3 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
+    /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
     pub(crate) const SHAPE: u64 = 0xc89ec85eb159d62a;
 
     /// Parameter words the kernel reads.
@@ -3340,7 +3340,7 @@ pub(crate) mod lk3 {
 pub(crate) mod lk4 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
+    /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
     pub(crate) const SHAPE: u64 = 0x18b020bba9634d47;
 
     /// Parameter words the kernel reads.
@@ -4182,7 +4182,7 @@ pub(crate) mod lk4 {
 pub(crate) mod lk5 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
+    /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
     pub(crate) const SHAPE: u64 = 0x81824bf43e1136a3;
 
     /// Parameter words the kernel reads.
@@ -5024,7 +5024,7 @@ pub(crate) mod lk5 {
 pub(crate) mod lk6 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
+    /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
     pub(crate) const SHAPE: u64 = 0x44daf27e28d5d67c;
 
     /// Parameter words the kernel reads.
@@ -5869,7 +5869,7 @@ pub(crate) mod lk6 {
 pub(crate) mod lk7 {
     use super::*;
 
-    /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).
+    /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
     pub(crate) const SHAPE: u64 = 0xfc823a57f950e648;
 
     /// Parameter words the kernel reads.

@@ -33,7 +33,7 @@
 
 use std::fmt::Write;
 
-use super::engine::{Exit, Op, Program, SLOTS, Slot, Test};
+use super::engine::{BlockExit, Op, Program, SLOTS, Slot, SlotTest};
 use super::lanes::{LaneKernel, MAX_CARRIED, MAX_EXIT, READOUT};
 use crate::arith::{Format, OpKind};
 
@@ -188,10 +188,10 @@ fn static_cycles(ops: &[Op]) -> [u64; 8] {
     c
 }
 
-fn test_slots(t: Test, out: &mut Vec<Slot>) {
+fn test_slots(t: SlotTest, out: &mut Vec<Slot>) {
     match t {
-        Test::Eq(s, _) | Test::Gt6(s) | Test::Bit0(s) => out.push(s),
-        Test::Core(_, a, b) => out.extend([a, b]),
+        SlotTest::Eq(s, _) | SlotTest::Gt6(s) | SlotTest::Bit0(s) => out.push(s),
+        SlotTest::Core(_, a, b) => out.extend([a, b]),
     }
 }
 
@@ -232,7 +232,7 @@ fn reads_writes(prog: &Program, ops: &[Op], r: &mut Vec<Slot>, w: &mut Vec<Slot>
                 r.push(child.layout.state);
                 for b in &child.blocks {
                     reads_writes(child, &b.ops, r, w);
-                    if let Exit::Cond(tests, _) = &b.exit {
+                    if let BlockExit::Cond(tests, _) = &b.exit {
                         for &(t, _) in tests {
                             test_slots(t, r);
                         }
@@ -249,7 +249,7 @@ fn reads_writes(prog: &Program, ops: &[Op], r: &mut Vec<Slot>, w: &mut Vec<Slot>
 
 fn find_loop(prog: &Program) -> R<Loop> {
     let exit_of = |b: u32| match &prog.blocks[b as usize].exit {
-        Exit::Cond(tests, d) => Some((tests, *d)),
+        BlockExit::Cond(tests, d) => Some((tests, *d)),
         _ => None,
     };
     let heads: Vec<u32> = (0..prog.blocks.len() as u32)
@@ -261,7 +261,7 @@ fn find_loop(prog: &Program) -> R<Loop> {
     let (tests, _) = exit_of(head).expect("a head");
     let exit = tests.first().ok_or("the loop has no exit")?.1;
     if tests.iter().any(|&(_, t)| t != exit)
-        || !matches!(prog.blocks[exit as usize].exit, Exit::Done)
+        || !matches!(prog.blocks[exit as usize].exit, BlockExit::Done)
     {
         return Err("the loop's exits differ".into());
     }
@@ -442,31 +442,31 @@ impl<'a> Gen<'a> {
         }
     }
 
-    fn test(&mut self, st: &State, t: Test) -> R<Tv> {
+    fn test(&mut self, st: &State, t: SlotTest) -> R<Tv> {
         let mask = |g: &mut Self, e: String| Tv::Mask(g.var(e, Info::default()));
         Ok(match t {
-            Test::Eq(s, k) => match self.get(st, s)? {
+            SlotTest::Eq(s, k) => match self.get(st, s)? {
                 Val::Word(w, _) => Tv::Fold(w == k),
                 Val::Var(x) => {
                     let k = self.param(k);
                     mask(self, format!("v{x}.eq_k({k})"))
                 }
             },
-            Test::Gt6(s) => match self.get(st, s)? {
+            SlotTest::Gt6(s) => match self.get(st, s)? {
                 Val::Word(w, _) => Tv::Fold(crate::blocks::CMP_GT_6::gt(w)),
                 Val::Var(x) => mask(self, format!("v{x}.gt6()")),
             },
-            Test::Bit0(s) => match self.get(st, s)? {
+            SlotTest::Bit0(s) => match self.get(st, s)? {
                 Val::Word(w, _) => Tv::Fold(w & 1 == 1),
                 Val::Var(x) => mask(self, format!("v{x}.odd()")),
             },
-            Test::Core(kind @ (OpKind::Lt | OpKind::Le), a, b) => {
+            SlotTest::Core(kind @ (OpKind::Lt | OpKind::Le), a, b) => {
                 let (a, b) = (self.get(st, a)?, self.get(st, b)?);
                 let (a, b) = (self.fopnd(a), self.fopnd(b));
                 let op = if kind == OpKind::Lt { "lt" } else { "le" };
                 mask(self, format!("v{a}.{op}(v{b})"))
             }
-            Test::Core(kind, ..) => return Err(format!("a {kind:?} core as a test")),
+            SlotTest::Core(kind, ..) => return Err(format!("a {kind:?} core as a test")),
         })
     }
 
@@ -686,9 +686,9 @@ impl<'a> Gen<'a> {
             let split = blk.split.min(ops.len());
             self.ops(child, st, &ops[..split], &mut Sink::Fixed(&mut c))?;
             let next = match &blk.exit {
-                Exit::Goto(n) => Some(*n),
-                Exit::Done => None,
-                Exit::Cond(tests, d) => {
+                BlockExit::Goto(n) => Some(*n),
+                BlockExit::Done => None,
+                BlockExit::Cond(tests, d) => {
                     let mut next = *d;
                     for &(t, n) in tests {
                         match self.test(st, t)? {
@@ -768,9 +768,9 @@ impl<'a> Gen<'a> {
         )?;
         let mut options = Vec::new();
         match &blk.exit {
-            Exit::Goto(n) => options.push((path.mask, *n)),
-            Exit::Done => {}
-            Exit::Cond(tests, d) => {
+            BlockExit::Goto(n) => options.push((path.mask, *n)),
+            BlockExit::Done => {}
+            BlockExit::Cond(tests, d) => {
                 let mut rest = path.mask;
                 let mut open = true;
                 for &(t, n) in tests {
@@ -799,7 +799,7 @@ impl<'a> Gen<'a> {
             &mut Sink::Path(&mut path.cyc),
         )?;
         add_static(self, &mut path);
-        if matches!(blk.exit, Exit::Done) {
+        if matches!(blk.exit, BlockExit::Done) {
             finished.push(path);
             return Ok(());
         }
@@ -973,7 +973,7 @@ impl Gen<'_> {
         let mut st = head.clone();
         let mut i_dyn = [0u64; 8];
         self.ops(prog, &mut st, i_pre, &mut Sink::Fixed(&mut i_dyn))?;
-        let Exit::Cond(tests, _) = &blk.exit else {
+        let BlockExit::Cond(tests, _) = &blk.exit else {
             unreachable!("the head tests")
         };
         let mut done = None;
@@ -1388,6 +1388,13 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
     })
 }
 
+/// FNV-1a of a kernel's emitted text: the lanes name a structure by the code it needs.
+fn body_hash(body: &str) -> u64 {
+    body.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
 /// The whole text of `src/unit/generated_lanes.rs`: one lane kernel per program.
 #[cfg(test)]
 pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<String> {
@@ -1396,7 +1403,7 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
     let (mut arms, mut step_arms, mut carried_arms) = (String::new(), String::new(), String::new());
     for (i, (prog, readout, waits)) in progs.iter().enumerate() {
         let e = emit(prog, *readout, waits)?;
-        let h = super::kernel_gen::shape_hash(&e.body);
+        let h = body_hash(&e.body);
         shapes.push(format!("lk{i}::SHAPE"));
         let _ = writeln!(
             arms,
@@ -1413,7 +1420,7 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
             "/// Lane kernel {i}.\n\
              pub(crate) mod lk{i} {{\n    \
              use super::*;\n\n    \
-             /// The hash of this kernel's structure (see `kernel_gen::shape_hash`).\n    \
+             /// The hash of this kernel's structure (see `lanes_gen::body_hash`).\n    \
              pub(crate) const SHAPE: u64 = {h:#018x};\n\n    \
              {}\n}}\n\n",
             body.trim_end()
@@ -1466,7 +1473,7 @@ pub(crate) fn lane_kernel(
 ) -> Option<LaneKernel> {
     prog.fast?;
     let e = emit(prog, readout, waits).ok()?;
-    let h = super::kernel_gen::shape_hash(&e.body);
+    let h = body_hash(&e.body);
     let kernel = super::generated_lanes::SHAPES
         .iter()
         .position(|&s| s == h)?;

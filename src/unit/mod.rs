@@ -33,14 +33,16 @@ mod lanes_gen;
 #[cfg(test)]
 mod machine_tests;
 pub(crate) mod names;
+mod periodic;
 
 use std::fmt;
 use std::sync::Arc;
 
 use crate::arith::{Arith, ArithError, OpKind};
 use crate::blocks::Rom9;
+use crate::blocks::comparator_name;
 use crate::ip::default_latency;
-use engine::{Machine, MachineConfig, Next, Static, kind_index};
+use engine::{Machine, MachineConfig, Next, Static};
 
 pub use crate::arith::{ArithConfig, Backend, Conditioning, Format, Rounding};
 pub use engine::Phase;
@@ -201,37 +203,20 @@ impl Default for Latencies {
     }
 }
 
-/// One operation kind per IP core type (Le is the comparator, like Lt).
-const LATENCY_KINDS: [OpKind; 7] = [
-    OpKind::Add,
-    OpKind::Sub,
-    OpKind::Mul,
-    OpKind::Div,
-    OpKind::Lt,
-    OpKind::Sqrt,
-    OpKind::Abs,
-];
-
 impl Latencies {
+    /// One latency per core type, indexed like [`crate::ip::CORE_KINDS`].
+    fn by_type(&self) -> [u32; 7] {
+        [
+            self.add, self.sub, self.mul, self.div, self.cmp, self.sqrt, self.abs,
+        ]
+    }
     /// The latency of a kind.
     pub fn of(&self, kind: OpKind) -> u32 {
-        match kind {
-            OpKind::Add => self.add,
-            OpKind::Sub => self.sub,
-            OpKind::Mul => self.mul,
-            OpKind::Div => self.div,
-            OpKind::Lt | OpKind::Le => self.cmp,
-            OpKind::Sqrt => self.sqrt,
-            OpKind::Abs => self.abs,
-        }
+        self.by_type()[crate::ip::core_type(kind)]
     }
-    /// The latencies indexed by [`engine::kind_index`].
+    /// The latencies per kind, indexed by [`kind_index`](crate::ip::kind_index).
     pub(crate) fn per_kind(&self) -> [u32; 8] {
-        let mut k = [0; 8];
-        for op in LATENCY_KINDS {
-            k[kind_index(op)] = self.of(op);
-        }
-        k
+        OpKind::ALL.map(|k| self.of(k))
     }
 }
 
@@ -451,7 +436,7 @@ impl Hardware {
             }
         };
         let lat = &config.latencies;
-        for op in LATENCY_KINDS {
+        for op in crate::ip::CORE_KINDS {
             if lat.of(op) == 0 || lat.of(op) > 1000 {
                 return Err(ConfigError(format!(
                     "latency of {op:?} must be 1..=1000, not {}",
@@ -460,7 +445,6 @@ impl Hardware {
             }
         }
         let design = design::unit_design();
-        let norm = design::norm_design();
         for (name, l) in &lat.overrides {
             if design.core_id(name).is_none() {
                 let upper = name.to_ascii_uppercase();
@@ -525,14 +509,7 @@ impl Hardware {
         constants[design::konst::EV0_Z as usize] = f(p.ev0[2]);
         constants[design::konst::ZERO as usize] = 0;
         constants[design::konst::TWO as usize] = f(2.0);
-        let norm_cfg = MachineConfig {
-            constants: vec![0; norm.constants.len()],
-            cfg_bits: vec![],
-            latencies: norm.cores.iter().map(|c| lat.of(c.kind)).collect(),
-            per_kind: lat.per_kind(),
-            n_last: 255,
-            children: vec![],
-        };
+        let norm_cfg = crate::norm::norm_config(lat);
         let cfg = MachineConfig {
             constants,
             cfg_bits: vec![
@@ -1055,12 +1032,11 @@ impl Unit {
             v.push(comp(mux.name, 32));
             v.extend(mux.inner.map(|n| comp(n, 32)));
         }
+        for (name, _) in comparators(d) {
+            v.push(comp(&name, 1));
+        }
         for (alias, target) in BLOCK_ALIASES {
-            let width = if d.status_id(target).is_some() {
-                1
-            } else {
-                d.reg_id(target).map_or(32, |i| d.regs[i as usize].bits)
-            };
+            let width = d.reg_id(target).map_or(32, |i| d.regs[i as usize].bits);
             v.push(comp(alias, width));
         }
         v
@@ -1071,20 +1047,10 @@ impl Unit {
     }
 }
 
-/// Thesis component names that are not a register, core or counter of the engine: the
-/// equality comparators (their output is the status they drive), the ROMs, the EV0
-/// multiplexers, CHANGE_K, and two names the OCR prints differently from the prose.
-const BLOCK_ALIASES: [(&str, &str); 14] = [
-    ("I_CMP_9", "I_EQS_9"),
-    ("K_CMP_6", "K_GT_6"),
-    ("N_CMP_255", "N_EQS_255"),
-    ("OP1_CMP_7", "OP1_EQS_7"),
-    ("OP1_CMP_2", "OP1_EQS_2"),
-    ("OP1_CMP_1", "OP1_EQS_1"),
-    ("OP2_CMP_9", "OP2_EQS_9"),
-    ("OP2_CMP_10", "OP2_EQS_10"),
-    ("OP3_CMP_16", "OP3_EQS_16"),
-    ("RESULT1_CMP_1", "RESULT1_EQS_1"),
+/// Thesis component names that are not a register, core or counter of the engine, beside
+/// the comparators (named by [`comparator_name`] after the status they drive), the ROMs,
+/// the EV0 multiplexers and CHANGE_K: names the OCR prints differently from the prose.
+const BLOCK_ALIASES: [(&str, &str); 4] = [
     // Table 11 prints THETAxDELTA for the register its signals call FINAL_THR.
     ("THETAxDELTA", "FINAL_THR"),
     // Table 11 prints MULTtheta_1, MULTtheta_2, MULTtheta3 and MULTpartcheck three times.
@@ -1092,6 +1058,17 @@ const BLOCK_ALIASES: [(&str, &str); 14] = [
     ("MULTtheta_2", "MULTtheta2"),
     ("MULTpartcheck", "MULTpartcheck1"),
 ];
+
+/// Each comparator block of design `d` (a status that [`StatusExpr::block`] computes with
+/// a comparator) under its thesis name, with the status it drives.
+///
+/// [`StatusExpr::block`]: engine::StatusExpr::block
+fn comparators(d: &engine::Design) -> impl Iterator<Item = (String, &'static str)> + '_ {
+    d.statuses
+        .iter()
+        .filter(|s| s.expr.block().is_some())
+        .map(|s| (comparator_name(s.name), s.name))
+}
 
 impl Unit {
     /// The output of any named block of the datapath: a register's `Q`, a core's `q`, a
@@ -1118,6 +1095,11 @@ impl Unit {
             .iter()
             .find(|(a, _)| *a == name)
             .map(|(_, b)| *b)
+            .or_else(|| {
+                comparators(self.m.design())
+                    .find(|(c, _)| c == name)
+                    .map(|(_, s)| s)
+            })
             .unwrap_or(name);
         // The Option lookups: a name that is no register is no error here.
         if let Some(v) = self

@@ -34,7 +34,7 @@ use std::sync::Arc;
 
 use crate::arith::{Conditioning, Format, OpKind, Rounding};
 use crate::unit::Hardware;
-use crate::unit::engine::{Design, Next, Src, Static, StatusExpr};
+use crate::unit::engine::{Design, Next, PlanStatus, Src, Static, StatusExpr};
 use crate::vectors::GeneratedFile;
 
 pub use names::is_basic_identifier;
@@ -249,14 +249,8 @@ impl Block<'_> {
     /// The constant a status comparator compares its counter with under this
     /// configuration, as the engine resolves it.
     pub fn status_constant(&self, e: StatusExpr) -> Option<(u16, u32)> {
-        let cfg = &self.st.cfg;
-        match e {
-            // N_CMP_255 follows the configured N_MAX.
-            StatusExpr::CounterEq(c, 255) => Some((c, cfg.n_last)),
-            StatusExpr::CounterEq(c, k) => Some((c, k)),
-            StatusExpr::CounterEqLatency(c, kind) => {
-                Some((c, cfg.per_kind[crate::unit::engine::kind_index(kind)]))
-            }
+        match e.resolve(&self.st.cfg) {
+            PlanStatus::CounterEq(c, k) => Some((c, k)),
             _ => None,
         }
     }
@@ -407,17 +401,6 @@ fn resolve_waits(b: &mut Block) -> Result<(), VhdlError> {
         b.wait_status.push(w);
     }
     Ok(())
-}
-
-/// The label of the comparator that drives status `status`: the thesis names
-/// `I_CMP_9` for I_EQS_9 and `K_CMP_6` for K_GT_6.
-pub(crate) fn comparator_label(status: &str) -> String {
-    for pat in ["_EQS_", "_GT_", "_LT_"] {
-        if let Some(i) = status.rfind(pat) {
-            return format!("{}_CMP_{}", &status[..i], &status[i + pat.len()..]);
-        }
-    }
-    format!("{status}_CMP")
 }
 
 /// The control signals a block's datapath reads (the others only leave the block, as

@@ -8,14 +8,14 @@
 // Merged words a later block overwrites before reading are left to the compiler.
 #![allow(unused_variables)]
 
-use super::lanes::{drive, Iter, LaneKernel, Record, Setup, Shape, Step, MAX_CARRIED, MAX_EXIT, READOUT, SETUP_LANES};
+use super::lanes::{drive, Iter, LaneKernel, Records, Setup, Shape, Step, MAX_CARRIED, MAX_EXIT, READOUT};
 use super::Output;
 
 /// The structure of each lane kernel.
 pub(crate) const SHAPES: [u64; 8] = [lk0::SHAPE, lk1::SHAPE, lk2::SHAPE, lk3::SHAPE, lk4::SHAPE, lk5::SHAPE, lk6::SHAPE, lk7::SHAPE];
 
 /// Runs `lk`'s kernel on every neighbourhood of `hoods`.
-pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Record>) {
+pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Records>) {
     match lk.kernel {
         0 => drive::<lk0::K>(lk, hoods, out, recs),
         1 => drive::<lk1::K>(lk, hoods, out, recs),
@@ -67,7 +67,7 @@ pub(crate) mod lk0 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x1118a17fde516608;
+    pub(crate) const SHAPE: u64 = 0x01776ff4e647dfe2;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 157;
@@ -80,7 +80,7 @@ pub(crate) mod lk0 {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES] {
+        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
@@ -681,13 +681,32 @@ pub(crate) mod lk0 {
             let v502 = L::splat(p[154]);
             let v503 = L::splat(p[155]);
             let v504 = L::splat(p[156]);
-            std::array::from_fn(|l| Record {
-                finished: v433.word(l) != 0,
-                bad: false,
-                cycles: [u64::from(c75.word(l)), u64::from(c76.word(l)), u64::from(c77.word(l)), u64::from(c80.word(l)), u64::from(c83.word(l)), u64::from(c86.word(l)), u64::from(c89.word(l)), u64::from(c92.word(l))],
-                carried: [v479.word(l), v480.word(l), v481.word(l), v482.word(l), v483.word(l), v484.word(l), v502.word(l), v503.word(l), v504.word(l), v486.word(l), 0, 0, 0, 0, 0, 0],
-                readout: [v485.word(l), v487.word(l), v489.word(l), v492.word(l), v495.word(l), v498.word(l), v501.word(l)],
-            })
+            r.finished = v433;
+            r.cycles[0] = c75;
+            r.cycles[1] = c76;
+            r.cycles[2] = c77;
+            r.cycles[3] = c80;
+            r.cycles[4] = c83;
+            r.cycles[5] = c86;
+            r.cycles[6] = c89;
+            r.cycles[7] = c92;
+            r.carried[0] = v479;
+            r.carried[1] = v480;
+            r.carried[2] = v481;
+            r.carried[3] = v482;
+            r.carried[4] = v483;
+            r.carried[5] = v484;
+            r.carried[6] = v502;
+            r.carried[7] = v503;
+            r.carried[8] = v504;
+            r.carried[9] = v486;
+            r.readout[0] = v485;
+            r.readout[1] = v487;
+            r.readout[2] = v489;
+            r.readout[3] = v492;
+            r.readout[4] = v495;
+            r.readout[5] = v498;
+            r.readout[6] = v501;
         }
 
         #[inline(always)]
@@ -884,7 +903,7 @@ pub(crate) mod lk1 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xc83a44d4c85198b4;
+    pub(crate) const SHAPE: u64 = 0x919bb99710d0da56;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 157;
@@ -897,7 +916,7 @@ pub(crate) mod lk1 {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES] {
+        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
@@ -1498,13 +1517,32 @@ pub(crate) mod lk1 {
             let v502 = L::splat(p[154]);
             let v503 = L::splat(p[155]);
             let v504 = L::splat(p[156]);
-            std::array::from_fn(|l| Record {
-                finished: v433.word(l) != 0,
-                bad: false,
-                cycles: [u64::from(c75.word(l)), u64::from(c76.word(l)), u64::from(c77.word(l)), u64::from(c80.word(l)), u64::from(c83.word(l)), u64::from(c86.word(l)), u64::from(c89.word(l)), u64::from(c92.word(l))],
-                carried: [v479.word(l), v480.word(l), v481.word(l), v482.word(l), v483.word(l), v484.word(l), v502.word(l), v503.word(l), v504.word(l), v486.word(l), 0, 0, 0, 0, 0, 0],
-                readout: [v485.word(l), v487.word(l), v489.word(l), v492.word(l), v495.word(l), v498.word(l), v501.word(l)],
-            })
+            r.finished = v433;
+            r.cycles[0] = c75;
+            r.cycles[1] = c76;
+            r.cycles[2] = c77;
+            r.cycles[3] = c80;
+            r.cycles[4] = c83;
+            r.cycles[5] = c86;
+            r.cycles[6] = c89;
+            r.cycles[7] = c92;
+            r.carried[0] = v479;
+            r.carried[1] = v480;
+            r.carried[2] = v481;
+            r.carried[3] = v482;
+            r.carried[4] = v483;
+            r.carried[5] = v484;
+            r.carried[6] = v502;
+            r.carried[7] = v503;
+            r.carried[8] = v504;
+            r.carried[9] = v486;
+            r.readout[0] = v485;
+            r.readout[1] = v487;
+            r.readout[2] = v489;
+            r.readout[3] = v492;
+            r.readout[4] = v495;
+            r.readout[5] = v498;
+            r.readout[6] = v501;
         }
 
         #[inline(always)]
@@ -1701,7 +1739,7 @@ pub(crate) mod lk2 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x2d67a6ef93c7c8a6;
+    pub(crate) const SHAPE: u64 = 0xbf5c23b8c2d8dfb8;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 157;
@@ -1714,7 +1752,7 @@ pub(crate) mod lk2 {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES] {
+        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
@@ -2318,13 +2356,32 @@ pub(crate) mod lk2 {
             let v505 = L::splat(p[154]);
             let v506 = L::splat(p[155]);
             let v507 = L::splat(p[156]);
-            std::array::from_fn(|l| Record {
-                finished: v433.word(l) != 0,
-                bad: false,
-                cycles: [u64::from(c75.word(l)), u64::from(c76.word(l)), u64::from(c77.word(l)), u64::from(c80.word(l)), u64::from(c83.word(l)), u64::from(c86.word(l)), u64::from(c89.word(l)), u64::from(c92.word(l))],
-                carried: [v482.word(l), v483.word(l), v484.word(l), v485.word(l), v486.word(l), v487.word(l), v505.word(l), v506.word(l), v507.word(l), v489.word(l), 0, 0, 0, 0, 0, 0],
-                readout: [v488.word(l), v490.word(l), v492.word(l), v495.word(l), v498.word(l), v501.word(l), v504.word(l)],
-            })
+            r.finished = v433;
+            r.cycles[0] = c75;
+            r.cycles[1] = c76;
+            r.cycles[2] = c77;
+            r.cycles[3] = c80;
+            r.cycles[4] = c83;
+            r.cycles[5] = c86;
+            r.cycles[6] = c89;
+            r.cycles[7] = c92;
+            r.carried[0] = v482;
+            r.carried[1] = v483;
+            r.carried[2] = v484;
+            r.carried[3] = v485;
+            r.carried[4] = v486;
+            r.carried[5] = v487;
+            r.carried[6] = v505;
+            r.carried[7] = v506;
+            r.carried[8] = v507;
+            r.carried[9] = v489;
+            r.readout[0] = v488;
+            r.readout[1] = v490;
+            r.readout[2] = v492;
+            r.readout[3] = v495;
+            r.readout[4] = v498;
+            r.readout[5] = v501;
+            r.readout[6] = v504;
         }
 
         #[inline(always)]
@@ -2521,7 +2578,7 @@ pub(crate) mod lk3 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xc89ec85eb159d62a;
+    pub(crate) const SHAPE: u64 = 0x93b3073d26e8aae4;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 157;
@@ -2534,7 +2591,7 @@ pub(crate) mod lk3 {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES] {
+        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
@@ -3138,13 +3195,32 @@ pub(crate) mod lk3 {
             let v505 = L::splat(p[154]);
             let v506 = L::splat(p[155]);
             let v507 = L::splat(p[156]);
-            std::array::from_fn(|l| Record {
-                finished: v433.word(l) != 0,
-                bad: false,
-                cycles: [u64::from(c75.word(l)), u64::from(c76.word(l)), u64::from(c77.word(l)), u64::from(c80.word(l)), u64::from(c83.word(l)), u64::from(c86.word(l)), u64::from(c89.word(l)), u64::from(c92.word(l))],
-                carried: [v482.word(l), v483.word(l), v484.word(l), v485.word(l), v486.word(l), v487.word(l), v505.word(l), v506.word(l), v507.word(l), v489.word(l), 0, 0, 0, 0, 0, 0],
-                readout: [v488.word(l), v490.word(l), v492.word(l), v495.word(l), v498.word(l), v501.word(l), v504.word(l)],
-            })
+            r.finished = v433;
+            r.cycles[0] = c75;
+            r.cycles[1] = c76;
+            r.cycles[2] = c77;
+            r.cycles[3] = c80;
+            r.cycles[4] = c83;
+            r.cycles[5] = c86;
+            r.cycles[6] = c89;
+            r.cycles[7] = c92;
+            r.carried[0] = v482;
+            r.carried[1] = v483;
+            r.carried[2] = v484;
+            r.carried[3] = v485;
+            r.carried[4] = v486;
+            r.carried[5] = v487;
+            r.carried[6] = v505;
+            r.carried[7] = v506;
+            r.carried[8] = v507;
+            r.carried[9] = v489;
+            r.readout[0] = v488;
+            r.readout[1] = v490;
+            r.readout[2] = v492;
+            r.readout[3] = v495;
+            r.readout[4] = v498;
+            r.readout[5] = v501;
+            r.readout[6] = v504;
         }
 
         #[inline(always)]
@@ -3341,7 +3417,7 @@ pub(crate) mod lk4 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x18b020bba9634d47;
+    pub(crate) const SHAPE: u64 = 0xdaf530459cec977d;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 158;
@@ -3354,7 +3430,7 @@ pub(crate) mod lk4 {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES] {
+        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
@@ -3980,13 +4056,32 @@ pub(crate) mod lk4 {
             let v520 = L::splat(p[156]);
             let v521 = L::splat(p[157]);
             let v522 = L::select(v433, v520, v521);
-            std::array::from_fn(|l| Record {
-                finished: v433.word(l) != 0,
-                bad: false,
-                cycles: [u64::from(c83.word(l)), u64::from(c84.word(l)), u64::from(c85.word(l)), u64::from(c88.word(l)), u64::from(c91.word(l)), u64::from(c93.word(l)), u64::from(c96.word(l)), u64::from(c99.word(l))],
-                carried: [v479.word(l), v480.word(l), v481.word(l), v482.word(l), v483.word(l), v484.word(l), v503.word(l), v504.word(l), v505.word(l), v507.word(l), 0, 0, 0, 0, 0, 0],
-                readout: [v506.word(l), v508.word(l), v510.word(l), v513.word(l), v516.word(l), v519.word(l), v522.word(l)],
-            })
+            r.finished = v433;
+            r.cycles[0] = c83;
+            r.cycles[1] = c84;
+            r.cycles[2] = c85;
+            r.cycles[3] = c88;
+            r.cycles[4] = c91;
+            r.cycles[5] = c93;
+            r.cycles[6] = c96;
+            r.cycles[7] = c99;
+            r.carried[0] = v479;
+            r.carried[1] = v480;
+            r.carried[2] = v481;
+            r.carried[3] = v482;
+            r.carried[4] = v483;
+            r.carried[5] = v484;
+            r.carried[6] = v503;
+            r.carried[7] = v504;
+            r.carried[8] = v505;
+            r.carried[9] = v507;
+            r.readout[0] = v506;
+            r.readout[1] = v508;
+            r.readout[2] = v510;
+            r.readout[3] = v513;
+            r.readout[4] = v516;
+            r.readout[5] = v519;
+            r.readout[6] = v522;
         }
 
         #[inline(always)]
@@ -4183,7 +4278,7 @@ pub(crate) mod lk5 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x81824bf43e1136a3;
+    pub(crate) const SHAPE: u64 = 0x3d9c827d31694661;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 158;
@@ -4196,7 +4291,7 @@ pub(crate) mod lk5 {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES] {
+        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
@@ -4822,13 +4917,32 @@ pub(crate) mod lk5 {
             let v520 = L::splat(p[156]);
             let v521 = L::splat(p[157]);
             let v522 = L::select(v433, v520, v521);
-            std::array::from_fn(|l| Record {
-                finished: v433.word(l) != 0,
-                bad: false,
-                cycles: [u64::from(c83.word(l)), u64::from(c84.word(l)), u64::from(c85.word(l)), u64::from(c88.word(l)), u64::from(c91.word(l)), u64::from(c93.word(l)), u64::from(c96.word(l)), u64::from(c99.word(l))],
-                carried: [v479.word(l), v480.word(l), v481.word(l), v482.word(l), v483.word(l), v484.word(l), v503.word(l), v504.word(l), v505.word(l), v507.word(l), 0, 0, 0, 0, 0, 0],
-                readout: [v506.word(l), v508.word(l), v510.word(l), v513.word(l), v516.word(l), v519.word(l), v522.word(l)],
-            })
+            r.finished = v433;
+            r.cycles[0] = c83;
+            r.cycles[1] = c84;
+            r.cycles[2] = c85;
+            r.cycles[3] = c88;
+            r.cycles[4] = c91;
+            r.cycles[5] = c93;
+            r.cycles[6] = c96;
+            r.cycles[7] = c99;
+            r.carried[0] = v479;
+            r.carried[1] = v480;
+            r.carried[2] = v481;
+            r.carried[3] = v482;
+            r.carried[4] = v483;
+            r.carried[5] = v484;
+            r.carried[6] = v503;
+            r.carried[7] = v504;
+            r.carried[8] = v505;
+            r.carried[9] = v507;
+            r.readout[0] = v506;
+            r.readout[1] = v508;
+            r.readout[2] = v510;
+            r.readout[3] = v513;
+            r.readout[4] = v516;
+            r.readout[5] = v519;
+            r.readout[6] = v522;
         }
 
         #[inline(always)]
@@ -5025,7 +5139,7 @@ pub(crate) mod lk6 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x44daf27e28d5d67c;
+    pub(crate) const SHAPE: u64 = 0xdce2fd49f1ee3bc8;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 158;
@@ -5038,7 +5152,7 @@ pub(crate) mod lk6 {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES] {
+        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
@@ -5667,13 +5781,32 @@ pub(crate) mod lk6 {
             let v523 = L::splat(p[156]);
             let v524 = L::splat(p[157]);
             let v525 = L::select(v433, v523, v524);
-            std::array::from_fn(|l| Record {
-                finished: v433.word(l) != 0,
-                bad: false,
-                cycles: [u64::from(c83.word(l)), u64::from(c84.word(l)), u64::from(c85.word(l)), u64::from(c88.word(l)), u64::from(c91.word(l)), u64::from(c93.word(l)), u64::from(c96.word(l)), u64::from(c99.word(l))],
-                carried: [v482.word(l), v483.word(l), v484.word(l), v485.word(l), v486.word(l), v487.word(l), v506.word(l), v507.word(l), v508.word(l), v510.word(l), 0, 0, 0, 0, 0, 0],
-                readout: [v509.word(l), v511.word(l), v513.word(l), v516.word(l), v519.word(l), v522.word(l), v525.word(l)],
-            })
+            r.finished = v433;
+            r.cycles[0] = c83;
+            r.cycles[1] = c84;
+            r.cycles[2] = c85;
+            r.cycles[3] = c88;
+            r.cycles[4] = c91;
+            r.cycles[5] = c93;
+            r.cycles[6] = c96;
+            r.cycles[7] = c99;
+            r.carried[0] = v482;
+            r.carried[1] = v483;
+            r.carried[2] = v484;
+            r.carried[3] = v485;
+            r.carried[4] = v486;
+            r.carried[5] = v487;
+            r.carried[6] = v506;
+            r.carried[7] = v507;
+            r.carried[8] = v508;
+            r.carried[9] = v510;
+            r.readout[0] = v509;
+            r.readout[1] = v511;
+            r.readout[2] = v513;
+            r.readout[3] = v516;
+            r.readout[4] = v519;
+            r.readout[5] = v522;
+            r.readout[6] = v525;
         }
 
         #[inline(always)]
@@ -5870,7 +6003,7 @@ pub(crate) mod lk7 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xfc823a57f950e648;
+    pub(crate) const SHAPE: u64 = 0x460fffb2e7ea21e4;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 158;
@@ -5883,7 +6016,7 @@ pub(crate) mod lk7 {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES] {
+        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
@@ -6512,13 +6645,32 @@ pub(crate) mod lk7 {
             let v523 = L::splat(p[156]);
             let v524 = L::splat(p[157]);
             let v525 = L::select(v433, v523, v524);
-            std::array::from_fn(|l| Record {
-                finished: v433.word(l) != 0,
-                bad: false,
-                cycles: [u64::from(c83.word(l)), u64::from(c84.word(l)), u64::from(c85.word(l)), u64::from(c88.word(l)), u64::from(c91.word(l)), u64::from(c93.word(l)), u64::from(c96.word(l)), u64::from(c99.word(l))],
-                carried: [v482.word(l), v483.word(l), v484.word(l), v485.word(l), v486.word(l), v487.word(l), v506.word(l), v507.word(l), v508.word(l), v510.word(l), 0, 0, 0, 0, 0, 0],
-                readout: [v509.word(l), v511.word(l), v513.word(l), v516.word(l), v519.word(l), v522.word(l), v525.word(l)],
-            })
+            r.finished = v433;
+            r.cycles[0] = c83;
+            r.cycles[1] = c84;
+            r.cycles[2] = c85;
+            r.cycles[3] = c88;
+            r.cycles[4] = c91;
+            r.cycles[5] = c93;
+            r.cycles[6] = c96;
+            r.cycles[7] = c99;
+            r.carried[0] = v482;
+            r.carried[1] = v483;
+            r.carried[2] = v484;
+            r.carried[3] = v485;
+            r.carried[4] = v486;
+            r.carried[5] = v487;
+            r.carried[6] = v506;
+            r.carried[7] = v507;
+            r.carried[8] = v508;
+            r.carried[9] = v510;
+            r.readout[0] = v509;
+            r.readout[1] = v511;
+            r.readout[2] = v513;
+            r.readout[3] = v516;
+            r.readout[4] = v519;
+            r.readout[5] = v522;
+            r.readout[6] = v525;
         }
 
         #[inline(always)]

@@ -305,19 +305,33 @@ impl<const K: usize> W<K> {
     }
 }
 
-/// What the setup leaves for one neighbourhood.
-#[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct Record {
-    /// It reached DONE in the setup (too few points): no iteration.
-    pub(crate) finished: bool,
-    /// A ROM word is a NaN or an infinity.
-    pub(crate) bad: bool,
-    /// Cycles per phase so far.
-    pub(crate) cycles: [u64; 8],
+/// What the setup leaves for the four neighbourhoods of one chunk, a word per lane, so
+/// that the setup stores whole vectors and the iteration reads the lane it needs.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Records {
+    /// The lanes that reached DONE in the setup (too few points): no iteration.
+    pub(crate) finished: Setup,
+    /// The lanes with a ROM word that is a NaN or an infinity.
+    pub(crate) bad: Setup,
+    /// Cycles per phase so far (the emitter proves that they fit 32 bits).
+    pub(crate) cycles: [Setup; 8],
     /// The words the iteration starts from.
-    pub(crate) carried: [u32; MAX_CARRIED],
+    pub(crate) carried: [Setup; MAX_CARRIED],
     /// The status words as the setup left them.
-    pub(crate) readout: [u32; READOUT],
+    pub(crate) readout: [Setup; READOUT],
+}
+
+impl Default for Records {
+    fn default() -> Self {
+        let z = Setup::zero();
+        Records {
+            finished: z,
+            bad: z,
+            cycles: [z; 8],
+            carried: [z; MAX_CARRIED],
+            readout: [z; READOUT],
+        }
+    }
 }
 
 /// One iteration of every lane.
@@ -335,13 +349,13 @@ pub(crate) struct Step {
 
 /// One emitted lane kernel (see `lanes_gen.rs`).
 pub(crate) trait Shape {
-    /// Words of [`Record::carried`] in use.
+    /// Words of [`Records::carried`] in use.
     const CARRIED: usize;
     /// The status words the iteration computes (the others are the setup's).
     const FROM_LOOP: [bool; READOUT];
     /// Centroid, distance test, covariance, shift and inverse, on ROM words already
     /// flushed, ROMx then ROMy then ROMz.
-    fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES];
+    fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records);
     /// One iteration in plain IEEE arithmetic, with its guard.
     fn step_plain(p: &[u32], s: [Iter; MAX_CARRIED]) -> Step;
     /// One iteration with the cores' flush.
@@ -369,7 +383,7 @@ pub(crate) struct LaneKernel {
 
 impl LaneKernel {
     /// Runs every neighbourhood of `hoods`, writing `out[i]` for `hoods[i]`.
-    pub(crate) fn run(&self, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Record>) {
+    pub(crate) fn run(&self, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Records>) {
         assert_eq!(hoods.len(), out.len());
         super::generated_lanes::run(self, hoods, out, recs);
     }
@@ -412,34 +426,41 @@ pub(crate) fn drive<K: Shape>(
     lk: &LaneKernel,
     hoods: &[[[f32; 3]; 9]],
     out: &mut [Output],
-    recs: &mut Vec<Record>,
+    recs: &mut Vec<Records>,
 ) {
     let p = &lk.params[..];
     recs.clear();
-    recs.resize(hoods.len(), Record::default());
-    for (chunk, r) in hoods.chunks(SETUP_LANES).zip(recs.chunks_mut(SETUP_LANES)) {
+    recs.resize(hoods.len().div_ceil(SETUP_LANES), Records::default());
+    for (chunk, r) in hoods.chunks(SETUP_LANES).zip(recs.iter_mut()) {
         let (rom, bad) = load(chunk);
-        let got = K::setup(p, &rom);
-        for ((r, g), b) in r.iter_mut().zip(got).zip(bad) {
-            *r = Record { bad: b, ..g };
+        K::setup(p, &rom, r);
+        r.bad = bad;
+    }
+    let lane = |i: usize| (&recs[i / SETUP_LANES], i % SETUP_LANES);
+    for (i, o) in out.iter_mut().enumerate() {
+        let (r, l) = lane(i);
+        if r.finished.word(l) != 0 {
+            *o = lk.output(
+                r.bad.word(l) != 0,
+                r.readout.map(|w| w.word(l)),
+                r.cycles.map(|c| u64::from(c.word(l))),
+            );
         }
     }
-    for (r, o) in recs.iter().zip(out.iter_mut()) {
-        if r.finished {
-            *o = lk.output(r.bad, r.readout, r.cycles);
-        }
-    }
-    let mut queue = (0..hoods.len()).filter(|&i| !recs[i].finished);
+    let mut queue = (0..hoods.len()).filter(|&i| {
+        let (r, l) = lane(i);
+        r.finished.word(l) == 0
+    });
     iterate::<K>(lk, recs, out, &mut queue);
 }
 
 /// ROMx, ROMy, ROMz of up to four neighbourhoods, flushed as every core flushes its
 /// operands (a short chunk repeats its first neighbourhood in the idle lanes), and
-/// whether a ROM word is a NaN or an infinity. Each lane's 27 words are read four at a
+/// the lanes with a ROM word that is a NaN or an infinity. Each lane's 27 words are read four at a
 /// time and transposed in registers (word j of the neighbourhood is coordinate j % 3 of
 /// point j / 3).
 #[inline(always)]
-fn load(chunk: &[[[f32; 3]; 9]]) -> ([Setup; 27], [bool; SETUP_LANES]) {
+fn load(chunk: &[[[f32; 3]; 9]]) -> ([Setup; 27], Setup) {
     const N: usize = SETUP_LANES;
     let words: [&[f32]; N] =
         std::array::from_fn(|l| chunk.get(l).unwrap_or(&chunk[0]).as_flattened());
@@ -456,13 +477,10 @@ fn load(chunk: &[[[f32; 3]; 9]]) -> ([Setup; 27], [bool; SETUP_LANES]) {
             rom[9 * (j % 3) + j / 3] = W([v]);
         }
     }
-    let mut bad = [false; N];
-    for w in &rom {
-        for (l, b) in bad.iter_mut().enumerate() {
-            *b |= super::non_finite(Format::Binary32, w.word(l));
-        }
-    }
-    (rom.map(W::fl), bad)
+    // Exponent all ones: what `non_finite` tests, on every lane at once.
+    let inf = u32x4::splat(f32::INFINITY.to_bits());
+    let bad = rom.iter().fold(u32x4::splat(0), |b, w| b | (u(w.0[0]) & inf).simd_eq(inf));
+    (rom.map(W::fl), W([fv(bad)]))
 }
 
 /// The iteration of every neighbourhood `queue` yields, eight at a time, each lane taking
@@ -470,7 +488,7 @@ fn load(chunk: &[[[f32; 3]; 9]]) -> ([Setup; 27], [bool; SETUP_LANES]) {
 #[inline(never)]
 fn iterate<K: Shape>(
     lk: &LaneKernel,
-    recs: &[Record],
+    recs: &[Records],
     out: &mut [Output],
     queue: &mut impl Iterator<Item = usize>,
 ) {
@@ -485,8 +503,9 @@ fn iterate<K: Shape>(
             live.set_word(l, 0);
             return usize::MAX;
         };
-        for (w, &v) in s.iter_mut().zip(&recs[i].carried).take(K::CARRIED) {
-            w.set_word(l, v);
+        let (r, m) = (&recs[i / SETUP_LANES], i % SETUP_LANES);
+        for (w, v) in s.iter_mut().zip(&r.carried).take(K::CARRIED) {
+            w.set_word(l, v.word(m));
         }
         live.set_word(l, !0);
         i
@@ -515,18 +534,19 @@ fn iterate<K: Shape>(
                 continue;
             }
             let i = who[l];
-            let r = &recs[i];
+            let (r, m) = (&recs[i / SETUP_LANES], i % SETUP_LANES);
             let readout = std::array::from_fn(|j| {
                 if K::FROM_LOOP[j] {
                     fin[j].word(l)
                 } else {
-                    r.readout[j]
+                    r.readout[j].word(m)
                 }
             });
             let n = trips[l] - 1;
-            let phases =
-                std::array::from_fn(|q| r.cycles[q] + lk.first[q] + n * lk.trip[q] + lk.exit[q]);
-            out[i] = lk.output(r.bad, readout, phases);
+            let phases = std::array::from_fn(|q| {
+                u64::from(r.cycles[q].word(m)) + lk.first[q] + n * lk.trip[q] + lk.exit[q]
+            });
+            out[i] = lk.output(r.bad.word(m) != 0, readout, phases);
             who[l] = load(l, &mut s, &mut live);
             trips[l] = 0;
         }

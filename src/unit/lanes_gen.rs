@@ -13,7 +13,7 @@
 //! (`P ++ I`, the next estimate and then one iteration) and the blocks that enter it
 //! (`S ++ I`, the setup ending in the first iteration) share their tail `I`. The setup
 //! region runs from S0 to the start of `I` (or to DONE) four lanes at a time and leaves a
-//! [`Record`](super::lanes::Record) per neighbourhood; the iteration region is `I`, the
+//! [`Records`](super::lanes::Records) per four neighbourhoods; the iteration region is `I`, the
 //! stop test, and `P`, eight lanes at a time, emitted twice (plain IEEE arithmetic with
 //! its guard, and with the cores' flush); the exit block that writes the normal is a
 //! function of its own, run when a lane stops.
@@ -1318,7 +1318,7 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
             }
             None => g.cyc_opnd(ent.cyc[q])?,
         };
-        cy_out.push(format!("u64::from(c{c}.word(l))"));
+        cy_out.push(format!("c{c}"));
     }
     for &r in &readout {
         let zero = |g: &mut Gen| g.word(0);
@@ -1334,35 +1334,30 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
             }
             None => g.wopnd(e),
         };
-        ro_out.push(format!("v{v}.word(l)"));
+        ro_out.push(format!("v{v}"));
     }
     let mut ca_out = Vec::new();
     for &(s, flushed) in &carried {
         let v = ent.st[ix(s)].expect("a carried word");
         let v = if flushed { g.fopnd(v) } else { g.wopnd(v) };
-        ca_out.push(format!("v{v}.word(l)"));
+        ca_out.push(format!("v{v}"));
     }
-    ca_out.resize(MAX_CARRIED, "0".into());
     let finished = match fin_mask {
-        Some(m) => format!("v{m}.word(l) != 0"),
-        None => "false".into(),
+        Some(m) => format!("v{m}"),
+        None => "L::zero()".into(),
     };
+    let mut stores = format!("        r.finished = {finished};\n");
+    for (name, words) in [("cycles", &cy_out), ("carried", &ca_out), ("readout", &ro_out)] {
+        for (j, w) in words.iter().enumerate() {
+            let _ = writeln!(stores, "        r.{name}[{j}] = {w};");
+        }
+    }
     let setup = format!(
         "    #[inline(never)]\n    \
-         fn setup(p: &[u32], rom: &[Setup; 27]) -> [Record; SETUP_LANES] {{\n        \
+         fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {{\n        \
          let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
-         type L = Setup;\n{}        \
-         std::array::from_fn(|l| Record {{\n            \
-         finished: {finished},\n            \
-         bad: false,\n            \
-         cycles: [{}],\n            \
-         carried: [{}],\n            \
-         readout: [{}],\n        \
-         }})\n    }}\n\n",
+         type L = Setup;\n{}{stores}    }}\n\n",
         g.f.out,
-        cy_out.join(", "),
-        ca_out.join(", "),
-        ro_out.join(", "),
     );
 
     let body = format!(
@@ -1436,12 +1431,12 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
          #![allow(clippy::all)]\n\
          // Merged words a later block overwrites before reading are left to the compiler.\n\
          #![allow(unused_variables)]\n\n\
-         use super::lanes::{{drive, Iter, LaneKernel, Record, Setup, Shape, Step, MAX_CARRIED, MAX_EXIT, READOUT, SETUP_LANES}};\n\
+         use super::lanes::{{drive, Iter, LaneKernel, Records, Setup, Shape, Step, MAX_CARRIED, MAX_EXIT, READOUT}};\n\
          use super::Output;\n\n\
          /// The structure of each lane kernel.\n\
          pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
          /// Runs `lk`'s kernel on every neighbourhood of `hoods`.\n\
-         pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Record>) {{\n    \
+         pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Records>) {{\n    \
          match lk.kernel {{\n{arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
          }}\n\n\
          /// A kernel's plain and flushing steps.\n\

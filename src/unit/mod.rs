@@ -1162,7 +1162,7 @@ pub struct UntimedModel {
     prog: Arc<engine::Program>,
     s: engine::UntimedState,
     lanes: Option<lanes::LaneKernel>,
-    prepared: Vec<lanes::Record>,
+    prepared: Vec<lanes::Records>,
     arith: Arith,
     format: crate::arith::Format,
     ids: Ids,

@@ -42,9 +42,6 @@ pub(crate) const SETUP_LANES: usize = 4;
 /// Most words a neighbourhood carries into the iteration.
 pub(crate) const MAX_CARRIED: usize = 16;
 
-/// Most words one iteration hands to the exit's operations.
-pub(crate) const MAX_EXIT: usize = 16;
-
 /// The words a status is read from, in this order: K_CNT, N_CNT, the determinant
 /// register, NX, NY, NZ and the stop decision the probe recorded.
 pub(crate) const READOUT: usize = 7;
@@ -73,6 +70,12 @@ pub(crate) const PLAIN_FLOOR: f32 = f32::from_bits((127 - 102) << 23);
 /// is). The words' integer uses reinterpret the bits, which costs nothing there.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct W<const K: usize>(pub(crate) [f32x4; K]);
+
+impl<const K: usize> Default for W<K> {
+    fn default() -> Self {
+        Self::zero()
+    }
+}
 
 /// The setup's lanes.
 pub(crate) type Setup = W<{ SETUP_LANES / 4 }>;
@@ -202,7 +205,10 @@ impl<const K: usize> W<K> {
         self.umap(|x| x & u32x4::splat(1))
     }
 
-    /// Bit 0 as a mask.
+
+    /// Bit 0 as a mask (what the emitter writes for a test of a register bit that no
+    /// comparator of the lanes wrote; the thesis's programs have none).
+    #[allow(dead_code)]
     #[inline(always)]
     pub(crate) fn odd(self) -> Self {
         let one = u32x4::splat(1);
@@ -255,11 +261,6 @@ impl<const K: usize> W<K> {
         self.umap(|x| (x + u32x4::splat(1)) & u32x4::splat(m))
     }
 
-    /// CHANGE_K of a counter.
-    #[inline(always)]
-    pub(crate) fn change_k(self) -> Self {
-        self.lanes(|x| crate::blocks::CHANGE_K::q(Format::Binary32, x))
-    }
 
     /// Cycles counting: `k` more.
     #[inline(always)]
@@ -282,6 +283,27 @@ impl<const K: usize> W<K> {
         let floor = f32x4::splat(PLAIN_FLOOR);
         let zero = f32x4::splat(0.0);
         self.fzip(r, |g, x| g | (x.abs().simd_lt(floor) & x.simd_ne(zero)))
+    }
+
+    /// The guard's running least magnitude with `r`'s. A NaN either leaves it as it was
+    /// or makes it a NaN, depending on the processor; both are safe, since a NaN needs
+    /// no check and a NaN least fails [`Self::floor_ok`].
+    #[inline(always)]
+    pub(crate) fn min_abs(self, r: Self) -> Self {
+        self.fzip(r, |g, x| x.abs().fast_min(g))
+    }
+
+    /// The start of a running least magnitude: infinity.
+    #[inline(always)]
+    pub(crate) fn unbounded() -> Self {
+        Self::splat(f32::INFINITY.to_bits())
+    }
+
+    /// The lanes whose running least magnitude reaches [`PLAIN_FLOOR`].
+    #[inline(always)]
+    pub(crate) fn floor_ok(self) -> Self {
+        let floor = f32x4::splat(PLAIN_FLOOR);
+        self.fmap(|g| g.simd_ge(floor))
     }
 
     /// The guard's start: no lane has met a small word.
@@ -336,32 +358,68 @@ impl Default for Records {
 
 /// One iteration of every lane.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Step {
+pub(crate) struct Step<S, E> {
     /// The carried words for the next iteration.
-    pub(crate) s: [Iter; MAX_CARRIED],
+    pub(crate) s: S,
     /// The lanes that stop.
     pub(crate) done: Iter,
     /// The lanes whose plain step is exact (all ones from a flushing step).
     pub(crate) ok: Iter,
     /// What the exit's operations read.
-    pub(crate) e: [Iter; MAX_EXIT],
+    pub(crate) e: E,
 }
+
+/// Lane words of a width one kernel chooses (arrays of [`Iter`]), so that the iteration
+/// carries no more words than its kernel needs.
+pub(crate) trait Words: Copy + Default + AsRef<[Iter]> + AsMut<[Iter]> {}
+
+impl<T: Copy + Default + AsRef<[Iter]> + AsMut<[Iter]>> Words for T {}
 
 /// One emitted lane kernel (see `lanes_gen.rs`).
 pub(crate) trait Shape {
-    /// Words of [`Records::carried`] in use.
-    const CARRIED: usize;
     /// The status words the iteration computes (the others are the setup's).
     const FROM_LOOP: [bool; READOUT];
+    /// The words a trip carries.
+    type S: Words;
+    /// The words the exit's operations read.
+    type E: Words;
     /// Centroid, distance test, covariance, shift and inverse, on ROM words already
     /// flushed, ROMx then ROMy then ROMz.
     fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records);
     /// One iteration in plain IEEE arithmetic, with its guard.
-    fn step_plain(p: &[u32], s: [Iter; MAX_CARRIED]) -> Step;
+    fn step_plain(p: &[u32], s: Self::S) -> Step<Self::S, Self::E>;
     /// One iteration with the cores' flush.
-    fn step_flush(p: &[u32], s: [Iter; MAX_CARRIED]) -> Step;
+    fn step_flush(p: &[u32], s: Self::S) -> Step<Self::S, Self::E>;
     /// The exit's operations: the status words the iteration computes.
-    fn finish(p: &[u32], e: &[Iter; MAX_EXIT]) -> [Iter; READOUT];
+    fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT];
+}
+
+/// One step's words, whatever the kernel's widths.
+#[cfg(test)]
+pub(crate) struct StepWords {
+    pub(crate) s: Vec<Iter>,
+    pub(crate) done: Iter,
+    pub(crate) ok: Iter,
+    pub(crate) e: Vec<Iter>,
+}
+
+/// One step of `K` (flushing or plain) from the first carried words of `s`.
+#[cfg(test)]
+pub(crate) fn step_words<K: Shape>(flush: bool, p: &[u32], s: &[Iter]) -> StepWords {
+    let mut st = K::S::default();
+    let n = st.as_ref().len();
+    st.as_mut().copy_from_slice(&s[..n]);
+    let r = if flush {
+        K::step_flush(p, st)
+    } else {
+        K::step_plain(p, st)
+    };
+    StepWords {
+        s: r.s.as_ref().to_vec(),
+        done: r.done,
+        ok: r.ok,
+        e: r.e.as_ref().to_vec(),
+    }
 }
 
 /// A lane kernel with its configuration's words.
@@ -493,18 +551,18 @@ fn iterate<K: Shape>(
     queue: &mut impl Iterator<Item = usize>,
 ) {
     let p = &lk.params[..];
-    let mut s = [Iter::zero(); MAX_CARRIED];
+    let mut s = K::S::default();
     // Per lane: the neighbourhood (none when idle), iterations run.
     let mut who = [usize::MAX; LANES];
     let mut trips = [0u64; LANES];
     let mut live = Iter::zero();
-    let mut load = |l: usize, s: &mut [Iter; MAX_CARRIED], live: &mut Iter| {
+    let mut load = |l: usize, s: &mut K::S, live: &mut Iter| {
         let Some(i) = queue.next() else {
             live.set_word(l, 0);
             return usize::MAX;
         };
         let (r, m) = (&recs[i / SETUP_LANES], i % SETUP_LANES);
-        for (w, v) in s.iter_mut().zip(&r.carried).take(K::CARRIED) {
+        for (w, v) in s.as_mut().iter_mut().zip(&r.carried) {
             w.set_word(l, v.word(m));
         }
         live.set_word(l, !0);
@@ -557,7 +615,7 @@ fn iterate<K: Shape>(
 /// keeps its registers.
 #[cold]
 #[inline(never)]
-fn step_flush<K: Shape>(p: &[u32], s: [Iter; MAX_CARRIED]) -> Step {
+fn step_flush<K: Shape>(p: &[u32], s: K::S) -> Step<K::S, K::E> {
     K::step_flush(p, s)
 }
 
@@ -600,8 +658,7 @@ mod tests {
                 .untimed_model()
                 .lanes
                 .expect("the thesis's arithmetic has lanes");
-            let (plain, flush) = super::super::generated_lanes::steps(lk.kernel);
-            let carried = super::super::generated_lanes::carried(lk.kernel);
+            let step = super::super::generated_lanes::steps(lk.kernel);
             let mut rng = SplitMix64(31 + si as u64);
             for trial in 0..20_000 {
                 // Narrow ranges now and then, so that whole lanes are either safe or not;
@@ -614,19 +671,19 @@ mod tests {
                     _ => (-51, 100, 2),
                 };
                 let mut s = [Iter::zero(); MAX_CARRIED];
-                for w in s.iter_mut().take(carried) {
+                for w in s.iter_mut() {
                     for l in 0..LANES {
                         w.set_word(l, word(&mut rng, (lo, hi), zeros));
                     }
                 }
-                let a = plain(&lk.params, s);
-                let b = flush(&lk.params, s);
+                let a = step(false, &lk.params, &s);
+                let b = step(true, &lk.params, &s);
                 for l in 0..LANES {
-                    let bits = |st: &Step| {
+                    let bits = |st: &StepWords| {
                         (
-                            st.s.map(|w| w.word(l)),
+                            st.s.iter().map(|w| w.word(l)).collect::<Vec<_>>(),
                             st.done.word(l),
-                            st.e.map(|w| w.word(l)),
+                            st.e.iter().map(|w| w.word(l)).collect::<Vec<_>>(),
                         )
                     };
                     let same = bits(&a) == bits(&b);

@@ -34,7 +34,7 @@
 use std::fmt::Write;
 
 use super::engine::{BlockExit, Op, Program, SLOTS, Slot, SlotTest};
-use super::lanes::{LaneKernel, MAX_CARRIED, MAX_EXIT, READOUT};
+use super::lanes::{LaneKernel, MAX_CARRIED, READOUT};
 use crate::arith::{Format, OpKind};
 
 type R<T> = Result<T, String>;
@@ -69,6 +69,12 @@ struct Info {
     nonneg: bool,
     /// Zero, a multiple of 2^-125, or not a number (see `lanes::PLAIN_FLOOR`).
     m125: bool,
+    /// 1 where the lane mask `v{n}` is set, 0 elsewhere (a comparator's or a probe's
+    /// bit): a test of it is that mask.
+    bit_of: Option<u32>,
+    /// A carried word no trip changes (the inverse's entries): zero in many real
+    /// neighbourhoods, so the guard lets a zero product of it pass.
+    invariant: bool,
 }
 
 /// Cycles of one phase along a path: a sum fixed while emitting (and a version, so that
@@ -119,10 +125,15 @@ struct Func {
     cycles: u32,
     /// Constants already emitted, by origin and flush.
     consts: Vec<((u32, bool), u32)>,
-    /// The guard's running least (plain steps).
+    /// The guard's lanes with a word strictly between zero and the floor (plain steps).
     guard: Option<u32>,
+    /// The guard's running least magnitude of the words that are seldom zero.
+    least: Option<u32>,
     /// Variables already flushed: (variable, its flush).
     flushes: Vec<(u32, u32)>,
+    /// Every expression emitted, and its variable: each lane operation is pure, so one
+    /// written twice is computed once.
+    exprs: std::collections::HashMap<String, u32>,
 }
 
 /// The loop the iteration region is.
@@ -155,6 +166,9 @@ struct Gen<'a> {
     /// The most cycles any setup path can count (the sum of all it might).
     bound: u64,
     params: Vec<u32>,
+    /// The masks a test split a path's mask into, and that mask (`None`: all lanes), so
+    /// that the two ways merge back into the mask they came from.
+    splits: Vec<(u32, u32, Option<u32>)>,
     f: Func,
     mode: Mode,
     version: u32,
@@ -168,6 +182,17 @@ fn word_info(w: u32) -> Info {
         flushed: !subnormal,
         nonneg: !subnormal && w >> 31 == 0,
         m125: false,
+        bit_of: None,
+        invariant: false,
+    }
+}
+
+/// The same cycles on two paths: untouched since they split, or one variable.
+fn same_cyc(x: Cyc, y: Cyc) -> bool {
+    match (x, y) {
+        (Cyc::Known(_, vx), Cyc::Known(_, vy)) => vx == vy,
+        (Cyc::Var(p), Cyc::Var(q)) => p == q,
+        _ => false,
     }
 }
 
@@ -310,9 +335,13 @@ impl<'a> Gen<'a> {
     }
 
     fn var(&mut self, expr: String, info: Info) -> u32 {
+        if let Some(&n) = self.f.exprs.get(&expr) {
+            return n;
+        }
         let n = self.f.info.len() as u32;
         self.f.info.push(info);
         let _ = writeln!(self.f.out, "        let v{n} = {expr};");
+        self.f.exprs.insert(expr, n);
         n
     }
 
@@ -447,6 +476,9 @@ impl<'a> Gen<'a> {
         Ok(match t {
             SlotTest::Eq(s, k) => match self.get(st, s)? {
                 Val::Word(w, _) => Tv::Fold(w == k),
+                Val::Var(x) if k == 1 && self.f.info[x as usize].bit_of.is_some() => {
+                    Tv::Mask(self.f.info[x as usize].bit_of.expect("a bit"))
+                }
                 Val::Var(x) => {
                     let k = self.param(k);
                     mask(self, format!("v{x}.eq_k({k})"))
@@ -458,7 +490,10 @@ impl<'a> Gen<'a> {
             },
             SlotTest::Bit0(s) => match self.get(st, s)? {
                 Val::Word(w, _) => Tv::Fold(w & 1 == 1),
-                Val::Var(x) => mask(self, format!("v{x}.odd()")),
+                Val::Var(x) => match self.f.info[x as usize].bit_of {
+                    Some(m) => Tv::Mask(m),
+                    None => mask(self, format!("v{x}.odd()")),
+                },
             },
             SlotTest::Core(kind @ (OpKind::Lt | OpKind::Le), a, b) => {
                 let (a, b) = (self.get(st, a)?, self.get(st, b)?);
@@ -476,7 +511,8 @@ impl<'a> Gen<'a> {
             OpKind::Lt | OpKind::Le => {
                 let (x, y) = (self.fopnd(va), self.fopnd(vb));
                 let op = if kind == OpKind::Lt { "lt" } else { "le" };
-                self.var(format!("v{x}.{op}(v{y}).bit()"), Info::default())
+                let m = self.var(format!("v{x}.{op}(v{y})"), Info::default());
+                self.bit(m)
             }
             OpKind::Sqrt => {
                 let x = self.fopnd(va);
@@ -484,6 +520,8 @@ impl<'a> Gen<'a> {
                     flushed: true,
                     nonneg: true,
                     m125: true,
+                    bit_of: None,
+                    invariant: false,
                 };
                 self.var(format!("v{x}.sqrt()"), info)
             }
@@ -494,10 +532,12 @@ impl<'a> Gen<'a> {
                     flushed: true,
                     nonneg: true,
                     m125,
+                    bit_of: None,
+                    invariant: false,
                 };
                 let r = self.var(format!("v{x}.abs()"), info);
                 if self.mode == Mode::Plain && !m125 {
-                    self.check(r);
+                    self.check(r, false);
                 }
                 r
             }
@@ -519,10 +559,15 @@ impl<'a> Gen<'a> {
                             flushed: true,
                             nonneg: false,
                             m125: true,
+                            bit_of: None,
+                            invariant: false,
                         };
                         let r = self.var(e, info);
                         if checked {
-                            self.check(r);
+                            // A product with a factor that is often zero is checked
+                            // so that zeros pass; the others by their least magnitude.
+                            let zeros = kind == OpKind::Mul && (ix.invariant || iy.invariant);
+                            self.check(r, zeros);
                         }
                         r
                     }
@@ -534,6 +579,8 @@ impl<'a> Gen<'a> {
                             flushed: true,
                             nonneg: sum_nonneg || (kind == OpKind::Mul && x == y),
                             m125: false,
+                            bit_of: None,
+                            invariant: false,
                         };
                         if sum_nonneg {
                             self.var(e, info)
@@ -548,13 +595,31 @@ impl<'a> Gen<'a> {
         Ok(())
     }
 
-    /// One more word for the guard to check.
-    fn check(&mut self, r: u32) {
-        let g = match self.f.guard {
-            Some(g) => g,
-            None => self.var("L::unguarded()".into(), Info::default()),
+    /// The bit of lane mask `m`, as a register holds it.
+    fn bit(&mut self, m: u32) -> u32 {
+        let info = Info {
+            bit_of: Some(m),
+            ..Info::default()
         };
-        self.f.guard = Some(self.var(format!("v{g}.least(v{r})"), Info::default()));
+        self.var(format!("v{m}.bit()"), info)
+    }
+
+    /// One more word for the guard to check: one that may be zero (`zeros`), or one whose
+    /// least magnitude must reach the floor (cheaper, and a zero goes to the flushing step).
+    fn check(&mut self, r: u32, zeros: bool) {
+        if zeros {
+            let g = match self.f.guard {
+                Some(g) => g,
+                None => self.var("L::unguarded()".into(), Info::default()),
+            };
+            self.f.guard = Some(self.var(format!("v{g}.least(v{r})"), Info::default()));
+        } else {
+            let g = match self.f.least {
+                Some(g) => g,
+                None => self.var("L::unbounded()".into(), Info::default()),
+            };
+            self.f.least = Some(self.var(format!("v{g}.min_abs(v{r})"), Info::default()));
+        }
     }
 
     fn ops(&mut self, prog: &Program, st: &mut State, ops: &[Op], sink: &mut Sink) -> R<()> {
@@ -579,6 +644,10 @@ impl<'a> Gen<'a> {
                 Op::Mask(d, m) => {
                     let v = match self.get(st, d)? {
                         Val::Word(w, _) => self.word(w & m),
+                        // A bit the mask keeps.
+                        Val::Var(x) if m & 1 == 1 && self.f.info[x as usize].bit_of.is_some() => {
+                            Val::Var(x)
+                        }
                         Val::Var(x) => {
                             let m = self.param(m);
                             Val::Var(self.var(format!("v{x}.and_k({m})"), Info::default()))
@@ -621,8 +690,23 @@ impl<'a> Gen<'a> {
                                     flushed: a.flushed && b.flushed,
                                     nonneg: a.nonneg && b.nonneg,
                                     m125: false,
+                                    bit_of: None,
+                                    invariant: false,
                                 });
-                            Val::Var(self.var(format!("v{x}.change_k()"), info))
+                            // CHANGE_K's table, as selects over the counts it converts.
+                            let m = self.param(0xF);
+                            let d4 = self.var(format!("v{x}.and_k({m})"), Info::default());
+                            let mut r = self.var("L::zero()".into(), info);
+                            for d in 0..16 {
+                                let q = crate::blocks::CHANGE_K::q(Format::Binary32, d);
+                                if q != 0 {
+                                    let (pd, pq) = (self.param(d), self.param(q));
+                                    let m = self.var(format!("v{d4}.eq_k({pd})"), Info::default());
+                                    let w = self.var(format!("L::splat({pq})"), info);
+                                    r = self.var(format!("L::select(v{m}, v{w}, v{r})"), info);
+                                }
+                            }
+                            Val::Var(r)
                         }
                     };
                     Self::set(st, d, v);
@@ -660,7 +744,7 @@ impl<'a> Gen<'a> {
                 Op::Probe(d, t) => {
                     let v = match self.test(st, t)? {
                         Tv::Fold(b) => self.word(u32::from(b)),
-                        Tv::Mask(m) => Val::Var(self.var(format!("v{m}.bit()"), Info::default())),
+                        Tv::Mask(m) => Val::Var(self.bit(m)),
                     };
                     Self::set(st, d, v);
                 }
@@ -782,8 +866,10 @@ impl<'a> Gen<'a> {
                             break;
                         }
                         Tv::Mask(m) => {
-                            options.push((Some(self.and_mask(rest, m)), n));
-                            rest = Some(self.andnot_mask(rest, m));
+                            let (a, b) = (self.and_mask(rest, m), self.andnot_mask(rest, m));
+                            self.splits.push((a, b, rest));
+                            options.push((Some(a), n));
+                            rest = Some(b);
                         }
                     }
                 }
@@ -836,7 +922,15 @@ impl<'a> Gen<'a> {
         let (Some(ma), Some(mb)) = (a.mask, b.mask) else {
             return Err("a path of every lane merges".into());
         };
-        let mask = Some(self.var(format!("v{ma}.or(v{mb})"), Info::default()));
+        let parent = self
+            .splits
+            .iter()
+            .find(|&&(x, y, _)| (x, y) == (ma, mb) || (x, y) == (mb, ma))
+            .map(|&(_, _, p)| p);
+        let mask = match parent {
+            Some(p) => p,
+            None => Some(self.var(format!("v{ma}.or(v{mb})"), Info::default())),
+        };
         let mut st = vec![None; SLOTS];
         for (i, (s, (x, y))) in st.iter_mut().zip(a.st.iter().zip(&b.st)).enumerate() {
             let same = |x: Val, y: Val| match (x, y) {
@@ -852,6 +946,8 @@ impl<'a> Gen<'a> {
                         flushed: ix.flushed && iy.flushed,
                         nonneg: ix.nonneg && iy.nonneg,
                         m125: false,
+                        bit_of: None,
+                        invariant: false,
                     };
                     Some(Val::Var(
                         self.var(format!("L::select(v{ma}, v{x}, v{y})"), info),
@@ -863,8 +959,7 @@ impl<'a> Gen<'a> {
         let mut cyc = a.cyc;
         for (c, (x, y)) in cyc.iter_mut().zip(a.cyc.iter().zip(&b.cyc)) {
             *c = match (*x, *y) {
-                (Cyc::Known(_, vx), Cyc::Known(_, vy)) if vx == vy => *x,
-                (Cyc::Var(p), Cyc::Var(q)) if p == q => *x,
+                (x, y) if same_cyc(x, y) => x,
                 _ => {
                     let (x, y) = (self.cyc_opnd(*x)?, self.cyc_opnd(*y)?);
                     Cyc::Var(self.cyc_var(format!("L::select(v{ma}, c{x}, c{y})")))
@@ -1011,7 +1106,13 @@ impl Gen<'_> {
 
     /// The head state: fixed words where every trip starts with the same, the carried
     /// words `s[j]` elsewhere (`flushed[j]`: known not subnormal).
-    fn head(&mut self, ent: &State, carried: &[(Slot, bool)], aliases: &[(Slot, usize)]) -> State {
+    fn head(
+        &mut self,
+        ent: &State,
+        carried: &[(Slot, bool)],
+        aliases: &[(Slot, usize)],
+        invariant: &[bool],
+    ) -> State {
         let mut head: State = ent
             .iter()
             .map(|v| match v {
@@ -1022,6 +1123,7 @@ impl Gen<'_> {
         for (j, &(s, flushed)) in carried.iter().enumerate() {
             let info = Info {
                 flushed,
+                invariant: invariant.get(j).copied().unwrap_or(false),
                 ..Info::default()
             };
             let v = self.var(format!("s[{j}]"), info);
@@ -1050,6 +1152,7 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         overflow: false,
         bound: 0,
         params: Vec::new(),
+        splits: Vec::new(),
         f: Func::default(),
         mode: Mode::Flush,
         version: 0,
@@ -1102,7 +1205,7 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
                 (s as Slot, flushed && !unflushed[s])
             })
             .collect();
-        let head = g.head(&ent.st, &carried, &[]);
+        let head = g.head(&ent.st, &carried, &[], &[]);
         g.track = Some(Track {
             vars: carried
                 .iter()
@@ -1212,10 +1315,14 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
             }
         }
     }
-    if exit_in.len() > MAX_EXIT {
-        return Err(format!("{} words into the exit", exit_in.len()));
-    }
-    let _ = head;
+    // The carried words a trip gives back unchanged.
+    let invariant: Vec<bool> = carried
+        .iter()
+        .map(|&(s, _)| {
+            let (a, b) = (head[ix(s)], trip.after_p[ix(s)]);
+            a.zip(b).is_some_and(|(a, b)| a.same(b))
+        })
+        .collect();
 
     // The two steps, emitted for good.
     g.params.truncate(params_at);
@@ -1224,10 +1331,18 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
     for (mode, name) in [(Mode::Plain, "step_plain"), (Mode::Flush, "step_flush")] {
         g.mode = mode;
         g.f = Func::default();
-        let head = g.head(&ent.st, &carried, &aliases);
+        let head = g.head(&ent.st, &carried, &aliases, &invariant);
         let t = g.trip(&lp, &head)?;
-        let ok = match (mode, g.f.guard) {
-            (Mode::Plain, Some(gd)) => g.var(format!("v{gd}.clear()"), Info::default()),
+        let ok = match (mode, g.f.guard, g.f.least) {
+            (Mode::Plain, gd, least) => {
+                let a = gd.map(|gd| g.var(format!("v{gd}.clear()"), Info::default()));
+                let b = least.map(|l| g.var(format!("v{l}.floor_ok()"), Info::default()));
+                match (a, b) {
+                    (Some(a), Some(b)) => g.var(format!("v{a}.and(v{b})"), Info::default()),
+                    (Some(x), None) | (None, Some(x)) => x,
+                    (None, None) => g.var("L::splat(!0)".into(), Info::default()),
+                }
+            }
             _ => g.var("L::splat(!0)".into(), Info::default()),
         };
         let mut s_out = Vec::new();
@@ -1240,21 +1355,17 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
             let v = t.after_i[ix(s)].expect("a lane word");
             e_out.push(format!("v{}", g.wopnd(v)));
         }
-        let pad = |mut v: Vec<String>, n: usize| {
-            v.resize(n, "L::zero()".into());
-            v.join(", ")
-        };
         let _ = write!(
             steps,
             "    #[inline(always)]\n    \
-             fn {name}(p: &[u32], s: [Iter; MAX_CARRIED]) -> Step {{\n        \
+             fn {name}(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {{\n        \
              let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
              type L = Iter;\n{}        \
              Step {{\n            s: [{}],\n            done: v{},\n            ok: v{ok},\n            e: [{}],\n        }}\n    }}\n\n",
             g.f.out,
-            pad(s_out, MAX_CARRIED),
+            s_out.join(", "),
             t.done,
-            pad(e_out, MAX_EXIT),
+            e_out.join(", "),
         );
         if mode == Mode::Flush {
             cycles = Some((t.i_dyn, t.p_dyn, t.after_i));
@@ -1292,7 +1403,7 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         });
     }
     let finish = format!(
-        "    fn finish(p: &[u32], e: &[Iter; MAX_EXIT]) -> [Iter; READOUT] {{\n        \
+        "    fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT] {{\n        \
          let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
          type L = Iter;\n{}        [{}]\n    }}\n",
         g.f.out,
@@ -1309,14 +1420,14 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
     };
     for q in 0..8 {
         let c = match &fin {
-            Some(f) => {
+            Some(f) if !same_cyc(f.cyc[q], ent.cyc[q]) => {
                 let (a, b) = (g.cyc_opnd(f.cyc[q])?, g.cyc_opnd(ent.cyc[q])?);
                 g.cyc_var(format!(
                     "L::select(v{}, c{a}, c{b})",
                     fin_mask.expect("a mask")
                 ))
             }
-            None => g.cyc_opnd(ent.cyc[q])?,
+            _ => g.cyc_opnd(ent.cyc[q])?,
         };
         cy_out.push(format!("c{c}"));
     }
@@ -1324,7 +1435,7 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         let zero = |g: &mut Gen| g.word(0);
         let e = ent.st[ix(r)].unwrap_or_else(|| zero(&mut g));
         let v = match &fin {
-            Some(f) => {
+            Some(f) if !f.st[ix(r)].zip(Some(e)).is_some_and(|(a, b)| a.same(b)) => {
                 let fv = f.st[ix(r)].unwrap_or_else(|| zero(&mut g));
                 let (a, b) = (g.wopnd(fv), g.wopnd(e));
                 g.var(
@@ -1332,7 +1443,7 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
                     Info::default(),
                 )
             }
-            None => g.wopnd(e),
+            _ => g.wopnd(e),
         };
         ro_out.push(format!("v{v}"));
     }
@@ -1364,10 +1475,12 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         "/// Parameter words the kernel reads.\npub(crate) const PARAMS: usize = {};\n\n\
          /// The kernel.\npub(crate) struct K;\n\n\
          impl Shape for K {{\n    \
-         const CARRIED: usize = {};\n    \
-         const FROM_LOOP: [bool; READOUT] = {from_loop:?};\n\n{setup}{steps}{finish}}}\n",
+         const FROM_LOOP: [bool; READOUT] = {from_loop:?};\n    \
+         type S = [Iter; {}];\n    \
+         type E = [Iter; {}];\n\n{setup}{steps}{finish}}}\n",
         g.params.len(),
         carried.len(),
+        exit_in.len(),
     );
     // The setup counts cycles in 32-bit lanes.
     if g.overflow || g.bound >= u64::from(u32::MAX) {
@@ -1395,7 +1508,7 @@ fn body_hash(body: &str) -> u64 {
 pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<String> {
     let mut mods = String::new();
     let mut shapes = Vec::new();
-    let (mut arms, mut step_arms, mut carried_arms) = (String::new(), String::new(), String::new());
+    let (mut arms, mut step_arms) = (String::new(), String::new());
     for (i, (prog, readout, waits)) in progs.iter().enumerate() {
         let e = emit(prog, *readout, waits)?;
         let h = body_hash(&e.body);
@@ -1406,9 +1519,8 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
         );
         let _ = writeln!(
             step_arms,
-            "        {i} => (<lk{i}::K as Shape>::step_plain, <lk{i}::K as Shape>::step_flush),"
+            "        {i} => super::lanes::step_words::<lk{i}::K>,"
         );
-        let _ = writeln!(carried_arms, "        {i} => <lk{i}::K as Shape>::CARRIED,");
         let body = e.body.replace('\n', "\n    ").replace("    \n", "\n");
         let _ = write!(
             mods,
@@ -1431,7 +1543,7 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
          #![allow(clippy::all)]\n\
          // Merged words a later block overwrites before reading are left to the compiler.\n\
          #![allow(unused_variables)]\n\n\
-         use super::lanes::{{drive, Iter, LaneKernel, Records, Setup, Shape, Step, MAX_CARRIED, MAX_EXIT, READOUT}};\n\
+         use super::lanes::{{drive, Iter, LaneKernel, Records, Setup, Shape, Step, READOUT}};\n\
          use super::Output;\n\n\
          /// The structure of each lane kernel.\n\
          pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
@@ -1439,16 +1551,10 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
          pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Records>) {{\n    \
          match lk.kernel {{\n{arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
          }}\n\n\
-         /// A kernel's plain and flushing steps.\n\
+         /// A kernel's step, flushing or plain.\n\
          #[cfg(test)]\n\
-         #[allow(clippy::type_complexity)]\n\
-         pub(crate) fn steps(kernel: usize) -> (fn(&[u32], [Iter; MAX_CARRIED]) -> Step, fn(&[u32], [Iter; MAX_CARRIED]) -> Step) {{\n    \
+         pub(crate) fn steps(kernel: usize) -> fn(bool, &[u32], &[Iter]) -> super::lanes::StepWords {{\n    \
          match kernel {{\n{step_arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
-         }}\n\n\
-         /// A kernel's carried words.\n\
-         #[cfg(test)]\n\
-         pub(crate) fn carried(kernel: usize) -> usize {{\n    \
-         match kernel {{\n{carried_arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
          }}\n\n{mods}",
         n = progs.len(),
         shapes = shapes.join(", "),

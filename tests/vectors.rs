@@ -397,34 +397,7 @@ fn the_data_start_takes_the_column_of_the_dominant_eigenvector() {
 /// The words of an Intel .mif file, checking its header; parsed here, independently of the
 /// generator.
 fn mif_words(rel: &str) -> Vec<u32> {
-    let text = read(rel);
-    let body: Vec<&str> = text
-        .lines()
-        .filter(|l| !l.starts_with("--") && !l.trim().is_empty())
-        .collect();
-    assert_eq!(
-        &body[..5],
-        &[
-            "WIDTH=32;",
-            "DEPTH=9;",
-            "ADDRESS_RADIX=UNS;",
-            "DATA_RADIX=HEX;",
-            "CONTENT BEGIN"
-        ],
-        "{rel}"
-    );
-    assert_eq!(*body.last().unwrap(), "END;", "{rel}");
-    body[5..body.len() - 1]
-        .iter()
-        .enumerate()
-        .map(|(i, l)| {
-            let (addr, word) = l.trim().split_once(':').unwrap();
-            assert_eq!(addr.trim().parse::<usize>().unwrap(), i, "{rel}: address");
-            let word = word.trim().strip_suffix(';').unwrap();
-            assert_eq!(word.len(), 8, "{rel}");
-            u32::from_str_radix(word, 16).unwrap()
-        })
-        .collect()
+    mif_words_in("vectors", rel, 32)
 }
 
 fn hex_words(rel: &str) -> Vec<u32> {

@@ -51,7 +51,7 @@ fn program_slots(prog: &Program, reads: &mut Vec<usize>, writes: &mut Vec<usize>
     reads.push(ix(prog.layout.state));
     for b in &prog.blocks {
         for &o in &b.ops {
-            op_slots(o, Some(prog), reads, writes);
+            op_slots(o, prog, reads, writes);
         }
         if let BlockExit::Cond(tests, _) = &b.exit {
             for &(t, _) in tests {
@@ -61,8 +61,8 @@ fn program_slots(prog: &Program, reads: &mut Vec<usize>, writes: &mut Vec<usize>
     }
 }
 
-/// The slots `o` reads and writes (a child's: all it may read and write).
-fn op_slots(o: Op, parent: Option<&Program>, r: &mut Vec<usize>, w: &mut Vec<usize>) {
+/// The slots `o` of `prog` reads and writes (a child's: all it may read and write).
+fn op_slots(o: Op, prog: &Program, r: &mut Vec<usize>, w: &mut Vec<usize>) {
     match o {
         Op::Add(d, a, b)
         | Op::Sub(d, a, b)
@@ -92,15 +92,7 @@ fn op_slots(o: Op, parent: Option<&Program>, r: &mut Vec<usize>, w: &mut Vec<usi
             w.push(ix(counter));
         }
         Op::Cycles(..) => {}
-        Op::RunChild(ch, _) => {
-            if let Some(p) = parent {
-                program_slots(&p.children[ch as usize], r, w);
-            } else {
-                // No program to look into: every slot.
-                r.extend(0..SLOTS);
-                w.extend(0..SLOTS);
-            }
-        }
+        Op::RunChild(ch, _) => program_slots(&prog.children[ch as usize], r, w),
         Op::Probe(d, t) => {
             test_reads(t, r);
             w.push(ix(d));
@@ -147,7 +139,7 @@ pub(crate) fn carried(prog: &Program, bi: usize) -> Option<LoopShape> {
                 written[counter] = true;
                 return true;
             }
-            op_slots(o, Some(prog), &mut r, &mut w);
+            op_slots(o, prog, &mut r, &mut w);
         }
         if let Some(t) = t {
             if let SlotTest::Eq(s, _) = t

@@ -205,7 +205,6 @@ impl<const K: usize> W<K> {
         self.umap(|x| x & u32x4::splat(1))
     }
 
-
     /// Bit 0 as a mask (what the emitter writes for a test of a register bit that no
     /// comparator of the lanes wrote; the thesis's programs have none).
     #[allow(dead_code)]
@@ -260,7 +259,6 @@ impl<const K: usize> W<K> {
     pub(crate) fn inc(self, m: u32) -> Self {
         self.umap(|x| (x + u32x4::splat(1)) & u32x4::splat(m))
     }
-
 
     /// Cycles counting: `k` more.
     #[inline(always)]
@@ -537,7 +535,9 @@ fn load(chunk: &[[[f32; 3]; 9]]) -> ([Setup; 27], Setup) {
     }
     // Exponent all ones: what `non_finite` tests, on every lane at once.
     let inf = u32x4::splat(f32::INFINITY.to_bits());
-    let bad = rom.iter().fold(u32x4::splat(0), |b, w| b | (u(w.0[0]) & inf).simd_eq(inf));
+    let bad = rom
+        .iter()
+        .fold(u32x4::splat(0), |b, w| b | (u(w.0[0]) & inf).simd_eq(inf));
     (rom.map(W::fl), W([fv(bad)]))
 }
 

@@ -1458,7 +1458,11 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         None => "L::zero()".into(),
     };
     let mut stores = format!("        r.finished = {finished};\n");
-    for (name, words) in [("cycles", &cy_out), ("carried", &ca_out), ("readout", &ro_out)] {
+    for (name, words) in [
+        ("cycles", &cy_out),
+        ("carried", &ca_out),
+        ("readout", &ro_out),
+    ] {
         for (j, w) in words.iter().enumerate() {
             let _ = writeln!(stores, "        r.{name}[{j}] = {w};");
         }

@@ -173,6 +173,8 @@ struct Gen<'a> {
     mode: Mode,
     version: u32,
     origin: u32,
+    /// Where the setup's one all-lanes path stood, block by block (see `reroll.rs`).
+    snaps: Vec<super::reroll::Snapshot>,
 }
 
 /// What a fixed binary32 word's value proves.
@@ -1028,6 +1030,26 @@ impl<'a> Gen<'a> {
                 group.push(p);
             }
             live.extend(self.merge_all(group)?);
+            if let [p] = &live[..]
+                && p.mask.is_none()
+            {
+                let var = |v: &Option<Val>| match v {
+                    Some(Val::Var(x)) => Some(*x),
+                    _ => None,
+                };
+                self.snaps.push(super::reroll::Snapshot {
+                    at: p.at,
+                    text: self.f.out.len(),
+                    vars: self.f.info.len() as u32,
+                    cycles: self.f.cycles,
+                    params: self.params.len(),
+                    slots: p.st.iter().map(var).collect(),
+                    cyc: p.cyc.map(|c| match c {
+                        Cyc::Var(x) => Some(x),
+                        Cyc::Known(..) => None,
+                    }),
+                });
+            }
             if live.len() > 16 {
                 return Err("too many paths in flight".into());
             }
@@ -1157,6 +1179,7 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         mode: Mode::Flush,
         version: 0,
         origin: 0,
+        snaps: Vec::new(),
     };
     let (fin, ent) = g.setup(&lp)?;
     let setup_info = std::mem::take(&mut g.f.info);
@@ -1467,12 +1490,14 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
             let _ = writeln!(stores, "        r.{name}[{j}] = {w};");
         }
     }
+    // The point loop written back as a loop where its copies are alike.
+    let text = format!("{}{stores}", g.f.out);
+    let text = super::reroll::reroll(&text, &g.snaps, 27).unwrap_or(text);
     let setup = format!(
         "    #[inline(never)]\n    \
          fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {{\n        \
          let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
-         type L = Setup;\n{}{stores}    }}\n\n",
-        g.f.out,
+         type L = Setup;\n{text}    }}\n\n",
     );
 
     let body = format!(
@@ -1615,6 +1640,21 @@ mod tests {
             }
         }
         v
+    }
+
+    /// The setup's point loop (4.3.3.2, 4.3.3.3: the same states for each of the nine
+    /// points) comes out as a loop, not as copies, for every structure.
+    #[test]
+    fn the_point_loop_is_written_as_a_loop() {
+        for c in variants() {
+            let hw = Hardware::new(&c).unwrap();
+            let e = emit(&hw.prog, hw.readout_slots(), &hw.wait_slots()).unwrap();
+            let setup =
+                &e.body[e.body.find("fn setup").unwrap()..e.body.find("fn step_plain").unwrap()];
+            assert_eq!(setup.matches("for i in 0..").count(), 1, "{c:?}");
+            // The loop reads each point's ROM words by its index.
+            assert!(setup.contains("rom[") && setup.contains(" * i]"), "{c:?}");
+        }
     }
 
     #[test]

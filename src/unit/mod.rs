@@ -34,6 +34,7 @@ mod lanes_gen;
 mod machine_tests;
 pub(crate) mod names;
 mod periodic;
+mod reroll;
 
 use std::fmt;
 use std::sync::Arc;

@@ -552,9 +552,12 @@ fn iterate<K: Shape>(
 ) {
     let p = &lk.params[..];
     let mut s = K::S::default();
-    // Per lane: the neighbourhood (none when idle), iterations run.
+    // Per lane: the neighbourhood (none when idle) and the step it started at; the steps
+    // run so far; cycles per phase of a run of one trip beyond its setup.
     let mut who = [usize::MAX; LANES];
-    let mut trips = [0u64; LANES];
+    let mut started = [0u64; LANES];
+    let mut steps = 0u64;
+    let once: [u64; 8] = std::array::from_fn(|q| lk.first[q] + lk.exit[q]);
     let mut live = Iter::zero();
     let mut load = |l: usize, s: &mut K::S, live: &mut Iter| {
         let Some(i) = queue.next() else {
@@ -579,9 +582,7 @@ fn iterate<K: Shape>(
             st = step_flush::<K>(p, s);
         }
         s = st.s;
-        for t in &mut trips {
-            *t += 1;
-        }
+        steps += 1;
         let done = st.done.and(live);
         if done.none() {
             continue;
@@ -600,13 +601,12 @@ fn iterate<K: Shape>(
                     r.readout[j].word(m)
                 }
             });
-            let n = trips[l] - 1;
-            let phases = std::array::from_fn(|q| {
-                u64::from(r.cycles[q].word(m)) + lk.first[q] + n * lk.trip[q] + lk.exit[q]
-            });
+            let n = steps - started[l] - 1;
+            let phases =
+                std::array::from_fn(|q| u64::from(r.cycles[q].word(m)) + once[q] + n * lk.trip[q]);
             out[i] = lk.output(r.bad.word(m) != 0, readout, phases);
             who[l] = load(l, &mut s, &mut live);
-            trips[l] = 0;
+            started[l] = steps;
         }
     }
 }

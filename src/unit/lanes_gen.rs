@@ -215,63 +215,15 @@ fn static_cycles(ops: &[Op]) -> [u64; 8] {
     c
 }
 
-fn test_slots(t: SlotTest, out: &mut Vec<Slot>) {
-    match t {
-        SlotTest::Eq(s, _) | SlotTest::Gt6(s) | SlotTest::Bit0(s) => out.push(s),
-        SlotTest::Core(_, a, b) => out.extend([a, b]),
-    }
-}
-
 /// Slots `ops` may read (a child's whole program for a child run), and slots they write.
 fn reads_writes(prog: &Program, ops: &[Op], r: &mut Vec<Slot>, w: &mut Vec<Slot>) {
+    let (mut ri, mut wi) = (Vec::new(), Vec::new());
     for &o in ops {
-        match o {
-            Op::Add(d, a, b)
-            | Op::Sub(d, a, b)
-            | Op::Mul(d, a, b)
-            | Op::Div(d, a, b)
-            | Op::Lt(d, a, b)
-            | Op::Le(d, a, b) => {
-                r.extend([a, b]);
-                w.push(d);
-            }
-            Op::Sqrt(d, a) | Op::Abs(d, a) | Op::Copy(d, a) | Op::ChangeK(d, a) => {
-                r.push(a);
-                w.push(d);
-            }
-            Op::Set(d, _) => w.push(d),
-            Op::Mask(d, _) | Op::Inc(d, _) => {
-                r.push(d);
-                w.push(d);
-            }
-            Op::Rom(d, base, c) => {
-                r.push(c);
-                r.extend((0..9).map(|i| base + i));
-                w.push(d);
-            }
-            Op::Wait { counter, .. } => {
-                r.push(counter);
-                w.push(counter);
-            }
-            Op::Cycles(..) => {}
-            Op::RunChild(ch, _) => {
-                let child = &prog.children[ch as usize];
-                r.push(child.layout.state);
-                for b in &child.blocks {
-                    reads_writes(child, &b.ops, r, w);
-                    if let BlockExit::Cond(tests, _) = &b.exit {
-                        for &(t, _) in tests {
-                            test_slots(t, r);
-                        }
-                    }
-                }
-            }
-            Op::Probe(d, t) => {
-                test_slots(t, r);
-                w.push(d);
-            }
-        }
+        super::periodic::op_slots(o, prog, &mut ri, &mut wi);
     }
+    // Slot indices are slots (below SLOTS).
+    r.extend(ri.into_iter().map(|i| i as Slot));
+    w.extend(wi.into_iter().map(|i| i as Slot));
 }
 
 fn find_loop(prog: &Program) -> R<Loop> {
@@ -1620,26 +1572,11 @@ pub(crate) fn lane_kernel(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::unit::{Config, Hardware, SigmaMode, StartVector, StopRule};
+    use crate::unit::{Config, Hardware};
 
-    /// The structures with a lane kernel: stop rule x shift option x start vector.
-    pub(crate) fn variants() -> Vec<Config> {
-        let mut v = Vec::new();
-        for start_vector in [StartVector::Fixed, StartVector::Data] {
-            for (stop_rule, sigma_mode) in [
-                (StopRule::Relative, SigmaMode::Fixed),
-                (StopRule::Absolute, SigmaMode::Fixed),
-                (StopRule::Relative, SigmaMode::Trace),
-                (StopRule::Absolute, SigmaMode::Trace),
-            ] {
-                let mut c = Config::default();
-                c.params.stop_rule = stop_rule;
-                c.params.sigma_mode = sigma_mode;
-                c.params.start_vector = start_vector;
-                v.push(c);
-            }
-        }
-        v
+    /// The structures with a lane kernel: those with a generated kernel.
+    fn variants() -> Vec<Config> {
+        crate::unit::kernel_gen::variants()
     }
 
     /// The setup's point loop (4.3.3.2, 4.3.3.3: the same states for each of the nine

@@ -62,7 +62,7 @@ fn program_slots(prog: &Program, reads: &mut Vec<usize>, writes: &mut Vec<usize>
 }
 
 /// The slots `o` of `prog` reads and writes (a child's: all it may read and write).
-fn op_slots(o: Op, prog: &Program, r: &mut Vec<usize>, w: &mut Vec<usize>) {
+pub(crate) fn op_slots(o: Op, prog: &Program, r: &mut Vec<usize>, w: &mut Vec<usize>) {
     match o {
         Op::Add(d, a, b)
         | Op::Sub(d, a, b)

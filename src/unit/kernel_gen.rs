@@ -507,6 +507,21 @@ pub(crate) fn kernel_params(prog: &Program) -> Option<(usize, Box<[u32]>)> {
     Some((i, sh.params.into_boxed_slice()))
 }
 
+/// Fails unless the committed file `path` (from the crate's root) holds `now`; rewrites it
+/// first under `NORMAL_RTL_REGENERATE` (`test` names the test that does).
+#[cfg(test)]
+pub(crate) fn check_generated(path: &str, test: &str, now: &str) {
+    let full = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
+    if std::env::var_os("NORMAL_RTL_REGENERATE").is_some() {
+        std::fs::write(&full, now).unwrap();
+    }
+    let file = std::fs::read_to_string(&full).unwrap();
+    assert!(
+        file == now,
+        "{path} is stale: regenerate with `NORMAL_RTL_REGENERATE=1 cargo test --release --lib {test}`"
+    );
+}
+
 /// The configurations whose structures have a generated kernel, kernel `i` for
 /// `variants()[i]`: the thesis's configuration under each stop rule x shift option x start
 /// vector (latencies and the other parameters select no other structure; the lanes rely
@@ -548,16 +563,7 @@ mod tests {
             .collect();
         let progs: Vec<&Program> = hws.iter().map(|h| &*h.prog).collect();
         let now = file_text(&progs).expect("the thesis programs have kernels");
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/unit/generated.rs");
-        if std::env::var_os("NORMAL_RTL_REGENERATE").is_some() {
-            std::fs::write(path, &now).unwrap();
-        }
-        let file = std::fs::read_to_string(path).unwrap();
-        assert!(
-            file == now,
-            "src/unit/generated.rs is stale: regenerate with \
-             `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`"
-        );
+        check_generated("src/unit/generated.rs", "generated_kernel_is_current", &now);
         // Each structure selects its own kernel, by the hash of the program alone.
         for (i, hw) in hws.iter().enumerate() {
             let chosen = hw.prog.kernel.as_ref().map(|k| k.0);

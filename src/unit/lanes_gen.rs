@@ -1605,15 +1605,10 @@ mod tests {
             .map(|h| (&*h.prog, h.readout_slots(), h.wait_slots()))
             .collect();
         let now = file_text(&progs).expect("the thesis programs have lane kernels");
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/unit/generated_lanes.rs");
-        if std::env::var_os("NORMAL_RTL_REGENERATE").is_some() {
-            std::fs::write(path, &now).unwrap();
-        }
-        let file = std::fs::read_to_string(path).unwrap();
-        assert!(
-            file == now,
-            "src/unit/generated_lanes.rs is stale: regenerate with \
-             `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_lanes_are_current`"
+        crate::unit::kernel_gen::check_generated(
+            "src/unit/generated_lanes.rs",
+            "generated_lanes_are_current",
+            &now,
         );
     }
 }

@@ -1442,7 +1442,8 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
             let _ = writeln!(stores, "        r.{name}[{j}] = {w};");
         }
     }
-    // The point loop written back as a loop where its copies are alike.
+    // The point loop written back as a loop where its copies are alike (the setup's first
+    // 27 variables are the ROM words: `v{j}` is `rom[j]`).
     let text = format!("{}{stores}", g.f.out);
     let text = super::reroll::reroll(&text, &g.snaps, 27).unwrap_or(text);
     let setup = format!(

@@ -160,7 +160,8 @@ fn strides<'a>(
 }
 
 /// `text` (the setup's body, ending with its stores) with the longest run of alike copies
-/// between the snapshots of one block written as a loop, or `None`.
+/// between the snapshots of one block written as a loop, or `None`; variables below
+/// `rom_vars` are ROM words, `v{j}` being `rom[j]`.
 pub(crate) fn reroll(text: &str, snaps: &[Snapshot], rom_vars: u32) -> Option<String> {
     // The block reached most often, with at least three copies after the first.
     let mut best: Option<Vec<&Snapshot>> = None;

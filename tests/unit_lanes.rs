@@ -32,7 +32,7 @@ fn structures() -> Vec<Config> {
 fn assert_batch_matches(hw: &Hardware, hoods: &[[[f32; 3]; 9]], what: &str) {
     let mut m = hw.untimed_model();
     let thesis_arith = hw.config().arith == Config::default().arith;
-    assert_eq!(m.lanes(), if thesis_arith { 8 } else { 1 }, "{what}");
+    assert_eq!(m.lanes(), if thesis_arith { 16 } else { 1 }, "{what}");
     let batch = m.run_batch(hoods);
     for (i, (h, b)) in hoods.iter().zip(&batch).enumerate() {
         let one: Output = m.run(h);
@@ -111,8 +111,9 @@ fn batches_match_with_other_parameters_and_latencies() {
 #[test]
 fn batches_of_every_length_up_to_three_lanes_deep() {
     let hw = Hardware::new(&Config::default()).unwrap();
-    let hoods = mixed(40, 3);
-    for n in 0..=25 {
+    let deep = 3 * hw.untimed_model().lanes() + 1;
+    let hoods = mixed(deep, 3);
+    for n in 0..=deep {
         assert_batch_matches(&hw, &hoods[..n], &format!("length {n}"));
     }
 }

@@ -50,7 +50,7 @@ pub(crate) mod lk0 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xc598816edd29f94a;
+    pub(crate) const SHAPE: u64 = 0xb038e619dd1b198a;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -61,6 +61,8 @@ pub(crate) mod lk0 {
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
         type S = [Iter; 10];
+        type N = [Iter; 4];
+        const CHANGED: &'static [usize] = &[6, 7, 8, 9];
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -539,7 +541,7 @@ pub(crate) mod lk0 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -569,78 +571,75 @@ pub(crate) mod lk0 {
             let v24 = v8.fdiv(v19);
             let v25 = v23.min_abs(v24);
             let v26 = v0.fmul(v20);
-            let v27 = L::unguarded();
-            let v28 = v27.least(v26);
-            let v29 = v3.fmul(v22);
-            let v30 = v28.least(v29);
-            let v31 = v4.fmul(v24);
-            let v32 = v30.least(v31);
-            let v33 = v3.fmul(v20);
-            let v34 = v32.least(v33);
-            let v35 = v1.fmul(v22);
-            let v36 = v34.least(v35);
-            let v37 = v5.fmul(v24);
-            let v38 = v36.least(v37);
-            let v39 = v4.fmul(v20);
-            let v40 = v38.least(v39);
-            let v41 = v5.fmul(v22);
-            let v42 = v40.least(v41);
-            let v43 = v2.fmul(v24);
-            let v44 = v42.least(v43);
-            let v45 = v26.fadd(v29);
-            let v46 = v33.fadd(v35);
-            let v47 = v39.fadd(v41);
-            let v48 = v45.fadd(v31);
-            let v49 = v46.fadd(v37);
-            let v50 = v47.fadd(v43);
-            let v51 = v48.fmul(v20);
-            let v52 = v25.min_abs(v51);
-            let v53 = v49.fmul(v22);
-            let v54 = v52.min_abs(v53);
-            let v55 = v50.fmul(v24);
-            let v56 = v54.min_abs(v55);
-            let v57 = v51.fadd(v53);
-            let v58 = v57.fadd(v55);
-            let v59 = v58.fmul(v20);
-            let v60 = v56.min_abs(v59);
-            let v61 = v58.fmul(v22);
-            let v62 = v60.min_abs(v61);
-            let v63 = v58.fmul(v24);
-            let v64 = v62.min_abs(v63);
-            let v65 = v48.fsub(v59);
-            let v66 = v49.fsub(v61);
-            let v67 = v50.fsub(v63);
-            let v68 = v65.fmul(v65);
-            let v69 = v64.min_abs(v68);
-            let v70 = v66.fmul(v66);
-            let v71 = v69.min_abs(v70);
-            let v72 = v67.fmul(v67);
-            let v73 = v71.min_abs(v72);
-            let v74 = v68.fadd(v70);
-            let v75 = v74.fadd(v72);
-            let v76 = v75.sqrt();
-            let v77 = v58.abs();
-            let v78 = L::splat(p[159]);
-            let v79 = v77.fmul(v78);
-            let v80 = v73.min_abs(v79);
-            let v81 = v76.le(v79);
-            let v82 = v81.bit();
-            let v83 = v9.eq_k(p[160]);
-            let v84 = v81.or(v83);
-            let v85 = v9.inc(p[161]);
-            let v86 = v44.clear();
-            let v87 = v80.floor_ok();
-            let v88 = v86.and(v87);
+            let v27 = v25.min_nonzero(v26);
+            let v28 = v3.fmul(v22);
+            let v29 = v27.min_nonzero(v28);
+            let v30 = v4.fmul(v24);
+            let v31 = v29.min_nonzero(v30);
+            let v32 = v3.fmul(v20);
+            let v33 = v31.min_nonzero(v32);
+            let v34 = v1.fmul(v22);
+            let v35 = v33.min_nonzero(v34);
+            let v36 = v5.fmul(v24);
+            let v37 = v35.min_nonzero(v36);
+            let v38 = v4.fmul(v20);
+            let v39 = v37.min_nonzero(v38);
+            let v40 = v5.fmul(v22);
+            let v41 = v39.min_nonzero(v40);
+            let v42 = v2.fmul(v24);
+            let v43 = v41.min_nonzero(v42);
+            let v44 = v26.fadd(v28);
+            let v45 = v32.fadd(v34);
+            let v46 = v38.fadd(v40);
+            let v47 = v44.fadd(v30);
+            let v48 = v45.fadd(v36);
+            let v49 = v46.fadd(v42);
+            let v50 = v47.fmul(v20);
+            let v51 = v43.min_abs(v50);
+            let v52 = v48.fmul(v22);
+            let v53 = v51.min_abs(v52);
+            let v54 = v49.fmul(v24);
+            let v55 = v53.min_abs(v54);
+            let v56 = v50.fadd(v52);
+            let v57 = v56.fadd(v54);
+            let v58 = v57.fmul(v20);
+            let v59 = v55.min_abs(v58);
+            let v60 = v57.fmul(v22);
+            let v61 = v59.min_abs(v60);
+            let v62 = v57.fmul(v24);
+            let v63 = v61.min_abs(v62);
+            let v64 = v47.fsub(v58);
+            let v65 = v48.fsub(v60);
+            let v66 = v49.fsub(v62);
+            let v67 = v64.fmul(v64);
+            let v68 = v63.min_abs(v67);
+            let v69 = v65.fmul(v65);
+            let v70 = v68.min_abs(v69);
+            let v71 = v66.fmul(v66);
+            let v72 = v70.min_abs(v71);
+            let v73 = v67.fadd(v69);
+            let v74 = v73.fadd(v71);
+            let v75 = v74.sqrt();
+            let v76 = v57.abs();
+            let v77 = L::splat(p[159]);
+            let v78 = v76.fmul(v77);
+            let v79 = v72.min_abs(v78);
+            let v80 = v75.le(v78);
+            let v81 = v80.bit();
+            let v82 = v9.eq_k(p[160]);
+            let v83 = v80.or(v82);
+            let v84 = v9.inc(p[161]);
+            let v85 = v79.floor_ok();
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v48, v49, v50, v85],
-                done: v84,
-                ok: v88,
-                e: [v48, v58, v49, v50, v9, v82],
+                n: [v47, v48, v49, v84],
+                done: v83,
+                ok: v85,
+                e: [v47, v57, v48, v49, v9, v81],
             }
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -704,7 +703,7 @@ pub(crate) mod lk0 {
             let v58 = v9.inc(p[164]);
             let v59 = L::splat(!0);
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v31, v32, v33, v58],
+                n: [v31, v32, v33, v58],
                 done: v57,
                 ok: v59,
                 e: [v31, v38, v32, v33, v9, v55],
@@ -733,7 +732,7 @@ pub(crate) mod lk1 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xec78e612e21a5054;
+    pub(crate) const SHAPE: u64 = 0x773bbb69aca3c806;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -744,6 +743,8 @@ pub(crate) mod lk1 {
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
         type S = [Iter; 10];
+        type N = [Iter; 4];
+        const CHANGED: &'static [usize] = &[6, 7, 8, 9];
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -1222,7 +1223,7 @@ pub(crate) mod lk1 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -1252,78 +1253,75 @@ pub(crate) mod lk1 {
             let v24 = v8.fdiv(v19);
             let v25 = v23.min_abs(v24);
             let v26 = v0.fmul(v20);
-            let v27 = L::unguarded();
-            let v28 = v27.least(v26);
-            let v29 = v3.fmul(v22);
-            let v30 = v28.least(v29);
-            let v31 = v4.fmul(v24);
-            let v32 = v30.least(v31);
-            let v33 = v3.fmul(v20);
-            let v34 = v32.least(v33);
-            let v35 = v1.fmul(v22);
-            let v36 = v34.least(v35);
-            let v37 = v5.fmul(v24);
-            let v38 = v36.least(v37);
-            let v39 = v4.fmul(v20);
-            let v40 = v38.least(v39);
-            let v41 = v5.fmul(v22);
-            let v42 = v40.least(v41);
-            let v43 = v2.fmul(v24);
-            let v44 = v42.least(v43);
-            let v45 = v26.fadd(v29);
-            let v46 = v33.fadd(v35);
-            let v47 = v39.fadd(v41);
-            let v48 = v45.fadd(v31);
-            let v49 = v46.fadd(v37);
-            let v50 = v47.fadd(v43);
-            let v51 = v48.fmul(v20);
-            let v52 = v25.min_abs(v51);
-            let v53 = v49.fmul(v22);
-            let v54 = v52.min_abs(v53);
-            let v55 = v50.fmul(v24);
-            let v56 = v54.min_abs(v55);
-            let v57 = v51.fadd(v53);
-            let v58 = v57.fadd(v55);
-            let v59 = v58.fmul(v20);
-            let v60 = v56.min_abs(v59);
-            let v61 = v58.fmul(v22);
-            let v62 = v60.min_abs(v61);
-            let v63 = v58.fmul(v24);
-            let v64 = v62.min_abs(v63);
-            let v65 = v48.fsub(v59);
-            let v66 = v49.fsub(v61);
-            let v67 = v50.fsub(v63);
-            let v68 = v65.fmul(v65);
-            let v69 = v64.min_abs(v68);
-            let v70 = v66.fmul(v66);
-            let v71 = v69.min_abs(v70);
-            let v72 = v67.fmul(v67);
-            let v73 = v71.min_abs(v72);
-            let v74 = v68.fadd(v70);
-            let v75 = v74.fadd(v72);
-            let v76 = v75.sqrt();
-            let v77 = v58.abs();
-            let v78 = L::splat(p[159]);
-            let v79 = v77.fmul(v78);
-            let v80 = v73.min_abs(v79);
-            let v81 = v76.le(v78);
-            let v82 = v81.bit();
-            let v83 = v9.eq_k(p[160]);
-            let v84 = v81.or(v83);
-            let v85 = v9.inc(p[161]);
-            let v86 = v44.clear();
-            let v87 = v80.floor_ok();
-            let v88 = v86.and(v87);
+            let v27 = v25.min_nonzero(v26);
+            let v28 = v3.fmul(v22);
+            let v29 = v27.min_nonzero(v28);
+            let v30 = v4.fmul(v24);
+            let v31 = v29.min_nonzero(v30);
+            let v32 = v3.fmul(v20);
+            let v33 = v31.min_nonzero(v32);
+            let v34 = v1.fmul(v22);
+            let v35 = v33.min_nonzero(v34);
+            let v36 = v5.fmul(v24);
+            let v37 = v35.min_nonzero(v36);
+            let v38 = v4.fmul(v20);
+            let v39 = v37.min_nonzero(v38);
+            let v40 = v5.fmul(v22);
+            let v41 = v39.min_nonzero(v40);
+            let v42 = v2.fmul(v24);
+            let v43 = v41.min_nonzero(v42);
+            let v44 = v26.fadd(v28);
+            let v45 = v32.fadd(v34);
+            let v46 = v38.fadd(v40);
+            let v47 = v44.fadd(v30);
+            let v48 = v45.fadd(v36);
+            let v49 = v46.fadd(v42);
+            let v50 = v47.fmul(v20);
+            let v51 = v43.min_abs(v50);
+            let v52 = v48.fmul(v22);
+            let v53 = v51.min_abs(v52);
+            let v54 = v49.fmul(v24);
+            let v55 = v53.min_abs(v54);
+            let v56 = v50.fadd(v52);
+            let v57 = v56.fadd(v54);
+            let v58 = v57.fmul(v20);
+            let v59 = v55.min_abs(v58);
+            let v60 = v57.fmul(v22);
+            let v61 = v59.min_abs(v60);
+            let v62 = v57.fmul(v24);
+            let v63 = v61.min_abs(v62);
+            let v64 = v47.fsub(v58);
+            let v65 = v48.fsub(v60);
+            let v66 = v49.fsub(v62);
+            let v67 = v64.fmul(v64);
+            let v68 = v63.min_abs(v67);
+            let v69 = v65.fmul(v65);
+            let v70 = v68.min_abs(v69);
+            let v71 = v66.fmul(v66);
+            let v72 = v70.min_abs(v71);
+            let v73 = v67.fadd(v69);
+            let v74 = v73.fadd(v71);
+            let v75 = v74.sqrt();
+            let v76 = v57.abs();
+            let v77 = L::splat(p[159]);
+            let v78 = v76.fmul(v77);
+            let v79 = v72.min_abs(v78);
+            let v80 = v75.le(v77);
+            let v81 = v80.bit();
+            let v82 = v9.eq_k(p[160]);
+            let v83 = v80.or(v82);
+            let v84 = v9.inc(p[161]);
+            let v85 = v79.floor_ok();
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v48, v49, v50, v85],
-                done: v84,
-                ok: v88,
-                e: [v48, v58, v49, v50, v9, v82],
+                n: [v47, v48, v49, v84],
+                done: v83,
+                ok: v85,
+                e: [v47, v57, v48, v49, v9, v81],
             }
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -1387,7 +1385,7 @@ pub(crate) mod lk1 {
             let v58 = v9.inc(p[164]);
             let v59 = L::splat(!0);
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v31, v32, v33, v58],
+                n: [v31, v32, v33, v58],
                 done: v57,
                 ok: v59,
                 e: [v31, v38, v32, v33, v9, v55],
@@ -1416,7 +1414,7 @@ pub(crate) mod lk2 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xe81f2bf9944d23d6;
+    pub(crate) const SHAPE: u64 = 0xfdadb775f4fff344;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -1427,6 +1425,8 @@ pub(crate) mod lk2 {
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
         type S = [Iter; 10];
+        type N = [Iter; 4];
+        const CHANGED: &'static [usize] = &[6, 7, 8, 9];
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -1908,7 +1908,7 @@ pub(crate) mod lk2 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -1938,78 +1938,75 @@ pub(crate) mod lk2 {
             let v24 = v8.fdiv(v19);
             let v25 = v23.min_abs(v24);
             let v26 = v0.fmul(v20);
-            let v27 = L::unguarded();
-            let v28 = v27.least(v26);
-            let v29 = v3.fmul(v22);
-            let v30 = v28.least(v29);
-            let v31 = v4.fmul(v24);
-            let v32 = v30.least(v31);
-            let v33 = v3.fmul(v20);
-            let v34 = v32.least(v33);
-            let v35 = v1.fmul(v22);
-            let v36 = v34.least(v35);
-            let v37 = v5.fmul(v24);
-            let v38 = v36.least(v37);
-            let v39 = v4.fmul(v20);
-            let v40 = v38.least(v39);
-            let v41 = v5.fmul(v22);
-            let v42 = v40.least(v41);
-            let v43 = v2.fmul(v24);
-            let v44 = v42.least(v43);
-            let v45 = v26.fadd(v29);
-            let v46 = v33.fadd(v35);
-            let v47 = v39.fadd(v41);
-            let v48 = v45.fadd(v31);
-            let v49 = v46.fadd(v37);
-            let v50 = v47.fadd(v43);
-            let v51 = v48.fmul(v20);
-            let v52 = v25.min_abs(v51);
-            let v53 = v49.fmul(v22);
-            let v54 = v52.min_abs(v53);
-            let v55 = v50.fmul(v24);
-            let v56 = v54.min_abs(v55);
-            let v57 = v51.fadd(v53);
-            let v58 = v57.fadd(v55);
-            let v59 = v58.fmul(v20);
-            let v60 = v56.min_abs(v59);
-            let v61 = v58.fmul(v22);
-            let v62 = v60.min_abs(v61);
-            let v63 = v58.fmul(v24);
-            let v64 = v62.min_abs(v63);
-            let v65 = v48.fsub(v59);
-            let v66 = v49.fsub(v61);
-            let v67 = v50.fsub(v63);
-            let v68 = v65.fmul(v65);
-            let v69 = v64.min_abs(v68);
-            let v70 = v66.fmul(v66);
-            let v71 = v69.min_abs(v70);
-            let v72 = v67.fmul(v67);
-            let v73 = v71.min_abs(v72);
-            let v74 = v68.fadd(v70);
-            let v75 = v74.fadd(v72);
-            let v76 = v75.sqrt();
-            let v77 = v58.abs();
-            let v78 = L::splat(p[159]);
-            let v79 = v77.fmul(v78);
-            let v80 = v73.min_abs(v79);
-            let v81 = v76.le(v79);
-            let v82 = v81.bit();
-            let v83 = v9.eq_k(p[160]);
-            let v84 = v81.or(v83);
-            let v85 = v9.inc(p[161]);
-            let v86 = v44.clear();
-            let v87 = v80.floor_ok();
-            let v88 = v86.and(v87);
+            let v27 = v25.min_nonzero(v26);
+            let v28 = v3.fmul(v22);
+            let v29 = v27.min_nonzero(v28);
+            let v30 = v4.fmul(v24);
+            let v31 = v29.min_nonzero(v30);
+            let v32 = v3.fmul(v20);
+            let v33 = v31.min_nonzero(v32);
+            let v34 = v1.fmul(v22);
+            let v35 = v33.min_nonzero(v34);
+            let v36 = v5.fmul(v24);
+            let v37 = v35.min_nonzero(v36);
+            let v38 = v4.fmul(v20);
+            let v39 = v37.min_nonzero(v38);
+            let v40 = v5.fmul(v22);
+            let v41 = v39.min_nonzero(v40);
+            let v42 = v2.fmul(v24);
+            let v43 = v41.min_nonzero(v42);
+            let v44 = v26.fadd(v28);
+            let v45 = v32.fadd(v34);
+            let v46 = v38.fadd(v40);
+            let v47 = v44.fadd(v30);
+            let v48 = v45.fadd(v36);
+            let v49 = v46.fadd(v42);
+            let v50 = v47.fmul(v20);
+            let v51 = v43.min_abs(v50);
+            let v52 = v48.fmul(v22);
+            let v53 = v51.min_abs(v52);
+            let v54 = v49.fmul(v24);
+            let v55 = v53.min_abs(v54);
+            let v56 = v50.fadd(v52);
+            let v57 = v56.fadd(v54);
+            let v58 = v57.fmul(v20);
+            let v59 = v55.min_abs(v58);
+            let v60 = v57.fmul(v22);
+            let v61 = v59.min_abs(v60);
+            let v62 = v57.fmul(v24);
+            let v63 = v61.min_abs(v62);
+            let v64 = v47.fsub(v58);
+            let v65 = v48.fsub(v60);
+            let v66 = v49.fsub(v62);
+            let v67 = v64.fmul(v64);
+            let v68 = v63.min_abs(v67);
+            let v69 = v65.fmul(v65);
+            let v70 = v68.min_abs(v69);
+            let v71 = v66.fmul(v66);
+            let v72 = v70.min_abs(v71);
+            let v73 = v67.fadd(v69);
+            let v74 = v73.fadd(v71);
+            let v75 = v74.sqrt();
+            let v76 = v57.abs();
+            let v77 = L::splat(p[159]);
+            let v78 = v76.fmul(v77);
+            let v79 = v72.min_abs(v78);
+            let v80 = v75.le(v78);
+            let v81 = v80.bit();
+            let v82 = v9.eq_k(p[160]);
+            let v83 = v80.or(v82);
+            let v84 = v9.inc(p[161]);
+            let v85 = v79.floor_ok();
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v48, v49, v50, v85],
-                done: v84,
-                ok: v88,
-                e: [v48, v58, v49, v50, v9, v82],
+                n: [v47, v48, v49, v84],
+                done: v83,
+                ok: v85,
+                e: [v47, v57, v48, v49, v9, v81],
             }
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -2073,7 +2070,7 @@ pub(crate) mod lk2 {
             let v58 = v9.inc(p[164]);
             let v59 = L::splat(!0);
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v31, v32, v33, v58],
+                n: [v31, v32, v33, v58],
                 done: v57,
                 ok: v59,
                 e: [v31, v38, v32, v33, v9, v55],
@@ -2102,7 +2099,7 @@ pub(crate) mod lk3 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x94e7f1eb54693900;
+    pub(crate) const SHAPE: u64 = 0xa88c7d7364fc1694;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -2113,6 +2110,8 @@ pub(crate) mod lk3 {
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
         type S = [Iter; 10];
+        type N = [Iter; 4];
+        const CHANGED: &'static [usize] = &[6, 7, 8, 9];
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -2594,7 +2593,7 @@ pub(crate) mod lk3 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -2624,78 +2623,75 @@ pub(crate) mod lk3 {
             let v24 = v8.fdiv(v19);
             let v25 = v23.min_abs(v24);
             let v26 = v0.fmul(v20);
-            let v27 = L::unguarded();
-            let v28 = v27.least(v26);
-            let v29 = v3.fmul(v22);
-            let v30 = v28.least(v29);
-            let v31 = v4.fmul(v24);
-            let v32 = v30.least(v31);
-            let v33 = v3.fmul(v20);
-            let v34 = v32.least(v33);
-            let v35 = v1.fmul(v22);
-            let v36 = v34.least(v35);
-            let v37 = v5.fmul(v24);
-            let v38 = v36.least(v37);
-            let v39 = v4.fmul(v20);
-            let v40 = v38.least(v39);
-            let v41 = v5.fmul(v22);
-            let v42 = v40.least(v41);
-            let v43 = v2.fmul(v24);
-            let v44 = v42.least(v43);
-            let v45 = v26.fadd(v29);
-            let v46 = v33.fadd(v35);
-            let v47 = v39.fadd(v41);
-            let v48 = v45.fadd(v31);
-            let v49 = v46.fadd(v37);
-            let v50 = v47.fadd(v43);
-            let v51 = v48.fmul(v20);
-            let v52 = v25.min_abs(v51);
-            let v53 = v49.fmul(v22);
-            let v54 = v52.min_abs(v53);
-            let v55 = v50.fmul(v24);
-            let v56 = v54.min_abs(v55);
-            let v57 = v51.fadd(v53);
-            let v58 = v57.fadd(v55);
-            let v59 = v58.fmul(v20);
-            let v60 = v56.min_abs(v59);
-            let v61 = v58.fmul(v22);
-            let v62 = v60.min_abs(v61);
-            let v63 = v58.fmul(v24);
-            let v64 = v62.min_abs(v63);
-            let v65 = v48.fsub(v59);
-            let v66 = v49.fsub(v61);
-            let v67 = v50.fsub(v63);
-            let v68 = v65.fmul(v65);
-            let v69 = v64.min_abs(v68);
-            let v70 = v66.fmul(v66);
-            let v71 = v69.min_abs(v70);
-            let v72 = v67.fmul(v67);
-            let v73 = v71.min_abs(v72);
-            let v74 = v68.fadd(v70);
-            let v75 = v74.fadd(v72);
-            let v76 = v75.sqrt();
-            let v77 = v58.abs();
-            let v78 = L::splat(p[159]);
-            let v79 = v77.fmul(v78);
-            let v80 = v73.min_abs(v79);
-            let v81 = v76.le(v78);
-            let v82 = v81.bit();
-            let v83 = v9.eq_k(p[160]);
-            let v84 = v81.or(v83);
-            let v85 = v9.inc(p[161]);
-            let v86 = v44.clear();
-            let v87 = v80.floor_ok();
-            let v88 = v86.and(v87);
+            let v27 = v25.min_nonzero(v26);
+            let v28 = v3.fmul(v22);
+            let v29 = v27.min_nonzero(v28);
+            let v30 = v4.fmul(v24);
+            let v31 = v29.min_nonzero(v30);
+            let v32 = v3.fmul(v20);
+            let v33 = v31.min_nonzero(v32);
+            let v34 = v1.fmul(v22);
+            let v35 = v33.min_nonzero(v34);
+            let v36 = v5.fmul(v24);
+            let v37 = v35.min_nonzero(v36);
+            let v38 = v4.fmul(v20);
+            let v39 = v37.min_nonzero(v38);
+            let v40 = v5.fmul(v22);
+            let v41 = v39.min_nonzero(v40);
+            let v42 = v2.fmul(v24);
+            let v43 = v41.min_nonzero(v42);
+            let v44 = v26.fadd(v28);
+            let v45 = v32.fadd(v34);
+            let v46 = v38.fadd(v40);
+            let v47 = v44.fadd(v30);
+            let v48 = v45.fadd(v36);
+            let v49 = v46.fadd(v42);
+            let v50 = v47.fmul(v20);
+            let v51 = v43.min_abs(v50);
+            let v52 = v48.fmul(v22);
+            let v53 = v51.min_abs(v52);
+            let v54 = v49.fmul(v24);
+            let v55 = v53.min_abs(v54);
+            let v56 = v50.fadd(v52);
+            let v57 = v56.fadd(v54);
+            let v58 = v57.fmul(v20);
+            let v59 = v55.min_abs(v58);
+            let v60 = v57.fmul(v22);
+            let v61 = v59.min_abs(v60);
+            let v62 = v57.fmul(v24);
+            let v63 = v61.min_abs(v62);
+            let v64 = v47.fsub(v58);
+            let v65 = v48.fsub(v60);
+            let v66 = v49.fsub(v62);
+            let v67 = v64.fmul(v64);
+            let v68 = v63.min_abs(v67);
+            let v69 = v65.fmul(v65);
+            let v70 = v68.min_abs(v69);
+            let v71 = v66.fmul(v66);
+            let v72 = v70.min_abs(v71);
+            let v73 = v67.fadd(v69);
+            let v74 = v73.fadd(v71);
+            let v75 = v74.sqrt();
+            let v76 = v57.abs();
+            let v77 = L::splat(p[159]);
+            let v78 = v76.fmul(v77);
+            let v79 = v72.min_abs(v78);
+            let v80 = v75.le(v77);
+            let v81 = v80.bit();
+            let v82 = v9.eq_k(p[160]);
+            let v83 = v80.or(v82);
+            let v84 = v9.inc(p[161]);
+            let v85 = v79.floor_ok();
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v48, v49, v50, v85],
-                done: v84,
-                ok: v88,
-                e: [v48, v58, v49, v50, v9, v82],
+                n: [v47, v48, v49, v84],
+                done: v83,
+                ok: v85,
+                e: [v47, v57, v48, v49, v9, v81],
             }
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -2759,7 +2755,7 @@ pub(crate) mod lk3 {
             let v58 = v9.inc(p[164]);
             let v59 = L::splat(!0);
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v31, v32, v33, v58],
+                n: [v31, v32, v33, v58],
                 done: v57,
                 ok: v59,
                 e: [v31, v38, v32, v33, v9, v55],
@@ -2788,7 +2784,7 @@ pub(crate) mod lk4 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x23d2368ff973ca4c;
+    pub(crate) const SHAPE: u64 = 0x79bb8aeaf51447fc;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -2799,6 +2795,8 @@ pub(crate) mod lk4 {
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
         type S = [Iter; 10];
+        type N = [Iter; 4];
+        const CHANGED: &'static [usize] = &[6, 7, 8, 9];
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -3302,7 +3300,7 @@ pub(crate) mod lk4 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -3332,78 +3330,75 @@ pub(crate) mod lk4 {
             let v24 = v8.fdiv(v19);
             let v25 = v23.min_abs(v24);
             let v26 = v0.fmul(v20);
-            let v27 = L::unguarded();
-            let v28 = v27.least(v26);
-            let v29 = v3.fmul(v22);
-            let v30 = v28.least(v29);
-            let v31 = v4.fmul(v24);
-            let v32 = v30.least(v31);
-            let v33 = v3.fmul(v20);
-            let v34 = v32.least(v33);
-            let v35 = v1.fmul(v22);
-            let v36 = v34.least(v35);
-            let v37 = v5.fmul(v24);
-            let v38 = v36.least(v37);
-            let v39 = v4.fmul(v20);
-            let v40 = v38.least(v39);
-            let v41 = v5.fmul(v22);
-            let v42 = v40.least(v41);
-            let v43 = v2.fmul(v24);
-            let v44 = v42.least(v43);
-            let v45 = v26.fadd(v29);
-            let v46 = v33.fadd(v35);
-            let v47 = v39.fadd(v41);
-            let v48 = v45.fadd(v31);
-            let v49 = v46.fadd(v37);
-            let v50 = v47.fadd(v43);
-            let v51 = v48.fmul(v20);
-            let v52 = v25.min_abs(v51);
-            let v53 = v49.fmul(v22);
-            let v54 = v52.min_abs(v53);
-            let v55 = v50.fmul(v24);
-            let v56 = v54.min_abs(v55);
-            let v57 = v51.fadd(v53);
-            let v58 = v57.fadd(v55);
-            let v59 = v58.fmul(v20);
-            let v60 = v56.min_abs(v59);
-            let v61 = v58.fmul(v22);
-            let v62 = v60.min_abs(v61);
-            let v63 = v58.fmul(v24);
-            let v64 = v62.min_abs(v63);
-            let v65 = v48.fsub(v59);
-            let v66 = v49.fsub(v61);
-            let v67 = v50.fsub(v63);
-            let v68 = v65.fmul(v65);
-            let v69 = v64.min_abs(v68);
-            let v70 = v66.fmul(v66);
-            let v71 = v69.min_abs(v70);
-            let v72 = v67.fmul(v67);
-            let v73 = v71.min_abs(v72);
-            let v74 = v68.fadd(v70);
-            let v75 = v74.fadd(v72);
-            let v76 = v75.sqrt();
-            let v77 = v58.abs();
-            let v78 = L::splat(p[164]);
-            let v79 = v77.fmul(v78);
-            let v80 = v73.min_abs(v79);
-            let v81 = v76.le(v79);
-            let v82 = v81.bit();
-            let v83 = v9.eq_k(p[165]);
-            let v84 = v81.or(v83);
-            let v85 = v9.inc(p[166]);
-            let v86 = v44.clear();
-            let v87 = v80.floor_ok();
-            let v88 = v86.and(v87);
+            let v27 = v25.min_nonzero(v26);
+            let v28 = v3.fmul(v22);
+            let v29 = v27.min_nonzero(v28);
+            let v30 = v4.fmul(v24);
+            let v31 = v29.min_nonzero(v30);
+            let v32 = v3.fmul(v20);
+            let v33 = v31.min_nonzero(v32);
+            let v34 = v1.fmul(v22);
+            let v35 = v33.min_nonzero(v34);
+            let v36 = v5.fmul(v24);
+            let v37 = v35.min_nonzero(v36);
+            let v38 = v4.fmul(v20);
+            let v39 = v37.min_nonzero(v38);
+            let v40 = v5.fmul(v22);
+            let v41 = v39.min_nonzero(v40);
+            let v42 = v2.fmul(v24);
+            let v43 = v41.min_nonzero(v42);
+            let v44 = v26.fadd(v28);
+            let v45 = v32.fadd(v34);
+            let v46 = v38.fadd(v40);
+            let v47 = v44.fadd(v30);
+            let v48 = v45.fadd(v36);
+            let v49 = v46.fadd(v42);
+            let v50 = v47.fmul(v20);
+            let v51 = v43.min_abs(v50);
+            let v52 = v48.fmul(v22);
+            let v53 = v51.min_abs(v52);
+            let v54 = v49.fmul(v24);
+            let v55 = v53.min_abs(v54);
+            let v56 = v50.fadd(v52);
+            let v57 = v56.fadd(v54);
+            let v58 = v57.fmul(v20);
+            let v59 = v55.min_abs(v58);
+            let v60 = v57.fmul(v22);
+            let v61 = v59.min_abs(v60);
+            let v62 = v57.fmul(v24);
+            let v63 = v61.min_abs(v62);
+            let v64 = v47.fsub(v58);
+            let v65 = v48.fsub(v60);
+            let v66 = v49.fsub(v62);
+            let v67 = v64.fmul(v64);
+            let v68 = v63.min_abs(v67);
+            let v69 = v65.fmul(v65);
+            let v70 = v68.min_abs(v69);
+            let v71 = v66.fmul(v66);
+            let v72 = v70.min_abs(v71);
+            let v73 = v67.fadd(v69);
+            let v74 = v73.fadd(v71);
+            let v75 = v74.sqrt();
+            let v76 = v57.abs();
+            let v77 = L::splat(p[164]);
+            let v78 = v76.fmul(v77);
+            let v79 = v72.min_abs(v78);
+            let v80 = v75.le(v78);
+            let v81 = v80.bit();
+            let v82 = v9.eq_k(p[165]);
+            let v83 = v80.or(v82);
+            let v84 = v9.inc(p[166]);
+            let v85 = v79.floor_ok();
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v48, v49, v50, v85],
-                done: v84,
-                ok: v88,
-                e: [v48, v58, v49, v50, v9, v82],
+                n: [v47, v48, v49, v84],
+                done: v83,
+                ok: v85,
+                e: [v47, v57, v48, v49, v9, v81],
             }
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -3467,7 +3462,7 @@ pub(crate) mod lk4 {
             let v58 = v9.inc(p[169]);
             let v59 = L::splat(!0);
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v31, v32, v33, v58],
+                n: [v31, v32, v33, v58],
                 done: v57,
                 ok: v59,
                 e: [v31, v38, v32, v33, v9, v55],
@@ -3496,7 +3491,7 @@ pub(crate) mod lk5 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x3a6652d8ab37af52;
+    pub(crate) const SHAPE: u64 = 0x776e84eefd0d3f1c;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -3507,6 +3502,8 @@ pub(crate) mod lk5 {
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
         type S = [Iter; 10];
+        type N = [Iter; 4];
+        const CHANGED: &'static [usize] = &[6, 7, 8, 9];
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -4010,7 +4007,7 @@ pub(crate) mod lk5 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -4040,78 +4037,75 @@ pub(crate) mod lk5 {
             let v24 = v8.fdiv(v19);
             let v25 = v23.min_abs(v24);
             let v26 = v0.fmul(v20);
-            let v27 = L::unguarded();
-            let v28 = v27.least(v26);
-            let v29 = v3.fmul(v22);
-            let v30 = v28.least(v29);
-            let v31 = v4.fmul(v24);
-            let v32 = v30.least(v31);
-            let v33 = v3.fmul(v20);
-            let v34 = v32.least(v33);
-            let v35 = v1.fmul(v22);
-            let v36 = v34.least(v35);
-            let v37 = v5.fmul(v24);
-            let v38 = v36.least(v37);
-            let v39 = v4.fmul(v20);
-            let v40 = v38.least(v39);
-            let v41 = v5.fmul(v22);
-            let v42 = v40.least(v41);
-            let v43 = v2.fmul(v24);
-            let v44 = v42.least(v43);
-            let v45 = v26.fadd(v29);
-            let v46 = v33.fadd(v35);
-            let v47 = v39.fadd(v41);
-            let v48 = v45.fadd(v31);
-            let v49 = v46.fadd(v37);
-            let v50 = v47.fadd(v43);
-            let v51 = v48.fmul(v20);
-            let v52 = v25.min_abs(v51);
-            let v53 = v49.fmul(v22);
-            let v54 = v52.min_abs(v53);
-            let v55 = v50.fmul(v24);
-            let v56 = v54.min_abs(v55);
-            let v57 = v51.fadd(v53);
-            let v58 = v57.fadd(v55);
-            let v59 = v58.fmul(v20);
-            let v60 = v56.min_abs(v59);
-            let v61 = v58.fmul(v22);
-            let v62 = v60.min_abs(v61);
-            let v63 = v58.fmul(v24);
-            let v64 = v62.min_abs(v63);
-            let v65 = v48.fsub(v59);
-            let v66 = v49.fsub(v61);
-            let v67 = v50.fsub(v63);
-            let v68 = v65.fmul(v65);
-            let v69 = v64.min_abs(v68);
-            let v70 = v66.fmul(v66);
-            let v71 = v69.min_abs(v70);
-            let v72 = v67.fmul(v67);
-            let v73 = v71.min_abs(v72);
-            let v74 = v68.fadd(v70);
-            let v75 = v74.fadd(v72);
-            let v76 = v75.sqrt();
-            let v77 = v58.abs();
-            let v78 = L::splat(p[164]);
-            let v79 = v77.fmul(v78);
-            let v80 = v73.min_abs(v79);
-            let v81 = v76.le(v78);
-            let v82 = v81.bit();
-            let v83 = v9.eq_k(p[165]);
-            let v84 = v81.or(v83);
-            let v85 = v9.inc(p[166]);
-            let v86 = v44.clear();
-            let v87 = v80.floor_ok();
-            let v88 = v86.and(v87);
+            let v27 = v25.min_nonzero(v26);
+            let v28 = v3.fmul(v22);
+            let v29 = v27.min_nonzero(v28);
+            let v30 = v4.fmul(v24);
+            let v31 = v29.min_nonzero(v30);
+            let v32 = v3.fmul(v20);
+            let v33 = v31.min_nonzero(v32);
+            let v34 = v1.fmul(v22);
+            let v35 = v33.min_nonzero(v34);
+            let v36 = v5.fmul(v24);
+            let v37 = v35.min_nonzero(v36);
+            let v38 = v4.fmul(v20);
+            let v39 = v37.min_nonzero(v38);
+            let v40 = v5.fmul(v22);
+            let v41 = v39.min_nonzero(v40);
+            let v42 = v2.fmul(v24);
+            let v43 = v41.min_nonzero(v42);
+            let v44 = v26.fadd(v28);
+            let v45 = v32.fadd(v34);
+            let v46 = v38.fadd(v40);
+            let v47 = v44.fadd(v30);
+            let v48 = v45.fadd(v36);
+            let v49 = v46.fadd(v42);
+            let v50 = v47.fmul(v20);
+            let v51 = v43.min_abs(v50);
+            let v52 = v48.fmul(v22);
+            let v53 = v51.min_abs(v52);
+            let v54 = v49.fmul(v24);
+            let v55 = v53.min_abs(v54);
+            let v56 = v50.fadd(v52);
+            let v57 = v56.fadd(v54);
+            let v58 = v57.fmul(v20);
+            let v59 = v55.min_abs(v58);
+            let v60 = v57.fmul(v22);
+            let v61 = v59.min_abs(v60);
+            let v62 = v57.fmul(v24);
+            let v63 = v61.min_abs(v62);
+            let v64 = v47.fsub(v58);
+            let v65 = v48.fsub(v60);
+            let v66 = v49.fsub(v62);
+            let v67 = v64.fmul(v64);
+            let v68 = v63.min_abs(v67);
+            let v69 = v65.fmul(v65);
+            let v70 = v68.min_abs(v69);
+            let v71 = v66.fmul(v66);
+            let v72 = v70.min_abs(v71);
+            let v73 = v67.fadd(v69);
+            let v74 = v73.fadd(v71);
+            let v75 = v74.sqrt();
+            let v76 = v57.abs();
+            let v77 = L::splat(p[164]);
+            let v78 = v76.fmul(v77);
+            let v79 = v72.min_abs(v78);
+            let v80 = v75.le(v77);
+            let v81 = v80.bit();
+            let v82 = v9.eq_k(p[165]);
+            let v83 = v80.or(v82);
+            let v84 = v9.inc(p[166]);
+            let v85 = v79.floor_ok();
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v48, v49, v50, v85],
-                done: v84,
-                ok: v88,
-                e: [v48, v58, v49, v50, v9, v82],
+                n: [v47, v48, v49, v84],
+                done: v83,
+                ok: v85,
+                e: [v47, v57, v48, v49, v9, v81],
             }
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -4175,7 +4169,7 @@ pub(crate) mod lk5 {
             let v58 = v9.inc(p[169]);
             let v59 = L::splat(!0);
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v31, v32, v33, v58],
+                n: [v31, v32, v33, v58],
                 done: v57,
                 ok: v59,
                 e: [v31, v38, v32, v33, v9, v55],
@@ -4204,7 +4198,7 @@ pub(crate) mod lk6 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xcacd0a69a95c94ad;
+    pub(crate) const SHAPE: u64 = 0x86caf61d9b74cb79;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -4215,6 +4209,8 @@ pub(crate) mod lk6 {
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
         type S = [Iter; 10];
+        type N = [Iter; 4];
+        const CHANGED: &'static [usize] = &[6, 7, 8, 9];
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -4721,7 +4717,7 @@ pub(crate) mod lk6 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -4751,78 +4747,75 @@ pub(crate) mod lk6 {
             let v24 = v8.fdiv(v19);
             let v25 = v23.min_abs(v24);
             let v26 = v0.fmul(v20);
-            let v27 = L::unguarded();
-            let v28 = v27.least(v26);
-            let v29 = v3.fmul(v22);
-            let v30 = v28.least(v29);
-            let v31 = v4.fmul(v24);
-            let v32 = v30.least(v31);
-            let v33 = v3.fmul(v20);
-            let v34 = v32.least(v33);
-            let v35 = v1.fmul(v22);
-            let v36 = v34.least(v35);
-            let v37 = v5.fmul(v24);
-            let v38 = v36.least(v37);
-            let v39 = v4.fmul(v20);
-            let v40 = v38.least(v39);
-            let v41 = v5.fmul(v22);
-            let v42 = v40.least(v41);
-            let v43 = v2.fmul(v24);
-            let v44 = v42.least(v43);
-            let v45 = v26.fadd(v29);
-            let v46 = v33.fadd(v35);
-            let v47 = v39.fadd(v41);
-            let v48 = v45.fadd(v31);
-            let v49 = v46.fadd(v37);
-            let v50 = v47.fadd(v43);
-            let v51 = v48.fmul(v20);
-            let v52 = v25.min_abs(v51);
-            let v53 = v49.fmul(v22);
-            let v54 = v52.min_abs(v53);
-            let v55 = v50.fmul(v24);
-            let v56 = v54.min_abs(v55);
-            let v57 = v51.fadd(v53);
-            let v58 = v57.fadd(v55);
-            let v59 = v58.fmul(v20);
-            let v60 = v56.min_abs(v59);
-            let v61 = v58.fmul(v22);
-            let v62 = v60.min_abs(v61);
-            let v63 = v58.fmul(v24);
-            let v64 = v62.min_abs(v63);
-            let v65 = v48.fsub(v59);
-            let v66 = v49.fsub(v61);
-            let v67 = v50.fsub(v63);
-            let v68 = v65.fmul(v65);
-            let v69 = v64.min_abs(v68);
-            let v70 = v66.fmul(v66);
-            let v71 = v69.min_abs(v70);
-            let v72 = v67.fmul(v67);
-            let v73 = v71.min_abs(v72);
-            let v74 = v68.fadd(v70);
-            let v75 = v74.fadd(v72);
-            let v76 = v75.sqrt();
-            let v77 = v58.abs();
-            let v78 = L::splat(p[164]);
-            let v79 = v77.fmul(v78);
-            let v80 = v73.min_abs(v79);
-            let v81 = v76.le(v79);
-            let v82 = v81.bit();
-            let v83 = v9.eq_k(p[165]);
-            let v84 = v81.or(v83);
-            let v85 = v9.inc(p[166]);
-            let v86 = v44.clear();
-            let v87 = v80.floor_ok();
-            let v88 = v86.and(v87);
+            let v27 = v25.min_nonzero(v26);
+            let v28 = v3.fmul(v22);
+            let v29 = v27.min_nonzero(v28);
+            let v30 = v4.fmul(v24);
+            let v31 = v29.min_nonzero(v30);
+            let v32 = v3.fmul(v20);
+            let v33 = v31.min_nonzero(v32);
+            let v34 = v1.fmul(v22);
+            let v35 = v33.min_nonzero(v34);
+            let v36 = v5.fmul(v24);
+            let v37 = v35.min_nonzero(v36);
+            let v38 = v4.fmul(v20);
+            let v39 = v37.min_nonzero(v38);
+            let v40 = v5.fmul(v22);
+            let v41 = v39.min_nonzero(v40);
+            let v42 = v2.fmul(v24);
+            let v43 = v41.min_nonzero(v42);
+            let v44 = v26.fadd(v28);
+            let v45 = v32.fadd(v34);
+            let v46 = v38.fadd(v40);
+            let v47 = v44.fadd(v30);
+            let v48 = v45.fadd(v36);
+            let v49 = v46.fadd(v42);
+            let v50 = v47.fmul(v20);
+            let v51 = v43.min_abs(v50);
+            let v52 = v48.fmul(v22);
+            let v53 = v51.min_abs(v52);
+            let v54 = v49.fmul(v24);
+            let v55 = v53.min_abs(v54);
+            let v56 = v50.fadd(v52);
+            let v57 = v56.fadd(v54);
+            let v58 = v57.fmul(v20);
+            let v59 = v55.min_abs(v58);
+            let v60 = v57.fmul(v22);
+            let v61 = v59.min_abs(v60);
+            let v62 = v57.fmul(v24);
+            let v63 = v61.min_abs(v62);
+            let v64 = v47.fsub(v58);
+            let v65 = v48.fsub(v60);
+            let v66 = v49.fsub(v62);
+            let v67 = v64.fmul(v64);
+            let v68 = v63.min_abs(v67);
+            let v69 = v65.fmul(v65);
+            let v70 = v68.min_abs(v69);
+            let v71 = v66.fmul(v66);
+            let v72 = v70.min_abs(v71);
+            let v73 = v67.fadd(v69);
+            let v74 = v73.fadd(v71);
+            let v75 = v74.sqrt();
+            let v76 = v57.abs();
+            let v77 = L::splat(p[164]);
+            let v78 = v76.fmul(v77);
+            let v79 = v72.min_abs(v78);
+            let v80 = v75.le(v78);
+            let v81 = v80.bit();
+            let v82 = v9.eq_k(p[165]);
+            let v83 = v80.or(v82);
+            let v84 = v9.inc(p[166]);
+            let v85 = v79.floor_ok();
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v48, v49, v50, v85],
-                done: v84,
-                ok: v88,
-                e: [v48, v58, v49, v50, v9, v82],
+                n: [v47, v48, v49, v84],
+                done: v83,
+                ok: v85,
+                e: [v47, v57, v48, v49, v9, v81],
             }
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -4886,7 +4879,7 @@ pub(crate) mod lk6 {
             let v58 = v9.inc(p[169]);
             let v59 = L::splat(!0);
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v31, v32, v33, v58],
+                n: [v31, v32, v33, v58],
                 done: v57,
                 ok: v59,
                 e: [v31, v38, v32, v33, v9, v55],
@@ -4915,7 +4908,7 @@ pub(crate) mod lk7 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x1585876fa71ab69f;
+    pub(crate) const SHAPE: u64 = 0x30c7751b10c9c331;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -4926,6 +4919,8 @@ pub(crate) mod lk7 {
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
         type S = [Iter; 10];
+        type N = [Iter; 4];
+        const CHANGED: &'static [usize] = &[6, 7, 8, 9];
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -5432,7 +5427,7 @@ pub(crate) mod lk7 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -5462,78 +5457,75 @@ pub(crate) mod lk7 {
             let v24 = v8.fdiv(v19);
             let v25 = v23.min_abs(v24);
             let v26 = v0.fmul(v20);
-            let v27 = L::unguarded();
-            let v28 = v27.least(v26);
-            let v29 = v3.fmul(v22);
-            let v30 = v28.least(v29);
-            let v31 = v4.fmul(v24);
-            let v32 = v30.least(v31);
-            let v33 = v3.fmul(v20);
-            let v34 = v32.least(v33);
-            let v35 = v1.fmul(v22);
-            let v36 = v34.least(v35);
-            let v37 = v5.fmul(v24);
-            let v38 = v36.least(v37);
-            let v39 = v4.fmul(v20);
-            let v40 = v38.least(v39);
-            let v41 = v5.fmul(v22);
-            let v42 = v40.least(v41);
-            let v43 = v2.fmul(v24);
-            let v44 = v42.least(v43);
-            let v45 = v26.fadd(v29);
-            let v46 = v33.fadd(v35);
-            let v47 = v39.fadd(v41);
-            let v48 = v45.fadd(v31);
-            let v49 = v46.fadd(v37);
-            let v50 = v47.fadd(v43);
-            let v51 = v48.fmul(v20);
-            let v52 = v25.min_abs(v51);
-            let v53 = v49.fmul(v22);
-            let v54 = v52.min_abs(v53);
-            let v55 = v50.fmul(v24);
-            let v56 = v54.min_abs(v55);
-            let v57 = v51.fadd(v53);
-            let v58 = v57.fadd(v55);
-            let v59 = v58.fmul(v20);
-            let v60 = v56.min_abs(v59);
-            let v61 = v58.fmul(v22);
-            let v62 = v60.min_abs(v61);
-            let v63 = v58.fmul(v24);
-            let v64 = v62.min_abs(v63);
-            let v65 = v48.fsub(v59);
-            let v66 = v49.fsub(v61);
-            let v67 = v50.fsub(v63);
-            let v68 = v65.fmul(v65);
-            let v69 = v64.min_abs(v68);
-            let v70 = v66.fmul(v66);
-            let v71 = v69.min_abs(v70);
-            let v72 = v67.fmul(v67);
-            let v73 = v71.min_abs(v72);
-            let v74 = v68.fadd(v70);
-            let v75 = v74.fadd(v72);
-            let v76 = v75.sqrt();
-            let v77 = v58.abs();
-            let v78 = L::splat(p[164]);
-            let v79 = v77.fmul(v78);
-            let v80 = v73.min_abs(v79);
-            let v81 = v76.le(v78);
-            let v82 = v81.bit();
-            let v83 = v9.eq_k(p[165]);
-            let v84 = v81.or(v83);
-            let v85 = v9.inc(p[166]);
-            let v86 = v44.clear();
-            let v87 = v80.floor_ok();
-            let v88 = v86.and(v87);
+            let v27 = v25.min_nonzero(v26);
+            let v28 = v3.fmul(v22);
+            let v29 = v27.min_nonzero(v28);
+            let v30 = v4.fmul(v24);
+            let v31 = v29.min_nonzero(v30);
+            let v32 = v3.fmul(v20);
+            let v33 = v31.min_nonzero(v32);
+            let v34 = v1.fmul(v22);
+            let v35 = v33.min_nonzero(v34);
+            let v36 = v5.fmul(v24);
+            let v37 = v35.min_nonzero(v36);
+            let v38 = v4.fmul(v20);
+            let v39 = v37.min_nonzero(v38);
+            let v40 = v5.fmul(v22);
+            let v41 = v39.min_nonzero(v40);
+            let v42 = v2.fmul(v24);
+            let v43 = v41.min_nonzero(v42);
+            let v44 = v26.fadd(v28);
+            let v45 = v32.fadd(v34);
+            let v46 = v38.fadd(v40);
+            let v47 = v44.fadd(v30);
+            let v48 = v45.fadd(v36);
+            let v49 = v46.fadd(v42);
+            let v50 = v47.fmul(v20);
+            let v51 = v43.min_abs(v50);
+            let v52 = v48.fmul(v22);
+            let v53 = v51.min_abs(v52);
+            let v54 = v49.fmul(v24);
+            let v55 = v53.min_abs(v54);
+            let v56 = v50.fadd(v52);
+            let v57 = v56.fadd(v54);
+            let v58 = v57.fmul(v20);
+            let v59 = v55.min_abs(v58);
+            let v60 = v57.fmul(v22);
+            let v61 = v59.min_abs(v60);
+            let v62 = v57.fmul(v24);
+            let v63 = v61.min_abs(v62);
+            let v64 = v47.fsub(v58);
+            let v65 = v48.fsub(v60);
+            let v66 = v49.fsub(v62);
+            let v67 = v64.fmul(v64);
+            let v68 = v63.min_abs(v67);
+            let v69 = v65.fmul(v65);
+            let v70 = v68.min_abs(v69);
+            let v71 = v66.fmul(v66);
+            let v72 = v70.min_abs(v71);
+            let v73 = v67.fadd(v69);
+            let v74 = v73.fadd(v71);
+            let v75 = v74.sqrt();
+            let v76 = v57.abs();
+            let v77 = L::splat(p[164]);
+            let v78 = v76.fmul(v77);
+            let v79 = v72.min_abs(v78);
+            let v80 = v75.le(v77);
+            let v81 = v80.bit();
+            let v82 = v9.eq_k(p[165]);
+            let v83 = v80.or(v82);
+            let v84 = v9.inc(p[166]);
+            let v85 = v79.floor_ok();
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v48, v49, v50, v85],
-                done: v84,
-                ok: v88,
-                e: [v48, v58, v49, v50, v9, v82],
+                n: [v47, v48, v49, v84],
+                done: v83,
+                ok: v85,
+                e: [v47, v57, v48, v49, v9, v81],
             }
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {
+        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
             let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
@@ -5597,7 +5589,7 @@ pub(crate) mod lk7 {
             let v58 = v9.inc(p[169]);
             let v59 = L::splat(!0);
             Step {
-                s: [v0, v1, v2, v3, v4, v5, v31, v32, v33, v58],
+                n: [v31, v32, v33, v58],
                 done: v57,
                 ok: v59,
                 e: [v31, v38, v32, v33, v9, v55],

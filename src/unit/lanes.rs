@@ -3,7 +3,7 @@
 //! The lane kernels in `generated_lanes.rs` are emitted from the compiled untimed program
 //! by `lanes_gen.rs`: the same operations on the same operands in the same order as the
 //! state machine (and `generated.rs`, one neighbourhood at a time), on several lanes at
-//! once (four through the setup, eight through the iteration), so that the compiler can
+//! once (four through the setup, sixteen through the iteration), so that the compiler can
 //! keep each IP core's work in vector registers. This file holds what every lane kernel
 //! shares: the lane words and their operations, the records the setup leaves for the
 //! iteration, and the driver that feeds lanes and reads the status out. It applies where
@@ -32,7 +32,7 @@ use wide::bytemuck::{cast, cast_slice, cast_slice_mut};
 use wide::{f32x4, u32x4};
 
 /// Neighbourhoods in flight through the iteration.
-pub(crate) const LANES: usize = 8;
+pub(crate) const LANES: usize = 16;
 
 /// Neighbourhoods set up at once: fewer than in the iteration, whose dependent chain of
 /// square root and divisions needs more lanes to hide, while the setup's six running sums
@@ -274,13 +274,15 @@ impl<const K: usize> W<K> {
         W(std::array::from_fn(|c| fv(u(self.0[c]) + (t - u(v.0[c])))))
     }
 
-    /// The guard's record of lanes with a word strictly between zero and [`PLAIN_FLOOR`]
-    /// in magnitude (a zero and a NaN pass).
+    /// The guard's running least magnitude with `r`'s, where a zero passes: the magnitude
+    /// one unit in the last place less, as bits, is a NaN for a zero, which the minimum
+    /// passes over on x86 (elsewhere it may make the least a NaN, which sends the step to
+    /// the flushing arithmetic: time, not exactness). Any other word counts one unit
+    /// smaller than it is, which can only make the guard stricter.
     #[inline(always)]
-    pub(crate) fn least(self, r: Self) -> Self {
-        let floor = f32x4::splat(PLAIN_FLOOR);
-        let zero = f32x4::splat(0.0);
-        self.fzip(r, |g, x| g | (x.abs().simd_lt(floor) & x.simd_ne(zero)))
+    pub(crate) fn min_nonzero(self, r: Self) -> Self {
+        let one = u32x4::splat(1);
+        self.fzip(r, |g, x| fv(u(x.abs()) - one).fast_min(g))
     }
 
     /// The guard's running least magnitude with `r`'s. A NaN either leaves it as it was
@@ -302,18 +304,6 @@ impl<const K: usize> W<K> {
     pub(crate) fn floor_ok(self) -> Self {
         let floor = f32x4::splat(PLAIN_FLOOR);
         self.fmap(|g| g.simd_ge(floor))
-    }
-
-    /// The guard's start: no lane has met a small word.
-    #[inline(always)]
-    pub(crate) fn unguarded() -> Self {
-        Self::zero()
-    }
-
-    /// The lanes that met no small word, as a mask.
-    #[inline(always)]
-    pub(crate) fn clear(self) -> Self {
-        self.fmap(|g| !g)
     }
 
     fn all(self) -> bool {
@@ -356,9 +346,10 @@ impl Default for Records {
 
 /// One iteration of every lane.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Step<S, E> {
-    /// The carried words for the next iteration.
-    pub(crate) s: S,
+pub(crate) struct Step<N, E> {
+    /// The carried words a trip changes ([`Shape::CHANGED`]) for the next iteration; the
+    /// others stay where they are, so that a step stores only what it changes.
+    pub(crate) n: N,
     /// The lanes that stop.
     pub(crate) done: Iter,
     /// The lanes whose plain step is exact (all ones from a flushing step).
@@ -379,15 +370,18 @@ pub(crate) trait Shape {
     const FROM_LOOP: [bool; READOUT];
     /// The words a trip carries.
     type S: Words;
+    /// The carried words a trip changes, and which they are.
+    type N: Words;
+    const CHANGED: &'static [usize];
     /// The words the exit's operations read.
     type E: Words;
     /// Centroid, distance test, covariance, shift and inverse, on ROM words already
     /// flushed, ROMx then ROMy then ROMz.
     fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records);
     /// One iteration in plain IEEE arithmetic, with its guard.
-    fn step_plain(p: &[u32], s: Self::S) -> Step<Self::S, Self::E>;
+    fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E>;
     /// One iteration with the cores' flush.
-    fn step_flush(p: &[u32], s: Self::S) -> Step<Self::S, Self::E>;
+    fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E>;
     /// The exit's operations: the status words the iteration computes.
     fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT];
 }
@@ -408,12 +402,13 @@ pub(crate) fn step_words<K: Shape>(flush: bool, p: &[u32], s: &[Iter]) -> StepWo
     let n = st.as_ref().len();
     st.as_mut().copy_from_slice(&s[..n]);
     let r = if flush {
-        K::step_flush(p, st)
+        K::step_flush(p, &st)
     } else {
-        K::step_plain(p, st)
+        K::step_plain(p, &st)
     };
+    commit::<K>(&mut st, &r.n);
     StepWords {
-        s: r.s.as_ref().to_vec(),
+        s: st.as_ref().to_vec(),
         done: r.done,
         ok: r.ok,
         e: r.e.as_ref().to_vec(),
@@ -485,7 +480,8 @@ pub(crate) fn drive<K: Shape>(
     recs: &mut Vec<Records>,
 ) {
     let p = &lk.params[..];
-    recs.clear();
+    // The setup writes every record whole: the ones kept from the last call need no
+    // clearing.
     recs.resize(hoods.len().div_ceil(SETUP_LANES), Records::default());
     for (chunk, r) in hoods.chunks(SETUP_LANES).zip(recs.iter_mut()) {
         let (rom, bad) = load(chunk);
@@ -541,7 +537,7 @@ fn load(chunk: &[[[f32; 3]; 9]]) -> ([Setup; 27], Setup) {
     (rom.map(W::fl), W([fv(bad)]))
 }
 
-/// The iteration of every neighbourhood `queue` yields, eight at a time, each lane taking
+/// The iteration of every neighbourhood `queue` yields, sixteen at a time, each lane taking
 /// the next one as its own stops.
 #[inline(never)]
 fn iterate<K: Shape>(
@@ -577,11 +573,11 @@ fn iterate<K: Shape>(
     while !live.none() {
         // Plain IEEE arithmetic first; where it may have met a subnormal, the cores'
         // flushing arithmetic instead (see `PLAIN_FLOOR`).
-        let mut st = K::step_plain(p, s);
+        let mut st = K::step_plain(p, &s);
         if !st.ok.or(Iter::splat(!0).andnot(live)).all() {
-            st = step_flush::<K>(p, s);
+            st = step_flush::<K>(p, &s);
         }
-        s = st.s;
+        commit::<K>(&mut s, &st.n);
         steps += 1;
         let done = st.done.and(live);
         if done.none() {
@@ -615,8 +611,16 @@ fn iterate<K: Shape>(
 /// keeps its registers.
 #[cold]
 #[inline(never)]
-fn step_flush<K: Shape>(p: &[u32], s: K::S) -> Step<K::S, K::E> {
+fn step_flush<K: Shape>(p: &[u32], s: &K::S) -> Step<K::N, K::E> {
     K::step_flush(p, s)
+}
+
+/// The carried words after a step: `s` with the words the trip changed.
+#[inline(always)]
+fn commit<K: Shape>(s: &mut K::S, n: &K::N) {
+    for (w, &j) in n.as_ref().iter().zip(K::CHANGED) {
+        s.as_mut()[j] = *w;
+    }
 }
 
 #[cfg(test)]

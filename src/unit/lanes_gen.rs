@@ -14,7 +14,7 @@
 //! (`S ++ I`, the setup ending in the first iteration) share their tail `I`. The setup
 //! region runs from S0 to the start of `I` (or to DONE) four lanes at a time and leaves a
 //! [`Records`](super::lanes::Records) per four neighbourhoods; the iteration region is `I`, the
-//! stop test, and `P`, eight lanes at a time, emitted twice (plain IEEE arithmetic with
+//! stop test, and `P`, sixteen lanes at a time, emitted twice (plain IEEE arithmetic with
 //! its guard, and with the cores' flush); the exit block that writes the normal is a
 //! function of its own, run when a lane stops.
 //!
@@ -125,9 +125,7 @@ struct Func {
     cycles: u32,
     /// Constants already emitted, by origin and flush.
     consts: Vec<((u32, bool), u32)>,
-    /// The guard's lanes with a word strictly between zero and the floor (plain steps).
-    guard: Option<u32>,
-    /// The guard's running least magnitude of the words that are seldom zero.
+    /// The guard's running least magnitude of the words it checks (plain steps).
     least: Option<u32>,
     /// Variables already flushed: (variable, its flush).
     flushes: Vec<(u32, u32)>,
@@ -558,22 +556,16 @@ impl<'a> Gen<'a> {
         self.var(format!("v{m}.bit()"), info)
     }
 
-    /// One more word for the guard to check: one that may be zero (`zeros`), or one whose
-    /// least magnitude must reach the floor (cheaper, and a zero goes to the flushing step).
+    /// One more word for the guard to check: one that may be zero (`zeros`: a zero
+    /// passes), or one whose least magnitude must reach the floor (cheaper, and a zero
+    /// goes to the flushing step).
     fn check(&mut self, r: u32, zeros: bool) {
-        if zeros {
-            let g = match self.f.guard {
-                Some(g) => g,
-                None => self.var("L::unguarded()".into(), Info::default()),
-            };
-            self.f.guard = Some(self.var(format!("v{g}.least(v{r})"), Info::default()));
-        } else {
-            let g = match self.f.least {
-                Some(g) => g,
-                None => self.var("L::unbounded()".into(), Info::default()),
-            };
-            self.f.least = Some(self.var(format!("v{g}.min_abs(v{r})"), Info::default()));
-        }
+        let g = match self.f.least {
+            Some(g) => g,
+            None => self.var("L::unbounded()".into(), Info::default()),
+        };
+        let op = if zeros { "min_nonzero" } else { "min_abs" };
+        self.f.least = Some(self.var(format!("v{g}.{op}(v{r})"), Info::default()));
     }
 
     fn ops(&mut self, prog: &Program, st: &mut State, ops: &[Op], sink: &mut Sink) -> R<()> {
@@ -1303,27 +1295,29 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
     g.params.truncate(params_at);
     let mut steps = String::new();
     let mut cycles = None;
+    let mut changed_words: Option<Vec<usize>> = None;
     for (mode, name) in [(Mode::Plain, "step_plain"), (Mode::Flush, "step_flush")] {
         g.mode = mode;
         g.f = Func::default();
         let head = g.head(&ent.st, &carried, &aliases, &invariant);
         let t = g.trip(&lp, &head)?;
-        let ok = match (mode, g.f.guard, g.f.least) {
-            (Mode::Plain, gd, least) => {
-                let a = gd.map(|gd| g.var(format!("v{gd}.clear()"), Info::default()));
-                let b = least.map(|l| g.var(format!("v{l}.floor_ok()"), Info::default()));
-                match (a, b) {
-                    (Some(a), Some(b)) => g.var(format!("v{a}.and(v{b})"), Info::default()),
-                    (Some(x), None) | (None, Some(x)) => x,
-                    (None, None) => g.var("L::splat(!0)".into(), Info::default()),
-                }
-            }
+        let ok = match (mode, g.f.least) {
+            (Mode::Plain, Some(l)) => g.var(format!("v{l}.floor_ok()"), Info::default()),
             _ => g.var("L::splat(!0)".into(), Info::default()),
         };
         let mut s_out = Vec::new();
-        for &(s, _) in &carried {
+        let mut changed = Vec::new();
+        for (j, &(s, _)) in carried.iter().enumerate() {
             let v = t.after_p[ix(s)].ok_or("a carried word is lost")?;
-            s_out.push(format!("v{}", g.wopnd(v)));
+            if !head[ix(s)].is_some_and(|h| h.same(v)) {
+                s_out.push(format!("v{}", g.wopnd(v)));
+                changed.push(j);
+            }
+        }
+        match &changed_words {
+            None => changed_words = Some(changed),
+            Some(c) if *c == changed => {}
+            Some(_) => return Err("the two steps change different carried words".into()),
         }
         let mut e_out = Vec::new();
         for &s in &exit_in {
@@ -1333,10 +1327,10 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         let _ = write!(
             steps,
             "    #[inline(always)]\n    \
-             fn {name}(p: &[u32], s: Self::S) -> Step<Self::S, Self::E> {{\n        \
+             fn {name}(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {{\n        \
              let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
              type L = Iter;\n{}        \
-             Step {{\n            s: [{}],\n            done: v{},\n            ok: v{ok},\n            e: [{}],\n        }}\n    }}\n\n",
+             Step {{\n            n: [{}],\n            done: v{},\n            ok: v{ok},\n            e: [{}],\n        }}\n    }}\n\n",
             g.f.out,
             s_out.join(", "),
             t.done,
@@ -1347,6 +1341,7 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         }
     }
     let (i_dyn, p_dyn, after_i) = cycles.expect("the flushing step");
+    let changed = changed_words.expect("the steps");
 
     // The exit.
     g.mode = Mode::Flush;
@@ -1459,9 +1454,12 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
          impl Shape for K {{\n    \
          const FROM_LOOP: [bool; READOUT] = {from_loop:?};\n    \
          type S = [Iter; {}];\n    \
+         type N = [Iter; {}];\n    \
+         const CHANGED: &'static [usize] = &{changed:?};\n    \
          type E = [Iter; {}];\n\n{setup}{steps}{finish}}}\n",
         g.params.len(),
         carried.len(),
+        changed.len(),
         exit_in.len(),
     );
     // The setup counts cycles in 32-bit lanes.

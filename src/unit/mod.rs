@@ -381,7 +381,7 @@ pub struct Hardware {
     st: Arc<Static>,
     /// The untimed model compiled from the same tables.
     prog: Arc<engine::Program>,
-    /// The same, eight neighbourhoods at a time, where the generated kernel applies.
+    /// The same, sixteen neighbourhoods at a time, where the generated kernel applies.
     lanes: Option<lanes::LaneKernel>,
     config: Config,
     arith: Arith,

@@ -8,7 +8,7 @@
 // Merged words a later block overwrites before reading are left to the compiler.
 #![allow(unused_variables)]
 
-use super::lanes::{drive, Iter, LaneKernel, Records, Setup, Shape, Step, READOUT};
+use super::lanes::{drive, Iter, LaneKernel, Param, Records, Setup, Shape, Step, READOUT};
 use super::Output;
 
 /// The structure of each lane kernel.
@@ -31,7 +31,7 @@ pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], 
 
 /// A kernel's step, flushing or plain.
 #[cfg(test)]
-pub(crate) fn steps(kernel: usize) -> fn(bool, &[u32], &[Iter]) -> super::lanes::StepWords {
+pub(crate) fn steps(kernel: usize) -> fn(bool, &[Param], &[Iter]) -> super::lanes::StepWords {
     match kernel {
         0 => super::lanes::step_words::<lk0::K>,
         1 => super::lanes::step_words::<lk1::K>,
@@ -50,7 +50,7 @@ pub(crate) mod lk0 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xb038e619dd1b198a;
+    pub(crate) const SHAPE: u64 = 0x2c6ea6a8703ad8be;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -66,8 +66,8 @@ pub(crate) mod lk0 {
         type E = [Iter; 6];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
             let v1 = rom[1];
@@ -96,11 +96,11 @@ pub(crate) mod lk0 {
             let v24 = rom[24];
             let v25 = rom[25];
             let v26 = rom[26];
-            let v27 = L::splat(p[0]);
+            let v27 = L::of(p[0]);
             let v28 = v0.fadd(v27).fl();
-            let v29 = L::splat(p[1]);
+            let v29 = L::of(p[1]);
             let v30 = v9.fadd(v29).fl();
-            let v31 = L::splat(p[2]);
+            let v31 = L::of(p[2]);
             let v32 = v18.fadd(v31).fl();
             let v33 = v1.fadd(v28).fl();
             let v34 = v10.fadd(v30).fl();
@@ -126,7 +126,7 @@ pub(crate) mod lk0 {
             let v54 = v8.fadd(v51).fl();
             let v55 = v17.fadd(v52).fl();
             let v56 = v26.fadd(v53).fl();
-            let v57 = L::splat(p[3]);
+            let v57 = L::of(p[3]);
             let v58 = v54.fmul(v57).fl();
             let v59 = v55.fmul(v57).fl();
             let v60 = v56.fmul(v57).fl();
@@ -138,30 +138,30 @@ pub(crate) mod lk0 {
             let v66 = v63.fmul(v63).fl();
             let v67 = v64.fadd(v65);
             let v68 = v67.fadd(v66);
-            let v69 = L::splat(p[4]);
+            let v69 = L::of(p[4]);
             let v70 = v68.lt(v69);
             let v71 = v70.bit();
             let v72 = L::splat(!0).andnot(v70);
             let v73 = v61.fmul(v62).fl();
             let v74 = v61.fmul(v63).fl();
             let v75 = v62.fmul(v63).fl();
-            let v76 = L::splat(p[5]);
+            let v76 = L::of(p[5]);
             let v77 = v76.fadd(v64);
-            let v78 = L::splat(p[6]);
+            let v78 = L::of(p[6]);
             let v79 = v78.fadd(v65);
-            let v80 = L::splat(p[7]);
+            let v80 = L::of(p[7]);
             let v81 = v80.fadd(v66);
-            let v82 = L::splat(p[8]);
+            let v82 = L::of(p[8]);
             let v83 = v82.fadd(v73).fl();
-            let v84 = L::splat(p[9]);
+            let v84 = L::of(p[9]);
             let v85 = v84.fadd(v74).fl();
-            let v86 = L::splat(p[10]);
+            let v86 = L::of(p[10]);
             let v87 = v86.fadd(v75).fl();
-            let v88 = L::splat(p[11]);
+            let v88 = L::of(p[11]);
             let v89 = L::select(v70, v73, v88);
-            let v90 = L::splat(p[12]);
+            let v90 = L::of(p[12]);
             let v91 = L::select(v70, v74, v90);
-            let v92 = L::splat(p[13]);
+            let v92 = L::of(p[13]);
             let v93 = L::select(v70, v75, v92);
             let v94 = L::select(v70, v77, v76);
             let v95 = L::select(v70, v79, v78);
@@ -169,20 +169,20 @@ pub(crate) mod lk0 {
             let v97 = L::select(v70, v83, v82);
             let v98 = L::select(v70, v85, v84);
             let v99 = L::select(v70, v87, v86);
-            let v100 = L::splat(p[14]);
-            let v101 = L::splat(p[15]);
+            let v100 = L::of(p[14]);
+            let v101 = L::of(p[15]);
             let v102 = L::select(v70, v100, v101);
-            let v103 = L::splat(p[16]);
-            let v104 = L::splat(p[17]);
+            let v103 = L::of(p[16]);
+            let v104 = L::of(p[17]);
             let v105 = L::select(v70, v103, v104);
-            let v106 = L::splat(p[18]);
-            let v107 = L::splat(p[19]);
+            let v106 = L::of(p[18]);
+            let v107 = L::of(p[19]);
             let v108 = L::select(v70, v106, v107);
-            let c0 = L::splat(p[20]);
-            let c1 = L::splat(p[21]);
+            let c0 = L::of(p[20]);
+            let c1 = L::of(p[21]);
             let c2 = L::select(v70, c0, c1);
-            let c3 = L::splat(p[22]);
-            let c4 = L::splat(p[23]);
+            let c3 = L::of(p[22]);
+            let c4 = L::of(p[23]);
             let c5 = L::select(v70, c3, c4);
             let c6 = c2.add_wait(p[24], v105);
             let v109 = v1.fsub(v58).fl();
@@ -220,11 +220,11 @@ pub(crate) mod lk0 {
             let v136 = L::select(v117, v126, v97);
             let v137 = L::select(v117, v127, v98);
             let v138 = L::select(v117, v128, v99);
-            let v139 = L::splat(p[31]);
-            let v140 = L::splat(p[32]);
+            let v139 = L::of(p[31]);
+            let v140 = L::of(p[32]);
             let v141 = L::select(v117, v139, v140);
-            let v142 = L::splat(p[33]);
-            let v143 = L::splat(p[34]);
+            let v142 = L::of(p[33]);
+            let v143 = L::of(p[34]);
             let v144 = L::select(v117, v142, v143);
             let v145 = L::select(v117, v129, v108);
             let c12 = L::select(v117, c9, c11);
@@ -292,11 +292,11 @@ pub(crate) mod lk0 {
                 let v173 = L::select(v154, v163, s24);
                 let v174 = L::select(v154, v164, s25);
                 let v175 = L::select(v154, v165, s26);
-                let v176 = L::splat(p[42 + 11 * i]);
-                let v177 = L::splat(p[43 + 11 * i]);
+                let v176 = L::of(p[42 + 11 * i]);
+                let v177 = L::of(p[43 + 11 * i]);
                 let v178 = L::select(v154, v176, v177);
-                let v179 = L::splat(p[44 + 11 * i]);
-                let v180 = L::splat(p[45 + 11 * i]);
+                let v179 = L::of(p[44 + 11 * i]);
+                let v180 = L::of(p[45 + 11 * i]);
                 let v181 = L::select(v154, v179, v180);
                 let v182 = L::select(v154, v166, s119);
                 let c20 = L::select(v154, c17, c19);
@@ -365,11 +365,11 @@ pub(crate) mod lk0 {
             let v395 = L::select(v376, v385, v358);
             let v396 = L::select(v376, v386, v359);
             let v397 = L::select(v376, v387, v360);
-            let v398 = L::splat(p[108]);
-            let v399 = L::splat(p[109]);
+            let v398 = L::of(p[108]);
+            let v399 = L::of(p[109]);
             let v400 = L::select(v376, v398, v399);
-            let v401 = L::splat(p[110]);
-            let v402 = L::splat(p[111]);
+            let v401 = L::of(p[110]);
+            let v402 = L::of(p[111]);
             let v403 = L::select(v376, v401, v402);
             let v404 = L::select(v376, v388, v367);
             let c68 = L::select(v376, c65, c67);
@@ -381,63 +381,63 @@ pub(crate) mod lk0 {
             let v407 = v404.and_k(p[114]);
             let v408 = L::zero();
             let v409 = v407.eq_k(p[115]);
-            let v410 = L::splat(p[116]);
+            let v410 = L::of(p[116]);
             let v411 = L::select(v409, v410, v408);
             let v412 = v407.eq_k(p[117]);
-            let v413 = L::splat(p[118]);
+            let v413 = L::of(p[118]);
             let v414 = L::select(v412, v413, v411);
             let v415 = v407.eq_k(p[119]);
-            let v416 = L::splat(p[120]);
+            let v416 = L::of(p[120]);
             let v417 = L::select(v415, v416, v414);
             let v418 = v404.and_k(p[121]);
             let v419 = v418.eq_k(p[122]);
-            let v420 = L::splat(p[123]);
+            let v420 = L::of(p[123]);
             let v421 = L::select(v419, v420, v408);
             let v422 = v418.eq_k(p[124]);
-            let v423 = L::splat(p[125]);
+            let v423 = L::of(p[125]);
             let v424 = L::select(v422, v423, v421);
             let v425 = v418.eq_k(p[126]);
-            let v426 = L::splat(p[127]);
+            let v426 = L::of(p[127]);
             let v427 = L::select(v425, v426, v424);
             let v428 = v404.and_k(p[128]);
             let v429 = v428.eq_k(p[129]);
-            let v430 = L::splat(p[130]);
+            let v430 = L::of(p[130]);
             let v431 = L::select(v429, v430, v408);
             let v432 = v428.eq_k(p[131]);
-            let v433 = L::splat(p[132]);
+            let v433 = L::of(p[132]);
             let v434 = L::select(v432, v433, v431);
             let v435 = v428.eq_k(p[133]);
-            let v436 = L::splat(p[134]);
+            let v436 = L::of(p[134]);
             let v437 = L::select(v435, v436, v434);
             let v438 = v404.and_k(p[135]);
             let v439 = v438.eq_k(p[136]);
-            let v440 = L::splat(p[137]);
+            let v440 = L::of(p[137]);
             let v441 = L::select(v439, v440, v408);
             let v442 = v438.eq_k(p[138]);
-            let v443 = L::splat(p[139]);
+            let v443 = L::of(p[139]);
             let v444 = L::select(v442, v443, v441);
             let v445 = v438.eq_k(p[140]);
-            let v446 = L::splat(p[141]);
+            let v446 = L::of(p[141]);
             let v447 = L::select(v445, v446, v444);
             let v448 = v404.and_k(p[142]);
             let v449 = v448.eq_k(p[143]);
-            let v450 = L::splat(p[144]);
+            let v450 = L::of(p[144]);
             let v451 = L::select(v449, v450, v408);
             let v452 = v448.eq_k(p[145]);
-            let v453 = L::splat(p[146]);
+            let v453 = L::of(p[146]);
             let v454 = L::select(v452, v453, v451);
             let v455 = v448.eq_k(p[147]);
-            let v456 = L::splat(p[148]);
+            let v456 = L::of(p[148]);
             let v457 = L::select(v455, v456, v454);
             let v458 = v404.and_k(p[149]);
             let v459 = v458.eq_k(p[150]);
-            let v460 = L::splat(p[151]);
+            let v460 = L::of(p[151]);
             let v461 = L::select(v459, v460, v408);
             let v462 = v458.eq_k(p[152]);
-            let v463 = L::splat(p[153]);
+            let v463 = L::of(p[153]);
             let v464 = L::select(v462, v463, v461);
             let v465 = v458.eq_k(p[154]);
-            let v466 = L::splat(p[155]);
+            let v466 = L::of(p[155]);
             let v467 = L::select(v465, v466, v464);
             let v468 = v392.fdiv(v417).fl();
             let v469 = v393.fdiv(v427).fl();
@@ -445,7 +445,7 @@ pub(crate) mod lk0 {
             let v471 = v395.fdiv(v447).fl();
             let v472 = v396.fdiv(v457).fl();
             let v473 = v397.fdiv(v467).fl();
-            let v474 = L::splat(p[156]);
+            let v474 = L::of(p[156]);
             let v475 = v468.fsub(v474).fl();
             let v476 = v469.fsub(v474).fl();
             let v477 = v470.fsub(v474).fl();
@@ -461,7 +461,7 @@ pub(crate) mod lk0 {
             let v487 = v472.fmul(v476).fl();
             let v488 = v472.fmul(v471).fl();
             let v489 = v475.fmul(v473).fl();
-            let v490 = L::splat(p[157]);
+            let v490 = L::of(p[157]);
             let v491 = v472.fmul(v490).fl();
             let v492 = v482.fmul(v477).fl();
             let v493 = v486.fmul(v491).fl();
@@ -485,33 +485,33 @@ pub(crate) mod lk0 {
             let v511 = v504.fdiv(v506).fl();
             let v512 = v505.fdiv(v506).fl();
             let c72 = c71.addk(p[158]);
-            let c73 = L::splat(p[165]);
+            let c73 = L::of(p[165]);
             let c74 = L::select(v406, c70, c72);
-            let c75 = L::splat(p[166]);
-            let c76 = L::splat(p[167]);
+            let c75 = L::of(p[166]);
+            let c76 = L::of(p[167]);
             let c77 = L::select(v406, c75, c76);
-            let c78 = L::splat(p[168]);
-            let c79 = L::splat(p[169]);
+            let c78 = L::of(p[168]);
+            let c79 = L::of(p[169]);
             let c80 = L::select(v406, c78, c79);
-            let c81 = L::splat(p[170]);
-            let c82 = L::splat(p[171]);
+            let c81 = L::of(p[170]);
+            let c82 = L::of(p[171]);
             let c83 = L::select(v406, c81, c82);
-            let c84 = L::splat(p[172]);
-            let c85 = L::splat(p[173]);
-            let c86 = L::splat(p[174]);
+            let c84 = L::of(p[172]);
+            let c85 = L::of(p[173]);
+            let c86 = L::of(p[174]);
             let c87 = L::select(v406, c85, c86);
-            let v513 = L::splat(p[175]);
-            let v514 = L::splat(p[176]);
+            let v513 = L::of(p[175]);
+            let v514 = L::of(p[176]);
             let v515 = L::select(v406, v514, v506);
-            let v516 = L::splat(p[177]);
-            let v517 = L::splat(p[178]);
-            let v518 = L::splat(p[179]);
-            let v519 = L::splat(p[180]);
-            let v520 = L::splat(p[181]);
+            let v516 = L::of(p[177]);
+            let v517 = L::of(p[178]);
+            let v518 = L::of(p[179]);
+            let v519 = L::of(p[180]);
+            let v520 = L::of(p[181]);
             let v521 = L::select(v406, v519, v520);
-            let v522 = L::splat(p[182]);
-            let v523 = L::splat(p[183]);
-            let v524 = L::splat(p[184]);
+            let v522 = L::of(p[182]);
+            let v523 = L::of(p[183]);
+            let v524 = L::of(p[184]);
             r.finished = v406;
             r.cycles[0] = c73;
             r.cycles[1] = c68;
@@ -541,8 +541,8 @@ pub(crate) mod lk0 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_plain(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -621,7 +621,7 @@ pub(crate) mod lk0 {
             let v74 = v73.fadd(v71);
             let v75 = v74.sqrt();
             let v76 = v57.abs();
-            let v77 = L::splat(p[159]);
+            let v77 = L::of(p[159]);
             let v78 = v76.fmul(v77);
             let v79 = v72.min_abs(v78);
             let v80 = v75.le(v78);
@@ -639,8 +639,8 @@ pub(crate) mod lk0 {
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_flush(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -694,7 +694,7 @@ pub(crate) mod lk0 {
             let v49 = v48.fadd(v47);
             let v50 = v49.sqrt();
             let v51 = v38.abs();
-            let v52 = L::splat(p[162]);
+            let v52 = L::of(p[162]);
             let v53 = v51.fmul(v52).fl();
             let v54 = v50.le(v53);
             let v55 = v54.bit();
@@ -710,8 +710,8 @@ pub(crate) mod lk0 {
             }
         }
 
-        fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT] {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn finish(p: &[Param], e: &Self::E) -> [Iter; READOUT] {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = e[0];
             let v1 = e[1];
@@ -732,7 +732,7 @@ pub(crate) mod lk1 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x773bbb69aca3c806;
+    pub(crate) const SHAPE: u64 = 0x0c9f5f85f6f3203c;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -748,8 +748,8 @@ pub(crate) mod lk1 {
         type E = [Iter; 6];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
             let v1 = rom[1];
@@ -778,11 +778,11 @@ pub(crate) mod lk1 {
             let v24 = rom[24];
             let v25 = rom[25];
             let v26 = rom[26];
-            let v27 = L::splat(p[0]);
+            let v27 = L::of(p[0]);
             let v28 = v0.fadd(v27).fl();
-            let v29 = L::splat(p[1]);
+            let v29 = L::of(p[1]);
             let v30 = v9.fadd(v29).fl();
-            let v31 = L::splat(p[2]);
+            let v31 = L::of(p[2]);
             let v32 = v18.fadd(v31).fl();
             let v33 = v1.fadd(v28).fl();
             let v34 = v10.fadd(v30).fl();
@@ -808,7 +808,7 @@ pub(crate) mod lk1 {
             let v54 = v8.fadd(v51).fl();
             let v55 = v17.fadd(v52).fl();
             let v56 = v26.fadd(v53).fl();
-            let v57 = L::splat(p[3]);
+            let v57 = L::of(p[3]);
             let v58 = v54.fmul(v57).fl();
             let v59 = v55.fmul(v57).fl();
             let v60 = v56.fmul(v57).fl();
@@ -820,30 +820,30 @@ pub(crate) mod lk1 {
             let v66 = v63.fmul(v63).fl();
             let v67 = v64.fadd(v65);
             let v68 = v67.fadd(v66);
-            let v69 = L::splat(p[4]);
+            let v69 = L::of(p[4]);
             let v70 = v68.lt(v69);
             let v71 = v70.bit();
             let v72 = L::splat(!0).andnot(v70);
             let v73 = v61.fmul(v62).fl();
             let v74 = v61.fmul(v63).fl();
             let v75 = v62.fmul(v63).fl();
-            let v76 = L::splat(p[5]);
+            let v76 = L::of(p[5]);
             let v77 = v76.fadd(v64);
-            let v78 = L::splat(p[6]);
+            let v78 = L::of(p[6]);
             let v79 = v78.fadd(v65);
-            let v80 = L::splat(p[7]);
+            let v80 = L::of(p[7]);
             let v81 = v80.fadd(v66);
-            let v82 = L::splat(p[8]);
+            let v82 = L::of(p[8]);
             let v83 = v82.fadd(v73).fl();
-            let v84 = L::splat(p[9]);
+            let v84 = L::of(p[9]);
             let v85 = v84.fadd(v74).fl();
-            let v86 = L::splat(p[10]);
+            let v86 = L::of(p[10]);
             let v87 = v86.fadd(v75).fl();
-            let v88 = L::splat(p[11]);
+            let v88 = L::of(p[11]);
             let v89 = L::select(v70, v73, v88);
-            let v90 = L::splat(p[12]);
+            let v90 = L::of(p[12]);
             let v91 = L::select(v70, v74, v90);
-            let v92 = L::splat(p[13]);
+            let v92 = L::of(p[13]);
             let v93 = L::select(v70, v75, v92);
             let v94 = L::select(v70, v77, v76);
             let v95 = L::select(v70, v79, v78);
@@ -851,20 +851,20 @@ pub(crate) mod lk1 {
             let v97 = L::select(v70, v83, v82);
             let v98 = L::select(v70, v85, v84);
             let v99 = L::select(v70, v87, v86);
-            let v100 = L::splat(p[14]);
-            let v101 = L::splat(p[15]);
+            let v100 = L::of(p[14]);
+            let v101 = L::of(p[15]);
             let v102 = L::select(v70, v100, v101);
-            let v103 = L::splat(p[16]);
-            let v104 = L::splat(p[17]);
+            let v103 = L::of(p[16]);
+            let v104 = L::of(p[17]);
             let v105 = L::select(v70, v103, v104);
-            let v106 = L::splat(p[18]);
-            let v107 = L::splat(p[19]);
+            let v106 = L::of(p[18]);
+            let v107 = L::of(p[19]);
             let v108 = L::select(v70, v106, v107);
-            let c0 = L::splat(p[20]);
-            let c1 = L::splat(p[21]);
+            let c0 = L::of(p[20]);
+            let c1 = L::of(p[21]);
             let c2 = L::select(v70, c0, c1);
-            let c3 = L::splat(p[22]);
-            let c4 = L::splat(p[23]);
+            let c3 = L::of(p[22]);
+            let c4 = L::of(p[23]);
             let c5 = L::select(v70, c3, c4);
             let c6 = c2.add_wait(p[24], v105);
             let v109 = v1.fsub(v58).fl();
@@ -902,11 +902,11 @@ pub(crate) mod lk1 {
             let v136 = L::select(v117, v126, v97);
             let v137 = L::select(v117, v127, v98);
             let v138 = L::select(v117, v128, v99);
-            let v139 = L::splat(p[31]);
-            let v140 = L::splat(p[32]);
+            let v139 = L::of(p[31]);
+            let v140 = L::of(p[32]);
             let v141 = L::select(v117, v139, v140);
-            let v142 = L::splat(p[33]);
-            let v143 = L::splat(p[34]);
+            let v142 = L::of(p[33]);
+            let v143 = L::of(p[34]);
             let v144 = L::select(v117, v142, v143);
             let v145 = L::select(v117, v129, v108);
             let c12 = L::select(v117, c9, c11);
@@ -974,11 +974,11 @@ pub(crate) mod lk1 {
                 let v173 = L::select(v154, v163, s24);
                 let v174 = L::select(v154, v164, s25);
                 let v175 = L::select(v154, v165, s26);
-                let v176 = L::splat(p[42 + 11 * i]);
-                let v177 = L::splat(p[43 + 11 * i]);
+                let v176 = L::of(p[42 + 11 * i]);
+                let v177 = L::of(p[43 + 11 * i]);
                 let v178 = L::select(v154, v176, v177);
-                let v179 = L::splat(p[44 + 11 * i]);
-                let v180 = L::splat(p[45 + 11 * i]);
+                let v179 = L::of(p[44 + 11 * i]);
+                let v180 = L::of(p[45 + 11 * i]);
                 let v181 = L::select(v154, v179, v180);
                 let v182 = L::select(v154, v166, s119);
                 let c20 = L::select(v154, c17, c19);
@@ -1047,11 +1047,11 @@ pub(crate) mod lk1 {
             let v395 = L::select(v376, v385, v358);
             let v396 = L::select(v376, v386, v359);
             let v397 = L::select(v376, v387, v360);
-            let v398 = L::splat(p[108]);
-            let v399 = L::splat(p[109]);
+            let v398 = L::of(p[108]);
+            let v399 = L::of(p[109]);
             let v400 = L::select(v376, v398, v399);
-            let v401 = L::splat(p[110]);
-            let v402 = L::splat(p[111]);
+            let v401 = L::of(p[110]);
+            let v402 = L::of(p[111]);
             let v403 = L::select(v376, v401, v402);
             let v404 = L::select(v376, v388, v367);
             let c68 = L::select(v376, c65, c67);
@@ -1063,63 +1063,63 @@ pub(crate) mod lk1 {
             let v407 = v404.and_k(p[114]);
             let v408 = L::zero();
             let v409 = v407.eq_k(p[115]);
-            let v410 = L::splat(p[116]);
+            let v410 = L::of(p[116]);
             let v411 = L::select(v409, v410, v408);
             let v412 = v407.eq_k(p[117]);
-            let v413 = L::splat(p[118]);
+            let v413 = L::of(p[118]);
             let v414 = L::select(v412, v413, v411);
             let v415 = v407.eq_k(p[119]);
-            let v416 = L::splat(p[120]);
+            let v416 = L::of(p[120]);
             let v417 = L::select(v415, v416, v414);
             let v418 = v404.and_k(p[121]);
             let v419 = v418.eq_k(p[122]);
-            let v420 = L::splat(p[123]);
+            let v420 = L::of(p[123]);
             let v421 = L::select(v419, v420, v408);
             let v422 = v418.eq_k(p[124]);
-            let v423 = L::splat(p[125]);
+            let v423 = L::of(p[125]);
             let v424 = L::select(v422, v423, v421);
             let v425 = v418.eq_k(p[126]);
-            let v426 = L::splat(p[127]);
+            let v426 = L::of(p[127]);
             let v427 = L::select(v425, v426, v424);
             let v428 = v404.and_k(p[128]);
             let v429 = v428.eq_k(p[129]);
-            let v430 = L::splat(p[130]);
+            let v430 = L::of(p[130]);
             let v431 = L::select(v429, v430, v408);
             let v432 = v428.eq_k(p[131]);
-            let v433 = L::splat(p[132]);
+            let v433 = L::of(p[132]);
             let v434 = L::select(v432, v433, v431);
             let v435 = v428.eq_k(p[133]);
-            let v436 = L::splat(p[134]);
+            let v436 = L::of(p[134]);
             let v437 = L::select(v435, v436, v434);
             let v438 = v404.and_k(p[135]);
             let v439 = v438.eq_k(p[136]);
-            let v440 = L::splat(p[137]);
+            let v440 = L::of(p[137]);
             let v441 = L::select(v439, v440, v408);
             let v442 = v438.eq_k(p[138]);
-            let v443 = L::splat(p[139]);
+            let v443 = L::of(p[139]);
             let v444 = L::select(v442, v443, v441);
             let v445 = v438.eq_k(p[140]);
-            let v446 = L::splat(p[141]);
+            let v446 = L::of(p[141]);
             let v447 = L::select(v445, v446, v444);
             let v448 = v404.and_k(p[142]);
             let v449 = v448.eq_k(p[143]);
-            let v450 = L::splat(p[144]);
+            let v450 = L::of(p[144]);
             let v451 = L::select(v449, v450, v408);
             let v452 = v448.eq_k(p[145]);
-            let v453 = L::splat(p[146]);
+            let v453 = L::of(p[146]);
             let v454 = L::select(v452, v453, v451);
             let v455 = v448.eq_k(p[147]);
-            let v456 = L::splat(p[148]);
+            let v456 = L::of(p[148]);
             let v457 = L::select(v455, v456, v454);
             let v458 = v404.and_k(p[149]);
             let v459 = v458.eq_k(p[150]);
-            let v460 = L::splat(p[151]);
+            let v460 = L::of(p[151]);
             let v461 = L::select(v459, v460, v408);
             let v462 = v458.eq_k(p[152]);
-            let v463 = L::splat(p[153]);
+            let v463 = L::of(p[153]);
             let v464 = L::select(v462, v463, v461);
             let v465 = v458.eq_k(p[154]);
-            let v466 = L::splat(p[155]);
+            let v466 = L::of(p[155]);
             let v467 = L::select(v465, v466, v464);
             let v468 = v392.fdiv(v417).fl();
             let v469 = v393.fdiv(v427).fl();
@@ -1127,7 +1127,7 @@ pub(crate) mod lk1 {
             let v471 = v395.fdiv(v447).fl();
             let v472 = v396.fdiv(v457).fl();
             let v473 = v397.fdiv(v467).fl();
-            let v474 = L::splat(p[156]);
+            let v474 = L::of(p[156]);
             let v475 = v468.fsub(v474).fl();
             let v476 = v469.fsub(v474).fl();
             let v477 = v470.fsub(v474).fl();
@@ -1143,7 +1143,7 @@ pub(crate) mod lk1 {
             let v487 = v472.fmul(v476).fl();
             let v488 = v472.fmul(v471).fl();
             let v489 = v475.fmul(v473).fl();
-            let v490 = L::splat(p[157]);
+            let v490 = L::of(p[157]);
             let v491 = v472.fmul(v490).fl();
             let v492 = v482.fmul(v477).fl();
             let v493 = v486.fmul(v491).fl();
@@ -1167,33 +1167,33 @@ pub(crate) mod lk1 {
             let v511 = v504.fdiv(v506).fl();
             let v512 = v505.fdiv(v506).fl();
             let c72 = c71.addk(p[158]);
-            let c73 = L::splat(p[165]);
+            let c73 = L::of(p[165]);
             let c74 = L::select(v406, c70, c72);
-            let c75 = L::splat(p[166]);
-            let c76 = L::splat(p[167]);
+            let c75 = L::of(p[166]);
+            let c76 = L::of(p[167]);
             let c77 = L::select(v406, c75, c76);
-            let c78 = L::splat(p[168]);
-            let c79 = L::splat(p[169]);
+            let c78 = L::of(p[168]);
+            let c79 = L::of(p[169]);
             let c80 = L::select(v406, c78, c79);
-            let c81 = L::splat(p[170]);
-            let c82 = L::splat(p[171]);
+            let c81 = L::of(p[170]);
+            let c82 = L::of(p[171]);
             let c83 = L::select(v406, c81, c82);
-            let c84 = L::splat(p[172]);
-            let c85 = L::splat(p[173]);
-            let c86 = L::splat(p[174]);
+            let c84 = L::of(p[172]);
+            let c85 = L::of(p[173]);
+            let c86 = L::of(p[174]);
             let c87 = L::select(v406, c85, c86);
-            let v513 = L::splat(p[175]);
-            let v514 = L::splat(p[176]);
+            let v513 = L::of(p[175]);
+            let v514 = L::of(p[176]);
             let v515 = L::select(v406, v514, v506);
-            let v516 = L::splat(p[177]);
-            let v517 = L::splat(p[178]);
-            let v518 = L::splat(p[179]);
-            let v519 = L::splat(p[180]);
-            let v520 = L::splat(p[181]);
+            let v516 = L::of(p[177]);
+            let v517 = L::of(p[178]);
+            let v518 = L::of(p[179]);
+            let v519 = L::of(p[180]);
+            let v520 = L::of(p[181]);
             let v521 = L::select(v406, v519, v520);
-            let v522 = L::splat(p[182]);
-            let v523 = L::splat(p[183]);
-            let v524 = L::splat(p[184]);
+            let v522 = L::of(p[182]);
+            let v523 = L::of(p[183]);
+            let v524 = L::of(p[184]);
             r.finished = v406;
             r.cycles[0] = c73;
             r.cycles[1] = c68;
@@ -1223,8 +1223,8 @@ pub(crate) mod lk1 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_plain(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -1303,7 +1303,7 @@ pub(crate) mod lk1 {
             let v74 = v73.fadd(v71);
             let v75 = v74.sqrt();
             let v76 = v57.abs();
-            let v77 = L::splat(p[159]);
+            let v77 = L::of(p[159]);
             let v78 = v76.fmul(v77);
             let v79 = v72.min_abs(v78);
             let v80 = v75.le(v77);
@@ -1321,8 +1321,8 @@ pub(crate) mod lk1 {
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_flush(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -1376,7 +1376,7 @@ pub(crate) mod lk1 {
             let v49 = v48.fadd(v47);
             let v50 = v49.sqrt();
             let v51 = v38.abs();
-            let v52 = L::splat(p[162]);
+            let v52 = L::of(p[162]);
             let v53 = v51.fmul(v52).fl();
             let v54 = v50.le(v52);
             let v55 = v54.bit();
@@ -1392,8 +1392,8 @@ pub(crate) mod lk1 {
             }
         }
 
-        fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT] {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn finish(p: &[Param], e: &Self::E) -> [Iter; READOUT] {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = e[0];
             let v1 = e[1];
@@ -1414,7 +1414,7 @@ pub(crate) mod lk2 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xfdadb775f4fff344;
+    pub(crate) const SHAPE: u64 = 0x4f3a9a91bb1640d2;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -1430,8 +1430,8 @@ pub(crate) mod lk2 {
         type E = [Iter; 6];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
             let v1 = rom[1];
@@ -1460,11 +1460,11 @@ pub(crate) mod lk2 {
             let v24 = rom[24];
             let v25 = rom[25];
             let v26 = rom[26];
-            let v27 = L::splat(p[0]);
+            let v27 = L::of(p[0]);
             let v28 = v0.fadd(v27).fl();
-            let v29 = L::splat(p[1]);
+            let v29 = L::of(p[1]);
             let v30 = v9.fadd(v29).fl();
-            let v31 = L::splat(p[2]);
+            let v31 = L::of(p[2]);
             let v32 = v18.fadd(v31).fl();
             let v33 = v1.fadd(v28).fl();
             let v34 = v10.fadd(v30).fl();
@@ -1490,7 +1490,7 @@ pub(crate) mod lk2 {
             let v54 = v8.fadd(v51).fl();
             let v55 = v17.fadd(v52).fl();
             let v56 = v26.fadd(v53).fl();
-            let v57 = L::splat(p[3]);
+            let v57 = L::of(p[3]);
             let v58 = v54.fmul(v57).fl();
             let v59 = v55.fmul(v57).fl();
             let v60 = v56.fmul(v57).fl();
@@ -1502,30 +1502,30 @@ pub(crate) mod lk2 {
             let v66 = v63.fmul(v63).fl();
             let v67 = v64.fadd(v65);
             let v68 = v67.fadd(v66);
-            let v69 = L::splat(p[4]);
+            let v69 = L::of(p[4]);
             let v70 = v68.lt(v69);
             let v71 = v70.bit();
             let v72 = L::splat(!0).andnot(v70);
             let v73 = v61.fmul(v62).fl();
             let v74 = v61.fmul(v63).fl();
             let v75 = v62.fmul(v63).fl();
-            let v76 = L::splat(p[5]);
+            let v76 = L::of(p[5]);
             let v77 = v76.fadd(v64);
-            let v78 = L::splat(p[6]);
+            let v78 = L::of(p[6]);
             let v79 = v78.fadd(v65);
-            let v80 = L::splat(p[7]);
+            let v80 = L::of(p[7]);
             let v81 = v80.fadd(v66);
-            let v82 = L::splat(p[8]);
+            let v82 = L::of(p[8]);
             let v83 = v82.fadd(v73).fl();
-            let v84 = L::splat(p[9]);
+            let v84 = L::of(p[9]);
             let v85 = v84.fadd(v74).fl();
-            let v86 = L::splat(p[10]);
+            let v86 = L::of(p[10]);
             let v87 = v86.fadd(v75).fl();
-            let v88 = L::splat(p[11]);
+            let v88 = L::of(p[11]);
             let v89 = L::select(v70, v73, v88);
-            let v90 = L::splat(p[12]);
+            let v90 = L::of(p[12]);
             let v91 = L::select(v70, v74, v90);
-            let v92 = L::splat(p[13]);
+            let v92 = L::of(p[13]);
             let v93 = L::select(v70, v75, v92);
             let v94 = L::select(v70, v77, v76);
             let v95 = L::select(v70, v79, v78);
@@ -1533,20 +1533,20 @@ pub(crate) mod lk2 {
             let v97 = L::select(v70, v83, v82);
             let v98 = L::select(v70, v85, v84);
             let v99 = L::select(v70, v87, v86);
-            let v100 = L::splat(p[14]);
-            let v101 = L::splat(p[15]);
+            let v100 = L::of(p[14]);
+            let v101 = L::of(p[15]);
             let v102 = L::select(v70, v100, v101);
-            let v103 = L::splat(p[16]);
-            let v104 = L::splat(p[17]);
+            let v103 = L::of(p[16]);
+            let v104 = L::of(p[17]);
             let v105 = L::select(v70, v103, v104);
-            let v106 = L::splat(p[18]);
-            let v107 = L::splat(p[19]);
+            let v106 = L::of(p[18]);
+            let v107 = L::of(p[19]);
             let v108 = L::select(v70, v106, v107);
-            let c0 = L::splat(p[20]);
-            let c1 = L::splat(p[21]);
+            let c0 = L::of(p[20]);
+            let c1 = L::of(p[21]);
             let c2 = L::select(v70, c0, c1);
-            let c3 = L::splat(p[22]);
-            let c4 = L::splat(p[23]);
+            let c3 = L::of(p[22]);
+            let c4 = L::of(p[23]);
             let c5 = L::select(v70, c3, c4);
             let c6 = c2.add_wait(p[24], v105);
             let v109 = v1.fsub(v58).fl();
@@ -1584,11 +1584,11 @@ pub(crate) mod lk2 {
             let v136 = L::select(v117, v126, v97);
             let v137 = L::select(v117, v127, v98);
             let v138 = L::select(v117, v128, v99);
-            let v139 = L::splat(p[31]);
-            let v140 = L::splat(p[32]);
+            let v139 = L::of(p[31]);
+            let v140 = L::of(p[32]);
             let v141 = L::select(v117, v139, v140);
-            let v142 = L::splat(p[33]);
-            let v143 = L::splat(p[34]);
+            let v142 = L::of(p[33]);
+            let v143 = L::of(p[34]);
             let v144 = L::select(v117, v142, v143);
             let v145 = L::select(v117, v129, v108);
             let c12 = L::select(v117, c9, c11);
@@ -1656,11 +1656,11 @@ pub(crate) mod lk2 {
                 let v173 = L::select(v154, v163, s24);
                 let v174 = L::select(v154, v164, s25);
                 let v175 = L::select(v154, v165, s26);
-                let v176 = L::splat(p[42 + 11 * i]);
-                let v177 = L::splat(p[43 + 11 * i]);
+                let v176 = L::of(p[42 + 11 * i]);
+                let v177 = L::of(p[43 + 11 * i]);
                 let v178 = L::select(v154, v176, v177);
-                let v179 = L::splat(p[44 + 11 * i]);
-                let v180 = L::splat(p[45 + 11 * i]);
+                let v179 = L::of(p[44 + 11 * i]);
+                let v180 = L::of(p[45 + 11 * i]);
                 let v181 = L::select(v154, v179, v180);
                 let v182 = L::select(v154, v166, s119);
                 let c20 = L::select(v154, c17, c19);
@@ -1729,11 +1729,11 @@ pub(crate) mod lk2 {
             let v395 = L::select(v376, v385, v358);
             let v396 = L::select(v376, v386, v359);
             let v397 = L::select(v376, v387, v360);
-            let v398 = L::splat(p[108]);
-            let v399 = L::splat(p[109]);
+            let v398 = L::of(p[108]);
+            let v399 = L::of(p[109]);
             let v400 = L::select(v376, v398, v399);
-            let v401 = L::splat(p[110]);
-            let v402 = L::splat(p[111]);
+            let v401 = L::of(p[110]);
+            let v402 = L::of(p[111]);
             let v403 = L::select(v376, v401, v402);
             let v404 = L::select(v376, v388, v367);
             let c68 = L::select(v376, c65, c67);
@@ -1745,63 +1745,63 @@ pub(crate) mod lk2 {
             let v407 = v404.and_k(p[114]);
             let v408 = L::zero();
             let v409 = v407.eq_k(p[115]);
-            let v410 = L::splat(p[116]);
+            let v410 = L::of(p[116]);
             let v411 = L::select(v409, v410, v408);
             let v412 = v407.eq_k(p[117]);
-            let v413 = L::splat(p[118]);
+            let v413 = L::of(p[118]);
             let v414 = L::select(v412, v413, v411);
             let v415 = v407.eq_k(p[119]);
-            let v416 = L::splat(p[120]);
+            let v416 = L::of(p[120]);
             let v417 = L::select(v415, v416, v414);
             let v418 = v404.and_k(p[121]);
             let v419 = v418.eq_k(p[122]);
-            let v420 = L::splat(p[123]);
+            let v420 = L::of(p[123]);
             let v421 = L::select(v419, v420, v408);
             let v422 = v418.eq_k(p[124]);
-            let v423 = L::splat(p[125]);
+            let v423 = L::of(p[125]);
             let v424 = L::select(v422, v423, v421);
             let v425 = v418.eq_k(p[126]);
-            let v426 = L::splat(p[127]);
+            let v426 = L::of(p[127]);
             let v427 = L::select(v425, v426, v424);
             let v428 = v404.and_k(p[128]);
             let v429 = v428.eq_k(p[129]);
-            let v430 = L::splat(p[130]);
+            let v430 = L::of(p[130]);
             let v431 = L::select(v429, v430, v408);
             let v432 = v428.eq_k(p[131]);
-            let v433 = L::splat(p[132]);
+            let v433 = L::of(p[132]);
             let v434 = L::select(v432, v433, v431);
             let v435 = v428.eq_k(p[133]);
-            let v436 = L::splat(p[134]);
+            let v436 = L::of(p[134]);
             let v437 = L::select(v435, v436, v434);
             let v438 = v404.and_k(p[135]);
             let v439 = v438.eq_k(p[136]);
-            let v440 = L::splat(p[137]);
+            let v440 = L::of(p[137]);
             let v441 = L::select(v439, v440, v408);
             let v442 = v438.eq_k(p[138]);
-            let v443 = L::splat(p[139]);
+            let v443 = L::of(p[139]);
             let v444 = L::select(v442, v443, v441);
             let v445 = v438.eq_k(p[140]);
-            let v446 = L::splat(p[141]);
+            let v446 = L::of(p[141]);
             let v447 = L::select(v445, v446, v444);
             let v448 = v404.and_k(p[142]);
             let v449 = v448.eq_k(p[143]);
-            let v450 = L::splat(p[144]);
+            let v450 = L::of(p[144]);
             let v451 = L::select(v449, v450, v408);
             let v452 = v448.eq_k(p[145]);
-            let v453 = L::splat(p[146]);
+            let v453 = L::of(p[146]);
             let v454 = L::select(v452, v453, v451);
             let v455 = v448.eq_k(p[147]);
-            let v456 = L::splat(p[148]);
+            let v456 = L::of(p[148]);
             let v457 = L::select(v455, v456, v454);
             let v458 = v404.and_k(p[149]);
             let v459 = v458.eq_k(p[150]);
-            let v460 = L::splat(p[151]);
+            let v460 = L::of(p[151]);
             let v461 = L::select(v459, v460, v408);
             let v462 = v458.eq_k(p[152]);
-            let v463 = L::splat(p[153]);
+            let v463 = L::of(p[153]);
             let v464 = L::select(v462, v463, v461);
             let v465 = v458.eq_k(p[154]);
-            let v466 = L::splat(p[155]);
+            let v466 = L::of(p[155]);
             let v467 = L::select(v465, v466, v464);
             let v468 = v392.fdiv(v417).fl();
             let v469 = v393.fdiv(v427).fl();
@@ -1811,7 +1811,7 @@ pub(crate) mod lk2 {
             let v473 = v397.fdiv(v467).fl();
             let v474 = v468.fadd(v469).fl();
             let v475 = v474.fadd(v470).fl();
-            let v476 = L::splat(p[156]);
+            let v476 = L::of(p[156]);
             let v477 = v475.fmul(v476).fl();
             let v478 = v468.fsub(v477).fl();
             let v479 = v469.fsub(v477).fl();
@@ -1828,7 +1828,7 @@ pub(crate) mod lk2 {
             let v490 = v472.fmul(v479).fl();
             let v491 = v472.fmul(v471).fl();
             let v492 = v478.fmul(v473).fl();
-            let v493 = L::splat(p[157]);
+            let v493 = L::of(p[157]);
             let v494 = v472.fmul(v493).fl();
             let v495 = v485.fmul(v480).fl();
             let v496 = v489.fmul(v494).fl();
@@ -1852,33 +1852,33 @@ pub(crate) mod lk2 {
             let v514 = v507.fdiv(v509).fl();
             let v515 = v508.fdiv(v509).fl();
             let c72 = c71.addk(p[158]);
-            let c73 = L::splat(p[165]);
+            let c73 = L::of(p[165]);
             let c74 = L::select(v406, c70, c72);
-            let c75 = L::splat(p[166]);
-            let c76 = L::splat(p[167]);
+            let c75 = L::of(p[166]);
+            let c76 = L::of(p[167]);
             let c77 = L::select(v406, c75, c76);
-            let c78 = L::splat(p[168]);
-            let c79 = L::splat(p[169]);
+            let c78 = L::of(p[168]);
+            let c79 = L::of(p[169]);
             let c80 = L::select(v406, c78, c79);
-            let c81 = L::splat(p[170]);
-            let c82 = L::splat(p[171]);
+            let c81 = L::of(p[170]);
+            let c82 = L::of(p[171]);
             let c83 = L::select(v406, c81, c82);
-            let c84 = L::splat(p[172]);
-            let c85 = L::splat(p[173]);
-            let c86 = L::splat(p[174]);
+            let c84 = L::of(p[172]);
+            let c85 = L::of(p[173]);
+            let c86 = L::of(p[174]);
             let c87 = L::select(v406, c85, c86);
-            let v516 = L::splat(p[175]);
-            let v517 = L::splat(p[176]);
+            let v516 = L::of(p[175]);
+            let v517 = L::of(p[176]);
             let v518 = L::select(v406, v517, v509);
-            let v519 = L::splat(p[177]);
-            let v520 = L::splat(p[178]);
-            let v521 = L::splat(p[179]);
-            let v522 = L::splat(p[180]);
-            let v523 = L::splat(p[181]);
+            let v519 = L::of(p[177]);
+            let v520 = L::of(p[178]);
+            let v521 = L::of(p[179]);
+            let v522 = L::of(p[180]);
+            let v523 = L::of(p[181]);
             let v524 = L::select(v406, v522, v523);
-            let v525 = L::splat(p[182]);
-            let v526 = L::splat(p[183]);
-            let v527 = L::splat(p[184]);
+            let v525 = L::of(p[182]);
+            let v526 = L::of(p[183]);
+            let v527 = L::of(p[184]);
             r.finished = v406;
             r.cycles[0] = c73;
             r.cycles[1] = c68;
@@ -1908,8 +1908,8 @@ pub(crate) mod lk2 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_plain(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -1988,7 +1988,7 @@ pub(crate) mod lk2 {
             let v74 = v73.fadd(v71);
             let v75 = v74.sqrt();
             let v76 = v57.abs();
-            let v77 = L::splat(p[159]);
+            let v77 = L::of(p[159]);
             let v78 = v76.fmul(v77);
             let v79 = v72.min_abs(v78);
             let v80 = v75.le(v78);
@@ -2006,8 +2006,8 @@ pub(crate) mod lk2 {
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_flush(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -2061,7 +2061,7 @@ pub(crate) mod lk2 {
             let v49 = v48.fadd(v47);
             let v50 = v49.sqrt();
             let v51 = v38.abs();
-            let v52 = L::splat(p[162]);
+            let v52 = L::of(p[162]);
             let v53 = v51.fmul(v52).fl();
             let v54 = v50.le(v53);
             let v55 = v54.bit();
@@ -2077,8 +2077,8 @@ pub(crate) mod lk2 {
             }
         }
 
-        fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT] {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn finish(p: &[Param], e: &Self::E) -> [Iter; READOUT] {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = e[0];
             let v1 = e[1];
@@ -2099,7 +2099,7 @@ pub(crate) mod lk3 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xa88c7d7364fc1694;
+    pub(crate) const SHAPE: u64 = 0x829fba64b1456828;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -2115,8 +2115,8 @@ pub(crate) mod lk3 {
         type E = [Iter; 6];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
             let v1 = rom[1];
@@ -2145,11 +2145,11 @@ pub(crate) mod lk3 {
             let v24 = rom[24];
             let v25 = rom[25];
             let v26 = rom[26];
-            let v27 = L::splat(p[0]);
+            let v27 = L::of(p[0]);
             let v28 = v0.fadd(v27).fl();
-            let v29 = L::splat(p[1]);
+            let v29 = L::of(p[1]);
             let v30 = v9.fadd(v29).fl();
-            let v31 = L::splat(p[2]);
+            let v31 = L::of(p[2]);
             let v32 = v18.fadd(v31).fl();
             let v33 = v1.fadd(v28).fl();
             let v34 = v10.fadd(v30).fl();
@@ -2175,7 +2175,7 @@ pub(crate) mod lk3 {
             let v54 = v8.fadd(v51).fl();
             let v55 = v17.fadd(v52).fl();
             let v56 = v26.fadd(v53).fl();
-            let v57 = L::splat(p[3]);
+            let v57 = L::of(p[3]);
             let v58 = v54.fmul(v57).fl();
             let v59 = v55.fmul(v57).fl();
             let v60 = v56.fmul(v57).fl();
@@ -2187,30 +2187,30 @@ pub(crate) mod lk3 {
             let v66 = v63.fmul(v63).fl();
             let v67 = v64.fadd(v65);
             let v68 = v67.fadd(v66);
-            let v69 = L::splat(p[4]);
+            let v69 = L::of(p[4]);
             let v70 = v68.lt(v69);
             let v71 = v70.bit();
             let v72 = L::splat(!0).andnot(v70);
             let v73 = v61.fmul(v62).fl();
             let v74 = v61.fmul(v63).fl();
             let v75 = v62.fmul(v63).fl();
-            let v76 = L::splat(p[5]);
+            let v76 = L::of(p[5]);
             let v77 = v76.fadd(v64);
-            let v78 = L::splat(p[6]);
+            let v78 = L::of(p[6]);
             let v79 = v78.fadd(v65);
-            let v80 = L::splat(p[7]);
+            let v80 = L::of(p[7]);
             let v81 = v80.fadd(v66);
-            let v82 = L::splat(p[8]);
+            let v82 = L::of(p[8]);
             let v83 = v82.fadd(v73).fl();
-            let v84 = L::splat(p[9]);
+            let v84 = L::of(p[9]);
             let v85 = v84.fadd(v74).fl();
-            let v86 = L::splat(p[10]);
+            let v86 = L::of(p[10]);
             let v87 = v86.fadd(v75).fl();
-            let v88 = L::splat(p[11]);
+            let v88 = L::of(p[11]);
             let v89 = L::select(v70, v73, v88);
-            let v90 = L::splat(p[12]);
+            let v90 = L::of(p[12]);
             let v91 = L::select(v70, v74, v90);
-            let v92 = L::splat(p[13]);
+            let v92 = L::of(p[13]);
             let v93 = L::select(v70, v75, v92);
             let v94 = L::select(v70, v77, v76);
             let v95 = L::select(v70, v79, v78);
@@ -2218,20 +2218,20 @@ pub(crate) mod lk3 {
             let v97 = L::select(v70, v83, v82);
             let v98 = L::select(v70, v85, v84);
             let v99 = L::select(v70, v87, v86);
-            let v100 = L::splat(p[14]);
-            let v101 = L::splat(p[15]);
+            let v100 = L::of(p[14]);
+            let v101 = L::of(p[15]);
             let v102 = L::select(v70, v100, v101);
-            let v103 = L::splat(p[16]);
-            let v104 = L::splat(p[17]);
+            let v103 = L::of(p[16]);
+            let v104 = L::of(p[17]);
             let v105 = L::select(v70, v103, v104);
-            let v106 = L::splat(p[18]);
-            let v107 = L::splat(p[19]);
+            let v106 = L::of(p[18]);
+            let v107 = L::of(p[19]);
             let v108 = L::select(v70, v106, v107);
-            let c0 = L::splat(p[20]);
-            let c1 = L::splat(p[21]);
+            let c0 = L::of(p[20]);
+            let c1 = L::of(p[21]);
             let c2 = L::select(v70, c0, c1);
-            let c3 = L::splat(p[22]);
-            let c4 = L::splat(p[23]);
+            let c3 = L::of(p[22]);
+            let c4 = L::of(p[23]);
             let c5 = L::select(v70, c3, c4);
             let c6 = c2.add_wait(p[24], v105);
             let v109 = v1.fsub(v58).fl();
@@ -2269,11 +2269,11 @@ pub(crate) mod lk3 {
             let v136 = L::select(v117, v126, v97);
             let v137 = L::select(v117, v127, v98);
             let v138 = L::select(v117, v128, v99);
-            let v139 = L::splat(p[31]);
-            let v140 = L::splat(p[32]);
+            let v139 = L::of(p[31]);
+            let v140 = L::of(p[32]);
             let v141 = L::select(v117, v139, v140);
-            let v142 = L::splat(p[33]);
-            let v143 = L::splat(p[34]);
+            let v142 = L::of(p[33]);
+            let v143 = L::of(p[34]);
             let v144 = L::select(v117, v142, v143);
             let v145 = L::select(v117, v129, v108);
             let c12 = L::select(v117, c9, c11);
@@ -2341,11 +2341,11 @@ pub(crate) mod lk3 {
                 let v173 = L::select(v154, v163, s24);
                 let v174 = L::select(v154, v164, s25);
                 let v175 = L::select(v154, v165, s26);
-                let v176 = L::splat(p[42 + 11 * i]);
-                let v177 = L::splat(p[43 + 11 * i]);
+                let v176 = L::of(p[42 + 11 * i]);
+                let v177 = L::of(p[43 + 11 * i]);
                 let v178 = L::select(v154, v176, v177);
-                let v179 = L::splat(p[44 + 11 * i]);
-                let v180 = L::splat(p[45 + 11 * i]);
+                let v179 = L::of(p[44 + 11 * i]);
+                let v180 = L::of(p[45 + 11 * i]);
                 let v181 = L::select(v154, v179, v180);
                 let v182 = L::select(v154, v166, s119);
                 let c20 = L::select(v154, c17, c19);
@@ -2414,11 +2414,11 @@ pub(crate) mod lk3 {
             let v395 = L::select(v376, v385, v358);
             let v396 = L::select(v376, v386, v359);
             let v397 = L::select(v376, v387, v360);
-            let v398 = L::splat(p[108]);
-            let v399 = L::splat(p[109]);
+            let v398 = L::of(p[108]);
+            let v399 = L::of(p[109]);
             let v400 = L::select(v376, v398, v399);
-            let v401 = L::splat(p[110]);
-            let v402 = L::splat(p[111]);
+            let v401 = L::of(p[110]);
+            let v402 = L::of(p[111]);
             let v403 = L::select(v376, v401, v402);
             let v404 = L::select(v376, v388, v367);
             let c68 = L::select(v376, c65, c67);
@@ -2430,63 +2430,63 @@ pub(crate) mod lk3 {
             let v407 = v404.and_k(p[114]);
             let v408 = L::zero();
             let v409 = v407.eq_k(p[115]);
-            let v410 = L::splat(p[116]);
+            let v410 = L::of(p[116]);
             let v411 = L::select(v409, v410, v408);
             let v412 = v407.eq_k(p[117]);
-            let v413 = L::splat(p[118]);
+            let v413 = L::of(p[118]);
             let v414 = L::select(v412, v413, v411);
             let v415 = v407.eq_k(p[119]);
-            let v416 = L::splat(p[120]);
+            let v416 = L::of(p[120]);
             let v417 = L::select(v415, v416, v414);
             let v418 = v404.and_k(p[121]);
             let v419 = v418.eq_k(p[122]);
-            let v420 = L::splat(p[123]);
+            let v420 = L::of(p[123]);
             let v421 = L::select(v419, v420, v408);
             let v422 = v418.eq_k(p[124]);
-            let v423 = L::splat(p[125]);
+            let v423 = L::of(p[125]);
             let v424 = L::select(v422, v423, v421);
             let v425 = v418.eq_k(p[126]);
-            let v426 = L::splat(p[127]);
+            let v426 = L::of(p[127]);
             let v427 = L::select(v425, v426, v424);
             let v428 = v404.and_k(p[128]);
             let v429 = v428.eq_k(p[129]);
-            let v430 = L::splat(p[130]);
+            let v430 = L::of(p[130]);
             let v431 = L::select(v429, v430, v408);
             let v432 = v428.eq_k(p[131]);
-            let v433 = L::splat(p[132]);
+            let v433 = L::of(p[132]);
             let v434 = L::select(v432, v433, v431);
             let v435 = v428.eq_k(p[133]);
-            let v436 = L::splat(p[134]);
+            let v436 = L::of(p[134]);
             let v437 = L::select(v435, v436, v434);
             let v438 = v404.and_k(p[135]);
             let v439 = v438.eq_k(p[136]);
-            let v440 = L::splat(p[137]);
+            let v440 = L::of(p[137]);
             let v441 = L::select(v439, v440, v408);
             let v442 = v438.eq_k(p[138]);
-            let v443 = L::splat(p[139]);
+            let v443 = L::of(p[139]);
             let v444 = L::select(v442, v443, v441);
             let v445 = v438.eq_k(p[140]);
-            let v446 = L::splat(p[141]);
+            let v446 = L::of(p[141]);
             let v447 = L::select(v445, v446, v444);
             let v448 = v404.and_k(p[142]);
             let v449 = v448.eq_k(p[143]);
-            let v450 = L::splat(p[144]);
+            let v450 = L::of(p[144]);
             let v451 = L::select(v449, v450, v408);
             let v452 = v448.eq_k(p[145]);
-            let v453 = L::splat(p[146]);
+            let v453 = L::of(p[146]);
             let v454 = L::select(v452, v453, v451);
             let v455 = v448.eq_k(p[147]);
-            let v456 = L::splat(p[148]);
+            let v456 = L::of(p[148]);
             let v457 = L::select(v455, v456, v454);
             let v458 = v404.and_k(p[149]);
             let v459 = v458.eq_k(p[150]);
-            let v460 = L::splat(p[151]);
+            let v460 = L::of(p[151]);
             let v461 = L::select(v459, v460, v408);
             let v462 = v458.eq_k(p[152]);
-            let v463 = L::splat(p[153]);
+            let v463 = L::of(p[153]);
             let v464 = L::select(v462, v463, v461);
             let v465 = v458.eq_k(p[154]);
-            let v466 = L::splat(p[155]);
+            let v466 = L::of(p[155]);
             let v467 = L::select(v465, v466, v464);
             let v468 = v392.fdiv(v417).fl();
             let v469 = v393.fdiv(v427).fl();
@@ -2496,7 +2496,7 @@ pub(crate) mod lk3 {
             let v473 = v397.fdiv(v467).fl();
             let v474 = v468.fadd(v469).fl();
             let v475 = v474.fadd(v470).fl();
-            let v476 = L::splat(p[156]);
+            let v476 = L::of(p[156]);
             let v477 = v475.fmul(v476).fl();
             let v478 = v468.fsub(v477).fl();
             let v479 = v469.fsub(v477).fl();
@@ -2513,7 +2513,7 @@ pub(crate) mod lk3 {
             let v490 = v472.fmul(v479).fl();
             let v491 = v472.fmul(v471).fl();
             let v492 = v478.fmul(v473).fl();
-            let v493 = L::splat(p[157]);
+            let v493 = L::of(p[157]);
             let v494 = v472.fmul(v493).fl();
             let v495 = v485.fmul(v480).fl();
             let v496 = v489.fmul(v494).fl();
@@ -2537,33 +2537,33 @@ pub(crate) mod lk3 {
             let v514 = v507.fdiv(v509).fl();
             let v515 = v508.fdiv(v509).fl();
             let c72 = c71.addk(p[158]);
-            let c73 = L::splat(p[165]);
+            let c73 = L::of(p[165]);
             let c74 = L::select(v406, c70, c72);
-            let c75 = L::splat(p[166]);
-            let c76 = L::splat(p[167]);
+            let c75 = L::of(p[166]);
+            let c76 = L::of(p[167]);
             let c77 = L::select(v406, c75, c76);
-            let c78 = L::splat(p[168]);
-            let c79 = L::splat(p[169]);
+            let c78 = L::of(p[168]);
+            let c79 = L::of(p[169]);
             let c80 = L::select(v406, c78, c79);
-            let c81 = L::splat(p[170]);
-            let c82 = L::splat(p[171]);
+            let c81 = L::of(p[170]);
+            let c82 = L::of(p[171]);
             let c83 = L::select(v406, c81, c82);
-            let c84 = L::splat(p[172]);
-            let c85 = L::splat(p[173]);
-            let c86 = L::splat(p[174]);
+            let c84 = L::of(p[172]);
+            let c85 = L::of(p[173]);
+            let c86 = L::of(p[174]);
             let c87 = L::select(v406, c85, c86);
-            let v516 = L::splat(p[175]);
-            let v517 = L::splat(p[176]);
+            let v516 = L::of(p[175]);
+            let v517 = L::of(p[176]);
             let v518 = L::select(v406, v517, v509);
-            let v519 = L::splat(p[177]);
-            let v520 = L::splat(p[178]);
-            let v521 = L::splat(p[179]);
-            let v522 = L::splat(p[180]);
-            let v523 = L::splat(p[181]);
+            let v519 = L::of(p[177]);
+            let v520 = L::of(p[178]);
+            let v521 = L::of(p[179]);
+            let v522 = L::of(p[180]);
+            let v523 = L::of(p[181]);
             let v524 = L::select(v406, v522, v523);
-            let v525 = L::splat(p[182]);
-            let v526 = L::splat(p[183]);
-            let v527 = L::splat(p[184]);
+            let v525 = L::of(p[182]);
+            let v526 = L::of(p[183]);
+            let v527 = L::of(p[184]);
             r.finished = v406;
             r.cycles[0] = c73;
             r.cycles[1] = c68;
@@ -2593,8 +2593,8 @@ pub(crate) mod lk3 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_plain(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -2673,7 +2673,7 @@ pub(crate) mod lk3 {
             let v74 = v73.fadd(v71);
             let v75 = v74.sqrt();
             let v76 = v57.abs();
-            let v77 = L::splat(p[159]);
+            let v77 = L::of(p[159]);
             let v78 = v76.fmul(v77);
             let v79 = v72.min_abs(v78);
             let v80 = v75.le(v77);
@@ -2691,8 +2691,8 @@ pub(crate) mod lk3 {
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_flush(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -2746,7 +2746,7 @@ pub(crate) mod lk3 {
             let v49 = v48.fadd(v47);
             let v50 = v49.sqrt();
             let v51 = v38.abs();
-            let v52 = L::splat(p[162]);
+            let v52 = L::of(p[162]);
             let v53 = v51.fmul(v52).fl();
             let v54 = v50.le(v52);
             let v55 = v54.bit();
@@ -2762,8 +2762,8 @@ pub(crate) mod lk3 {
             }
         }
 
-        fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT] {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn finish(p: &[Param], e: &Self::E) -> [Iter; READOUT] {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = e[0];
             let v1 = e[1];
@@ -2784,7 +2784,7 @@ pub(crate) mod lk4 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x79bb8aeaf51447fc;
+    pub(crate) const SHAPE: u64 = 0x0006e34cb1efc43a;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -2800,8 +2800,8 @@ pub(crate) mod lk4 {
         type E = [Iter; 6];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
             let v1 = rom[1];
@@ -2830,11 +2830,11 @@ pub(crate) mod lk4 {
             let v24 = rom[24];
             let v25 = rom[25];
             let v26 = rom[26];
-            let v27 = L::splat(p[0]);
+            let v27 = L::of(p[0]);
             let v28 = v0.fadd(v27).fl();
-            let v29 = L::splat(p[1]);
+            let v29 = L::of(p[1]);
             let v30 = v9.fadd(v29).fl();
-            let v31 = L::splat(p[2]);
+            let v31 = L::of(p[2]);
             let v32 = v18.fadd(v31).fl();
             let v33 = v1.fadd(v28).fl();
             let v34 = v10.fadd(v30).fl();
@@ -2860,7 +2860,7 @@ pub(crate) mod lk4 {
             let v54 = v8.fadd(v51).fl();
             let v55 = v17.fadd(v52).fl();
             let v56 = v26.fadd(v53).fl();
-            let v57 = L::splat(p[3]);
+            let v57 = L::of(p[3]);
             let v58 = v54.fmul(v57).fl();
             let v59 = v55.fmul(v57).fl();
             let v60 = v56.fmul(v57).fl();
@@ -2872,30 +2872,30 @@ pub(crate) mod lk4 {
             let v66 = v63.fmul(v63).fl();
             let v67 = v64.fadd(v65);
             let v68 = v67.fadd(v66);
-            let v69 = L::splat(p[4]);
+            let v69 = L::of(p[4]);
             let v70 = v68.lt(v69);
             let v71 = v70.bit();
             let v72 = L::splat(!0).andnot(v70);
             let v73 = v61.fmul(v62).fl();
             let v74 = v61.fmul(v63).fl();
             let v75 = v62.fmul(v63).fl();
-            let v76 = L::splat(p[5]);
+            let v76 = L::of(p[5]);
             let v77 = v76.fadd(v64);
-            let v78 = L::splat(p[6]);
+            let v78 = L::of(p[6]);
             let v79 = v78.fadd(v65);
-            let v80 = L::splat(p[7]);
+            let v80 = L::of(p[7]);
             let v81 = v80.fadd(v66);
-            let v82 = L::splat(p[8]);
+            let v82 = L::of(p[8]);
             let v83 = v82.fadd(v73).fl();
-            let v84 = L::splat(p[9]);
+            let v84 = L::of(p[9]);
             let v85 = v84.fadd(v74).fl();
-            let v86 = L::splat(p[10]);
+            let v86 = L::of(p[10]);
             let v87 = v86.fadd(v75).fl();
-            let v88 = L::splat(p[11]);
+            let v88 = L::of(p[11]);
             let v89 = L::select(v70, v73, v88);
-            let v90 = L::splat(p[12]);
+            let v90 = L::of(p[12]);
             let v91 = L::select(v70, v74, v90);
-            let v92 = L::splat(p[13]);
+            let v92 = L::of(p[13]);
             let v93 = L::select(v70, v75, v92);
             let v94 = L::select(v70, v77, v76);
             let v95 = L::select(v70, v79, v78);
@@ -2903,20 +2903,20 @@ pub(crate) mod lk4 {
             let v97 = L::select(v70, v83, v82);
             let v98 = L::select(v70, v85, v84);
             let v99 = L::select(v70, v87, v86);
-            let v100 = L::splat(p[14]);
-            let v101 = L::splat(p[15]);
+            let v100 = L::of(p[14]);
+            let v101 = L::of(p[15]);
             let v102 = L::select(v70, v100, v101);
-            let v103 = L::splat(p[16]);
-            let v104 = L::splat(p[17]);
+            let v103 = L::of(p[16]);
+            let v104 = L::of(p[17]);
             let v105 = L::select(v70, v103, v104);
-            let v106 = L::splat(p[18]);
-            let v107 = L::splat(p[19]);
+            let v106 = L::of(p[18]);
+            let v107 = L::of(p[19]);
             let v108 = L::select(v70, v106, v107);
-            let c0 = L::splat(p[20]);
-            let c1 = L::splat(p[21]);
+            let c0 = L::of(p[20]);
+            let c1 = L::of(p[21]);
             let c2 = L::select(v70, c0, c1);
-            let c3 = L::splat(p[22]);
-            let c4 = L::splat(p[23]);
+            let c3 = L::of(p[22]);
+            let c4 = L::of(p[23]);
             let c5 = L::select(v70, c3, c4);
             let c6 = c2.add_wait(p[24], v105);
             let v109 = v1.fsub(v58).fl();
@@ -2954,11 +2954,11 @@ pub(crate) mod lk4 {
             let v136 = L::select(v117, v126, v97);
             let v137 = L::select(v117, v127, v98);
             let v138 = L::select(v117, v128, v99);
-            let v139 = L::splat(p[31]);
-            let v140 = L::splat(p[32]);
+            let v139 = L::of(p[31]);
+            let v140 = L::of(p[32]);
             let v141 = L::select(v117, v139, v140);
-            let v142 = L::splat(p[33]);
-            let v143 = L::splat(p[34]);
+            let v142 = L::of(p[33]);
+            let v143 = L::of(p[34]);
             let v144 = L::select(v117, v142, v143);
             let v145 = L::select(v117, v129, v108);
             let c12 = L::select(v117, c9, c11);
@@ -3026,11 +3026,11 @@ pub(crate) mod lk4 {
                 let v173 = L::select(v154, v163, s24);
                 let v174 = L::select(v154, v164, s25);
                 let v175 = L::select(v154, v165, s26);
-                let v176 = L::splat(p[42 + 11 * i]);
-                let v177 = L::splat(p[43 + 11 * i]);
+                let v176 = L::of(p[42 + 11 * i]);
+                let v177 = L::of(p[43 + 11 * i]);
                 let v178 = L::select(v154, v176, v177);
-                let v179 = L::splat(p[44 + 11 * i]);
-                let v180 = L::splat(p[45 + 11 * i]);
+                let v179 = L::of(p[44 + 11 * i]);
+                let v180 = L::of(p[45 + 11 * i]);
                 let v181 = L::select(v154, v179, v180);
                 let v182 = L::select(v154, v166, s119);
                 let c20 = L::select(v154, c17, c19);
@@ -3099,11 +3099,11 @@ pub(crate) mod lk4 {
             let v395 = L::select(v376, v385, v358);
             let v396 = L::select(v376, v386, v359);
             let v397 = L::select(v376, v387, v360);
-            let v398 = L::splat(p[108]);
-            let v399 = L::splat(p[109]);
+            let v398 = L::of(p[108]);
+            let v399 = L::of(p[109]);
             let v400 = L::select(v376, v398, v399);
-            let v401 = L::splat(p[110]);
-            let v402 = L::splat(p[111]);
+            let v401 = L::of(p[110]);
+            let v402 = L::of(p[111]);
             let v403 = L::select(v376, v401, v402);
             let v404 = L::select(v376, v388, v367);
             let c68 = L::select(v376, c65, c67);
@@ -3115,63 +3115,63 @@ pub(crate) mod lk4 {
             let v407 = v404.and_k(p[114]);
             let v408 = L::zero();
             let v409 = v407.eq_k(p[115]);
-            let v410 = L::splat(p[116]);
+            let v410 = L::of(p[116]);
             let v411 = L::select(v409, v410, v408);
             let v412 = v407.eq_k(p[117]);
-            let v413 = L::splat(p[118]);
+            let v413 = L::of(p[118]);
             let v414 = L::select(v412, v413, v411);
             let v415 = v407.eq_k(p[119]);
-            let v416 = L::splat(p[120]);
+            let v416 = L::of(p[120]);
             let v417 = L::select(v415, v416, v414);
             let v418 = v404.and_k(p[121]);
             let v419 = v418.eq_k(p[122]);
-            let v420 = L::splat(p[123]);
+            let v420 = L::of(p[123]);
             let v421 = L::select(v419, v420, v408);
             let v422 = v418.eq_k(p[124]);
-            let v423 = L::splat(p[125]);
+            let v423 = L::of(p[125]);
             let v424 = L::select(v422, v423, v421);
             let v425 = v418.eq_k(p[126]);
-            let v426 = L::splat(p[127]);
+            let v426 = L::of(p[127]);
             let v427 = L::select(v425, v426, v424);
             let v428 = v404.and_k(p[128]);
             let v429 = v428.eq_k(p[129]);
-            let v430 = L::splat(p[130]);
+            let v430 = L::of(p[130]);
             let v431 = L::select(v429, v430, v408);
             let v432 = v428.eq_k(p[131]);
-            let v433 = L::splat(p[132]);
+            let v433 = L::of(p[132]);
             let v434 = L::select(v432, v433, v431);
             let v435 = v428.eq_k(p[133]);
-            let v436 = L::splat(p[134]);
+            let v436 = L::of(p[134]);
             let v437 = L::select(v435, v436, v434);
             let v438 = v404.and_k(p[135]);
             let v439 = v438.eq_k(p[136]);
-            let v440 = L::splat(p[137]);
+            let v440 = L::of(p[137]);
             let v441 = L::select(v439, v440, v408);
             let v442 = v438.eq_k(p[138]);
-            let v443 = L::splat(p[139]);
+            let v443 = L::of(p[139]);
             let v444 = L::select(v442, v443, v441);
             let v445 = v438.eq_k(p[140]);
-            let v446 = L::splat(p[141]);
+            let v446 = L::of(p[141]);
             let v447 = L::select(v445, v446, v444);
             let v448 = v404.and_k(p[142]);
             let v449 = v448.eq_k(p[143]);
-            let v450 = L::splat(p[144]);
+            let v450 = L::of(p[144]);
             let v451 = L::select(v449, v450, v408);
             let v452 = v448.eq_k(p[145]);
-            let v453 = L::splat(p[146]);
+            let v453 = L::of(p[146]);
             let v454 = L::select(v452, v453, v451);
             let v455 = v448.eq_k(p[147]);
-            let v456 = L::splat(p[148]);
+            let v456 = L::of(p[148]);
             let v457 = L::select(v455, v456, v454);
             let v458 = v404.and_k(p[149]);
             let v459 = v458.eq_k(p[150]);
-            let v460 = L::splat(p[151]);
+            let v460 = L::of(p[151]);
             let v461 = L::select(v459, v460, v408);
             let v462 = v458.eq_k(p[152]);
-            let v463 = L::splat(p[153]);
+            let v463 = L::of(p[153]);
             let v464 = L::select(v462, v463, v461);
             let v465 = v458.eq_k(p[154]);
-            let v466 = L::splat(p[155]);
+            let v466 = L::of(p[155]);
             let v467 = L::select(v465, v466, v464);
             let v468 = v392.fdiv(v417).fl();
             let v469 = v393.fdiv(v427).fl();
@@ -3179,7 +3179,7 @@ pub(crate) mod lk4 {
             let v471 = v395.fdiv(v447).fl();
             let v472 = v396.fdiv(v457).fl();
             let v473 = v397.fdiv(v467).fl();
-            let v474 = L::splat(p[156]);
+            let v474 = L::of(p[156]);
             let v475 = v468.fsub(v474).fl();
             let v476 = v469.fsub(v474).fl();
             let v477 = v470.fsub(v474).fl();
@@ -3195,7 +3195,7 @@ pub(crate) mod lk4 {
             let v487 = v472.fmul(v476).fl();
             let v488 = v472.fmul(v471).fl();
             let v489 = v475.fmul(v473).fl();
-            let v490 = L::splat(p[157]);
+            let v490 = L::of(p[157]);
             let v491 = v472.fmul(v490).fl();
             let v492 = v482.fmul(v477).fl();
             let v493 = v486.fmul(v491).fl();
@@ -3232,44 +3232,44 @@ pub(crate) mod lk4 {
             let v523 = v518.and(v522);
             let v524 = v518.andnot(v522);
             let v525 = v520.or(v523);
-            let c73 = L::splat(p[159]);
-            let c74 = L::splat(p[160]);
+            let c73 = L::of(p[159]);
+            let c74 = L::of(p[160]);
             let c75 = L::select(v520, c73, c74);
             let c76 = c75.addk(p[161]);
             let v526 = v525.or(v524);
             let v527 = L::select(v525, v511, v507);
             let v528 = L::select(v525, v512, v510);
             let v529 = L::select(v525, v509, v511);
-            let c77 = L::splat(p[162]);
+            let c77 = L::of(p[162]);
             let c78 = L::select(v525, c76, c77);
             let v530 = v526.or(v521);
             let v531 = L::select(v526, v527, v510);
             let v532 = L::select(v526, v528, v508);
             let v533 = L::select(v526, v529, v512);
-            let c79 = L::splat(p[163]);
+            let c79 = L::of(p[163]);
             let c80 = L::select(v526, c78, c79);
-            let c81 = L::splat(p[170]);
+            let c81 = L::of(p[170]);
             let c82 = L::select(v406, c70, c72);
-            let c83 = L::splat(p[171]);
-            let c84 = L::splat(p[172]);
+            let c83 = L::of(p[171]);
+            let c84 = L::of(p[172]);
             let c85 = L::select(v406, c83, c84);
-            let c86 = L::splat(p[173]);
-            let c87 = L::splat(p[174]);
+            let c86 = L::of(p[173]);
+            let c87 = L::of(p[174]);
             let c88 = L::select(v406, c86, c87);
-            let c89 = L::splat(p[175]);
+            let c89 = L::of(p[175]);
             let c90 = L::select(v406, c89, c80);
-            let c91 = L::splat(p[176]);
-            let c92 = L::splat(p[177]);
-            let c93 = L::splat(p[178]);
+            let c91 = L::of(p[176]);
+            let c92 = L::of(p[177]);
+            let c93 = L::of(p[178]);
             let c94 = L::select(v406, c92, c93);
-            let v534 = L::splat(p[179]);
-            let v535 = L::splat(p[180]);
+            let v534 = L::of(p[179]);
+            let v535 = L::of(p[180]);
             let v536 = L::select(v406, v535, v506);
-            let v537 = L::splat(p[181]);
-            let v538 = L::splat(p[182]);
-            let v539 = L::splat(p[183]);
-            let v540 = L::splat(p[184]);
-            let v541 = L::splat(p[185]);
+            let v537 = L::of(p[181]);
+            let v538 = L::of(p[182]);
+            let v539 = L::of(p[183]);
+            let v540 = L::of(p[184]);
+            let v541 = L::of(p[185]);
             let v542 = L::select(v406, v540, v541);
             r.finished = v406;
             r.cycles[0] = c81;
@@ -3300,8 +3300,8 @@ pub(crate) mod lk4 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_plain(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -3380,7 +3380,7 @@ pub(crate) mod lk4 {
             let v74 = v73.fadd(v71);
             let v75 = v74.sqrt();
             let v76 = v57.abs();
-            let v77 = L::splat(p[164]);
+            let v77 = L::of(p[164]);
             let v78 = v76.fmul(v77);
             let v79 = v72.min_abs(v78);
             let v80 = v75.le(v78);
@@ -3398,8 +3398,8 @@ pub(crate) mod lk4 {
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_flush(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -3453,7 +3453,7 @@ pub(crate) mod lk4 {
             let v49 = v48.fadd(v47);
             let v50 = v49.sqrt();
             let v51 = v38.abs();
-            let v52 = L::splat(p[167]);
+            let v52 = L::of(p[167]);
             let v53 = v51.fmul(v52).fl();
             let v54 = v50.le(v53);
             let v55 = v54.bit();
@@ -3469,8 +3469,8 @@ pub(crate) mod lk4 {
             }
         }
 
-        fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT] {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn finish(p: &[Param], e: &Self::E) -> [Iter; READOUT] {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = e[0];
             let v1 = e[1];
@@ -3491,7 +3491,7 @@ pub(crate) mod lk5 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x776e84eefd0d3f1c;
+    pub(crate) const SHAPE: u64 = 0xce0872660fd7854c;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -3507,8 +3507,8 @@ pub(crate) mod lk5 {
         type E = [Iter; 6];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
             let v1 = rom[1];
@@ -3537,11 +3537,11 @@ pub(crate) mod lk5 {
             let v24 = rom[24];
             let v25 = rom[25];
             let v26 = rom[26];
-            let v27 = L::splat(p[0]);
+            let v27 = L::of(p[0]);
             let v28 = v0.fadd(v27).fl();
-            let v29 = L::splat(p[1]);
+            let v29 = L::of(p[1]);
             let v30 = v9.fadd(v29).fl();
-            let v31 = L::splat(p[2]);
+            let v31 = L::of(p[2]);
             let v32 = v18.fadd(v31).fl();
             let v33 = v1.fadd(v28).fl();
             let v34 = v10.fadd(v30).fl();
@@ -3567,7 +3567,7 @@ pub(crate) mod lk5 {
             let v54 = v8.fadd(v51).fl();
             let v55 = v17.fadd(v52).fl();
             let v56 = v26.fadd(v53).fl();
-            let v57 = L::splat(p[3]);
+            let v57 = L::of(p[3]);
             let v58 = v54.fmul(v57).fl();
             let v59 = v55.fmul(v57).fl();
             let v60 = v56.fmul(v57).fl();
@@ -3579,30 +3579,30 @@ pub(crate) mod lk5 {
             let v66 = v63.fmul(v63).fl();
             let v67 = v64.fadd(v65);
             let v68 = v67.fadd(v66);
-            let v69 = L::splat(p[4]);
+            let v69 = L::of(p[4]);
             let v70 = v68.lt(v69);
             let v71 = v70.bit();
             let v72 = L::splat(!0).andnot(v70);
             let v73 = v61.fmul(v62).fl();
             let v74 = v61.fmul(v63).fl();
             let v75 = v62.fmul(v63).fl();
-            let v76 = L::splat(p[5]);
+            let v76 = L::of(p[5]);
             let v77 = v76.fadd(v64);
-            let v78 = L::splat(p[6]);
+            let v78 = L::of(p[6]);
             let v79 = v78.fadd(v65);
-            let v80 = L::splat(p[7]);
+            let v80 = L::of(p[7]);
             let v81 = v80.fadd(v66);
-            let v82 = L::splat(p[8]);
+            let v82 = L::of(p[8]);
             let v83 = v82.fadd(v73).fl();
-            let v84 = L::splat(p[9]);
+            let v84 = L::of(p[9]);
             let v85 = v84.fadd(v74).fl();
-            let v86 = L::splat(p[10]);
+            let v86 = L::of(p[10]);
             let v87 = v86.fadd(v75).fl();
-            let v88 = L::splat(p[11]);
+            let v88 = L::of(p[11]);
             let v89 = L::select(v70, v73, v88);
-            let v90 = L::splat(p[12]);
+            let v90 = L::of(p[12]);
             let v91 = L::select(v70, v74, v90);
-            let v92 = L::splat(p[13]);
+            let v92 = L::of(p[13]);
             let v93 = L::select(v70, v75, v92);
             let v94 = L::select(v70, v77, v76);
             let v95 = L::select(v70, v79, v78);
@@ -3610,20 +3610,20 @@ pub(crate) mod lk5 {
             let v97 = L::select(v70, v83, v82);
             let v98 = L::select(v70, v85, v84);
             let v99 = L::select(v70, v87, v86);
-            let v100 = L::splat(p[14]);
-            let v101 = L::splat(p[15]);
+            let v100 = L::of(p[14]);
+            let v101 = L::of(p[15]);
             let v102 = L::select(v70, v100, v101);
-            let v103 = L::splat(p[16]);
-            let v104 = L::splat(p[17]);
+            let v103 = L::of(p[16]);
+            let v104 = L::of(p[17]);
             let v105 = L::select(v70, v103, v104);
-            let v106 = L::splat(p[18]);
-            let v107 = L::splat(p[19]);
+            let v106 = L::of(p[18]);
+            let v107 = L::of(p[19]);
             let v108 = L::select(v70, v106, v107);
-            let c0 = L::splat(p[20]);
-            let c1 = L::splat(p[21]);
+            let c0 = L::of(p[20]);
+            let c1 = L::of(p[21]);
             let c2 = L::select(v70, c0, c1);
-            let c3 = L::splat(p[22]);
-            let c4 = L::splat(p[23]);
+            let c3 = L::of(p[22]);
+            let c4 = L::of(p[23]);
             let c5 = L::select(v70, c3, c4);
             let c6 = c2.add_wait(p[24], v105);
             let v109 = v1.fsub(v58).fl();
@@ -3661,11 +3661,11 @@ pub(crate) mod lk5 {
             let v136 = L::select(v117, v126, v97);
             let v137 = L::select(v117, v127, v98);
             let v138 = L::select(v117, v128, v99);
-            let v139 = L::splat(p[31]);
-            let v140 = L::splat(p[32]);
+            let v139 = L::of(p[31]);
+            let v140 = L::of(p[32]);
             let v141 = L::select(v117, v139, v140);
-            let v142 = L::splat(p[33]);
-            let v143 = L::splat(p[34]);
+            let v142 = L::of(p[33]);
+            let v143 = L::of(p[34]);
             let v144 = L::select(v117, v142, v143);
             let v145 = L::select(v117, v129, v108);
             let c12 = L::select(v117, c9, c11);
@@ -3733,11 +3733,11 @@ pub(crate) mod lk5 {
                 let v173 = L::select(v154, v163, s24);
                 let v174 = L::select(v154, v164, s25);
                 let v175 = L::select(v154, v165, s26);
-                let v176 = L::splat(p[42 + 11 * i]);
-                let v177 = L::splat(p[43 + 11 * i]);
+                let v176 = L::of(p[42 + 11 * i]);
+                let v177 = L::of(p[43 + 11 * i]);
                 let v178 = L::select(v154, v176, v177);
-                let v179 = L::splat(p[44 + 11 * i]);
-                let v180 = L::splat(p[45 + 11 * i]);
+                let v179 = L::of(p[44 + 11 * i]);
+                let v180 = L::of(p[45 + 11 * i]);
                 let v181 = L::select(v154, v179, v180);
                 let v182 = L::select(v154, v166, s119);
                 let c20 = L::select(v154, c17, c19);
@@ -3806,11 +3806,11 @@ pub(crate) mod lk5 {
             let v395 = L::select(v376, v385, v358);
             let v396 = L::select(v376, v386, v359);
             let v397 = L::select(v376, v387, v360);
-            let v398 = L::splat(p[108]);
-            let v399 = L::splat(p[109]);
+            let v398 = L::of(p[108]);
+            let v399 = L::of(p[109]);
             let v400 = L::select(v376, v398, v399);
-            let v401 = L::splat(p[110]);
-            let v402 = L::splat(p[111]);
+            let v401 = L::of(p[110]);
+            let v402 = L::of(p[111]);
             let v403 = L::select(v376, v401, v402);
             let v404 = L::select(v376, v388, v367);
             let c68 = L::select(v376, c65, c67);
@@ -3822,63 +3822,63 @@ pub(crate) mod lk5 {
             let v407 = v404.and_k(p[114]);
             let v408 = L::zero();
             let v409 = v407.eq_k(p[115]);
-            let v410 = L::splat(p[116]);
+            let v410 = L::of(p[116]);
             let v411 = L::select(v409, v410, v408);
             let v412 = v407.eq_k(p[117]);
-            let v413 = L::splat(p[118]);
+            let v413 = L::of(p[118]);
             let v414 = L::select(v412, v413, v411);
             let v415 = v407.eq_k(p[119]);
-            let v416 = L::splat(p[120]);
+            let v416 = L::of(p[120]);
             let v417 = L::select(v415, v416, v414);
             let v418 = v404.and_k(p[121]);
             let v419 = v418.eq_k(p[122]);
-            let v420 = L::splat(p[123]);
+            let v420 = L::of(p[123]);
             let v421 = L::select(v419, v420, v408);
             let v422 = v418.eq_k(p[124]);
-            let v423 = L::splat(p[125]);
+            let v423 = L::of(p[125]);
             let v424 = L::select(v422, v423, v421);
             let v425 = v418.eq_k(p[126]);
-            let v426 = L::splat(p[127]);
+            let v426 = L::of(p[127]);
             let v427 = L::select(v425, v426, v424);
             let v428 = v404.and_k(p[128]);
             let v429 = v428.eq_k(p[129]);
-            let v430 = L::splat(p[130]);
+            let v430 = L::of(p[130]);
             let v431 = L::select(v429, v430, v408);
             let v432 = v428.eq_k(p[131]);
-            let v433 = L::splat(p[132]);
+            let v433 = L::of(p[132]);
             let v434 = L::select(v432, v433, v431);
             let v435 = v428.eq_k(p[133]);
-            let v436 = L::splat(p[134]);
+            let v436 = L::of(p[134]);
             let v437 = L::select(v435, v436, v434);
             let v438 = v404.and_k(p[135]);
             let v439 = v438.eq_k(p[136]);
-            let v440 = L::splat(p[137]);
+            let v440 = L::of(p[137]);
             let v441 = L::select(v439, v440, v408);
             let v442 = v438.eq_k(p[138]);
-            let v443 = L::splat(p[139]);
+            let v443 = L::of(p[139]);
             let v444 = L::select(v442, v443, v441);
             let v445 = v438.eq_k(p[140]);
-            let v446 = L::splat(p[141]);
+            let v446 = L::of(p[141]);
             let v447 = L::select(v445, v446, v444);
             let v448 = v404.and_k(p[142]);
             let v449 = v448.eq_k(p[143]);
-            let v450 = L::splat(p[144]);
+            let v450 = L::of(p[144]);
             let v451 = L::select(v449, v450, v408);
             let v452 = v448.eq_k(p[145]);
-            let v453 = L::splat(p[146]);
+            let v453 = L::of(p[146]);
             let v454 = L::select(v452, v453, v451);
             let v455 = v448.eq_k(p[147]);
-            let v456 = L::splat(p[148]);
+            let v456 = L::of(p[148]);
             let v457 = L::select(v455, v456, v454);
             let v458 = v404.and_k(p[149]);
             let v459 = v458.eq_k(p[150]);
-            let v460 = L::splat(p[151]);
+            let v460 = L::of(p[151]);
             let v461 = L::select(v459, v460, v408);
             let v462 = v458.eq_k(p[152]);
-            let v463 = L::splat(p[153]);
+            let v463 = L::of(p[153]);
             let v464 = L::select(v462, v463, v461);
             let v465 = v458.eq_k(p[154]);
-            let v466 = L::splat(p[155]);
+            let v466 = L::of(p[155]);
             let v467 = L::select(v465, v466, v464);
             let v468 = v392.fdiv(v417).fl();
             let v469 = v393.fdiv(v427).fl();
@@ -3886,7 +3886,7 @@ pub(crate) mod lk5 {
             let v471 = v395.fdiv(v447).fl();
             let v472 = v396.fdiv(v457).fl();
             let v473 = v397.fdiv(v467).fl();
-            let v474 = L::splat(p[156]);
+            let v474 = L::of(p[156]);
             let v475 = v468.fsub(v474).fl();
             let v476 = v469.fsub(v474).fl();
             let v477 = v470.fsub(v474).fl();
@@ -3902,7 +3902,7 @@ pub(crate) mod lk5 {
             let v487 = v472.fmul(v476).fl();
             let v488 = v472.fmul(v471).fl();
             let v489 = v475.fmul(v473).fl();
-            let v490 = L::splat(p[157]);
+            let v490 = L::of(p[157]);
             let v491 = v472.fmul(v490).fl();
             let v492 = v482.fmul(v477).fl();
             let v493 = v486.fmul(v491).fl();
@@ -3939,44 +3939,44 @@ pub(crate) mod lk5 {
             let v523 = v518.and(v522);
             let v524 = v518.andnot(v522);
             let v525 = v520.or(v523);
-            let c73 = L::splat(p[159]);
-            let c74 = L::splat(p[160]);
+            let c73 = L::of(p[159]);
+            let c74 = L::of(p[160]);
             let c75 = L::select(v520, c73, c74);
             let c76 = c75.addk(p[161]);
             let v526 = v525.or(v524);
             let v527 = L::select(v525, v511, v507);
             let v528 = L::select(v525, v512, v510);
             let v529 = L::select(v525, v509, v511);
-            let c77 = L::splat(p[162]);
+            let c77 = L::of(p[162]);
             let c78 = L::select(v525, c76, c77);
             let v530 = v526.or(v521);
             let v531 = L::select(v526, v527, v510);
             let v532 = L::select(v526, v528, v508);
             let v533 = L::select(v526, v529, v512);
-            let c79 = L::splat(p[163]);
+            let c79 = L::of(p[163]);
             let c80 = L::select(v526, c78, c79);
-            let c81 = L::splat(p[170]);
+            let c81 = L::of(p[170]);
             let c82 = L::select(v406, c70, c72);
-            let c83 = L::splat(p[171]);
-            let c84 = L::splat(p[172]);
+            let c83 = L::of(p[171]);
+            let c84 = L::of(p[172]);
             let c85 = L::select(v406, c83, c84);
-            let c86 = L::splat(p[173]);
-            let c87 = L::splat(p[174]);
+            let c86 = L::of(p[173]);
+            let c87 = L::of(p[174]);
             let c88 = L::select(v406, c86, c87);
-            let c89 = L::splat(p[175]);
+            let c89 = L::of(p[175]);
             let c90 = L::select(v406, c89, c80);
-            let c91 = L::splat(p[176]);
-            let c92 = L::splat(p[177]);
-            let c93 = L::splat(p[178]);
+            let c91 = L::of(p[176]);
+            let c92 = L::of(p[177]);
+            let c93 = L::of(p[178]);
             let c94 = L::select(v406, c92, c93);
-            let v534 = L::splat(p[179]);
-            let v535 = L::splat(p[180]);
+            let v534 = L::of(p[179]);
+            let v535 = L::of(p[180]);
             let v536 = L::select(v406, v535, v506);
-            let v537 = L::splat(p[181]);
-            let v538 = L::splat(p[182]);
-            let v539 = L::splat(p[183]);
-            let v540 = L::splat(p[184]);
-            let v541 = L::splat(p[185]);
+            let v537 = L::of(p[181]);
+            let v538 = L::of(p[182]);
+            let v539 = L::of(p[183]);
+            let v540 = L::of(p[184]);
+            let v541 = L::of(p[185]);
             let v542 = L::select(v406, v540, v541);
             r.finished = v406;
             r.cycles[0] = c81;
@@ -4007,8 +4007,8 @@ pub(crate) mod lk5 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_plain(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -4087,7 +4087,7 @@ pub(crate) mod lk5 {
             let v74 = v73.fadd(v71);
             let v75 = v74.sqrt();
             let v76 = v57.abs();
-            let v77 = L::splat(p[164]);
+            let v77 = L::of(p[164]);
             let v78 = v76.fmul(v77);
             let v79 = v72.min_abs(v78);
             let v80 = v75.le(v77);
@@ -4105,8 +4105,8 @@ pub(crate) mod lk5 {
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_flush(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -4160,7 +4160,7 @@ pub(crate) mod lk5 {
             let v49 = v48.fadd(v47);
             let v50 = v49.sqrt();
             let v51 = v38.abs();
-            let v52 = L::splat(p[167]);
+            let v52 = L::of(p[167]);
             let v53 = v51.fmul(v52).fl();
             let v54 = v50.le(v52);
             let v55 = v54.bit();
@@ -4176,8 +4176,8 @@ pub(crate) mod lk5 {
             }
         }
 
-        fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT] {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn finish(p: &[Param], e: &Self::E) -> [Iter; READOUT] {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = e[0];
             let v1 = e[1];
@@ -4198,7 +4198,7 @@ pub(crate) mod lk6 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x86caf61d9b74cb79;
+    pub(crate) const SHAPE: u64 = 0xbcd7e29ad177c0a5;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -4214,8 +4214,8 @@ pub(crate) mod lk6 {
         type E = [Iter; 6];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
             let v1 = rom[1];
@@ -4244,11 +4244,11 @@ pub(crate) mod lk6 {
             let v24 = rom[24];
             let v25 = rom[25];
             let v26 = rom[26];
-            let v27 = L::splat(p[0]);
+            let v27 = L::of(p[0]);
             let v28 = v0.fadd(v27).fl();
-            let v29 = L::splat(p[1]);
+            let v29 = L::of(p[1]);
             let v30 = v9.fadd(v29).fl();
-            let v31 = L::splat(p[2]);
+            let v31 = L::of(p[2]);
             let v32 = v18.fadd(v31).fl();
             let v33 = v1.fadd(v28).fl();
             let v34 = v10.fadd(v30).fl();
@@ -4274,7 +4274,7 @@ pub(crate) mod lk6 {
             let v54 = v8.fadd(v51).fl();
             let v55 = v17.fadd(v52).fl();
             let v56 = v26.fadd(v53).fl();
-            let v57 = L::splat(p[3]);
+            let v57 = L::of(p[3]);
             let v58 = v54.fmul(v57).fl();
             let v59 = v55.fmul(v57).fl();
             let v60 = v56.fmul(v57).fl();
@@ -4286,30 +4286,30 @@ pub(crate) mod lk6 {
             let v66 = v63.fmul(v63).fl();
             let v67 = v64.fadd(v65);
             let v68 = v67.fadd(v66);
-            let v69 = L::splat(p[4]);
+            let v69 = L::of(p[4]);
             let v70 = v68.lt(v69);
             let v71 = v70.bit();
             let v72 = L::splat(!0).andnot(v70);
             let v73 = v61.fmul(v62).fl();
             let v74 = v61.fmul(v63).fl();
             let v75 = v62.fmul(v63).fl();
-            let v76 = L::splat(p[5]);
+            let v76 = L::of(p[5]);
             let v77 = v76.fadd(v64);
-            let v78 = L::splat(p[6]);
+            let v78 = L::of(p[6]);
             let v79 = v78.fadd(v65);
-            let v80 = L::splat(p[7]);
+            let v80 = L::of(p[7]);
             let v81 = v80.fadd(v66);
-            let v82 = L::splat(p[8]);
+            let v82 = L::of(p[8]);
             let v83 = v82.fadd(v73).fl();
-            let v84 = L::splat(p[9]);
+            let v84 = L::of(p[9]);
             let v85 = v84.fadd(v74).fl();
-            let v86 = L::splat(p[10]);
+            let v86 = L::of(p[10]);
             let v87 = v86.fadd(v75).fl();
-            let v88 = L::splat(p[11]);
+            let v88 = L::of(p[11]);
             let v89 = L::select(v70, v73, v88);
-            let v90 = L::splat(p[12]);
+            let v90 = L::of(p[12]);
             let v91 = L::select(v70, v74, v90);
-            let v92 = L::splat(p[13]);
+            let v92 = L::of(p[13]);
             let v93 = L::select(v70, v75, v92);
             let v94 = L::select(v70, v77, v76);
             let v95 = L::select(v70, v79, v78);
@@ -4317,20 +4317,20 @@ pub(crate) mod lk6 {
             let v97 = L::select(v70, v83, v82);
             let v98 = L::select(v70, v85, v84);
             let v99 = L::select(v70, v87, v86);
-            let v100 = L::splat(p[14]);
-            let v101 = L::splat(p[15]);
+            let v100 = L::of(p[14]);
+            let v101 = L::of(p[15]);
             let v102 = L::select(v70, v100, v101);
-            let v103 = L::splat(p[16]);
-            let v104 = L::splat(p[17]);
+            let v103 = L::of(p[16]);
+            let v104 = L::of(p[17]);
             let v105 = L::select(v70, v103, v104);
-            let v106 = L::splat(p[18]);
-            let v107 = L::splat(p[19]);
+            let v106 = L::of(p[18]);
+            let v107 = L::of(p[19]);
             let v108 = L::select(v70, v106, v107);
-            let c0 = L::splat(p[20]);
-            let c1 = L::splat(p[21]);
+            let c0 = L::of(p[20]);
+            let c1 = L::of(p[21]);
             let c2 = L::select(v70, c0, c1);
-            let c3 = L::splat(p[22]);
-            let c4 = L::splat(p[23]);
+            let c3 = L::of(p[22]);
+            let c4 = L::of(p[23]);
             let c5 = L::select(v70, c3, c4);
             let c6 = c2.add_wait(p[24], v105);
             let v109 = v1.fsub(v58).fl();
@@ -4368,11 +4368,11 @@ pub(crate) mod lk6 {
             let v136 = L::select(v117, v126, v97);
             let v137 = L::select(v117, v127, v98);
             let v138 = L::select(v117, v128, v99);
-            let v139 = L::splat(p[31]);
-            let v140 = L::splat(p[32]);
+            let v139 = L::of(p[31]);
+            let v140 = L::of(p[32]);
             let v141 = L::select(v117, v139, v140);
-            let v142 = L::splat(p[33]);
-            let v143 = L::splat(p[34]);
+            let v142 = L::of(p[33]);
+            let v143 = L::of(p[34]);
             let v144 = L::select(v117, v142, v143);
             let v145 = L::select(v117, v129, v108);
             let c12 = L::select(v117, c9, c11);
@@ -4440,11 +4440,11 @@ pub(crate) mod lk6 {
                 let v173 = L::select(v154, v163, s24);
                 let v174 = L::select(v154, v164, s25);
                 let v175 = L::select(v154, v165, s26);
-                let v176 = L::splat(p[42 + 11 * i]);
-                let v177 = L::splat(p[43 + 11 * i]);
+                let v176 = L::of(p[42 + 11 * i]);
+                let v177 = L::of(p[43 + 11 * i]);
                 let v178 = L::select(v154, v176, v177);
-                let v179 = L::splat(p[44 + 11 * i]);
-                let v180 = L::splat(p[45 + 11 * i]);
+                let v179 = L::of(p[44 + 11 * i]);
+                let v180 = L::of(p[45 + 11 * i]);
                 let v181 = L::select(v154, v179, v180);
                 let v182 = L::select(v154, v166, s119);
                 let c20 = L::select(v154, c17, c19);
@@ -4513,11 +4513,11 @@ pub(crate) mod lk6 {
             let v395 = L::select(v376, v385, v358);
             let v396 = L::select(v376, v386, v359);
             let v397 = L::select(v376, v387, v360);
-            let v398 = L::splat(p[108]);
-            let v399 = L::splat(p[109]);
+            let v398 = L::of(p[108]);
+            let v399 = L::of(p[109]);
             let v400 = L::select(v376, v398, v399);
-            let v401 = L::splat(p[110]);
-            let v402 = L::splat(p[111]);
+            let v401 = L::of(p[110]);
+            let v402 = L::of(p[111]);
             let v403 = L::select(v376, v401, v402);
             let v404 = L::select(v376, v388, v367);
             let c68 = L::select(v376, c65, c67);
@@ -4529,63 +4529,63 @@ pub(crate) mod lk6 {
             let v407 = v404.and_k(p[114]);
             let v408 = L::zero();
             let v409 = v407.eq_k(p[115]);
-            let v410 = L::splat(p[116]);
+            let v410 = L::of(p[116]);
             let v411 = L::select(v409, v410, v408);
             let v412 = v407.eq_k(p[117]);
-            let v413 = L::splat(p[118]);
+            let v413 = L::of(p[118]);
             let v414 = L::select(v412, v413, v411);
             let v415 = v407.eq_k(p[119]);
-            let v416 = L::splat(p[120]);
+            let v416 = L::of(p[120]);
             let v417 = L::select(v415, v416, v414);
             let v418 = v404.and_k(p[121]);
             let v419 = v418.eq_k(p[122]);
-            let v420 = L::splat(p[123]);
+            let v420 = L::of(p[123]);
             let v421 = L::select(v419, v420, v408);
             let v422 = v418.eq_k(p[124]);
-            let v423 = L::splat(p[125]);
+            let v423 = L::of(p[125]);
             let v424 = L::select(v422, v423, v421);
             let v425 = v418.eq_k(p[126]);
-            let v426 = L::splat(p[127]);
+            let v426 = L::of(p[127]);
             let v427 = L::select(v425, v426, v424);
             let v428 = v404.and_k(p[128]);
             let v429 = v428.eq_k(p[129]);
-            let v430 = L::splat(p[130]);
+            let v430 = L::of(p[130]);
             let v431 = L::select(v429, v430, v408);
             let v432 = v428.eq_k(p[131]);
-            let v433 = L::splat(p[132]);
+            let v433 = L::of(p[132]);
             let v434 = L::select(v432, v433, v431);
             let v435 = v428.eq_k(p[133]);
-            let v436 = L::splat(p[134]);
+            let v436 = L::of(p[134]);
             let v437 = L::select(v435, v436, v434);
             let v438 = v404.and_k(p[135]);
             let v439 = v438.eq_k(p[136]);
-            let v440 = L::splat(p[137]);
+            let v440 = L::of(p[137]);
             let v441 = L::select(v439, v440, v408);
             let v442 = v438.eq_k(p[138]);
-            let v443 = L::splat(p[139]);
+            let v443 = L::of(p[139]);
             let v444 = L::select(v442, v443, v441);
             let v445 = v438.eq_k(p[140]);
-            let v446 = L::splat(p[141]);
+            let v446 = L::of(p[141]);
             let v447 = L::select(v445, v446, v444);
             let v448 = v404.and_k(p[142]);
             let v449 = v448.eq_k(p[143]);
-            let v450 = L::splat(p[144]);
+            let v450 = L::of(p[144]);
             let v451 = L::select(v449, v450, v408);
             let v452 = v448.eq_k(p[145]);
-            let v453 = L::splat(p[146]);
+            let v453 = L::of(p[146]);
             let v454 = L::select(v452, v453, v451);
             let v455 = v448.eq_k(p[147]);
-            let v456 = L::splat(p[148]);
+            let v456 = L::of(p[148]);
             let v457 = L::select(v455, v456, v454);
             let v458 = v404.and_k(p[149]);
             let v459 = v458.eq_k(p[150]);
-            let v460 = L::splat(p[151]);
+            let v460 = L::of(p[151]);
             let v461 = L::select(v459, v460, v408);
             let v462 = v458.eq_k(p[152]);
-            let v463 = L::splat(p[153]);
+            let v463 = L::of(p[153]);
             let v464 = L::select(v462, v463, v461);
             let v465 = v458.eq_k(p[154]);
-            let v466 = L::splat(p[155]);
+            let v466 = L::of(p[155]);
             let v467 = L::select(v465, v466, v464);
             let v468 = v392.fdiv(v417).fl();
             let v469 = v393.fdiv(v427).fl();
@@ -4595,7 +4595,7 @@ pub(crate) mod lk6 {
             let v473 = v397.fdiv(v467).fl();
             let v474 = v468.fadd(v469).fl();
             let v475 = v474.fadd(v470).fl();
-            let v476 = L::splat(p[156]);
+            let v476 = L::of(p[156]);
             let v477 = v475.fmul(v476).fl();
             let v478 = v468.fsub(v477).fl();
             let v479 = v469.fsub(v477).fl();
@@ -4612,7 +4612,7 @@ pub(crate) mod lk6 {
             let v490 = v472.fmul(v479).fl();
             let v491 = v472.fmul(v471).fl();
             let v492 = v478.fmul(v473).fl();
-            let v493 = L::splat(p[157]);
+            let v493 = L::of(p[157]);
             let v494 = v472.fmul(v493).fl();
             let v495 = v485.fmul(v480).fl();
             let v496 = v489.fmul(v494).fl();
@@ -4649,44 +4649,44 @@ pub(crate) mod lk6 {
             let v526 = v521.and(v525);
             let v527 = v521.andnot(v525);
             let v528 = v523.or(v526);
-            let c73 = L::splat(p[159]);
-            let c74 = L::splat(p[160]);
+            let c73 = L::of(p[159]);
+            let c74 = L::of(p[160]);
             let c75 = L::select(v523, c73, c74);
             let c76 = c75.addk(p[161]);
             let v529 = v528.or(v527);
             let v530 = L::select(v528, v514, v510);
             let v531 = L::select(v528, v515, v513);
             let v532 = L::select(v528, v512, v514);
-            let c77 = L::splat(p[162]);
+            let c77 = L::of(p[162]);
             let c78 = L::select(v528, c76, c77);
             let v533 = v529.or(v524);
             let v534 = L::select(v529, v530, v513);
             let v535 = L::select(v529, v531, v511);
             let v536 = L::select(v529, v532, v515);
-            let c79 = L::splat(p[163]);
+            let c79 = L::of(p[163]);
             let c80 = L::select(v529, c78, c79);
-            let c81 = L::splat(p[170]);
+            let c81 = L::of(p[170]);
             let c82 = L::select(v406, c70, c72);
-            let c83 = L::splat(p[171]);
-            let c84 = L::splat(p[172]);
+            let c83 = L::of(p[171]);
+            let c84 = L::of(p[172]);
             let c85 = L::select(v406, c83, c84);
-            let c86 = L::splat(p[173]);
-            let c87 = L::splat(p[174]);
+            let c86 = L::of(p[173]);
+            let c87 = L::of(p[174]);
             let c88 = L::select(v406, c86, c87);
-            let c89 = L::splat(p[175]);
+            let c89 = L::of(p[175]);
             let c90 = L::select(v406, c89, c80);
-            let c91 = L::splat(p[176]);
-            let c92 = L::splat(p[177]);
-            let c93 = L::splat(p[178]);
+            let c91 = L::of(p[176]);
+            let c92 = L::of(p[177]);
+            let c93 = L::of(p[178]);
             let c94 = L::select(v406, c92, c93);
-            let v537 = L::splat(p[179]);
-            let v538 = L::splat(p[180]);
+            let v537 = L::of(p[179]);
+            let v538 = L::of(p[180]);
             let v539 = L::select(v406, v538, v509);
-            let v540 = L::splat(p[181]);
-            let v541 = L::splat(p[182]);
-            let v542 = L::splat(p[183]);
-            let v543 = L::splat(p[184]);
-            let v544 = L::splat(p[185]);
+            let v540 = L::of(p[181]);
+            let v541 = L::of(p[182]);
+            let v542 = L::of(p[183]);
+            let v543 = L::of(p[184]);
+            let v544 = L::of(p[185]);
             let v545 = L::select(v406, v543, v544);
             r.finished = v406;
             r.cycles[0] = c81;
@@ -4717,8 +4717,8 @@ pub(crate) mod lk6 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_plain(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -4797,7 +4797,7 @@ pub(crate) mod lk6 {
             let v74 = v73.fadd(v71);
             let v75 = v74.sqrt();
             let v76 = v57.abs();
-            let v77 = L::splat(p[164]);
+            let v77 = L::of(p[164]);
             let v78 = v76.fmul(v77);
             let v79 = v72.min_abs(v78);
             let v80 = v75.le(v78);
@@ -4815,8 +4815,8 @@ pub(crate) mod lk6 {
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_flush(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -4870,7 +4870,7 @@ pub(crate) mod lk6 {
             let v49 = v48.fadd(v47);
             let v50 = v49.sqrt();
             let v51 = v38.abs();
-            let v52 = L::splat(p[167]);
+            let v52 = L::of(p[167]);
             let v53 = v51.fmul(v52).fl();
             let v54 = v50.le(v53);
             let v55 = v54.bit();
@@ -4886,8 +4886,8 @@ pub(crate) mod lk6 {
             }
         }
 
-        fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT] {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn finish(p: &[Param], e: &Self::E) -> [Iter; READOUT] {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = e[0];
             let v1 = e[1];
@@ -4908,7 +4908,7 @@ pub(crate) mod lk7 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x30c7751b10c9c331;
+    pub(crate) const SHAPE: u64 = 0x16d08b08e46ffcab;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -4924,8 +4924,8 @@ pub(crate) mod lk7 {
         type E = [Iter; 6];
 
         #[inline(never)]
-        fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Setup;
             let v0 = rom[0];
             let v1 = rom[1];
@@ -4954,11 +4954,11 @@ pub(crate) mod lk7 {
             let v24 = rom[24];
             let v25 = rom[25];
             let v26 = rom[26];
-            let v27 = L::splat(p[0]);
+            let v27 = L::of(p[0]);
             let v28 = v0.fadd(v27).fl();
-            let v29 = L::splat(p[1]);
+            let v29 = L::of(p[1]);
             let v30 = v9.fadd(v29).fl();
-            let v31 = L::splat(p[2]);
+            let v31 = L::of(p[2]);
             let v32 = v18.fadd(v31).fl();
             let v33 = v1.fadd(v28).fl();
             let v34 = v10.fadd(v30).fl();
@@ -4984,7 +4984,7 @@ pub(crate) mod lk7 {
             let v54 = v8.fadd(v51).fl();
             let v55 = v17.fadd(v52).fl();
             let v56 = v26.fadd(v53).fl();
-            let v57 = L::splat(p[3]);
+            let v57 = L::of(p[3]);
             let v58 = v54.fmul(v57).fl();
             let v59 = v55.fmul(v57).fl();
             let v60 = v56.fmul(v57).fl();
@@ -4996,30 +4996,30 @@ pub(crate) mod lk7 {
             let v66 = v63.fmul(v63).fl();
             let v67 = v64.fadd(v65);
             let v68 = v67.fadd(v66);
-            let v69 = L::splat(p[4]);
+            let v69 = L::of(p[4]);
             let v70 = v68.lt(v69);
             let v71 = v70.bit();
             let v72 = L::splat(!0).andnot(v70);
             let v73 = v61.fmul(v62).fl();
             let v74 = v61.fmul(v63).fl();
             let v75 = v62.fmul(v63).fl();
-            let v76 = L::splat(p[5]);
+            let v76 = L::of(p[5]);
             let v77 = v76.fadd(v64);
-            let v78 = L::splat(p[6]);
+            let v78 = L::of(p[6]);
             let v79 = v78.fadd(v65);
-            let v80 = L::splat(p[7]);
+            let v80 = L::of(p[7]);
             let v81 = v80.fadd(v66);
-            let v82 = L::splat(p[8]);
+            let v82 = L::of(p[8]);
             let v83 = v82.fadd(v73).fl();
-            let v84 = L::splat(p[9]);
+            let v84 = L::of(p[9]);
             let v85 = v84.fadd(v74).fl();
-            let v86 = L::splat(p[10]);
+            let v86 = L::of(p[10]);
             let v87 = v86.fadd(v75).fl();
-            let v88 = L::splat(p[11]);
+            let v88 = L::of(p[11]);
             let v89 = L::select(v70, v73, v88);
-            let v90 = L::splat(p[12]);
+            let v90 = L::of(p[12]);
             let v91 = L::select(v70, v74, v90);
-            let v92 = L::splat(p[13]);
+            let v92 = L::of(p[13]);
             let v93 = L::select(v70, v75, v92);
             let v94 = L::select(v70, v77, v76);
             let v95 = L::select(v70, v79, v78);
@@ -5027,20 +5027,20 @@ pub(crate) mod lk7 {
             let v97 = L::select(v70, v83, v82);
             let v98 = L::select(v70, v85, v84);
             let v99 = L::select(v70, v87, v86);
-            let v100 = L::splat(p[14]);
-            let v101 = L::splat(p[15]);
+            let v100 = L::of(p[14]);
+            let v101 = L::of(p[15]);
             let v102 = L::select(v70, v100, v101);
-            let v103 = L::splat(p[16]);
-            let v104 = L::splat(p[17]);
+            let v103 = L::of(p[16]);
+            let v104 = L::of(p[17]);
             let v105 = L::select(v70, v103, v104);
-            let v106 = L::splat(p[18]);
-            let v107 = L::splat(p[19]);
+            let v106 = L::of(p[18]);
+            let v107 = L::of(p[19]);
             let v108 = L::select(v70, v106, v107);
-            let c0 = L::splat(p[20]);
-            let c1 = L::splat(p[21]);
+            let c0 = L::of(p[20]);
+            let c1 = L::of(p[21]);
             let c2 = L::select(v70, c0, c1);
-            let c3 = L::splat(p[22]);
-            let c4 = L::splat(p[23]);
+            let c3 = L::of(p[22]);
+            let c4 = L::of(p[23]);
             let c5 = L::select(v70, c3, c4);
             let c6 = c2.add_wait(p[24], v105);
             let v109 = v1.fsub(v58).fl();
@@ -5078,11 +5078,11 @@ pub(crate) mod lk7 {
             let v136 = L::select(v117, v126, v97);
             let v137 = L::select(v117, v127, v98);
             let v138 = L::select(v117, v128, v99);
-            let v139 = L::splat(p[31]);
-            let v140 = L::splat(p[32]);
+            let v139 = L::of(p[31]);
+            let v140 = L::of(p[32]);
             let v141 = L::select(v117, v139, v140);
-            let v142 = L::splat(p[33]);
-            let v143 = L::splat(p[34]);
+            let v142 = L::of(p[33]);
+            let v143 = L::of(p[34]);
             let v144 = L::select(v117, v142, v143);
             let v145 = L::select(v117, v129, v108);
             let c12 = L::select(v117, c9, c11);
@@ -5150,11 +5150,11 @@ pub(crate) mod lk7 {
                 let v173 = L::select(v154, v163, s24);
                 let v174 = L::select(v154, v164, s25);
                 let v175 = L::select(v154, v165, s26);
-                let v176 = L::splat(p[42 + 11 * i]);
-                let v177 = L::splat(p[43 + 11 * i]);
+                let v176 = L::of(p[42 + 11 * i]);
+                let v177 = L::of(p[43 + 11 * i]);
                 let v178 = L::select(v154, v176, v177);
-                let v179 = L::splat(p[44 + 11 * i]);
-                let v180 = L::splat(p[45 + 11 * i]);
+                let v179 = L::of(p[44 + 11 * i]);
+                let v180 = L::of(p[45 + 11 * i]);
                 let v181 = L::select(v154, v179, v180);
                 let v182 = L::select(v154, v166, s119);
                 let c20 = L::select(v154, c17, c19);
@@ -5223,11 +5223,11 @@ pub(crate) mod lk7 {
             let v395 = L::select(v376, v385, v358);
             let v396 = L::select(v376, v386, v359);
             let v397 = L::select(v376, v387, v360);
-            let v398 = L::splat(p[108]);
-            let v399 = L::splat(p[109]);
+            let v398 = L::of(p[108]);
+            let v399 = L::of(p[109]);
             let v400 = L::select(v376, v398, v399);
-            let v401 = L::splat(p[110]);
-            let v402 = L::splat(p[111]);
+            let v401 = L::of(p[110]);
+            let v402 = L::of(p[111]);
             let v403 = L::select(v376, v401, v402);
             let v404 = L::select(v376, v388, v367);
             let c68 = L::select(v376, c65, c67);
@@ -5239,63 +5239,63 @@ pub(crate) mod lk7 {
             let v407 = v404.and_k(p[114]);
             let v408 = L::zero();
             let v409 = v407.eq_k(p[115]);
-            let v410 = L::splat(p[116]);
+            let v410 = L::of(p[116]);
             let v411 = L::select(v409, v410, v408);
             let v412 = v407.eq_k(p[117]);
-            let v413 = L::splat(p[118]);
+            let v413 = L::of(p[118]);
             let v414 = L::select(v412, v413, v411);
             let v415 = v407.eq_k(p[119]);
-            let v416 = L::splat(p[120]);
+            let v416 = L::of(p[120]);
             let v417 = L::select(v415, v416, v414);
             let v418 = v404.and_k(p[121]);
             let v419 = v418.eq_k(p[122]);
-            let v420 = L::splat(p[123]);
+            let v420 = L::of(p[123]);
             let v421 = L::select(v419, v420, v408);
             let v422 = v418.eq_k(p[124]);
-            let v423 = L::splat(p[125]);
+            let v423 = L::of(p[125]);
             let v424 = L::select(v422, v423, v421);
             let v425 = v418.eq_k(p[126]);
-            let v426 = L::splat(p[127]);
+            let v426 = L::of(p[127]);
             let v427 = L::select(v425, v426, v424);
             let v428 = v404.and_k(p[128]);
             let v429 = v428.eq_k(p[129]);
-            let v430 = L::splat(p[130]);
+            let v430 = L::of(p[130]);
             let v431 = L::select(v429, v430, v408);
             let v432 = v428.eq_k(p[131]);
-            let v433 = L::splat(p[132]);
+            let v433 = L::of(p[132]);
             let v434 = L::select(v432, v433, v431);
             let v435 = v428.eq_k(p[133]);
-            let v436 = L::splat(p[134]);
+            let v436 = L::of(p[134]);
             let v437 = L::select(v435, v436, v434);
             let v438 = v404.and_k(p[135]);
             let v439 = v438.eq_k(p[136]);
-            let v440 = L::splat(p[137]);
+            let v440 = L::of(p[137]);
             let v441 = L::select(v439, v440, v408);
             let v442 = v438.eq_k(p[138]);
-            let v443 = L::splat(p[139]);
+            let v443 = L::of(p[139]);
             let v444 = L::select(v442, v443, v441);
             let v445 = v438.eq_k(p[140]);
-            let v446 = L::splat(p[141]);
+            let v446 = L::of(p[141]);
             let v447 = L::select(v445, v446, v444);
             let v448 = v404.and_k(p[142]);
             let v449 = v448.eq_k(p[143]);
-            let v450 = L::splat(p[144]);
+            let v450 = L::of(p[144]);
             let v451 = L::select(v449, v450, v408);
             let v452 = v448.eq_k(p[145]);
-            let v453 = L::splat(p[146]);
+            let v453 = L::of(p[146]);
             let v454 = L::select(v452, v453, v451);
             let v455 = v448.eq_k(p[147]);
-            let v456 = L::splat(p[148]);
+            let v456 = L::of(p[148]);
             let v457 = L::select(v455, v456, v454);
             let v458 = v404.and_k(p[149]);
             let v459 = v458.eq_k(p[150]);
-            let v460 = L::splat(p[151]);
+            let v460 = L::of(p[151]);
             let v461 = L::select(v459, v460, v408);
             let v462 = v458.eq_k(p[152]);
-            let v463 = L::splat(p[153]);
+            let v463 = L::of(p[153]);
             let v464 = L::select(v462, v463, v461);
             let v465 = v458.eq_k(p[154]);
-            let v466 = L::splat(p[155]);
+            let v466 = L::of(p[155]);
             let v467 = L::select(v465, v466, v464);
             let v468 = v392.fdiv(v417).fl();
             let v469 = v393.fdiv(v427).fl();
@@ -5305,7 +5305,7 @@ pub(crate) mod lk7 {
             let v473 = v397.fdiv(v467).fl();
             let v474 = v468.fadd(v469).fl();
             let v475 = v474.fadd(v470).fl();
-            let v476 = L::splat(p[156]);
+            let v476 = L::of(p[156]);
             let v477 = v475.fmul(v476).fl();
             let v478 = v468.fsub(v477).fl();
             let v479 = v469.fsub(v477).fl();
@@ -5322,7 +5322,7 @@ pub(crate) mod lk7 {
             let v490 = v472.fmul(v479).fl();
             let v491 = v472.fmul(v471).fl();
             let v492 = v478.fmul(v473).fl();
-            let v493 = L::splat(p[157]);
+            let v493 = L::of(p[157]);
             let v494 = v472.fmul(v493).fl();
             let v495 = v485.fmul(v480).fl();
             let v496 = v489.fmul(v494).fl();
@@ -5359,44 +5359,44 @@ pub(crate) mod lk7 {
             let v526 = v521.and(v525);
             let v527 = v521.andnot(v525);
             let v528 = v523.or(v526);
-            let c73 = L::splat(p[159]);
-            let c74 = L::splat(p[160]);
+            let c73 = L::of(p[159]);
+            let c74 = L::of(p[160]);
             let c75 = L::select(v523, c73, c74);
             let c76 = c75.addk(p[161]);
             let v529 = v528.or(v527);
             let v530 = L::select(v528, v514, v510);
             let v531 = L::select(v528, v515, v513);
             let v532 = L::select(v528, v512, v514);
-            let c77 = L::splat(p[162]);
+            let c77 = L::of(p[162]);
             let c78 = L::select(v528, c76, c77);
             let v533 = v529.or(v524);
             let v534 = L::select(v529, v530, v513);
             let v535 = L::select(v529, v531, v511);
             let v536 = L::select(v529, v532, v515);
-            let c79 = L::splat(p[163]);
+            let c79 = L::of(p[163]);
             let c80 = L::select(v529, c78, c79);
-            let c81 = L::splat(p[170]);
+            let c81 = L::of(p[170]);
             let c82 = L::select(v406, c70, c72);
-            let c83 = L::splat(p[171]);
-            let c84 = L::splat(p[172]);
+            let c83 = L::of(p[171]);
+            let c84 = L::of(p[172]);
             let c85 = L::select(v406, c83, c84);
-            let c86 = L::splat(p[173]);
-            let c87 = L::splat(p[174]);
+            let c86 = L::of(p[173]);
+            let c87 = L::of(p[174]);
             let c88 = L::select(v406, c86, c87);
-            let c89 = L::splat(p[175]);
+            let c89 = L::of(p[175]);
             let c90 = L::select(v406, c89, c80);
-            let c91 = L::splat(p[176]);
-            let c92 = L::splat(p[177]);
-            let c93 = L::splat(p[178]);
+            let c91 = L::of(p[176]);
+            let c92 = L::of(p[177]);
+            let c93 = L::of(p[178]);
             let c94 = L::select(v406, c92, c93);
-            let v537 = L::splat(p[179]);
-            let v538 = L::splat(p[180]);
+            let v537 = L::of(p[179]);
+            let v538 = L::of(p[180]);
             let v539 = L::select(v406, v538, v509);
-            let v540 = L::splat(p[181]);
-            let v541 = L::splat(p[182]);
-            let v542 = L::splat(p[183]);
-            let v543 = L::splat(p[184]);
-            let v544 = L::splat(p[185]);
+            let v540 = L::of(p[181]);
+            let v541 = L::of(p[182]);
+            let v542 = L::of(p[183]);
+            let v543 = L::of(p[184]);
+            let v544 = L::of(p[185]);
             let v545 = L::select(v406, v543, v544);
             r.finished = v406;
             r.cycles[0] = c81;
@@ -5427,8 +5427,8 @@ pub(crate) mod lk7 {
         }
 
         #[inline(always)]
-        fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_plain(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -5507,7 +5507,7 @@ pub(crate) mod lk7 {
             let v74 = v73.fadd(v71);
             let v75 = v74.sqrt();
             let v76 = v57.abs();
-            let v77 = L::splat(p[164]);
+            let v77 = L::of(p[164]);
             let v78 = v76.fmul(v77);
             let v79 = v72.min_abs(v78);
             let v80 = v75.le(v77);
@@ -5525,8 +5525,8 @@ pub(crate) mod lk7 {
         }
 
         #[inline(always)]
-        fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn step_flush(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = s[0];
             let v1 = s[1];
@@ -5580,7 +5580,7 @@ pub(crate) mod lk7 {
             let v49 = v48.fadd(v47);
             let v50 = v49.sqrt();
             let v51 = v38.abs();
-            let v52 = L::splat(p[167]);
+            let v52 = L::of(p[167]);
             let v53 = v51.fmul(v52).fl();
             let v54 = v50.le(v52);
             let v55 = v54.bit();
@@ -5596,8 +5596,8 @@ pub(crate) mod lk7 {
             }
         }
 
-        fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT] {
-            let p: &[u32; PARAMS] = p.try_into().expect("the kernel's parameters");
+        fn finish(p: &[Param], e: &Self::E) -> [Iter; READOUT] {
+            let p: &[Param; PARAMS] = p.try_into().expect("the kernel's parameters");
             type L = Iter;
             let v0 = e[0];
             let v1 = e[1];

@@ -64,6 +64,16 @@ pub(crate) const READOUT: usize = 7;
 /// costs time, not exactness.
 pub(crate) const PLAIN_FLOOR: f32 = f32::from_bits((127 - 102) << 23);
 
+/// A parameter word of an emitted kernel, in every lane of a vector register: broadcast
+/// once when the kernel is made, so that the emitted code loads it (often as an operand of
+/// the instruction that reads it) instead of broadcasting it where it is read.
+pub(crate) type Param = f32x4;
+
+/// `w` as a [`Param`].
+pub(crate) fn param(w: u32) -> Param {
+    cast(u32x4::splat(w))
+}
+
 /// One binary32 word per lane, or one control word per lane, or a mask (all ones or all
 /// zeros per lane): a bus the width of the lanes, `K` vector registers of four lanes each
 /// (so that every lane operation is a vector instruction, however long the emitted code
@@ -102,6 +112,12 @@ impl<const K: usize> W<K> {
     #[inline(always)]
     pub(crate) fn zero() -> Self {
         W([f32x4::splat(0.0); K])
+    }
+
+    /// A parameter word in every lane.
+    #[inline(always)]
+    pub(crate) fn of(x: Param) -> Self {
+        W([x; K])
     }
 
     #[inline(always)]
@@ -216,8 +232,8 @@ impl<const K: usize> W<K> {
 
     /// `== k` as a mask.
     #[inline(always)]
-    pub(crate) fn eq_k(self, k: u32) -> Self {
-        self.umap(|x| x.simd_eq(u32x4::splat(k)))
+    pub(crate) fn eq_k(self, k: Param) -> Self {
+        self.umap(|x| x.simd_eq(u(k)))
     }
 
     /// CMP_GT_6 as a mask.
@@ -250,28 +266,29 @@ impl<const K: usize> W<K> {
 
     /// A counter's register masked to its width.
     #[inline(always)]
-    pub(crate) fn and_k(self, k: u32) -> Self {
-        self.umap(|x| x & u32x4::splat(k))
+    pub(crate) fn and_k(self, k: Param) -> Self {
+        self.umap(|x| x & u(k))
     }
 
     /// A counter counting: `(v + 1) & m`.
     #[inline(always)]
-    pub(crate) fn inc(self, m: u32) -> Self {
-        self.umap(|x| (x + u32x4::splat(1)) & u32x4::splat(m))
+    pub(crate) fn inc(self, m: Param) -> Self {
+        self.umap(|x| (x + u32x4::splat(1)) & u(m))
     }
 
     /// Cycles counting: `k` more.
     #[inline(always)]
-    pub(crate) fn addk(self, k: u32) -> Self {
-        self.umap(|x| x + u32x4::splat(k))
+    pub(crate) fn addk(self, k: Param) -> Self {
+        self.umap(|x| x + u(k))
     }
 
-    /// Cycles counting a wait state entered with counter `v`: up to `target`, and the
-    /// cycle that sees it.
+    /// Cycles counting a wait state entered with counter `v`: up to the target, and the
+    /// cycle that sees it (`t`: the target plus one).
     #[inline(always)]
-    pub(crate) fn add_wait(self, target: u32, v: Self) -> Self {
-        let t = u32x4::splat(target.wrapping_add(1));
-        W(std::array::from_fn(|c| fv(u(self.0[c]) + (t - u(v.0[c])))))
+    pub(crate) fn add_wait(self, t: Param, v: Self) -> Self {
+        W(std::array::from_fn(|c| {
+            fv(u(self.0[c]) + (u(t) - u(v.0[c])))
+        }))
     }
 
     /// The guard's running least magnitude with `r`'s, where a zero passes: the magnitude
@@ -377,13 +394,13 @@ pub(crate) trait Shape {
     type E: Words;
     /// Centroid, distance test, covariance, shift and inverse, on ROM words already
     /// flushed, ROMx then ROMy then ROMz.
-    fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records);
+    fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records);
     /// One iteration in plain IEEE arithmetic, with its guard.
-    fn step_plain(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E>;
+    fn step_plain(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E>;
     /// One iteration with the cores' flush.
-    fn step_flush(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E>;
+    fn step_flush(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E>;
     /// The exit's operations: the status words the iteration computes.
-    fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT];
+    fn finish(p: &[Param], e: &Self::E) -> [Iter; READOUT];
 }
 
 /// One step's words, whatever the kernel's widths.
@@ -397,7 +414,7 @@ pub(crate) struct StepWords {
 
 /// One step of `K` (flushing or plain) from the first carried words of `s`.
 #[cfg(test)]
-pub(crate) fn step_words<K: Shape>(flush: bool, p: &[u32], s: &[Iter]) -> StepWords {
+pub(crate) fn step_words<K: Shape>(flush: bool, p: &[Param], s: &[Iter]) -> StepWords {
     let mut st = K::S::default();
     let n = st.as_ref().len();
     st.as_mut().copy_from_slice(&s[..n]);
@@ -421,7 +438,7 @@ pub(crate) struct LaneKernel {
     /// Which emitted kernel.
     pub(crate) kernel: usize,
     /// Its parameter words (`p[i]` in the emitted code).
-    pub(crate) params: std::sync::Arc<[u32]>,
+    pub(crate) params: std::sync::Arc<[Param]>,
     /// Cycles per phase of the first iteration beyond what the setup counted.
     pub(crate) first: [u64; 8],
     /// Cycles per phase of every further iteration.
@@ -611,7 +628,7 @@ fn iterate<K: Shape>(
 /// keeps its registers.
 #[cold]
 #[inline(never)]
-fn step_flush<K: Shape>(p: &[u32], s: &K::S) -> Step<K::N, K::E> {
+fn step_flush<K: Shape>(p: &[Param], s: &K::S) -> Step<K::N, K::E> {
     K::step_flush(p, s)
 }
 

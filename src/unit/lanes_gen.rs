@@ -317,14 +317,14 @@ impl<'a> Gen<'a> {
         let p = self.param(w);
         let v = if flushed {
             self.var(
-                format!("L::splat({p}).fl()"),
+                format!("L::of({p}).fl()"),
                 Info {
                     flushed: true,
                     ..Info::default()
                 },
             )
         } else {
-            self.var(format!("L::splat({p})"), word_info(w))
+            self.var(format!("L::of({p})"), word_info(w))
         };
         self.f.consts.push(((origin, flushed), v));
         v
@@ -397,7 +397,7 @@ impl<'a> Gen<'a> {
             Cyc::Known(k, _) => {
                 let k = u32::try_from(k).map_err(|_| "a cycle count overflows")?;
                 let p = self.param(k);
-                Ok(self.cyc_var(format!("L::splat({p})")))
+                Ok(self.cyc_var(format!("L::of({p})")))
             }
         }
     }
@@ -648,7 +648,7 @@ impl<'a> Gen<'a> {
                                 if q != 0 {
                                     let (pd, pq) = (self.param(d), self.param(q));
                                     let m = self.var(format!("v{d4}.eq_k({pd})"), Info::default());
-                                    let w = self.var(format!("L::splat({pq})"), info);
+                                    let w = self.var(format!("L::of({pq})"), info);
                                     r = self.var(format!("L::select(v{m}, v{w}, v{r})"), info);
                                 }
                             }
@@ -673,7 +673,8 @@ impl<'a> Gen<'a> {
                                 return Err("a wait on lane data in the iteration".into());
                             };
                             let from = self.cyc_opnd(c[phase])?;
-                            let t = self.param(target);
+                            // The parameter is the target and the cycle that sees it.
+                            let t = self.param(target.wrapping_add(1));
                             c[phase] =
                                 Cyc::Var(self.cyc_var(format!("c{from}.add_wait({t}, v{x})")));
                             self.bound += u64::from(target) + 1;
@@ -1327,8 +1328,8 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         let _ = write!(
             steps,
             "    #[inline(always)]\n    \
-             fn {name}(p: &[u32], s: &Self::S) -> Step<Self::N, Self::E> {{\n        \
-             let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
+             fn {name}(p: &[Param], s: &Self::S) -> Step<Self::N, Self::E> {{\n        \
+             let p: &[Param; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
              type L = Iter;\n{}        \
              Step {{\n            n: [{}],\n            done: v{},\n            ok: v{ok},\n            e: [{}],\n        }}\n    }}\n\n",
             g.f.out,
@@ -1373,8 +1374,8 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         });
     }
     let finish = format!(
-        "    fn finish(p: &[u32], e: &Self::E) -> [Iter; READOUT] {{\n        \
-         let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
+        "    fn finish(p: &[Param], e: &Self::E) -> [Iter; READOUT] {{\n        \
+         let p: &[Param; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
          type L = Iter;\n{}        [{}]\n    }}\n",
         g.f.out,
         outs.join(", ")
@@ -1443,8 +1444,8 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
     let text = super::reroll::reroll(&text, &g.snaps, 27).unwrap_or(text);
     let setup = format!(
         "    #[inline(never)]\n    \
-         fn setup(p: &[u32], rom: &[Setup; 27], r: &mut Records) {{\n        \
-         let p: &[u32; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
+         fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {{\n        \
+         let p: &[Param; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
          type L = Setup;\n{text}    }}\n\n",
     );
 
@@ -1523,7 +1524,7 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
          #![allow(clippy::all)]\n\
          // Merged words a later block overwrites before reading are left to the compiler.\n\
          #![allow(unused_variables)]\n\n\
-         use super::lanes::{{drive, Iter, LaneKernel, Records, Setup, Shape, Step, READOUT}};\n\
+         use super::lanes::{{drive, Iter, LaneKernel, Param, Records, Setup, Shape, Step, READOUT}};\n\
          use super::Output;\n\n\
          /// The structure of each lane kernel.\n\
          pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
@@ -1533,7 +1534,7 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
          }}\n\n\
          /// A kernel's step, flushing or plain.\n\
          #[cfg(test)]\n\
-         pub(crate) fn steps(kernel: usize) -> fn(bool, &[u32], &[Iter]) -> super::lanes::StepWords {{\n    \
+         pub(crate) fn steps(kernel: usize) -> fn(bool, &[Param], &[Iter]) -> super::lanes::StepWords {{\n    \
          match kernel {{\n{step_arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
          }}\n\n{mods}",
         n = progs.len(),
@@ -1560,7 +1561,7 @@ pub(crate) fn lane_kernel(
         .position(|&s| s == h)?;
     Some(LaneKernel {
         kernel,
-        params: e.params.into(),
+        params: e.params.iter().map(|&w| super::lanes::param(w)).collect(),
         first: e.first,
         trip: e.trip,
         exit: e.exit,

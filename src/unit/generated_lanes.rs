@@ -29,18 +29,18 @@ pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], 
     }
 }
 
-/// A kernel's step, flushing or plain.
+/// A kernel's step, flushing or plain, and its bound word (`Shape::BOUND`).
 #[cfg(test)]
-pub(crate) fn steps(kernel: usize) -> fn(bool, &[Param], &[Iter]) -> super::lanes::StepWords {
+pub(crate) fn steps(kernel: usize) -> (fn(bool, &[Param], &[Iter]) -> super::lanes::StepWords, Option<(usize, &'static [usize])>) {
     match kernel {
-        0 => super::lanes::step_words::<lk0::K>,
-        1 => super::lanes::step_words::<lk1::K>,
-        2 => super::lanes::step_words::<lk2::K>,
-        3 => super::lanes::step_words::<lk3::K>,
-        4 => super::lanes::step_words::<lk4::K>,
-        5 => super::lanes::step_words::<lk5::K>,
-        6 => super::lanes::step_words::<lk6::K>,
-        7 => super::lanes::step_words::<lk7::K>,
+        0 => (super::lanes::step_words::<lk0::K>, <lk0::K as Shape>::BOUND),
+        1 => (super::lanes::step_words::<lk1::K>, <lk1::K as Shape>::BOUND),
+        2 => (super::lanes::step_words::<lk2::K>, <lk2::K as Shape>::BOUND),
+        3 => (super::lanes::step_words::<lk3::K>, <lk3::K as Shape>::BOUND),
+        4 => (super::lanes::step_words::<lk4::K>, <lk4::K as Shape>::BOUND),
+        5 => (super::lanes::step_words::<lk5::K>, <lk5::K as Shape>::BOUND),
+        6 => (super::lanes::step_words::<lk6::K>, <lk6::K as Shape>::BOUND),
+        7 => (super::lanes::step_words::<lk7::K>, <lk7::K as Shape>::BOUND),
         k => unreachable!("no lane kernel {k}"),
     }
 }
@@ -50,7 +50,7 @@ pub(crate) mod lk0 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x2c6ea6a8703ad8be;
+    pub(crate) const SHAPE: u64 = 0x3d656f92c2aee84f;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -60,9 +60,10 @@ pub(crate) mod lk0 {
 
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
-        type S = [Iter; 10];
+        type S = [Iter; 11];
         type N = [Iter; 4];
         const CHANGED: &'static [usize] = &[6, 7, 8, 9];
+        const BOUND: Option<(usize, &'static [usize])> = Some((10, &[0, 1, 2, 3, 4, 5]));
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -509,9 +510,16 @@ pub(crate) mod lk0 {
             let v519 = L::of(p[180]);
             let v520 = L::of(p[181]);
             let v521 = L::select(v406, v519, v520);
-            let v522 = L::of(p[182]);
-            let v523 = L::of(p[183]);
-            let v524 = L::of(p[184]);
+            let v522 = L::unbounded();
+            let v523 = v522.min_nonzero(v507);
+            let v524 = v523.min_nonzero(v508);
+            let v525 = v524.min_nonzero(v509);
+            let v526 = v525.min_nonzero(v510);
+            let v527 = v526.min_nonzero(v511);
+            let v528 = v527.min_nonzero(v512);
+            let v529 = L::of(p[182]);
+            let v530 = L::of(p[183]);
+            let v531 = L::of(p[184]);
             r.finished = v406;
             r.cycles[0] = c73;
             r.cycles[1] = c68;
@@ -527,10 +535,11 @@ pub(crate) mod lk0 {
             r.carried[3] = v510;
             r.carried[4] = v511;
             r.carried[5] = v512;
-            r.carried[6] = v522;
-            r.carried[7] = v523;
-            r.carried[8] = v524;
+            r.carried[6] = v529;
+            r.carried[7] = v530;
+            r.carried[8] = v531;
             r.carried[9] = v513;
+            r.carried[10] = v528;
             r.readout[0] = v404;
             r.readout[1] = v513;
             r.readout[2] = v515;
@@ -554,87 +563,84 @@ pub(crate) mod lk0 {
             let v7 = s[7];
             let v8 = s[8];
             let v9 = s[9];
-            let v10 = v6.fmul(v6);
-            let v11 = L::unbounded();
-            let v12 = v11.min_abs(v10);
-            let v13 = v7.fmul(v7);
-            let v14 = v12.min_abs(v13);
-            let v15 = v8.fmul(v8);
-            let v16 = v14.min_abs(v15);
-            let v17 = v10.fadd(v13);
-            let v18 = v17.fadd(v15);
-            let v19 = v18.sqrt();
-            let v20 = v6.fdiv(v19);
-            let v21 = v16.min_abs(v20);
-            let v22 = v7.fdiv(v19);
-            let v23 = v21.min_abs(v22);
-            let v24 = v8.fdiv(v19);
-            let v25 = v23.min_abs(v24);
-            let v26 = v0.fmul(v20);
-            let v27 = v25.min_nonzero(v26);
-            let v28 = v3.fmul(v22);
-            let v29 = v27.min_nonzero(v28);
-            let v30 = v4.fmul(v24);
-            let v31 = v29.min_nonzero(v30);
-            let v32 = v3.fmul(v20);
-            let v33 = v31.min_nonzero(v32);
-            let v34 = v1.fmul(v22);
-            let v35 = v33.min_nonzero(v34);
-            let v36 = v5.fmul(v24);
-            let v37 = v35.min_nonzero(v36);
-            let v38 = v4.fmul(v20);
-            let v39 = v37.min_nonzero(v38);
-            let v40 = v5.fmul(v22);
-            let v41 = v39.min_nonzero(v40);
-            let v42 = v2.fmul(v24);
-            let v43 = v41.min_nonzero(v42);
-            let v44 = v26.fadd(v28);
-            let v45 = v32.fadd(v34);
-            let v46 = v38.fadd(v40);
-            let v47 = v44.fadd(v30);
-            let v48 = v45.fadd(v36);
-            let v49 = v46.fadd(v42);
-            let v50 = v47.fmul(v20);
-            let v51 = v43.min_abs(v50);
-            let v52 = v48.fmul(v22);
-            let v53 = v51.min_abs(v52);
-            let v54 = v49.fmul(v24);
-            let v55 = v53.min_abs(v54);
-            let v56 = v50.fadd(v52);
-            let v57 = v56.fadd(v54);
-            let v58 = v57.fmul(v20);
-            let v59 = v55.min_abs(v58);
-            let v60 = v57.fmul(v22);
-            let v61 = v59.min_abs(v60);
-            let v62 = v57.fmul(v24);
-            let v63 = v61.min_abs(v62);
-            let v64 = v47.fsub(v58);
-            let v65 = v48.fsub(v60);
-            let v66 = v49.fsub(v62);
-            let v67 = v64.fmul(v64);
-            let v68 = v63.min_abs(v67);
-            let v69 = v65.fmul(v65);
-            let v70 = v68.min_abs(v69);
-            let v71 = v66.fmul(v66);
-            let v72 = v70.min_abs(v71);
-            let v73 = v67.fadd(v69);
-            let v74 = v73.fadd(v71);
-            let v75 = v74.sqrt();
-            let v76 = v57.abs();
-            let v77 = L::of(p[159]);
-            let v78 = v76.fmul(v77);
-            let v79 = v72.min_abs(v78);
-            let v80 = v75.le(v78);
-            let v81 = v80.bit();
-            let v82 = v9.eq_k(p[160]);
-            let v83 = v80.or(v82);
-            let v84 = v9.inc(p[161]);
-            let v85 = v79.floor_ok();
+            let v10 = s[10];
+            let v11 = v6.fmul(v6);
+            let v12 = L::unbounded();
+            let v13 = v12.min_abs(v11);
+            let v14 = v7.fmul(v7);
+            let v15 = v13.min_abs(v14);
+            let v16 = v8.fmul(v8);
+            let v17 = v15.min_abs(v16);
+            let v18 = v11.fadd(v14);
+            let v19 = v18.fadd(v16);
+            let v20 = v19.sqrt();
+            let v21 = v6.fdiv(v20);
+            let v22 = v17.min_abs(v21);
+            let v23 = v7.fdiv(v20);
+            let v24 = v22.min_abs(v23);
+            let v25 = v8.fdiv(v20);
+            let v26 = v24.min_abs(v25);
+            let v27 = v0.fmul(v21);
+            let v28 = v12.min_abs(v21);
+            let v29 = v3.fmul(v23);
+            let v30 = v28.min_abs(v23);
+            let v31 = v4.fmul(v25);
+            let v32 = v30.min_abs(v25);
+            let v33 = v3.fmul(v21);
+            let v34 = v1.fmul(v23);
+            let v35 = v5.fmul(v25);
+            let v36 = v4.fmul(v21);
+            let v37 = v5.fmul(v23);
+            let v38 = v2.fmul(v25);
+            let v39 = v27.fadd(v29);
+            let v40 = v33.fadd(v34);
+            let v41 = v36.fadd(v37);
+            let v42 = v39.fadd(v31);
+            let v43 = v40.fadd(v35);
+            let v44 = v41.fadd(v38);
+            let v45 = v42.fmul(v21);
+            let v46 = v26.min_abs(v45);
+            let v47 = v43.fmul(v23);
+            let v48 = v46.min_abs(v47);
+            let v49 = v44.fmul(v25);
+            let v50 = v48.min_abs(v49);
+            let v51 = v45.fadd(v47);
+            let v52 = v51.fadd(v49);
+            let v53 = v52.fmul(v21);
+            let v54 = v50.min_abs(v53);
+            let v55 = v52.fmul(v23);
+            let v56 = v54.min_abs(v55);
+            let v57 = v52.fmul(v25);
+            let v58 = v56.min_abs(v57);
+            let v59 = v42.fsub(v53);
+            let v60 = v43.fsub(v55);
+            let v61 = v44.fsub(v57);
+            let v62 = v59.fmul(v59);
+            let v63 = v58.min_abs(v62);
+            let v64 = v60.fmul(v60);
+            let v65 = v63.min_abs(v64);
+            let v66 = v61.fmul(v61);
+            let v67 = v65.min_abs(v66);
+            let v68 = v62.fadd(v64);
+            let v69 = v68.fadd(v66);
+            let v70 = v69.sqrt();
+            let v71 = v52.abs();
+            let v72 = L::of(p[159]);
+            let v73 = v71.fmul(v72);
+            let v74 = v67.min_abs(v73);
+            let v75 = v70.le(v73);
+            let v76 = v75.bit();
+            let v77 = v9.eq_k(p[160]);
+            let v78 = v75.or(v77);
+            let v79 = v9.inc(p[161]);
+            let v80 = v32.fmul(v10);
+            let v81 = v74.min_abs(v80);
+            let v82 = v81.floor_ok();
             Step {
-                n: [v47, v48, v49, v84],
-                done: v83,
-                ok: v85,
-                e: [v47, v57, v48, v49, v9, v81],
+                n: [v42, v43, v44, v79],
+                done: v78,
+                ok: v82,
+                e: [v42, v52, v43, v44, v9, v76],
             }
         }
 
@@ -732,7 +738,7 @@ pub(crate) mod lk1 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x0c9f5f85f6f3203c;
+    pub(crate) const SHAPE: u64 = 0xaa87d300bd14ba7d;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -742,9 +748,10 @@ pub(crate) mod lk1 {
 
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
-        type S = [Iter; 10];
+        type S = [Iter; 11];
         type N = [Iter; 4];
         const CHANGED: &'static [usize] = &[6, 7, 8, 9];
+        const BOUND: Option<(usize, &'static [usize])> = Some((10, &[0, 1, 2, 3, 4, 5]));
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -1191,9 +1198,16 @@ pub(crate) mod lk1 {
             let v519 = L::of(p[180]);
             let v520 = L::of(p[181]);
             let v521 = L::select(v406, v519, v520);
-            let v522 = L::of(p[182]);
-            let v523 = L::of(p[183]);
-            let v524 = L::of(p[184]);
+            let v522 = L::unbounded();
+            let v523 = v522.min_nonzero(v507);
+            let v524 = v523.min_nonzero(v508);
+            let v525 = v524.min_nonzero(v509);
+            let v526 = v525.min_nonzero(v510);
+            let v527 = v526.min_nonzero(v511);
+            let v528 = v527.min_nonzero(v512);
+            let v529 = L::of(p[182]);
+            let v530 = L::of(p[183]);
+            let v531 = L::of(p[184]);
             r.finished = v406;
             r.cycles[0] = c73;
             r.cycles[1] = c68;
@@ -1209,10 +1223,11 @@ pub(crate) mod lk1 {
             r.carried[3] = v510;
             r.carried[4] = v511;
             r.carried[5] = v512;
-            r.carried[6] = v522;
-            r.carried[7] = v523;
-            r.carried[8] = v524;
+            r.carried[6] = v529;
+            r.carried[7] = v530;
+            r.carried[8] = v531;
             r.carried[9] = v513;
+            r.carried[10] = v528;
             r.readout[0] = v404;
             r.readout[1] = v513;
             r.readout[2] = v515;
@@ -1236,87 +1251,84 @@ pub(crate) mod lk1 {
             let v7 = s[7];
             let v8 = s[8];
             let v9 = s[9];
-            let v10 = v6.fmul(v6);
-            let v11 = L::unbounded();
-            let v12 = v11.min_abs(v10);
-            let v13 = v7.fmul(v7);
-            let v14 = v12.min_abs(v13);
-            let v15 = v8.fmul(v8);
-            let v16 = v14.min_abs(v15);
-            let v17 = v10.fadd(v13);
-            let v18 = v17.fadd(v15);
-            let v19 = v18.sqrt();
-            let v20 = v6.fdiv(v19);
-            let v21 = v16.min_abs(v20);
-            let v22 = v7.fdiv(v19);
-            let v23 = v21.min_abs(v22);
-            let v24 = v8.fdiv(v19);
-            let v25 = v23.min_abs(v24);
-            let v26 = v0.fmul(v20);
-            let v27 = v25.min_nonzero(v26);
-            let v28 = v3.fmul(v22);
-            let v29 = v27.min_nonzero(v28);
-            let v30 = v4.fmul(v24);
-            let v31 = v29.min_nonzero(v30);
-            let v32 = v3.fmul(v20);
-            let v33 = v31.min_nonzero(v32);
-            let v34 = v1.fmul(v22);
-            let v35 = v33.min_nonzero(v34);
-            let v36 = v5.fmul(v24);
-            let v37 = v35.min_nonzero(v36);
-            let v38 = v4.fmul(v20);
-            let v39 = v37.min_nonzero(v38);
-            let v40 = v5.fmul(v22);
-            let v41 = v39.min_nonzero(v40);
-            let v42 = v2.fmul(v24);
-            let v43 = v41.min_nonzero(v42);
-            let v44 = v26.fadd(v28);
-            let v45 = v32.fadd(v34);
-            let v46 = v38.fadd(v40);
-            let v47 = v44.fadd(v30);
-            let v48 = v45.fadd(v36);
-            let v49 = v46.fadd(v42);
-            let v50 = v47.fmul(v20);
-            let v51 = v43.min_abs(v50);
-            let v52 = v48.fmul(v22);
-            let v53 = v51.min_abs(v52);
-            let v54 = v49.fmul(v24);
-            let v55 = v53.min_abs(v54);
-            let v56 = v50.fadd(v52);
-            let v57 = v56.fadd(v54);
-            let v58 = v57.fmul(v20);
-            let v59 = v55.min_abs(v58);
-            let v60 = v57.fmul(v22);
-            let v61 = v59.min_abs(v60);
-            let v62 = v57.fmul(v24);
-            let v63 = v61.min_abs(v62);
-            let v64 = v47.fsub(v58);
-            let v65 = v48.fsub(v60);
-            let v66 = v49.fsub(v62);
-            let v67 = v64.fmul(v64);
-            let v68 = v63.min_abs(v67);
-            let v69 = v65.fmul(v65);
-            let v70 = v68.min_abs(v69);
-            let v71 = v66.fmul(v66);
-            let v72 = v70.min_abs(v71);
-            let v73 = v67.fadd(v69);
-            let v74 = v73.fadd(v71);
-            let v75 = v74.sqrt();
-            let v76 = v57.abs();
-            let v77 = L::of(p[159]);
-            let v78 = v76.fmul(v77);
-            let v79 = v72.min_abs(v78);
-            let v80 = v75.le(v77);
-            let v81 = v80.bit();
-            let v82 = v9.eq_k(p[160]);
-            let v83 = v80.or(v82);
-            let v84 = v9.inc(p[161]);
-            let v85 = v79.floor_ok();
+            let v10 = s[10];
+            let v11 = v6.fmul(v6);
+            let v12 = L::unbounded();
+            let v13 = v12.min_abs(v11);
+            let v14 = v7.fmul(v7);
+            let v15 = v13.min_abs(v14);
+            let v16 = v8.fmul(v8);
+            let v17 = v15.min_abs(v16);
+            let v18 = v11.fadd(v14);
+            let v19 = v18.fadd(v16);
+            let v20 = v19.sqrt();
+            let v21 = v6.fdiv(v20);
+            let v22 = v17.min_abs(v21);
+            let v23 = v7.fdiv(v20);
+            let v24 = v22.min_abs(v23);
+            let v25 = v8.fdiv(v20);
+            let v26 = v24.min_abs(v25);
+            let v27 = v0.fmul(v21);
+            let v28 = v12.min_abs(v21);
+            let v29 = v3.fmul(v23);
+            let v30 = v28.min_abs(v23);
+            let v31 = v4.fmul(v25);
+            let v32 = v30.min_abs(v25);
+            let v33 = v3.fmul(v21);
+            let v34 = v1.fmul(v23);
+            let v35 = v5.fmul(v25);
+            let v36 = v4.fmul(v21);
+            let v37 = v5.fmul(v23);
+            let v38 = v2.fmul(v25);
+            let v39 = v27.fadd(v29);
+            let v40 = v33.fadd(v34);
+            let v41 = v36.fadd(v37);
+            let v42 = v39.fadd(v31);
+            let v43 = v40.fadd(v35);
+            let v44 = v41.fadd(v38);
+            let v45 = v42.fmul(v21);
+            let v46 = v26.min_abs(v45);
+            let v47 = v43.fmul(v23);
+            let v48 = v46.min_abs(v47);
+            let v49 = v44.fmul(v25);
+            let v50 = v48.min_abs(v49);
+            let v51 = v45.fadd(v47);
+            let v52 = v51.fadd(v49);
+            let v53 = v52.fmul(v21);
+            let v54 = v50.min_abs(v53);
+            let v55 = v52.fmul(v23);
+            let v56 = v54.min_abs(v55);
+            let v57 = v52.fmul(v25);
+            let v58 = v56.min_abs(v57);
+            let v59 = v42.fsub(v53);
+            let v60 = v43.fsub(v55);
+            let v61 = v44.fsub(v57);
+            let v62 = v59.fmul(v59);
+            let v63 = v58.min_abs(v62);
+            let v64 = v60.fmul(v60);
+            let v65 = v63.min_abs(v64);
+            let v66 = v61.fmul(v61);
+            let v67 = v65.min_abs(v66);
+            let v68 = v62.fadd(v64);
+            let v69 = v68.fadd(v66);
+            let v70 = v69.sqrt();
+            let v71 = v52.abs();
+            let v72 = L::of(p[159]);
+            let v73 = v71.fmul(v72);
+            let v74 = v67.min_abs(v73);
+            let v75 = v70.le(v72);
+            let v76 = v75.bit();
+            let v77 = v9.eq_k(p[160]);
+            let v78 = v75.or(v77);
+            let v79 = v9.inc(p[161]);
+            let v80 = v32.fmul(v10);
+            let v81 = v74.min_abs(v80);
+            let v82 = v81.floor_ok();
             Step {
-                n: [v47, v48, v49, v84],
-                done: v83,
-                ok: v85,
-                e: [v47, v57, v48, v49, v9, v81],
+                n: [v42, v43, v44, v79],
+                done: v78,
+                ok: v82,
+                e: [v42, v52, v43, v44, v9, v76],
             }
         }
 
@@ -1414,7 +1426,7 @@ pub(crate) mod lk2 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x4f3a9a91bb1640d2;
+    pub(crate) const SHAPE: u64 = 0xe12a65a1f8dbd3fa;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -1424,9 +1436,10 @@ pub(crate) mod lk2 {
 
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
-        type S = [Iter; 10];
+        type S = [Iter; 11];
         type N = [Iter; 4];
         const CHANGED: &'static [usize] = &[6, 7, 8, 9];
+        const BOUND: Option<(usize, &'static [usize])> = Some((10, &[0, 1, 2, 3, 4, 5]));
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -1876,9 +1889,16 @@ pub(crate) mod lk2 {
             let v522 = L::of(p[180]);
             let v523 = L::of(p[181]);
             let v524 = L::select(v406, v522, v523);
-            let v525 = L::of(p[182]);
-            let v526 = L::of(p[183]);
-            let v527 = L::of(p[184]);
+            let v525 = L::unbounded();
+            let v526 = v525.min_nonzero(v510);
+            let v527 = v526.min_nonzero(v511);
+            let v528 = v527.min_nonzero(v512);
+            let v529 = v528.min_nonzero(v513);
+            let v530 = v529.min_nonzero(v514);
+            let v531 = v530.min_nonzero(v515);
+            let v532 = L::of(p[182]);
+            let v533 = L::of(p[183]);
+            let v534 = L::of(p[184]);
             r.finished = v406;
             r.cycles[0] = c73;
             r.cycles[1] = c68;
@@ -1894,10 +1914,11 @@ pub(crate) mod lk2 {
             r.carried[3] = v513;
             r.carried[4] = v514;
             r.carried[5] = v515;
-            r.carried[6] = v525;
-            r.carried[7] = v526;
-            r.carried[8] = v527;
+            r.carried[6] = v532;
+            r.carried[7] = v533;
+            r.carried[8] = v534;
             r.carried[9] = v516;
+            r.carried[10] = v531;
             r.readout[0] = v404;
             r.readout[1] = v516;
             r.readout[2] = v518;
@@ -1921,87 +1942,84 @@ pub(crate) mod lk2 {
             let v7 = s[7];
             let v8 = s[8];
             let v9 = s[9];
-            let v10 = v6.fmul(v6);
-            let v11 = L::unbounded();
-            let v12 = v11.min_abs(v10);
-            let v13 = v7.fmul(v7);
-            let v14 = v12.min_abs(v13);
-            let v15 = v8.fmul(v8);
-            let v16 = v14.min_abs(v15);
-            let v17 = v10.fadd(v13);
-            let v18 = v17.fadd(v15);
-            let v19 = v18.sqrt();
-            let v20 = v6.fdiv(v19);
-            let v21 = v16.min_abs(v20);
-            let v22 = v7.fdiv(v19);
-            let v23 = v21.min_abs(v22);
-            let v24 = v8.fdiv(v19);
-            let v25 = v23.min_abs(v24);
-            let v26 = v0.fmul(v20);
-            let v27 = v25.min_nonzero(v26);
-            let v28 = v3.fmul(v22);
-            let v29 = v27.min_nonzero(v28);
-            let v30 = v4.fmul(v24);
-            let v31 = v29.min_nonzero(v30);
-            let v32 = v3.fmul(v20);
-            let v33 = v31.min_nonzero(v32);
-            let v34 = v1.fmul(v22);
-            let v35 = v33.min_nonzero(v34);
-            let v36 = v5.fmul(v24);
-            let v37 = v35.min_nonzero(v36);
-            let v38 = v4.fmul(v20);
-            let v39 = v37.min_nonzero(v38);
-            let v40 = v5.fmul(v22);
-            let v41 = v39.min_nonzero(v40);
-            let v42 = v2.fmul(v24);
-            let v43 = v41.min_nonzero(v42);
-            let v44 = v26.fadd(v28);
-            let v45 = v32.fadd(v34);
-            let v46 = v38.fadd(v40);
-            let v47 = v44.fadd(v30);
-            let v48 = v45.fadd(v36);
-            let v49 = v46.fadd(v42);
-            let v50 = v47.fmul(v20);
-            let v51 = v43.min_abs(v50);
-            let v52 = v48.fmul(v22);
-            let v53 = v51.min_abs(v52);
-            let v54 = v49.fmul(v24);
-            let v55 = v53.min_abs(v54);
-            let v56 = v50.fadd(v52);
-            let v57 = v56.fadd(v54);
-            let v58 = v57.fmul(v20);
-            let v59 = v55.min_abs(v58);
-            let v60 = v57.fmul(v22);
-            let v61 = v59.min_abs(v60);
-            let v62 = v57.fmul(v24);
-            let v63 = v61.min_abs(v62);
-            let v64 = v47.fsub(v58);
-            let v65 = v48.fsub(v60);
-            let v66 = v49.fsub(v62);
-            let v67 = v64.fmul(v64);
-            let v68 = v63.min_abs(v67);
-            let v69 = v65.fmul(v65);
-            let v70 = v68.min_abs(v69);
-            let v71 = v66.fmul(v66);
-            let v72 = v70.min_abs(v71);
-            let v73 = v67.fadd(v69);
-            let v74 = v73.fadd(v71);
-            let v75 = v74.sqrt();
-            let v76 = v57.abs();
-            let v77 = L::of(p[159]);
-            let v78 = v76.fmul(v77);
-            let v79 = v72.min_abs(v78);
-            let v80 = v75.le(v78);
-            let v81 = v80.bit();
-            let v82 = v9.eq_k(p[160]);
-            let v83 = v80.or(v82);
-            let v84 = v9.inc(p[161]);
-            let v85 = v79.floor_ok();
+            let v10 = s[10];
+            let v11 = v6.fmul(v6);
+            let v12 = L::unbounded();
+            let v13 = v12.min_abs(v11);
+            let v14 = v7.fmul(v7);
+            let v15 = v13.min_abs(v14);
+            let v16 = v8.fmul(v8);
+            let v17 = v15.min_abs(v16);
+            let v18 = v11.fadd(v14);
+            let v19 = v18.fadd(v16);
+            let v20 = v19.sqrt();
+            let v21 = v6.fdiv(v20);
+            let v22 = v17.min_abs(v21);
+            let v23 = v7.fdiv(v20);
+            let v24 = v22.min_abs(v23);
+            let v25 = v8.fdiv(v20);
+            let v26 = v24.min_abs(v25);
+            let v27 = v0.fmul(v21);
+            let v28 = v12.min_abs(v21);
+            let v29 = v3.fmul(v23);
+            let v30 = v28.min_abs(v23);
+            let v31 = v4.fmul(v25);
+            let v32 = v30.min_abs(v25);
+            let v33 = v3.fmul(v21);
+            let v34 = v1.fmul(v23);
+            let v35 = v5.fmul(v25);
+            let v36 = v4.fmul(v21);
+            let v37 = v5.fmul(v23);
+            let v38 = v2.fmul(v25);
+            let v39 = v27.fadd(v29);
+            let v40 = v33.fadd(v34);
+            let v41 = v36.fadd(v37);
+            let v42 = v39.fadd(v31);
+            let v43 = v40.fadd(v35);
+            let v44 = v41.fadd(v38);
+            let v45 = v42.fmul(v21);
+            let v46 = v26.min_abs(v45);
+            let v47 = v43.fmul(v23);
+            let v48 = v46.min_abs(v47);
+            let v49 = v44.fmul(v25);
+            let v50 = v48.min_abs(v49);
+            let v51 = v45.fadd(v47);
+            let v52 = v51.fadd(v49);
+            let v53 = v52.fmul(v21);
+            let v54 = v50.min_abs(v53);
+            let v55 = v52.fmul(v23);
+            let v56 = v54.min_abs(v55);
+            let v57 = v52.fmul(v25);
+            let v58 = v56.min_abs(v57);
+            let v59 = v42.fsub(v53);
+            let v60 = v43.fsub(v55);
+            let v61 = v44.fsub(v57);
+            let v62 = v59.fmul(v59);
+            let v63 = v58.min_abs(v62);
+            let v64 = v60.fmul(v60);
+            let v65 = v63.min_abs(v64);
+            let v66 = v61.fmul(v61);
+            let v67 = v65.min_abs(v66);
+            let v68 = v62.fadd(v64);
+            let v69 = v68.fadd(v66);
+            let v70 = v69.sqrt();
+            let v71 = v52.abs();
+            let v72 = L::of(p[159]);
+            let v73 = v71.fmul(v72);
+            let v74 = v67.min_abs(v73);
+            let v75 = v70.le(v73);
+            let v76 = v75.bit();
+            let v77 = v9.eq_k(p[160]);
+            let v78 = v75.or(v77);
+            let v79 = v9.inc(p[161]);
+            let v80 = v32.fmul(v10);
+            let v81 = v74.min_abs(v80);
+            let v82 = v81.floor_ok();
             Step {
-                n: [v47, v48, v49, v84],
-                done: v83,
-                ok: v85,
-                e: [v47, v57, v48, v49, v9, v81],
+                n: [v42, v43, v44, v79],
+                done: v78,
+                ok: v82,
+                e: [v42, v52, v43, v44, v9, v76],
             }
         }
 
@@ -2099,7 +2117,7 @@ pub(crate) mod lk3 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x829fba64b1456828;
+    pub(crate) const SHAPE: u64 = 0x3f7ab313bc6553f4;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -2109,9 +2127,10 @@ pub(crate) mod lk3 {
 
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
-        type S = [Iter; 10];
+        type S = [Iter; 11];
         type N = [Iter; 4];
         const CHANGED: &'static [usize] = &[6, 7, 8, 9];
+        const BOUND: Option<(usize, &'static [usize])> = Some((10, &[0, 1, 2, 3, 4, 5]));
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -2561,9 +2580,16 @@ pub(crate) mod lk3 {
             let v522 = L::of(p[180]);
             let v523 = L::of(p[181]);
             let v524 = L::select(v406, v522, v523);
-            let v525 = L::of(p[182]);
-            let v526 = L::of(p[183]);
-            let v527 = L::of(p[184]);
+            let v525 = L::unbounded();
+            let v526 = v525.min_nonzero(v510);
+            let v527 = v526.min_nonzero(v511);
+            let v528 = v527.min_nonzero(v512);
+            let v529 = v528.min_nonzero(v513);
+            let v530 = v529.min_nonzero(v514);
+            let v531 = v530.min_nonzero(v515);
+            let v532 = L::of(p[182]);
+            let v533 = L::of(p[183]);
+            let v534 = L::of(p[184]);
             r.finished = v406;
             r.cycles[0] = c73;
             r.cycles[1] = c68;
@@ -2579,10 +2605,11 @@ pub(crate) mod lk3 {
             r.carried[3] = v513;
             r.carried[4] = v514;
             r.carried[5] = v515;
-            r.carried[6] = v525;
-            r.carried[7] = v526;
-            r.carried[8] = v527;
+            r.carried[6] = v532;
+            r.carried[7] = v533;
+            r.carried[8] = v534;
             r.carried[9] = v516;
+            r.carried[10] = v531;
             r.readout[0] = v404;
             r.readout[1] = v516;
             r.readout[2] = v518;
@@ -2606,87 +2633,84 @@ pub(crate) mod lk3 {
             let v7 = s[7];
             let v8 = s[8];
             let v9 = s[9];
-            let v10 = v6.fmul(v6);
-            let v11 = L::unbounded();
-            let v12 = v11.min_abs(v10);
-            let v13 = v7.fmul(v7);
-            let v14 = v12.min_abs(v13);
-            let v15 = v8.fmul(v8);
-            let v16 = v14.min_abs(v15);
-            let v17 = v10.fadd(v13);
-            let v18 = v17.fadd(v15);
-            let v19 = v18.sqrt();
-            let v20 = v6.fdiv(v19);
-            let v21 = v16.min_abs(v20);
-            let v22 = v7.fdiv(v19);
-            let v23 = v21.min_abs(v22);
-            let v24 = v8.fdiv(v19);
-            let v25 = v23.min_abs(v24);
-            let v26 = v0.fmul(v20);
-            let v27 = v25.min_nonzero(v26);
-            let v28 = v3.fmul(v22);
-            let v29 = v27.min_nonzero(v28);
-            let v30 = v4.fmul(v24);
-            let v31 = v29.min_nonzero(v30);
-            let v32 = v3.fmul(v20);
-            let v33 = v31.min_nonzero(v32);
-            let v34 = v1.fmul(v22);
-            let v35 = v33.min_nonzero(v34);
-            let v36 = v5.fmul(v24);
-            let v37 = v35.min_nonzero(v36);
-            let v38 = v4.fmul(v20);
-            let v39 = v37.min_nonzero(v38);
-            let v40 = v5.fmul(v22);
-            let v41 = v39.min_nonzero(v40);
-            let v42 = v2.fmul(v24);
-            let v43 = v41.min_nonzero(v42);
-            let v44 = v26.fadd(v28);
-            let v45 = v32.fadd(v34);
-            let v46 = v38.fadd(v40);
-            let v47 = v44.fadd(v30);
-            let v48 = v45.fadd(v36);
-            let v49 = v46.fadd(v42);
-            let v50 = v47.fmul(v20);
-            let v51 = v43.min_abs(v50);
-            let v52 = v48.fmul(v22);
-            let v53 = v51.min_abs(v52);
-            let v54 = v49.fmul(v24);
-            let v55 = v53.min_abs(v54);
-            let v56 = v50.fadd(v52);
-            let v57 = v56.fadd(v54);
-            let v58 = v57.fmul(v20);
-            let v59 = v55.min_abs(v58);
-            let v60 = v57.fmul(v22);
-            let v61 = v59.min_abs(v60);
-            let v62 = v57.fmul(v24);
-            let v63 = v61.min_abs(v62);
-            let v64 = v47.fsub(v58);
-            let v65 = v48.fsub(v60);
-            let v66 = v49.fsub(v62);
-            let v67 = v64.fmul(v64);
-            let v68 = v63.min_abs(v67);
-            let v69 = v65.fmul(v65);
-            let v70 = v68.min_abs(v69);
-            let v71 = v66.fmul(v66);
-            let v72 = v70.min_abs(v71);
-            let v73 = v67.fadd(v69);
-            let v74 = v73.fadd(v71);
-            let v75 = v74.sqrt();
-            let v76 = v57.abs();
-            let v77 = L::of(p[159]);
-            let v78 = v76.fmul(v77);
-            let v79 = v72.min_abs(v78);
-            let v80 = v75.le(v77);
-            let v81 = v80.bit();
-            let v82 = v9.eq_k(p[160]);
-            let v83 = v80.or(v82);
-            let v84 = v9.inc(p[161]);
-            let v85 = v79.floor_ok();
+            let v10 = s[10];
+            let v11 = v6.fmul(v6);
+            let v12 = L::unbounded();
+            let v13 = v12.min_abs(v11);
+            let v14 = v7.fmul(v7);
+            let v15 = v13.min_abs(v14);
+            let v16 = v8.fmul(v8);
+            let v17 = v15.min_abs(v16);
+            let v18 = v11.fadd(v14);
+            let v19 = v18.fadd(v16);
+            let v20 = v19.sqrt();
+            let v21 = v6.fdiv(v20);
+            let v22 = v17.min_abs(v21);
+            let v23 = v7.fdiv(v20);
+            let v24 = v22.min_abs(v23);
+            let v25 = v8.fdiv(v20);
+            let v26 = v24.min_abs(v25);
+            let v27 = v0.fmul(v21);
+            let v28 = v12.min_abs(v21);
+            let v29 = v3.fmul(v23);
+            let v30 = v28.min_abs(v23);
+            let v31 = v4.fmul(v25);
+            let v32 = v30.min_abs(v25);
+            let v33 = v3.fmul(v21);
+            let v34 = v1.fmul(v23);
+            let v35 = v5.fmul(v25);
+            let v36 = v4.fmul(v21);
+            let v37 = v5.fmul(v23);
+            let v38 = v2.fmul(v25);
+            let v39 = v27.fadd(v29);
+            let v40 = v33.fadd(v34);
+            let v41 = v36.fadd(v37);
+            let v42 = v39.fadd(v31);
+            let v43 = v40.fadd(v35);
+            let v44 = v41.fadd(v38);
+            let v45 = v42.fmul(v21);
+            let v46 = v26.min_abs(v45);
+            let v47 = v43.fmul(v23);
+            let v48 = v46.min_abs(v47);
+            let v49 = v44.fmul(v25);
+            let v50 = v48.min_abs(v49);
+            let v51 = v45.fadd(v47);
+            let v52 = v51.fadd(v49);
+            let v53 = v52.fmul(v21);
+            let v54 = v50.min_abs(v53);
+            let v55 = v52.fmul(v23);
+            let v56 = v54.min_abs(v55);
+            let v57 = v52.fmul(v25);
+            let v58 = v56.min_abs(v57);
+            let v59 = v42.fsub(v53);
+            let v60 = v43.fsub(v55);
+            let v61 = v44.fsub(v57);
+            let v62 = v59.fmul(v59);
+            let v63 = v58.min_abs(v62);
+            let v64 = v60.fmul(v60);
+            let v65 = v63.min_abs(v64);
+            let v66 = v61.fmul(v61);
+            let v67 = v65.min_abs(v66);
+            let v68 = v62.fadd(v64);
+            let v69 = v68.fadd(v66);
+            let v70 = v69.sqrt();
+            let v71 = v52.abs();
+            let v72 = L::of(p[159]);
+            let v73 = v71.fmul(v72);
+            let v74 = v67.min_abs(v73);
+            let v75 = v70.le(v72);
+            let v76 = v75.bit();
+            let v77 = v9.eq_k(p[160]);
+            let v78 = v75.or(v77);
+            let v79 = v9.inc(p[161]);
+            let v80 = v32.fmul(v10);
+            let v81 = v74.min_abs(v80);
+            let v82 = v81.floor_ok();
             Step {
-                n: [v47, v48, v49, v84],
-                done: v83,
-                ok: v85,
-                e: [v47, v57, v48, v49, v9, v81],
+                n: [v42, v43, v44, v79],
+                done: v78,
+                ok: v82,
+                e: [v42, v52, v43, v44, v9, v76],
             }
         }
 
@@ -2784,7 +2808,7 @@ pub(crate) mod lk4 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x0006e34cb1efc43a;
+    pub(crate) const SHAPE: u64 = 0x07ad315c33a352ef;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -2794,9 +2818,10 @@ pub(crate) mod lk4 {
 
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
-        type S = [Iter; 10];
+        type S = [Iter; 11];
         type N = [Iter; 4];
         const CHANGED: &'static [usize] = &[6, 7, 8, 9];
+        const BOUND: Option<(usize, &'static [usize])> = Some((10, &[0, 1, 2, 3, 4, 5]));
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -3271,6 +3296,13 @@ pub(crate) mod lk4 {
             let v540 = L::of(p[184]);
             let v541 = L::of(p[185]);
             let v542 = L::select(v406, v540, v541);
+            let v543 = L::unbounded();
+            let v544 = v543.min_nonzero(v507);
+            let v545 = v544.min_nonzero(v508);
+            let v546 = v545.min_nonzero(v509);
+            let v547 = v546.min_nonzero(v510);
+            let v548 = v547.min_nonzero(v511);
+            let v549 = v548.min_nonzero(v512);
             r.finished = v406;
             r.cycles[0] = c81;
             r.cycles[1] = c68;
@@ -3290,6 +3322,7 @@ pub(crate) mod lk4 {
             r.carried[7] = v532;
             r.carried[8] = v533;
             r.carried[9] = v534;
+            r.carried[10] = v549;
             r.readout[0] = v404;
             r.readout[1] = v534;
             r.readout[2] = v536;
@@ -3313,87 +3346,84 @@ pub(crate) mod lk4 {
             let v7 = s[7];
             let v8 = s[8];
             let v9 = s[9];
-            let v10 = v6.fmul(v6);
-            let v11 = L::unbounded();
-            let v12 = v11.min_abs(v10);
-            let v13 = v7.fmul(v7);
-            let v14 = v12.min_abs(v13);
-            let v15 = v8.fmul(v8);
-            let v16 = v14.min_abs(v15);
-            let v17 = v10.fadd(v13);
-            let v18 = v17.fadd(v15);
-            let v19 = v18.sqrt();
-            let v20 = v6.fdiv(v19);
-            let v21 = v16.min_abs(v20);
-            let v22 = v7.fdiv(v19);
-            let v23 = v21.min_abs(v22);
-            let v24 = v8.fdiv(v19);
-            let v25 = v23.min_abs(v24);
-            let v26 = v0.fmul(v20);
-            let v27 = v25.min_nonzero(v26);
-            let v28 = v3.fmul(v22);
-            let v29 = v27.min_nonzero(v28);
-            let v30 = v4.fmul(v24);
-            let v31 = v29.min_nonzero(v30);
-            let v32 = v3.fmul(v20);
-            let v33 = v31.min_nonzero(v32);
-            let v34 = v1.fmul(v22);
-            let v35 = v33.min_nonzero(v34);
-            let v36 = v5.fmul(v24);
-            let v37 = v35.min_nonzero(v36);
-            let v38 = v4.fmul(v20);
-            let v39 = v37.min_nonzero(v38);
-            let v40 = v5.fmul(v22);
-            let v41 = v39.min_nonzero(v40);
-            let v42 = v2.fmul(v24);
-            let v43 = v41.min_nonzero(v42);
-            let v44 = v26.fadd(v28);
-            let v45 = v32.fadd(v34);
-            let v46 = v38.fadd(v40);
-            let v47 = v44.fadd(v30);
-            let v48 = v45.fadd(v36);
-            let v49 = v46.fadd(v42);
-            let v50 = v47.fmul(v20);
-            let v51 = v43.min_abs(v50);
-            let v52 = v48.fmul(v22);
-            let v53 = v51.min_abs(v52);
-            let v54 = v49.fmul(v24);
-            let v55 = v53.min_abs(v54);
-            let v56 = v50.fadd(v52);
-            let v57 = v56.fadd(v54);
-            let v58 = v57.fmul(v20);
-            let v59 = v55.min_abs(v58);
-            let v60 = v57.fmul(v22);
-            let v61 = v59.min_abs(v60);
-            let v62 = v57.fmul(v24);
-            let v63 = v61.min_abs(v62);
-            let v64 = v47.fsub(v58);
-            let v65 = v48.fsub(v60);
-            let v66 = v49.fsub(v62);
-            let v67 = v64.fmul(v64);
-            let v68 = v63.min_abs(v67);
-            let v69 = v65.fmul(v65);
-            let v70 = v68.min_abs(v69);
-            let v71 = v66.fmul(v66);
-            let v72 = v70.min_abs(v71);
-            let v73 = v67.fadd(v69);
-            let v74 = v73.fadd(v71);
-            let v75 = v74.sqrt();
-            let v76 = v57.abs();
-            let v77 = L::of(p[164]);
-            let v78 = v76.fmul(v77);
-            let v79 = v72.min_abs(v78);
-            let v80 = v75.le(v78);
-            let v81 = v80.bit();
-            let v82 = v9.eq_k(p[165]);
-            let v83 = v80.or(v82);
-            let v84 = v9.inc(p[166]);
-            let v85 = v79.floor_ok();
+            let v10 = s[10];
+            let v11 = v6.fmul(v6);
+            let v12 = L::unbounded();
+            let v13 = v12.min_abs(v11);
+            let v14 = v7.fmul(v7);
+            let v15 = v13.min_abs(v14);
+            let v16 = v8.fmul(v8);
+            let v17 = v15.min_abs(v16);
+            let v18 = v11.fadd(v14);
+            let v19 = v18.fadd(v16);
+            let v20 = v19.sqrt();
+            let v21 = v6.fdiv(v20);
+            let v22 = v17.min_abs(v21);
+            let v23 = v7.fdiv(v20);
+            let v24 = v22.min_abs(v23);
+            let v25 = v8.fdiv(v20);
+            let v26 = v24.min_abs(v25);
+            let v27 = v0.fmul(v21);
+            let v28 = v12.min_abs(v21);
+            let v29 = v3.fmul(v23);
+            let v30 = v28.min_abs(v23);
+            let v31 = v4.fmul(v25);
+            let v32 = v30.min_abs(v25);
+            let v33 = v3.fmul(v21);
+            let v34 = v1.fmul(v23);
+            let v35 = v5.fmul(v25);
+            let v36 = v4.fmul(v21);
+            let v37 = v5.fmul(v23);
+            let v38 = v2.fmul(v25);
+            let v39 = v27.fadd(v29);
+            let v40 = v33.fadd(v34);
+            let v41 = v36.fadd(v37);
+            let v42 = v39.fadd(v31);
+            let v43 = v40.fadd(v35);
+            let v44 = v41.fadd(v38);
+            let v45 = v42.fmul(v21);
+            let v46 = v26.min_abs(v45);
+            let v47 = v43.fmul(v23);
+            let v48 = v46.min_abs(v47);
+            let v49 = v44.fmul(v25);
+            let v50 = v48.min_abs(v49);
+            let v51 = v45.fadd(v47);
+            let v52 = v51.fadd(v49);
+            let v53 = v52.fmul(v21);
+            let v54 = v50.min_abs(v53);
+            let v55 = v52.fmul(v23);
+            let v56 = v54.min_abs(v55);
+            let v57 = v52.fmul(v25);
+            let v58 = v56.min_abs(v57);
+            let v59 = v42.fsub(v53);
+            let v60 = v43.fsub(v55);
+            let v61 = v44.fsub(v57);
+            let v62 = v59.fmul(v59);
+            let v63 = v58.min_abs(v62);
+            let v64 = v60.fmul(v60);
+            let v65 = v63.min_abs(v64);
+            let v66 = v61.fmul(v61);
+            let v67 = v65.min_abs(v66);
+            let v68 = v62.fadd(v64);
+            let v69 = v68.fadd(v66);
+            let v70 = v69.sqrt();
+            let v71 = v52.abs();
+            let v72 = L::of(p[164]);
+            let v73 = v71.fmul(v72);
+            let v74 = v67.min_abs(v73);
+            let v75 = v70.le(v73);
+            let v76 = v75.bit();
+            let v77 = v9.eq_k(p[165]);
+            let v78 = v75.or(v77);
+            let v79 = v9.inc(p[166]);
+            let v80 = v32.fmul(v10);
+            let v81 = v74.min_abs(v80);
+            let v82 = v81.floor_ok();
             Step {
-                n: [v47, v48, v49, v84],
-                done: v83,
-                ok: v85,
-                e: [v47, v57, v48, v49, v9, v81],
+                n: [v42, v43, v44, v79],
+                done: v78,
+                ok: v82,
+                e: [v42, v52, v43, v44, v9, v76],
             }
         }
 
@@ -3491,7 +3521,7 @@ pub(crate) mod lk5 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xce0872660fd7854c;
+    pub(crate) const SHAPE: u64 = 0x206ab4342a0e7069;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -3501,9 +3531,10 @@ pub(crate) mod lk5 {
 
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
-        type S = [Iter; 10];
+        type S = [Iter; 11];
         type N = [Iter; 4];
         const CHANGED: &'static [usize] = &[6, 7, 8, 9];
+        const BOUND: Option<(usize, &'static [usize])> = Some((10, &[0, 1, 2, 3, 4, 5]));
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -3978,6 +4009,13 @@ pub(crate) mod lk5 {
             let v540 = L::of(p[184]);
             let v541 = L::of(p[185]);
             let v542 = L::select(v406, v540, v541);
+            let v543 = L::unbounded();
+            let v544 = v543.min_nonzero(v507);
+            let v545 = v544.min_nonzero(v508);
+            let v546 = v545.min_nonzero(v509);
+            let v547 = v546.min_nonzero(v510);
+            let v548 = v547.min_nonzero(v511);
+            let v549 = v548.min_nonzero(v512);
             r.finished = v406;
             r.cycles[0] = c81;
             r.cycles[1] = c68;
@@ -3997,6 +4035,7 @@ pub(crate) mod lk5 {
             r.carried[7] = v532;
             r.carried[8] = v533;
             r.carried[9] = v534;
+            r.carried[10] = v549;
             r.readout[0] = v404;
             r.readout[1] = v534;
             r.readout[2] = v536;
@@ -4020,87 +4059,84 @@ pub(crate) mod lk5 {
             let v7 = s[7];
             let v8 = s[8];
             let v9 = s[9];
-            let v10 = v6.fmul(v6);
-            let v11 = L::unbounded();
-            let v12 = v11.min_abs(v10);
-            let v13 = v7.fmul(v7);
-            let v14 = v12.min_abs(v13);
-            let v15 = v8.fmul(v8);
-            let v16 = v14.min_abs(v15);
-            let v17 = v10.fadd(v13);
-            let v18 = v17.fadd(v15);
-            let v19 = v18.sqrt();
-            let v20 = v6.fdiv(v19);
-            let v21 = v16.min_abs(v20);
-            let v22 = v7.fdiv(v19);
-            let v23 = v21.min_abs(v22);
-            let v24 = v8.fdiv(v19);
-            let v25 = v23.min_abs(v24);
-            let v26 = v0.fmul(v20);
-            let v27 = v25.min_nonzero(v26);
-            let v28 = v3.fmul(v22);
-            let v29 = v27.min_nonzero(v28);
-            let v30 = v4.fmul(v24);
-            let v31 = v29.min_nonzero(v30);
-            let v32 = v3.fmul(v20);
-            let v33 = v31.min_nonzero(v32);
-            let v34 = v1.fmul(v22);
-            let v35 = v33.min_nonzero(v34);
-            let v36 = v5.fmul(v24);
-            let v37 = v35.min_nonzero(v36);
-            let v38 = v4.fmul(v20);
-            let v39 = v37.min_nonzero(v38);
-            let v40 = v5.fmul(v22);
-            let v41 = v39.min_nonzero(v40);
-            let v42 = v2.fmul(v24);
-            let v43 = v41.min_nonzero(v42);
-            let v44 = v26.fadd(v28);
-            let v45 = v32.fadd(v34);
-            let v46 = v38.fadd(v40);
-            let v47 = v44.fadd(v30);
-            let v48 = v45.fadd(v36);
-            let v49 = v46.fadd(v42);
-            let v50 = v47.fmul(v20);
-            let v51 = v43.min_abs(v50);
-            let v52 = v48.fmul(v22);
-            let v53 = v51.min_abs(v52);
-            let v54 = v49.fmul(v24);
-            let v55 = v53.min_abs(v54);
-            let v56 = v50.fadd(v52);
-            let v57 = v56.fadd(v54);
-            let v58 = v57.fmul(v20);
-            let v59 = v55.min_abs(v58);
-            let v60 = v57.fmul(v22);
-            let v61 = v59.min_abs(v60);
-            let v62 = v57.fmul(v24);
-            let v63 = v61.min_abs(v62);
-            let v64 = v47.fsub(v58);
-            let v65 = v48.fsub(v60);
-            let v66 = v49.fsub(v62);
-            let v67 = v64.fmul(v64);
-            let v68 = v63.min_abs(v67);
-            let v69 = v65.fmul(v65);
-            let v70 = v68.min_abs(v69);
-            let v71 = v66.fmul(v66);
-            let v72 = v70.min_abs(v71);
-            let v73 = v67.fadd(v69);
-            let v74 = v73.fadd(v71);
-            let v75 = v74.sqrt();
-            let v76 = v57.abs();
-            let v77 = L::of(p[164]);
-            let v78 = v76.fmul(v77);
-            let v79 = v72.min_abs(v78);
-            let v80 = v75.le(v77);
-            let v81 = v80.bit();
-            let v82 = v9.eq_k(p[165]);
-            let v83 = v80.or(v82);
-            let v84 = v9.inc(p[166]);
-            let v85 = v79.floor_ok();
+            let v10 = s[10];
+            let v11 = v6.fmul(v6);
+            let v12 = L::unbounded();
+            let v13 = v12.min_abs(v11);
+            let v14 = v7.fmul(v7);
+            let v15 = v13.min_abs(v14);
+            let v16 = v8.fmul(v8);
+            let v17 = v15.min_abs(v16);
+            let v18 = v11.fadd(v14);
+            let v19 = v18.fadd(v16);
+            let v20 = v19.sqrt();
+            let v21 = v6.fdiv(v20);
+            let v22 = v17.min_abs(v21);
+            let v23 = v7.fdiv(v20);
+            let v24 = v22.min_abs(v23);
+            let v25 = v8.fdiv(v20);
+            let v26 = v24.min_abs(v25);
+            let v27 = v0.fmul(v21);
+            let v28 = v12.min_abs(v21);
+            let v29 = v3.fmul(v23);
+            let v30 = v28.min_abs(v23);
+            let v31 = v4.fmul(v25);
+            let v32 = v30.min_abs(v25);
+            let v33 = v3.fmul(v21);
+            let v34 = v1.fmul(v23);
+            let v35 = v5.fmul(v25);
+            let v36 = v4.fmul(v21);
+            let v37 = v5.fmul(v23);
+            let v38 = v2.fmul(v25);
+            let v39 = v27.fadd(v29);
+            let v40 = v33.fadd(v34);
+            let v41 = v36.fadd(v37);
+            let v42 = v39.fadd(v31);
+            let v43 = v40.fadd(v35);
+            let v44 = v41.fadd(v38);
+            let v45 = v42.fmul(v21);
+            let v46 = v26.min_abs(v45);
+            let v47 = v43.fmul(v23);
+            let v48 = v46.min_abs(v47);
+            let v49 = v44.fmul(v25);
+            let v50 = v48.min_abs(v49);
+            let v51 = v45.fadd(v47);
+            let v52 = v51.fadd(v49);
+            let v53 = v52.fmul(v21);
+            let v54 = v50.min_abs(v53);
+            let v55 = v52.fmul(v23);
+            let v56 = v54.min_abs(v55);
+            let v57 = v52.fmul(v25);
+            let v58 = v56.min_abs(v57);
+            let v59 = v42.fsub(v53);
+            let v60 = v43.fsub(v55);
+            let v61 = v44.fsub(v57);
+            let v62 = v59.fmul(v59);
+            let v63 = v58.min_abs(v62);
+            let v64 = v60.fmul(v60);
+            let v65 = v63.min_abs(v64);
+            let v66 = v61.fmul(v61);
+            let v67 = v65.min_abs(v66);
+            let v68 = v62.fadd(v64);
+            let v69 = v68.fadd(v66);
+            let v70 = v69.sqrt();
+            let v71 = v52.abs();
+            let v72 = L::of(p[164]);
+            let v73 = v71.fmul(v72);
+            let v74 = v67.min_abs(v73);
+            let v75 = v70.le(v72);
+            let v76 = v75.bit();
+            let v77 = v9.eq_k(p[165]);
+            let v78 = v75.or(v77);
+            let v79 = v9.inc(p[166]);
+            let v80 = v32.fmul(v10);
+            let v81 = v74.min_abs(v80);
+            let v82 = v81.floor_ok();
             Step {
-                n: [v47, v48, v49, v84],
-                done: v83,
-                ok: v85,
-                e: [v47, v57, v48, v49, v9, v81],
+                n: [v42, v43, v44, v79],
+                done: v78,
+                ok: v82,
+                e: [v42, v52, v43, v44, v9, v76],
             }
         }
 
@@ -4198,7 +4234,7 @@ pub(crate) mod lk6 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xbcd7e29ad177c0a5;
+    pub(crate) const SHAPE: u64 = 0x7810010ae0342903;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -4208,9 +4244,10 @@ pub(crate) mod lk6 {
 
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
-        type S = [Iter; 10];
+        type S = [Iter; 11];
         type N = [Iter; 4];
         const CHANGED: &'static [usize] = &[6, 7, 8, 9];
+        const BOUND: Option<(usize, &'static [usize])> = Some((10, &[0, 1, 2, 3, 4, 5]));
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -4688,6 +4725,13 @@ pub(crate) mod lk6 {
             let v543 = L::of(p[184]);
             let v544 = L::of(p[185]);
             let v545 = L::select(v406, v543, v544);
+            let v546 = L::unbounded();
+            let v547 = v546.min_nonzero(v510);
+            let v548 = v547.min_nonzero(v511);
+            let v549 = v548.min_nonzero(v512);
+            let v550 = v549.min_nonzero(v513);
+            let v551 = v550.min_nonzero(v514);
+            let v552 = v551.min_nonzero(v515);
             r.finished = v406;
             r.cycles[0] = c81;
             r.cycles[1] = c68;
@@ -4707,6 +4751,7 @@ pub(crate) mod lk6 {
             r.carried[7] = v535;
             r.carried[8] = v536;
             r.carried[9] = v537;
+            r.carried[10] = v552;
             r.readout[0] = v404;
             r.readout[1] = v537;
             r.readout[2] = v539;
@@ -4730,87 +4775,84 @@ pub(crate) mod lk6 {
             let v7 = s[7];
             let v8 = s[8];
             let v9 = s[9];
-            let v10 = v6.fmul(v6);
-            let v11 = L::unbounded();
-            let v12 = v11.min_abs(v10);
-            let v13 = v7.fmul(v7);
-            let v14 = v12.min_abs(v13);
-            let v15 = v8.fmul(v8);
-            let v16 = v14.min_abs(v15);
-            let v17 = v10.fadd(v13);
-            let v18 = v17.fadd(v15);
-            let v19 = v18.sqrt();
-            let v20 = v6.fdiv(v19);
-            let v21 = v16.min_abs(v20);
-            let v22 = v7.fdiv(v19);
-            let v23 = v21.min_abs(v22);
-            let v24 = v8.fdiv(v19);
-            let v25 = v23.min_abs(v24);
-            let v26 = v0.fmul(v20);
-            let v27 = v25.min_nonzero(v26);
-            let v28 = v3.fmul(v22);
-            let v29 = v27.min_nonzero(v28);
-            let v30 = v4.fmul(v24);
-            let v31 = v29.min_nonzero(v30);
-            let v32 = v3.fmul(v20);
-            let v33 = v31.min_nonzero(v32);
-            let v34 = v1.fmul(v22);
-            let v35 = v33.min_nonzero(v34);
-            let v36 = v5.fmul(v24);
-            let v37 = v35.min_nonzero(v36);
-            let v38 = v4.fmul(v20);
-            let v39 = v37.min_nonzero(v38);
-            let v40 = v5.fmul(v22);
-            let v41 = v39.min_nonzero(v40);
-            let v42 = v2.fmul(v24);
-            let v43 = v41.min_nonzero(v42);
-            let v44 = v26.fadd(v28);
-            let v45 = v32.fadd(v34);
-            let v46 = v38.fadd(v40);
-            let v47 = v44.fadd(v30);
-            let v48 = v45.fadd(v36);
-            let v49 = v46.fadd(v42);
-            let v50 = v47.fmul(v20);
-            let v51 = v43.min_abs(v50);
-            let v52 = v48.fmul(v22);
-            let v53 = v51.min_abs(v52);
-            let v54 = v49.fmul(v24);
-            let v55 = v53.min_abs(v54);
-            let v56 = v50.fadd(v52);
-            let v57 = v56.fadd(v54);
-            let v58 = v57.fmul(v20);
-            let v59 = v55.min_abs(v58);
-            let v60 = v57.fmul(v22);
-            let v61 = v59.min_abs(v60);
-            let v62 = v57.fmul(v24);
-            let v63 = v61.min_abs(v62);
-            let v64 = v47.fsub(v58);
-            let v65 = v48.fsub(v60);
-            let v66 = v49.fsub(v62);
-            let v67 = v64.fmul(v64);
-            let v68 = v63.min_abs(v67);
-            let v69 = v65.fmul(v65);
-            let v70 = v68.min_abs(v69);
-            let v71 = v66.fmul(v66);
-            let v72 = v70.min_abs(v71);
-            let v73 = v67.fadd(v69);
-            let v74 = v73.fadd(v71);
-            let v75 = v74.sqrt();
-            let v76 = v57.abs();
-            let v77 = L::of(p[164]);
-            let v78 = v76.fmul(v77);
-            let v79 = v72.min_abs(v78);
-            let v80 = v75.le(v78);
-            let v81 = v80.bit();
-            let v82 = v9.eq_k(p[165]);
-            let v83 = v80.or(v82);
-            let v84 = v9.inc(p[166]);
-            let v85 = v79.floor_ok();
+            let v10 = s[10];
+            let v11 = v6.fmul(v6);
+            let v12 = L::unbounded();
+            let v13 = v12.min_abs(v11);
+            let v14 = v7.fmul(v7);
+            let v15 = v13.min_abs(v14);
+            let v16 = v8.fmul(v8);
+            let v17 = v15.min_abs(v16);
+            let v18 = v11.fadd(v14);
+            let v19 = v18.fadd(v16);
+            let v20 = v19.sqrt();
+            let v21 = v6.fdiv(v20);
+            let v22 = v17.min_abs(v21);
+            let v23 = v7.fdiv(v20);
+            let v24 = v22.min_abs(v23);
+            let v25 = v8.fdiv(v20);
+            let v26 = v24.min_abs(v25);
+            let v27 = v0.fmul(v21);
+            let v28 = v12.min_abs(v21);
+            let v29 = v3.fmul(v23);
+            let v30 = v28.min_abs(v23);
+            let v31 = v4.fmul(v25);
+            let v32 = v30.min_abs(v25);
+            let v33 = v3.fmul(v21);
+            let v34 = v1.fmul(v23);
+            let v35 = v5.fmul(v25);
+            let v36 = v4.fmul(v21);
+            let v37 = v5.fmul(v23);
+            let v38 = v2.fmul(v25);
+            let v39 = v27.fadd(v29);
+            let v40 = v33.fadd(v34);
+            let v41 = v36.fadd(v37);
+            let v42 = v39.fadd(v31);
+            let v43 = v40.fadd(v35);
+            let v44 = v41.fadd(v38);
+            let v45 = v42.fmul(v21);
+            let v46 = v26.min_abs(v45);
+            let v47 = v43.fmul(v23);
+            let v48 = v46.min_abs(v47);
+            let v49 = v44.fmul(v25);
+            let v50 = v48.min_abs(v49);
+            let v51 = v45.fadd(v47);
+            let v52 = v51.fadd(v49);
+            let v53 = v52.fmul(v21);
+            let v54 = v50.min_abs(v53);
+            let v55 = v52.fmul(v23);
+            let v56 = v54.min_abs(v55);
+            let v57 = v52.fmul(v25);
+            let v58 = v56.min_abs(v57);
+            let v59 = v42.fsub(v53);
+            let v60 = v43.fsub(v55);
+            let v61 = v44.fsub(v57);
+            let v62 = v59.fmul(v59);
+            let v63 = v58.min_abs(v62);
+            let v64 = v60.fmul(v60);
+            let v65 = v63.min_abs(v64);
+            let v66 = v61.fmul(v61);
+            let v67 = v65.min_abs(v66);
+            let v68 = v62.fadd(v64);
+            let v69 = v68.fadd(v66);
+            let v70 = v69.sqrt();
+            let v71 = v52.abs();
+            let v72 = L::of(p[164]);
+            let v73 = v71.fmul(v72);
+            let v74 = v67.min_abs(v73);
+            let v75 = v70.le(v73);
+            let v76 = v75.bit();
+            let v77 = v9.eq_k(p[165]);
+            let v78 = v75.or(v77);
+            let v79 = v9.inc(p[166]);
+            let v80 = v32.fmul(v10);
+            let v81 = v74.min_abs(v80);
+            let v82 = v81.floor_ok();
             Step {
-                n: [v47, v48, v49, v84],
-                done: v83,
-                ok: v85,
-                e: [v47, v57, v48, v49, v9, v81],
+                n: [v42, v43, v44, v79],
+                done: v78,
+                ok: v82,
+                e: [v42, v52, v43, v44, v9, v76],
             }
         }
 
@@ -4908,7 +4950,7 @@ pub(crate) mod lk7 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x16d08b08e46ffcab;
+    pub(crate) const SHAPE: u64 = 0x844d5a9498a6112d;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -4918,9 +4960,10 @@ pub(crate) mod lk7 {
 
     impl Shape for K {
         const FROM_LOOP: [bool; READOUT] = [false, true, false, true, true, true, true];
-        type S = [Iter; 10];
+        type S = [Iter; 11];
         type N = [Iter; 4];
         const CHANGED: &'static [usize] = &[6, 7, 8, 9];
+        const BOUND: Option<(usize, &'static [usize])> = Some((10, &[0, 1, 2, 3, 4, 5]));
         type E = [Iter; 6];
 
         #[inline(never)]
@@ -5398,6 +5441,13 @@ pub(crate) mod lk7 {
             let v543 = L::of(p[184]);
             let v544 = L::of(p[185]);
             let v545 = L::select(v406, v543, v544);
+            let v546 = L::unbounded();
+            let v547 = v546.min_nonzero(v510);
+            let v548 = v547.min_nonzero(v511);
+            let v549 = v548.min_nonzero(v512);
+            let v550 = v549.min_nonzero(v513);
+            let v551 = v550.min_nonzero(v514);
+            let v552 = v551.min_nonzero(v515);
             r.finished = v406;
             r.cycles[0] = c81;
             r.cycles[1] = c68;
@@ -5417,6 +5467,7 @@ pub(crate) mod lk7 {
             r.carried[7] = v535;
             r.carried[8] = v536;
             r.carried[9] = v537;
+            r.carried[10] = v552;
             r.readout[0] = v404;
             r.readout[1] = v537;
             r.readout[2] = v539;
@@ -5440,87 +5491,84 @@ pub(crate) mod lk7 {
             let v7 = s[7];
             let v8 = s[8];
             let v9 = s[9];
-            let v10 = v6.fmul(v6);
-            let v11 = L::unbounded();
-            let v12 = v11.min_abs(v10);
-            let v13 = v7.fmul(v7);
-            let v14 = v12.min_abs(v13);
-            let v15 = v8.fmul(v8);
-            let v16 = v14.min_abs(v15);
-            let v17 = v10.fadd(v13);
-            let v18 = v17.fadd(v15);
-            let v19 = v18.sqrt();
-            let v20 = v6.fdiv(v19);
-            let v21 = v16.min_abs(v20);
-            let v22 = v7.fdiv(v19);
-            let v23 = v21.min_abs(v22);
-            let v24 = v8.fdiv(v19);
-            let v25 = v23.min_abs(v24);
-            let v26 = v0.fmul(v20);
-            let v27 = v25.min_nonzero(v26);
-            let v28 = v3.fmul(v22);
-            let v29 = v27.min_nonzero(v28);
-            let v30 = v4.fmul(v24);
-            let v31 = v29.min_nonzero(v30);
-            let v32 = v3.fmul(v20);
-            let v33 = v31.min_nonzero(v32);
-            let v34 = v1.fmul(v22);
-            let v35 = v33.min_nonzero(v34);
-            let v36 = v5.fmul(v24);
-            let v37 = v35.min_nonzero(v36);
-            let v38 = v4.fmul(v20);
-            let v39 = v37.min_nonzero(v38);
-            let v40 = v5.fmul(v22);
-            let v41 = v39.min_nonzero(v40);
-            let v42 = v2.fmul(v24);
-            let v43 = v41.min_nonzero(v42);
-            let v44 = v26.fadd(v28);
-            let v45 = v32.fadd(v34);
-            let v46 = v38.fadd(v40);
-            let v47 = v44.fadd(v30);
-            let v48 = v45.fadd(v36);
-            let v49 = v46.fadd(v42);
-            let v50 = v47.fmul(v20);
-            let v51 = v43.min_abs(v50);
-            let v52 = v48.fmul(v22);
-            let v53 = v51.min_abs(v52);
-            let v54 = v49.fmul(v24);
-            let v55 = v53.min_abs(v54);
-            let v56 = v50.fadd(v52);
-            let v57 = v56.fadd(v54);
-            let v58 = v57.fmul(v20);
-            let v59 = v55.min_abs(v58);
-            let v60 = v57.fmul(v22);
-            let v61 = v59.min_abs(v60);
-            let v62 = v57.fmul(v24);
-            let v63 = v61.min_abs(v62);
-            let v64 = v47.fsub(v58);
-            let v65 = v48.fsub(v60);
-            let v66 = v49.fsub(v62);
-            let v67 = v64.fmul(v64);
-            let v68 = v63.min_abs(v67);
-            let v69 = v65.fmul(v65);
-            let v70 = v68.min_abs(v69);
-            let v71 = v66.fmul(v66);
-            let v72 = v70.min_abs(v71);
-            let v73 = v67.fadd(v69);
-            let v74 = v73.fadd(v71);
-            let v75 = v74.sqrt();
-            let v76 = v57.abs();
-            let v77 = L::of(p[164]);
-            let v78 = v76.fmul(v77);
-            let v79 = v72.min_abs(v78);
-            let v80 = v75.le(v77);
-            let v81 = v80.bit();
-            let v82 = v9.eq_k(p[165]);
-            let v83 = v80.or(v82);
-            let v84 = v9.inc(p[166]);
-            let v85 = v79.floor_ok();
+            let v10 = s[10];
+            let v11 = v6.fmul(v6);
+            let v12 = L::unbounded();
+            let v13 = v12.min_abs(v11);
+            let v14 = v7.fmul(v7);
+            let v15 = v13.min_abs(v14);
+            let v16 = v8.fmul(v8);
+            let v17 = v15.min_abs(v16);
+            let v18 = v11.fadd(v14);
+            let v19 = v18.fadd(v16);
+            let v20 = v19.sqrt();
+            let v21 = v6.fdiv(v20);
+            let v22 = v17.min_abs(v21);
+            let v23 = v7.fdiv(v20);
+            let v24 = v22.min_abs(v23);
+            let v25 = v8.fdiv(v20);
+            let v26 = v24.min_abs(v25);
+            let v27 = v0.fmul(v21);
+            let v28 = v12.min_abs(v21);
+            let v29 = v3.fmul(v23);
+            let v30 = v28.min_abs(v23);
+            let v31 = v4.fmul(v25);
+            let v32 = v30.min_abs(v25);
+            let v33 = v3.fmul(v21);
+            let v34 = v1.fmul(v23);
+            let v35 = v5.fmul(v25);
+            let v36 = v4.fmul(v21);
+            let v37 = v5.fmul(v23);
+            let v38 = v2.fmul(v25);
+            let v39 = v27.fadd(v29);
+            let v40 = v33.fadd(v34);
+            let v41 = v36.fadd(v37);
+            let v42 = v39.fadd(v31);
+            let v43 = v40.fadd(v35);
+            let v44 = v41.fadd(v38);
+            let v45 = v42.fmul(v21);
+            let v46 = v26.min_abs(v45);
+            let v47 = v43.fmul(v23);
+            let v48 = v46.min_abs(v47);
+            let v49 = v44.fmul(v25);
+            let v50 = v48.min_abs(v49);
+            let v51 = v45.fadd(v47);
+            let v52 = v51.fadd(v49);
+            let v53 = v52.fmul(v21);
+            let v54 = v50.min_abs(v53);
+            let v55 = v52.fmul(v23);
+            let v56 = v54.min_abs(v55);
+            let v57 = v52.fmul(v25);
+            let v58 = v56.min_abs(v57);
+            let v59 = v42.fsub(v53);
+            let v60 = v43.fsub(v55);
+            let v61 = v44.fsub(v57);
+            let v62 = v59.fmul(v59);
+            let v63 = v58.min_abs(v62);
+            let v64 = v60.fmul(v60);
+            let v65 = v63.min_abs(v64);
+            let v66 = v61.fmul(v61);
+            let v67 = v65.min_abs(v66);
+            let v68 = v62.fadd(v64);
+            let v69 = v68.fadd(v66);
+            let v70 = v69.sqrt();
+            let v71 = v52.abs();
+            let v72 = L::of(p[164]);
+            let v73 = v71.fmul(v72);
+            let v74 = v67.min_abs(v73);
+            let v75 = v70.le(v72);
+            let v76 = v75.bit();
+            let v77 = v9.eq_k(p[165]);
+            let v78 = v75.or(v77);
+            let v79 = v9.inc(p[166]);
+            let v80 = v32.fmul(v10);
+            let v81 = v74.min_abs(v80);
+            let v82 = v81.floor_ok();
             Step {
-                n: [v47, v48, v49, v84],
-                done: v83,
-                ok: v85,
-                e: [v47, v57, v48, v49, v9, v81],
+                n: [v42, v43, v44, v79],
+                done: v78,
+                ok: v82,
+                e: [v42, v52, v43, v44, v9, v76],
             }
         }
 

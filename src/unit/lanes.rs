@@ -390,6 +390,10 @@ pub(crate) trait Shape {
     /// The carried words a trip changes, and which they are.
     type N: Words;
     const CHANGED: &'static [usize];
+    /// The carried word that holds the least non-zero magnitude of the invariant carried
+    /// words (the guard's bound of their products), and those words.
+    #[cfg_attr(not(test), allow(dead_code))]
+    const BOUND: Option<(usize, &'static [usize])>;
     /// The words the exit's operations read.
     type E: Words;
     /// Centroid, distance test, covariance, shift and inverse, on ROM words already
@@ -418,6 +422,13 @@ pub(crate) fn step_words<K: Shape>(flush: bool, p: &[Param], s: &[Iter]) -> Step
     let mut st = K::S::default();
     let n = st.as_ref().len();
     st.as_mut().copy_from_slice(&s[..n]);
+    // The bound word as the setup leaves it.
+    if let Some((b, inv)) = K::BOUND {
+        let w = st.as_ref();
+        st.as_mut()[b] = inv
+            .iter()
+            .fold(Iter::unbounded(), |g, &j| g.min_nonzero(w[j]));
+    }
     let r = if flush {
         K::step_flush(p, &st)
     } else {
@@ -664,7 +675,8 @@ mod tests {
     /// Every lane whose plain iteration differs from the flushing one is one the guard
     /// rejects, and the guard accepts the lanes that stay clear of the subnormal range.
     /// The carried words span magnitudes from 2^-90 to 2^100, so that some iterations
-    /// meet subnormals and some only come near them.
+    /// meet subnormals and some only come near them; now and then the words the bound word
+    /// covers (`Shape::BOUND`) are near the subnormal range while the others are not.
     #[test]
     fn plain_iterations_the_guard_accepts_match_the_flushing_ones() {
         let (mut accepted, mut differing, mut rejected) = (0, 0, 0);
@@ -679,22 +691,29 @@ mod tests {
                 .untimed_model()
                 .lanes
                 .expect("the thesis's arithmetic has lanes");
-            let step = super::super::generated_lanes::steps(lk.kernel);
+            let (step, bound) = super::super::generated_lanes::steps(lk.kernel);
+            let covered = bound.map_or(&[][..], |(_, inv)| inv);
             let mut rng = SplitMix64(31 + si as u64);
             for trial in 0..20_000 {
                 // Narrow ranges now and then, so that whole lanes are either safe or not;
                 // and words so lopsided that the unit vector has subnormal entries.
-                let (lo, hi, zeros) = match trial % 5 {
+                let (lo, hi, zeros) = match trial % 6 {
                     0 => (-90, 40, 8),
                     1 => (-60, -20, 8),
                     2 => (-10, 10, 8),
                     3 => (-45, -35, 8),
-                    _ => (-51, 100, 2),
+                    4 => (-51, 100, 2),
+                    _ => (-3, 3, 8),
                 };
                 let mut s = [Iter::zero(); MAX_CARRIED];
-                for w in s.iter_mut() {
+                for (j, w) in s.iter_mut().enumerate() {
+                    let range = if trial % 6 == 5 && covered.contains(&j) {
+                        (-126, -100)
+                    } else {
+                        (lo, hi)
+                    };
                     for l in 0..LANES {
-                        w.set_word(l, word(&mut rng, (lo, hi), zeros));
+                        w.set_word(l, word(&mut rng, range, zeros));
                     }
                 }
                 let a = step(false, &lk.params, &s);

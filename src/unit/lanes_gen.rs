@@ -127,6 +127,13 @@ struct Func {
     consts: Vec<((u32, bool), u32)>,
     /// The guard's running least magnitude of the words it checks (plain steps).
     least: Option<u32>,
+    /// The carried word holding the least non-zero magnitude of the invariant carried
+    /// words, when there are any (plain steps).
+    bound: Option<u32>,
+    /// The least magnitude of the other factors of products with an invariant factor,
+    /// and the variables already in it.
+    factors: Option<u32>,
+    factored: Vec<u32>,
     /// Variables already flushed: (variable, its flush).
     flushes: Vec<(u32, u32)>,
     /// Every expression emitted, and its variable: each lane operation is pure, so one
@@ -515,9 +522,15 @@ impl<'a> Gen<'a> {
                             invariant: false,
                         };
                         let r = self.var(e, info);
-                        if checked {
-                            // A product with a factor that is often zero is checked
-                            // so that zeros pass; the others by their least magnitude.
+                        if checked && kind == OpKind::Mul && ix.invariant != iy.invariant {
+                            // A product of an invariant word (often exactly zero) and
+                            // another is zero or at least the invariant words' least
+                            // non-zero magnitude times the other's: the step checks that
+                            // bound once for all such products.
+                            self.factor(if ix.invariant { y } else { x });
+                        } else if checked {
+                            // A product of invariant words is checked so that zeros
+                            // pass; the others by their least magnitude.
                             let zeros = kind == OpKind::Mul && (ix.invariant || iy.invariant);
                             self.check(r, zeros);
                         }
@@ -566,6 +579,28 @@ impl<'a> Gen<'a> {
         };
         let op = if zeros { "min_nonzero" } else { "min_abs" };
         self.f.least = Some(self.var(format!("v{g}.{op}(v{r})"), Info::default()));
+    }
+
+    /// `b`, a factor of a product with an invariant factor, into the guard's bound of those
+    /// products (or, with no bound word, the product checked as one with zeros).
+    fn factor(&mut self, b: u32) {
+        if self.f.factored.contains(&b) {
+            return;
+        }
+        self.f.factored.push(b);
+        let g = match self.f.factors {
+            Some(g) => g,
+            None => self.var("L::unbounded()".into(), Info::default()),
+        };
+        self.f.factors = Some(self.var(format!("v{g}.min_abs(v{b})"), Info::default()));
+    }
+
+    /// The guard's check of the products with an invariant factor, through their bound.
+    fn check_factors(&mut self) {
+        if let (Some(f), Some(b)) = (self.f.factors, self.f.bound) {
+            let t = self.var(format!("v{f}.fmul(v{b})"), Info::default());
+            self.check(t, false);
+        }
     }
 
     fn ops(&mut self, prog: &Program, st: &mut State, ops: &[Op], sink: &mut Sink) -> R<()> {
@@ -1261,7 +1296,8 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         }
     }
     let carried = reps;
-    if carried.len() > MAX_CARRIED {
+    // One more for the guard's bound (see `Gen::factor`).
+    if carried.len() + 1 > MAX_CARRIED {
         return Err(format!("{} carried words", carried.len()));
     }
     let head_stat = static_cycles(&head_blk.ops);
@@ -1292,7 +1328,9 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         })
         .collect();
 
-    // The two steps, emitted for good.
+    // The two steps, emitted for good; with invariant carried words, one more carried word
+    // holds their least non-zero magnitude (see `Gen::factor`).
+    let bounded = invariant.contains(&true);
     g.params.truncate(params_at);
     let mut steps = String::new();
     let mut cycles = None;
@@ -1301,7 +1339,11 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         g.mode = mode;
         g.f = Func::default();
         let head = g.head(&ent.st, &carried, &aliases, &invariant);
+        if bounded && mode == Mode::Plain {
+            g.f.bound = Some(g.var(format!("s[{}]", carried.len()), Info::default()));
+        }
         let t = g.trip(&lp, &head)?;
+        g.check_factors();
         let ok = match (mode, g.f.least) {
             (Mode::Plain, Some(l)) => g.var(format!("v{l}.floor_ok()"), Info::default()),
             _ => g.var("L::splat(!0)".into(), Info::default()),
@@ -1419,10 +1461,21 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
         ro_out.push(format!("v{v}"));
     }
     let mut ca_out = Vec::new();
-    for &(s, flushed) in &carried {
+    let mut bound = None;
+    for (j, &(s, flushed)) in carried.iter().enumerate() {
         let v = ent.st[ix(s)].expect("a carried word");
         let v = if flushed { g.fopnd(v) } else { g.wopnd(v) };
         ca_out.push(format!("v{v}"));
+        if invariant[j] {
+            let b = match bound {
+                Some(b) => b,
+                None => g.var("L::unbounded()".into(), Info::default()),
+            };
+            bound = Some(g.var(format!("v{b}.min_nonzero(v{v})"), Info::default()));
+        }
+    }
+    if let Some(b) = bound {
+        ca_out.push(format!("v{b}"));
     }
     let finished = match fin_mask {
         Some(m) => format!("v{m}"),
@@ -1449,6 +1502,12 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
          type L = Setup;\n{text}    }}\n\n",
     );
 
+    let bound_of = if bounded {
+        let inv: Vec<usize> = (0..carried.len()).filter(|&j| invariant[j]).collect();
+        format!("Some(({}, &{inv:?}))", carried.len())
+    } else {
+        "None".to_string()
+    };
     let body = format!(
         "/// Parameter words the kernel reads.\npub(crate) const PARAMS: usize = {};\n\n\
          /// The kernel.\npub(crate) struct K;\n\n\
@@ -1457,9 +1516,10 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
          type S = [Iter; {}];\n    \
          type N = [Iter; {}];\n    \
          const CHANGED: &'static [usize] = &{changed:?};\n    \
+         const BOUND: Option<(usize, &'static [usize])> = {bound_of};\n    \
          type E = [Iter; {}];\n\n{setup}{steps}{finish}}}\n",
         g.params.len(),
-        carried.len(),
+        carried.len() + usize::from(bounded),
         changed.len(),
         exit_in.len(),
     );
@@ -1500,7 +1560,7 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
         );
         let _ = writeln!(
             step_arms,
-            "        {i} => super::lanes::step_words::<lk{i}::K>,"
+            "        {i} => (super::lanes::step_words::<lk{i}::K>, <lk{i}::K as Shape>::BOUND),"
         );
         let body = e.body.replace('\n', "\n    ").replace("    \n", "\n");
         let _ = write!(
@@ -1532,9 +1592,9 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
          pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Records>) {{\n    \
          match lk.kernel {{\n{arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
          }}\n\n\
-         /// A kernel's step, flushing or plain.\n\
+         /// A kernel's step, flushing or plain, and its bound word (`Shape::BOUND`).\n\
          #[cfg(test)]\n\
-         pub(crate) fn steps(kernel: usize) -> fn(bool, &[Param], &[Iter]) -> super::lanes::StepWords {{\n    \
+         pub(crate) fn steps(kernel: usize) -> (fn(bool, &[Param], &[Iter]) -> super::lanes::StepWords, Option<(usize, &'static [usize])>) {{\n    \
          match kernel {{\n{step_arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
          }}\n\n{mods}",
         n = progs.len(),

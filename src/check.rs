@@ -92,14 +92,6 @@ fn layout(f: Format) -> (i32, i32) {
     }
 }
 
-fn format_name(f: Format) -> &'static str {
-    match f {
-        Format::Binary32 => "binary32",
-        Format::Binary16 => "binary16",
-        Format::Bfloat16 => "bfloat16",
-    }
-}
-
 /// Every cause that applies, most likely first; one sentence when none is found.
 fn causes(hw: &Hardware, points: &[[f32; 3]; 9], out: &Output, r: &Reference) -> Vec<String> {
     let p = &hw.config().params;
@@ -150,7 +142,7 @@ fn causes(hw: &Hardware, points: &[[f32; 3]; 9], out: &Output, r: &Reference) ->
             why.push(format!(
                 "{} spaces the coordinates near {reach:.3} m {spacing:.2e} m apart, against \
                  {spread:.2e} m of spread in the neighbourhood: the ROM words lose its shape",
-                format_name(format)
+                format.name()
             ));
         }
     }
@@ -159,7 +151,7 @@ fn causes(hw: &Hardware, points: &[[f32; 3]; 9], out: &Output, r: &Reference) ->
         why.push(format!(
             "the covariance's entries (about {l2:.2e}) come near or below {}'s smallest \
              normal number {min_normal:.2e}, which the cores flush to zero",
-            format_name(format)
+            format.name()
         ));
     }
     if out.status == Status::NotConverged {

@@ -11,13 +11,11 @@
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
-use crate::arith::{Backend, Conditioning, Format, Rounding};
+use crate::arith::Conditioning;
 use crate::cloud::{CloudError, CloudOptions, PointStatus, Summary, run_neighbourhoods};
 use crate::picture::{Image, draw_text_scaled, text_width_scaled};
 use crate::reference::reference_of;
-use crate::unit::{
-    Config, Hardware, LatencyFormula, RomCoordinates, SigmaMode, StartVector, Status,
-};
+use crate::unit::{Config, Hardware, LatencyFormula, Status};
 
 /// One configuration's results.
 #[derive(Clone, Debug)]
@@ -139,24 +137,6 @@ pub fn sample_evenly(len: usize, n: usize) -> Vec<usize> {
     (0..n).map(|i| i * len / n + len / (2 * n)).collect()
 }
 
-fn format_name(f: Format) -> &'static str {
-    match f {
-        Format::Binary32 => "binary32",
-        Format::Binary16 => "binary16",
-        Format::Bfloat16 => "bfloat16",
-    }
-}
-
-fn rounding_name(r: Rounding) -> &'static str {
-    match r {
-        Rounding::NearestEven => "nearest-even",
-        Rounding::NearestAway => "nearest-away",
-        Rounding::TowardZero => "toward-zero",
-        Rounding::TowardPositive => "toward-positive",
-        Rounding::TowardNegative => "toward-negative",
-    }
-}
-
 fn conditioning_name(c: Conditioning) -> &'static str {
     if c == Conditioning::INTEL {
         "intel"
@@ -254,26 +234,14 @@ pub fn row_values(r: &Row, info: &TableInfo) -> Vec<Value> {
     };
     vec![
         json!(r.label),
-        json!(format_name(c.arith.format)),
-        json!(rounding_name(c.arith.rounding)),
-        json!(match c.arith.backend {
-            Backend::Native => "native",
-            Backend::SoftFloat => "softfloat",
-        }),
+        json!(c.arith.format.name()),
+        json!(c.arith.rounding.name()),
+        json!(c.arith.backend.name()),
         json!(conditioning_name(c.arith.conditioning)),
-        json!(match p.rom_coordinates {
-            RomCoordinates::Absolute => "absolute",
-            RomCoordinates::Relative => "relative",
-        }),
-        json!(match p.start_vector {
-            StartVector::Fixed => "fixed",
-            StartVector::Data => "data",
-        }),
+        json!(p.rom_coordinates.name()),
+        json!(p.start_vector.name()),
         json!(p.stop_rule.name()),
-        json!(match p.sigma_mode {
-            SigmaMode::Fixed => "fixed",
-            SigmaMode::Trace => "trace",
-        }),
+        json!(p.sigma_mode.name()),
         num(p.sigma),
         num(p.d_thr),
         num(p.delta),

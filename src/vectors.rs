@@ -24,7 +24,7 @@ use std::path::Path;
 
 use serde_json::{Map, Value, json};
 
-use crate::arith::{Backend, Conditioning, Format, Rounding};
+use crate::arith::{Conditioning, Format};
 use crate::thesis;
 use crate::unit::engine::Phase;
 use crate::unit::{
@@ -302,29 +302,13 @@ pub fn config_flags(c: &Config) -> Result<Vec<String>, String> {
         f.push(value);
     };
     if a.format != d.arith.format {
-        let v = match a.format {
-            Format::Binary32 => "binary32",
-            Format::Binary16 => "binary16",
-            Format::Bfloat16 => "bfloat16",
-        };
-        flag("format", v.into());
+        flag("format", a.format.name().into());
     }
     if a.rounding != d.arith.rounding {
-        let v = match a.rounding {
-            Rounding::NearestEven => "nearest-even",
-            Rounding::NearestAway => "nearest-away",
-            Rounding::TowardZero => "toward-zero",
-            Rounding::TowardPositive => "toward-positive",
-            Rounding::TowardNegative => "toward-negative",
-        };
-        flag("rounding", v.into());
+        flag("rounding", a.rounding.name().into());
     }
     if a.backend != d.arith.backend {
-        let v = match a.backend {
-            Backend::Native => "native",
-            Backend::SoftFloat => "softfloat",
-        };
-        flag("backend", v.into());
+        flag("backend", a.backend.name().into());
     }
     if a.conditioning != d.arith.conditioning {
         if a.conditioning == Conditioning::IEEE {
@@ -337,31 +321,19 @@ pub fn config_flags(c: &Config) -> Result<Vec<String>, String> {
         }
     }
     if p.rom_coordinates != d.params.rom_coordinates {
-        let v = match p.rom_coordinates {
-            RomCoordinates::Absolute => "absolute",
-            RomCoordinates::Relative => "relative",
-        };
-        flag("rom-coordinates", v.into());
+        flag("rom-coordinates", p.rom_coordinates.name().into());
     }
     if let Some(s) = p.rom_scale_log2 {
         flag("rom-scale", s.to_string());
     }
     if p.start_vector != d.params.start_vector {
-        let v = match p.start_vector {
-            StartVector::Fixed => "fixed",
-            StartVector::Data => "data",
-        };
-        flag("start-vector", v.into());
+        flag("start-vector", p.start_vector.name().into());
     }
     if p.stop_rule != d.params.stop_rule {
         flag("stop-rule", p.stop_rule.name().into());
     }
     if p.sigma_mode != d.params.sigma_mode {
-        let v = match p.sigma_mode {
-            SigmaMode::Fixed => "fixed",
-            SigmaMode::Trace => "trace",
-        };
-        flag("sigma-mode", v.into());
+        flag("sigma-mode", p.sigma_mode.name().into());
     }
     // Rust prints the shortest decimal that reads back as the same f64.
     let num = |v: f64| format!("{v}");

@@ -44,6 +44,17 @@ pub enum Format {
     Bfloat16,
 }
 
+impl Format {
+    /// The value of `--format` that selects it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Format::Binary32 => "binary32",
+            Format::Binary16 => "binary16",
+            Format::Bfloat16 => "bfloat16",
+        }
+    }
+}
+
 /// IEEE 754 rounding-direction attributes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Rounding {
@@ -69,6 +80,17 @@ impl Rounding {
         Rounding::TowardPositive,
         Rounding::TowardNegative,
     ];
+
+    /// The value of `--rounding` that selects it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Rounding::NearestEven => "nearest-even",
+            Rounding::NearestAway => "nearest-away",
+            Rounding::TowardZero => "toward-zero",
+            Rounding::TowardPositive => "toward-positive",
+            Rounding::TowardNegative => "toward-negative",
+        }
+    }
 }
 
 /// Which library computes the IEEE results.
@@ -80,6 +102,16 @@ pub enum Backend {
     /// Berkeley SoftFloat 3 through `softfloat-wrapper`: every rounding mode and the
     /// exception flags.
     SoftFloat,
+}
+
+impl Backend {
+    /// The value of `--backend` that selects it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Backend::Native => "native",
+            Backend::SoftFloat => "softfloat",
+        }
+    }
 }
 
 /// An operation an IP core performs.

@@ -77,6 +77,16 @@ pub enum SigmaMode {
     Trace,
 }
 
+impl SigmaMode {
+    /// The value of `--sigma-mode` that selects it.
+    pub fn name(self) -> &'static str {
+        match self {
+            SigmaMode::Fixed => "fixed",
+            SigmaMode::Trace => "trace",
+        }
+    }
+}
+
 /// What the ROMs hold (`--rom-coordinates`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum RomCoordinates {
@@ -91,6 +101,16 @@ pub enum RomCoordinates {
     Relative,
 }
 
+impl RomCoordinates {
+    /// The value of `--rom-coordinates` that selects it.
+    pub fn name(self) -> &'static str {
+        match self {
+            RomCoordinates::Absolute => "absolute",
+            RomCoordinates::Relative => "relative",
+        }
+    }
+}
+
 /// Where the inverse power iteration starts (`--start-vector`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum StartVector {
@@ -102,6 +122,16 @@ pub enum StartVector {
     /// thesis: that column is dominated by the wanted eigenvector, so no orientation of
     /// the normal is missed). Costs [`LatencyFormula::start_vector`] cycles once.
     Data,
+}
+
+impl StartVector {
+    /// The value of `--start-vector` that selects it.
+    pub fn name(self) -> &'static str {
+        match self {
+            StartVector::Fixed => "fixed",
+            StartVector::Data => "data",
+        }
+    }
 }
 
 /// The algorithm's constants (thesis 3.4), with the thesis's values as defaults.

@@ -50,7 +50,7 @@ pub(crate) mod lk0 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x3d656f92c2aee84f;
+    pub(crate) const SHAPE: u64 = 0xd0bc907b51b3aa54;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -566,11 +566,11 @@ pub(crate) mod lk0 {
             let v10 = s[10];
             let v11 = v6.fmul(v6);
             let v12 = L::unbounded();
-            let v13 = v12.min_abs(v11);
+            let v13 = v12.min_nonneg(v11);
             let v14 = v7.fmul(v7);
-            let v15 = v13.min_abs(v14);
+            let v15 = v13.min_nonneg(v14);
             let v16 = v8.fmul(v8);
-            let v17 = v15.min_abs(v16);
+            let v17 = v15.min_nonneg(v16);
             let v18 = v11.fadd(v14);
             let v19 = v18.fadd(v16);
             let v20 = v19.sqrt();
@@ -599,48 +599,47 @@ pub(crate) mod lk0 {
             let v43 = v40.fadd(v35);
             let v44 = v41.fadd(v38);
             let v45 = v42.fmul(v21);
-            let v46 = v26.min_abs(v45);
+            let v46 = v12.min_abs(v42);
             let v47 = v43.fmul(v23);
-            let v48 = v46.min_abs(v47);
+            let v48 = v46.min_abs(v43);
             let v49 = v44.fmul(v25);
-            let v50 = v48.min_abs(v49);
+            let v50 = v48.min_abs(v44);
             let v51 = v45.fadd(v47);
             let v52 = v51.fadd(v49);
             let v53 = v52.fmul(v21);
-            let v54 = v50.min_abs(v53);
+            let v54 = v50.min_abs(v52);
             let v55 = v52.fmul(v23);
-            let v56 = v54.min_abs(v55);
-            let v57 = v52.fmul(v25);
-            let v58 = v56.min_abs(v57);
-            let v59 = v42.fsub(v53);
-            let v60 = v43.fsub(v55);
-            let v61 = v44.fsub(v57);
-            let v62 = v59.fmul(v59);
-            let v63 = v58.min_abs(v62);
-            let v64 = v60.fmul(v60);
-            let v65 = v63.min_abs(v64);
-            let v66 = v61.fmul(v61);
-            let v67 = v65.min_abs(v66);
-            let v68 = v62.fadd(v64);
-            let v69 = v68.fadd(v66);
-            let v70 = v69.sqrt();
-            let v71 = v52.abs();
-            let v72 = L::of(p[159]);
-            let v73 = v71.fmul(v72);
-            let v74 = v67.min_abs(v73);
-            let v75 = v70.le(v73);
-            let v76 = v75.bit();
-            let v77 = v9.eq_k(p[160]);
-            let v78 = v75.or(v77);
-            let v79 = v9.inc(p[161]);
-            let v80 = v32.fmul(v10);
-            let v81 = v74.min_abs(v80);
-            let v82 = v81.floor_ok();
+            let v56 = v52.fmul(v25);
+            let v57 = v42.fsub(v53);
+            let v58 = v43.fsub(v55);
+            let v59 = v44.fsub(v56);
+            let v60 = v57.fmul(v57);
+            let v61 = v26.min_nonneg(v60);
+            let v62 = v58.fmul(v58);
+            let v63 = v61.min_nonneg(v62);
+            let v64 = v59.fmul(v59);
+            let v65 = v63.min_nonneg(v64);
+            let v66 = v60.fadd(v62);
+            let v67 = v66.fadd(v64);
+            let v68 = v67.sqrt();
+            let v69 = v52.abs();
+            let v70 = L::of(p[159]);
+            let v71 = v69.fmul(v70);
+            let v72 = v65.min_abs(v71);
+            let v73 = v68.le(v71);
+            let v74 = v73.bit();
+            let v75 = v9.eq_k(p[160]);
+            let v76 = v73.or(v75);
+            let v77 = v9.inc(p[161]);
+            let v78 = v54.min_nonneg(v10);
+            let v79 = v32.fmul(v78);
+            let v80 = v72.min_nonneg(v79);
+            let v81 = v80.floor_ok();
             Step {
-                n: [v42, v43, v44, v79],
-                done: v78,
-                ok: v82,
-                e: [v42, v52, v43, v44, v9, v76],
+                n: [v42, v43, v44, v77],
+                done: v76,
+                ok: v81,
+                e: [v42, v52, v43, v44, v9, v74],
             }
         }
 
@@ -738,7 +737,7 @@ pub(crate) mod lk1 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xaa87d300bd14ba7d;
+    pub(crate) const SHAPE: u64 = 0x11ea755f9b7385c6;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -1254,11 +1253,11 @@ pub(crate) mod lk1 {
             let v10 = s[10];
             let v11 = v6.fmul(v6);
             let v12 = L::unbounded();
-            let v13 = v12.min_abs(v11);
+            let v13 = v12.min_nonneg(v11);
             let v14 = v7.fmul(v7);
-            let v15 = v13.min_abs(v14);
+            let v15 = v13.min_nonneg(v14);
             let v16 = v8.fmul(v8);
-            let v17 = v15.min_abs(v16);
+            let v17 = v15.min_nonneg(v16);
             let v18 = v11.fadd(v14);
             let v19 = v18.fadd(v16);
             let v20 = v19.sqrt();
@@ -1287,48 +1286,47 @@ pub(crate) mod lk1 {
             let v43 = v40.fadd(v35);
             let v44 = v41.fadd(v38);
             let v45 = v42.fmul(v21);
-            let v46 = v26.min_abs(v45);
+            let v46 = v12.min_abs(v42);
             let v47 = v43.fmul(v23);
-            let v48 = v46.min_abs(v47);
+            let v48 = v46.min_abs(v43);
             let v49 = v44.fmul(v25);
-            let v50 = v48.min_abs(v49);
+            let v50 = v48.min_abs(v44);
             let v51 = v45.fadd(v47);
             let v52 = v51.fadd(v49);
             let v53 = v52.fmul(v21);
-            let v54 = v50.min_abs(v53);
+            let v54 = v50.min_abs(v52);
             let v55 = v52.fmul(v23);
-            let v56 = v54.min_abs(v55);
-            let v57 = v52.fmul(v25);
-            let v58 = v56.min_abs(v57);
-            let v59 = v42.fsub(v53);
-            let v60 = v43.fsub(v55);
-            let v61 = v44.fsub(v57);
-            let v62 = v59.fmul(v59);
-            let v63 = v58.min_abs(v62);
-            let v64 = v60.fmul(v60);
-            let v65 = v63.min_abs(v64);
-            let v66 = v61.fmul(v61);
-            let v67 = v65.min_abs(v66);
-            let v68 = v62.fadd(v64);
-            let v69 = v68.fadd(v66);
-            let v70 = v69.sqrt();
-            let v71 = v52.abs();
-            let v72 = L::of(p[159]);
-            let v73 = v71.fmul(v72);
-            let v74 = v67.min_abs(v73);
-            let v75 = v70.le(v72);
-            let v76 = v75.bit();
-            let v77 = v9.eq_k(p[160]);
-            let v78 = v75.or(v77);
-            let v79 = v9.inc(p[161]);
-            let v80 = v32.fmul(v10);
-            let v81 = v74.min_abs(v80);
-            let v82 = v81.floor_ok();
+            let v56 = v52.fmul(v25);
+            let v57 = v42.fsub(v53);
+            let v58 = v43.fsub(v55);
+            let v59 = v44.fsub(v56);
+            let v60 = v57.fmul(v57);
+            let v61 = v26.min_nonneg(v60);
+            let v62 = v58.fmul(v58);
+            let v63 = v61.min_nonneg(v62);
+            let v64 = v59.fmul(v59);
+            let v65 = v63.min_nonneg(v64);
+            let v66 = v60.fadd(v62);
+            let v67 = v66.fadd(v64);
+            let v68 = v67.sqrt();
+            let v69 = v52.abs();
+            let v70 = L::of(p[159]);
+            let v71 = v69.fmul(v70);
+            let v72 = v65.min_abs(v71);
+            let v73 = v68.le(v70);
+            let v74 = v73.bit();
+            let v75 = v9.eq_k(p[160]);
+            let v76 = v73.or(v75);
+            let v77 = v9.inc(p[161]);
+            let v78 = v54.min_nonneg(v10);
+            let v79 = v32.fmul(v78);
+            let v80 = v72.min_nonneg(v79);
+            let v81 = v80.floor_ok();
             Step {
-                n: [v42, v43, v44, v79],
-                done: v78,
-                ok: v82,
-                e: [v42, v52, v43, v44, v9, v76],
+                n: [v42, v43, v44, v77],
+                done: v76,
+                ok: v81,
+                e: [v42, v52, v43, v44, v9, v74],
             }
         }
 
@@ -1426,7 +1424,7 @@ pub(crate) mod lk2 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xe12a65a1f8dbd3fa;
+    pub(crate) const SHAPE: u64 = 0xca8b000b97e15dad;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -1945,11 +1943,11 @@ pub(crate) mod lk2 {
             let v10 = s[10];
             let v11 = v6.fmul(v6);
             let v12 = L::unbounded();
-            let v13 = v12.min_abs(v11);
+            let v13 = v12.min_nonneg(v11);
             let v14 = v7.fmul(v7);
-            let v15 = v13.min_abs(v14);
+            let v15 = v13.min_nonneg(v14);
             let v16 = v8.fmul(v8);
-            let v17 = v15.min_abs(v16);
+            let v17 = v15.min_nonneg(v16);
             let v18 = v11.fadd(v14);
             let v19 = v18.fadd(v16);
             let v20 = v19.sqrt();
@@ -1978,48 +1976,47 @@ pub(crate) mod lk2 {
             let v43 = v40.fadd(v35);
             let v44 = v41.fadd(v38);
             let v45 = v42.fmul(v21);
-            let v46 = v26.min_abs(v45);
+            let v46 = v12.min_abs(v42);
             let v47 = v43.fmul(v23);
-            let v48 = v46.min_abs(v47);
+            let v48 = v46.min_abs(v43);
             let v49 = v44.fmul(v25);
-            let v50 = v48.min_abs(v49);
+            let v50 = v48.min_abs(v44);
             let v51 = v45.fadd(v47);
             let v52 = v51.fadd(v49);
             let v53 = v52.fmul(v21);
-            let v54 = v50.min_abs(v53);
+            let v54 = v50.min_abs(v52);
             let v55 = v52.fmul(v23);
-            let v56 = v54.min_abs(v55);
-            let v57 = v52.fmul(v25);
-            let v58 = v56.min_abs(v57);
-            let v59 = v42.fsub(v53);
-            let v60 = v43.fsub(v55);
-            let v61 = v44.fsub(v57);
-            let v62 = v59.fmul(v59);
-            let v63 = v58.min_abs(v62);
-            let v64 = v60.fmul(v60);
-            let v65 = v63.min_abs(v64);
-            let v66 = v61.fmul(v61);
-            let v67 = v65.min_abs(v66);
-            let v68 = v62.fadd(v64);
-            let v69 = v68.fadd(v66);
-            let v70 = v69.sqrt();
-            let v71 = v52.abs();
-            let v72 = L::of(p[159]);
-            let v73 = v71.fmul(v72);
-            let v74 = v67.min_abs(v73);
-            let v75 = v70.le(v73);
-            let v76 = v75.bit();
-            let v77 = v9.eq_k(p[160]);
-            let v78 = v75.or(v77);
-            let v79 = v9.inc(p[161]);
-            let v80 = v32.fmul(v10);
-            let v81 = v74.min_abs(v80);
-            let v82 = v81.floor_ok();
+            let v56 = v52.fmul(v25);
+            let v57 = v42.fsub(v53);
+            let v58 = v43.fsub(v55);
+            let v59 = v44.fsub(v56);
+            let v60 = v57.fmul(v57);
+            let v61 = v26.min_nonneg(v60);
+            let v62 = v58.fmul(v58);
+            let v63 = v61.min_nonneg(v62);
+            let v64 = v59.fmul(v59);
+            let v65 = v63.min_nonneg(v64);
+            let v66 = v60.fadd(v62);
+            let v67 = v66.fadd(v64);
+            let v68 = v67.sqrt();
+            let v69 = v52.abs();
+            let v70 = L::of(p[159]);
+            let v71 = v69.fmul(v70);
+            let v72 = v65.min_abs(v71);
+            let v73 = v68.le(v71);
+            let v74 = v73.bit();
+            let v75 = v9.eq_k(p[160]);
+            let v76 = v73.or(v75);
+            let v77 = v9.inc(p[161]);
+            let v78 = v54.min_nonneg(v10);
+            let v79 = v32.fmul(v78);
+            let v80 = v72.min_nonneg(v79);
+            let v81 = v80.floor_ok();
             Step {
-                n: [v42, v43, v44, v79],
-                done: v78,
-                ok: v82,
-                e: [v42, v52, v43, v44, v9, v76],
+                n: [v42, v43, v44, v77],
+                done: v76,
+                ok: v81,
+                e: [v42, v52, v43, v44, v9, v74],
             }
         }
 
@@ -2117,7 +2114,7 @@ pub(crate) mod lk3 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x3f7ab313bc6553f4;
+    pub(crate) const SHAPE: u64 = 0x1e52422ff567944b;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -2636,11 +2633,11 @@ pub(crate) mod lk3 {
             let v10 = s[10];
             let v11 = v6.fmul(v6);
             let v12 = L::unbounded();
-            let v13 = v12.min_abs(v11);
+            let v13 = v12.min_nonneg(v11);
             let v14 = v7.fmul(v7);
-            let v15 = v13.min_abs(v14);
+            let v15 = v13.min_nonneg(v14);
             let v16 = v8.fmul(v8);
-            let v17 = v15.min_abs(v16);
+            let v17 = v15.min_nonneg(v16);
             let v18 = v11.fadd(v14);
             let v19 = v18.fadd(v16);
             let v20 = v19.sqrt();
@@ -2669,48 +2666,47 @@ pub(crate) mod lk3 {
             let v43 = v40.fadd(v35);
             let v44 = v41.fadd(v38);
             let v45 = v42.fmul(v21);
-            let v46 = v26.min_abs(v45);
+            let v46 = v12.min_abs(v42);
             let v47 = v43.fmul(v23);
-            let v48 = v46.min_abs(v47);
+            let v48 = v46.min_abs(v43);
             let v49 = v44.fmul(v25);
-            let v50 = v48.min_abs(v49);
+            let v50 = v48.min_abs(v44);
             let v51 = v45.fadd(v47);
             let v52 = v51.fadd(v49);
             let v53 = v52.fmul(v21);
-            let v54 = v50.min_abs(v53);
+            let v54 = v50.min_abs(v52);
             let v55 = v52.fmul(v23);
-            let v56 = v54.min_abs(v55);
-            let v57 = v52.fmul(v25);
-            let v58 = v56.min_abs(v57);
-            let v59 = v42.fsub(v53);
-            let v60 = v43.fsub(v55);
-            let v61 = v44.fsub(v57);
-            let v62 = v59.fmul(v59);
-            let v63 = v58.min_abs(v62);
-            let v64 = v60.fmul(v60);
-            let v65 = v63.min_abs(v64);
-            let v66 = v61.fmul(v61);
-            let v67 = v65.min_abs(v66);
-            let v68 = v62.fadd(v64);
-            let v69 = v68.fadd(v66);
-            let v70 = v69.sqrt();
-            let v71 = v52.abs();
-            let v72 = L::of(p[159]);
-            let v73 = v71.fmul(v72);
-            let v74 = v67.min_abs(v73);
-            let v75 = v70.le(v72);
-            let v76 = v75.bit();
-            let v77 = v9.eq_k(p[160]);
-            let v78 = v75.or(v77);
-            let v79 = v9.inc(p[161]);
-            let v80 = v32.fmul(v10);
-            let v81 = v74.min_abs(v80);
-            let v82 = v81.floor_ok();
+            let v56 = v52.fmul(v25);
+            let v57 = v42.fsub(v53);
+            let v58 = v43.fsub(v55);
+            let v59 = v44.fsub(v56);
+            let v60 = v57.fmul(v57);
+            let v61 = v26.min_nonneg(v60);
+            let v62 = v58.fmul(v58);
+            let v63 = v61.min_nonneg(v62);
+            let v64 = v59.fmul(v59);
+            let v65 = v63.min_nonneg(v64);
+            let v66 = v60.fadd(v62);
+            let v67 = v66.fadd(v64);
+            let v68 = v67.sqrt();
+            let v69 = v52.abs();
+            let v70 = L::of(p[159]);
+            let v71 = v69.fmul(v70);
+            let v72 = v65.min_abs(v71);
+            let v73 = v68.le(v70);
+            let v74 = v73.bit();
+            let v75 = v9.eq_k(p[160]);
+            let v76 = v73.or(v75);
+            let v77 = v9.inc(p[161]);
+            let v78 = v54.min_nonneg(v10);
+            let v79 = v32.fmul(v78);
+            let v80 = v72.min_nonneg(v79);
+            let v81 = v80.floor_ok();
             Step {
-                n: [v42, v43, v44, v79],
-                done: v78,
-                ok: v82,
-                e: [v42, v52, v43, v44, v9, v76],
+                n: [v42, v43, v44, v77],
+                done: v76,
+                ok: v81,
+                e: [v42, v52, v43, v44, v9, v74],
             }
         }
 
@@ -2808,7 +2804,7 @@ pub(crate) mod lk4 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x07ad315c33a352ef;
+    pub(crate) const SHAPE: u64 = 0x0b569670efd9db60;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -3349,11 +3345,11 @@ pub(crate) mod lk4 {
             let v10 = s[10];
             let v11 = v6.fmul(v6);
             let v12 = L::unbounded();
-            let v13 = v12.min_abs(v11);
+            let v13 = v12.min_nonneg(v11);
             let v14 = v7.fmul(v7);
-            let v15 = v13.min_abs(v14);
+            let v15 = v13.min_nonneg(v14);
             let v16 = v8.fmul(v8);
-            let v17 = v15.min_abs(v16);
+            let v17 = v15.min_nonneg(v16);
             let v18 = v11.fadd(v14);
             let v19 = v18.fadd(v16);
             let v20 = v19.sqrt();
@@ -3382,48 +3378,47 @@ pub(crate) mod lk4 {
             let v43 = v40.fadd(v35);
             let v44 = v41.fadd(v38);
             let v45 = v42.fmul(v21);
-            let v46 = v26.min_abs(v45);
+            let v46 = v12.min_abs(v42);
             let v47 = v43.fmul(v23);
-            let v48 = v46.min_abs(v47);
+            let v48 = v46.min_abs(v43);
             let v49 = v44.fmul(v25);
-            let v50 = v48.min_abs(v49);
+            let v50 = v48.min_abs(v44);
             let v51 = v45.fadd(v47);
             let v52 = v51.fadd(v49);
             let v53 = v52.fmul(v21);
-            let v54 = v50.min_abs(v53);
+            let v54 = v50.min_abs(v52);
             let v55 = v52.fmul(v23);
-            let v56 = v54.min_abs(v55);
-            let v57 = v52.fmul(v25);
-            let v58 = v56.min_abs(v57);
-            let v59 = v42.fsub(v53);
-            let v60 = v43.fsub(v55);
-            let v61 = v44.fsub(v57);
-            let v62 = v59.fmul(v59);
-            let v63 = v58.min_abs(v62);
-            let v64 = v60.fmul(v60);
-            let v65 = v63.min_abs(v64);
-            let v66 = v61.fmul(v61);
-            let v67 = v65.min_abs(v66);
-            let v68 = v62.fadd(v64);
-            let v69 = v68.fadd(v66);
-            let v70 = v69.sqrt();
-            let v71 = v52.abs();
-            let v72 = L::of(p[164]);
-            let v73 = v71.fmul(v72);
-            let v74 = v67.min_abs(v73);
-            let v75 = v70.le(v73);
-            let v76 = v75.bit();
-            let v77 = v9.eq_k(p[165]);
-            let v78 = v75.or(v77);
-            let v79 = v9.inc(p[166]);
-            let v80 = v32.fmul(v10);
-            let v81 = v74.min_abs(v80);
-            let v82 = v81.floor_ok();
+            let v56 = v52.fmul(v25);
+            let v57 = v42.fsub(v53);
+            let v58 = v43.fsub(v55);
+            let v59 = v44.fsub(v56);
+            let v60 = v57.fmul(v57);
+            let v61 = v26.min_nonneg(v60);
+            let v62 = v58.fmul(v58);
+            let v63 = v61.min_nonneg(v62);
+            let v64 = v59.fmul(v59);
+            let v65 = v63.min_nonneg(v64);
+            let v66 = v60.fadd(v62);
+            let v67 = v66.fadd(v64);
+            let v68 = v67.sqrt();
+            let v69 = v52.abs();
+            let v70 = L::of(p[164]);
+            let v71 = v69.fmul(v70);
+            let v72 = v65.min_abs(v71);
+            let v73 = v68.le(v71);
+            let v74 = v73.bit();
+            let v75 = v9.eq_k(p[165]);
+            let v76 = v73.or(v75);
+            let v77 = v9.inc(p[166]);
+            let v78 = v54.min_nonneg(v10);
+            let v79 = v32.fmul(v78);
+            let v80 = v72.min_nonneg(v79);
+            let v81 = v80.floor_ok();
             Step {
-                n: [v42, v43, v44, v79],
-                done: v78,
-                ok: v82,
-                e: [v42, v52, v43, v44, v9, v76],
+                n: [v42, v43, v44, v77],
+                done: v76,
+                ok: v81,
+                e: [v42, v52, v43, v44, v9, v74],
             }
         }
 
@@ -3521,7 +3516,7 @@ pub(crate) mod lk5 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x206ab4342a0e7069;
+    pub(crate) const SHAPE: u64 = 0xc2526bf98e85b00e;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -4062,11 +4057,11 @@ pub(crate) mod lk5 {
             let v10 = s[10];
             let v11 = v6.fmul(v6);
             let v12 = L::unbounded();
-            let v13 = v12.min_abs(v11);
+            let v13 = v12.min_nonneg(v11);
             let v14 = v7.fmul(v7);
-            let v15 = v13.min_abs(v14);
+            let v15 = v13.min_nonneg(v14);
             let v16 = v8.fmul(v8);
-            let v17 = v15.min_abs(v16);
+            let v17 = v15.min_nonneg(v16);
             let v18 = v11.fadd(v14);
             let v19 = v18.fadd(v16);
             let v20 = v19.sqrt();
@@ -4095,48 +4090,47 @@ pub(crate) mod lk5 {
             let v43 = v40.fadd(v35);
             let v44 = v41.fadd(v38);
             let v45 = v42.fmul(v21);
-            let v46 = v26.min_abs(v45);
+            let v46 = v12.min_abs(v42);
             let v47 = v43.fmul(v23);
-            let v48 = v46.min_abs(v47);
+            let v48 = v46.min_abs(v43);
             let v49 = v44.fmul(v25);
-            let v50 = v48.min_abs(v49);
+            let v50 = v48.min_abs(v44);
             let v51 = v45.fadd(v47);
             let v52 = v51.fadd(v49);
             let v53 = v52.fmul(v21);
-            let v54 = v50.min_abs(v53);
+            let v54 = v50.min_abs(v52);
             let v55 = v52.fmul(v23);
-            let v56 = v54.min_abs(v55);
-            let v57 = v52.fmul(v25);
-            let v58 = v56.min_abs(v57);
-            let v59 = v42.fsub(v53);
-            let v60 = v43.fsub(v55);
-            let v61 = v44.fsub(v57);
-            let v62 = v59.fmul(v59);
-            let v63 = v58.min_abs(v62);
-            let v64 = v60.fmul(v60);
-            let v65 = v63.min_abs(v64);
-            let v66 = v61.fmul(v61);
-            let v67 = v65.min_abs(v66);
-            let v68 = v62.fadd(v64);
-            let v69 = v68.fadd(v66);
-            let v70 = v69.sqrt();
-            let v71 = v52.abs();
-            let v72 = L::of(p[164]);
-            let v73 = v71.fmul(v72);
-            let v74 = v67.min_abs(v73);
-            let v75 = v70.le(v72);
-            let v76 = v75.bit();
-            let v77 = v9.eq_k(p[165]);
-            let v78 = v75.or(v77);
-            let v79 = v9.inc(p[166]);
-            let v80 = v32.fmul(v10);
-            let v81 = v74.min_abs(v80);
-            let v82 = v81.floor_ok();
+            let v56 = v52.fmul(v25);
+            let v57 = v42.fsub(v53);
+            let v58 = v43.fsub(v55);
+            let v59 = v44.fsub(v56);
+            let v60 = v57.fmul(v57);
+            let v61 = v26.min_nonneg(v60);
+            let v62 = v58.fmul(v58);
+            let v63 = v61.min_nonneg(v62);
+            let v64 = v59.fmul(v59);
+            let v65 = v63.min_nonneg(v64);
+            let v66 = v60.fadd(v62);
+            let v67 = v66.fadd(v64);
+            let v68 = v67.sqrt();
+            let v69 = v52.abs();
+            let v70 = L::of(p[164]);
+            let v71 = v69.fmul(v70);
+            let v72 = v65.min_abs(v71);
+            let v73 = v68.le(v70);
+            let v74 = v73.bit();
+            let v75 = v9.eq_k(p[165]);
+            let v76 = v73.or(v75);
+            let v77 = v9.inc(p[166]);
+            let v78 = v54.min_nonneg(v10);
+            let v79 = v32.fmul(v78);
+            let v80 = v72.min_nonneg(v79);
+            let v81 = v80.floor_ok();
             Step {
-                n: [v42, v43, v44, v79],
-                done: v78,
-                ok: v82,
-                e: [v42, v52, v43, v44, v9, v76],
+                n: [v42, v43, v44, v77],
+                done: v76,
+                ok: v81,
+                e: [v42, v52, v43, v44, v9, v74],
             }
         }
 
@@ -4234,7 +4228,7 @@ pub(crate) mod lk6 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x7810010ae0342903;
+    pub(crate) const SHAPE: u64 = 0xa76d2fba7e7a1d4c;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -4778,11 +4772,11 @@ pub(crate) mod lk6 {
             let v10 = s[10];
             let v11 = v6.fmul(v6);
             let v12 = L::unbounded();
-            let v13 = v12.min_abs(v11);
+            let v13 = v12.min_nonneg(v11);
             let v14 = v7.fmul(v7);
-            let v15 = v13.min_abs(v14);
+            let v15 = v13.min_nonneg(v14);
             let v16 = v8.fmul(v8);
-            let v17 = v15.min_abs(v16);
+            let v17 = v15.min_nonneg(v16);
             let v18 = v11.fadd(v14);
             let v19 = v18.fadd(v16);
             let v20 = v19.sqrt();
@@ -4811,48 +4805,47 @@ pub(crate) mod lk6 {
             let v43 = v40.fadd(v35);
             let v44 = v41.fadd(v38);
             let v45 = v42.fmul(v21);
-            let v46 = v26.min_abs(v45);
+            let v46 = v12.min_abs(v42);
             let v47 = v43.fmul(v23);
-            let v48 = v46.min_abs(v47);
+            let v48 = v46.min_abs(v43);
             let v49 = v44.fmul(v25);
-            let v50 = v48.min_abs(v49);
+            let v50 = v48.min_abs(v44);
             let v51 = v45.fadd(v47);
             let v52 = v51.fadd(v49);
             let v53 = v52.fmul(v21);
-            let v54 = v50.min_abs(v53);
+            let v54 = v50.min_abs(v52);
             let v55 = v52.fmul(v23);
-            let v56 = v54.min_abs(v55);
-            let v57 = v52.fmul(v25);
-            let v58 = v56.min_abs(v57);
-            let v59 = v42.fsub(v53);
-            let v60 = v43.fsub(v55);
-            let v61 = v44.fsub(v57);
-            let v62 = v59.fmul(v59);
-            let v63 = v58.min_abs(v62);
-            let v64 = v60.fmul(v60);
-            let v65 = v63.min_abs(v64);
-            let v66 = v61.fmul(v61);
-            let v67 = v65.min_abs(v66);
-            let v68 = v62.fadd(v64);
-            let v69 = v68.fadd(v66);
-            let v70 = v69.sqrt();
-            let v71 = v52.abs();
-            let v72 = L::of(p[164]);
-            let v73 = v71.fmul(v72);
-            let v74 = v67.min_abs(v73);
-            let v75 = v70.le(v73);
-            let v76 = v75.bit();
-            let v77 = v9.eq_k(p[165]);
-            let v78 = v75.or(v77);
-            let v79 = v9.inc(p[166]);
-            let v80 = v32.fmul(v10);
-            let v81 = v74.min_abs(v80);
-            let v82 = v81.floor_ok();
+            let v56 = v52.fmul(v25);
+            let v57 = v42.fsub(v53);
+            let v58 = v43.fsub(v55);
+            let v59 = v44.fsub(v56);
+            let v60 = v57.fmul(v57);
+            let v61 = v26.min_nonneg(v60);
+            let v62 = v58.fmul(v58);
+            let v63 = v61.min_nonneg(v62);
+            let v64 = v59.fmul(v59);
+            let v65 = v63.min_nonneg(v64);
+            let v66 = v60.fadd(v62);
+            let v67 = v66.fadd(v64);
+            let v68 = v67.sqrt();
+            let v69 = v52.abs();
+            let v70 = L::of(p[164]);
+            let v71 = v69.fmul(v70);
+            let v72 = v65.min_abs(v71);
+            let v73 = v68.le(v71);
+            let v74 = v73.bit();
+            let v75 = v9.eq_k(p[165]);
+            let v76 = v73.or(v75);
+            let v77 = v9.inc(p[166]);
+            let v78 = v54.min_nonneg(v10);
+            let v79 = v32.fmul(v78);
+            let v80 = v72.min_nonneg(v79);
+            let v81 = v80.floor_ok();
             Step {
-                n: [v42, v43, v44, v79],
-                done: v78,
-                ok: v82,
-                e: [v42, v52, v43, v44, v9, v76],
+                n: [v42, v43, v44, v77],
+                done: v76,
+                ok: v81,
+                e: [v42, v52, v43, v44, v9, v74],
             }
         }
 
@@ -4950,7 +4943,7 @@ pub(crate) mod lk7 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x844d5a9498a6112d;
+    pub(crate) const SHAPE: u64 = 0xf17f1ec0a954343a;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -5494,11 +5487,11 @@ pub(crate) mod lk7 {
             let v10 = s[10];
             let v11 = v6.fmul(v6);
             let v12 = L::unbounded();
-            let v13 = v12.min_abs(v11);
+            let v13 = v12.min_nonneg(v11);
             let v14 = v7.fmul(v7);
-            let v15 = v13.min_abs(v14);
+            let v15 = v13.min_nonneg(v14);
             let v16 = v8.fmul(v8);
-            let v17 = v15.min_abs(v16);
+            let v17 = v15.min_nonneg(v16);
             let v18 = v11.fadd(v14);
             let v19 = v18.fadd(v16);
             let v20 = v19.sqrt();
@@ -5527,48 +5520,47 @@ pub(crate) mod lk7 {
             let v43 = v40.fadd(v35);
             let v44 = v41.fadd(v38);
             let v45 = v42.fmul(v21);
-            let v46 = v26.min_abs(v45);
+            let v46 = v12.min_abs(v42);
             let v47 = v43.fmul(v23);
-            let v48 = v46.min_abs(v47);
+            let v48 = v46.min_abs(v43);
             let v49 = v44.fmul(v25);
-            let v50 = v48.min_abs(v49);
+            let v50 = v48.min_abs(v44);
             let v51 = v45.fadd(v47);
             let v52 = v51.fadd(v49);
             let v53 = v52.fmul(v21);
-            let v54 = v50.min_abs(v53);
+            let v54 = v50.min_abs(v52);
             let v55 = v52.fmul(v23);
-            let v56 = v54.min_abs(v55);
-            let v57 = v52.fmul(v25);
-            let v58 = v56.min_abs(v57);
-            let v59 = v42.fsub(v53);
-            let v60 = v43.fsub(v55);
-            let v61 = v44.fsub(v57);
-            let v62 = v59.fmul(v59);
-            let v63 = v58.min_abs(v62);
-            let v64 = v60.fmul(v60);
-            let v65 = v63.min_abs(v64);
-            let v66 = v61.fmul(v61);
-            let v67 = v65.min_abs(v66);
-            let v68 = v62.fadd(v64);
-            let v69 = v68.fadd(v66);
-            let v70 = v69.sqrt();
-            let v71 = v52.abs();
-            let v72 = L::of(p[164]);
-            let v73 = v71.fmul(v72);
-            let v74 = v67.min_abs(v73);
-            let v75 = v70.le(v72);
-            let v76 = v75.bit();
-            let v77 = v9.eq_k(p[165]);
-            let v78 = v75.or(v77);
-            let v79 = v9.inc(p[166]);
-            let v80 = v32.fmul(v10);
-            let v81 = v74.min_abs(v80);
-            let v82 = v81.floor_ok();
+            let v56 = v52.fmul(v25);
+            let v57 = v42.fsub(v53);
+            let v58 = v43.fsub(v55);
+            let v59 = v44.fsub(v56);
+            let v60 = v57.fmul(v57);
+            let v61 = v26.min_nonneg(v60);
+            let v62 = v58.fmul(v58);
+            let v63 = v61.min_nonneg(v62);
+            let v64 = v59.fmul(v59);
+            let v65 = v63.min_nonneg(v64);
+            let v66 = v60.fadd(v62);
+            let v67 = v66.fadd(v64);
+            let v68 = v67.sqrt();
+            let v69 = v52.abs();
+            let v70 = L::of(p[164]);
+            let v71 = v69.fmul(v70);
+            let v72 = v65.min_abs(v71);
+            let v73 = v68.le(v70);
+            let v74 = v73.bit();
+            let v75 = v9.eq_k(p[165]);
+            let v76 = v73.or(v75);
+            let v77 = v9.inc(p[166]);
+            let v78 = v54.min_nonneg(v10);
+            let v79 = v32.fmul(v78);
+            let v80 = v72.min_nonneg(v79);
+            let v81 = v80.floor_ok();
             Step {
-                n: [v42, v43, v44, v79],
-                done: v78,
-                ok: v82,
-                e: [v42, v52, v43, v44, v9, v76],
+                n: [v42, v43, v44, v77],
+                done: v76,
+                ok: v81,
+                e: [v42, v52, v43, v44, v9, v74],
             }
         }
 

@@ -310,6 +310,14 @@ impl<const K: usize> W<K> {
         self.fzip(r, |g, x| x.abs().fast_min(g))
     }
 
+    /// The guard's running least magnitude with `r`'s, for a word known not to be
+    /// negative (a square, a magnitude): the word itself. A NaN is passed over on x86, as
+    /// in [`Self::min_abs`].
+    #[inline(always)]
+    pub(crate) fn min_nonneg(self, r: Self) -> Self {
+        self.fzip(r, |g, x| x.fast_min(g))
+    }
+
     /// The start of a running least magnitude: infinity.
     #[inline(always)]
     pub(crate) fn unbounded() -> Self {

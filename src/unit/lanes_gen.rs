@@ -75,6 +75,19 @@ struct Info {
     /// A carried word no trip changes (the inverse's entries): zero in many real
     /// neighbourhoods, so the guard lets a zero product of it pass.
     invariant: bool,
+    /// A product or quotient of a plain step (which the guard bounds).
+    product: bool,
+}
+
+/// How the guard checks a word.
+#[derive(Clone, Copy)]
+enum Check {
+    /// Its magnitude must reach the floor.
+    Magnitude,
+    /// Zero, or its magnitude reaches the floor.
+    Zeros,
+    /// Not negative: the word itself must reach the floor.
+    NotNegative,
 }
 
 /// Cycles of one phase along a path: a sum fixed while emitting (and a version, so that
@@ -130,10 +143,14 @@ struct Func {
     /// The carried word holding the least non-zero magnitude of the invariant carried
     /// words, when there are any (plain steps).
     bound: Option<u32>,
-    /// The least magnitude of the other factors of products with an invariant factor,
-    /// and the variables already in it.
-    factors: Option<u32>,
-    factored: Vec<u32>,
+    /// The guard's bound of products (see `Gen::factor`): the least magnitudes of their
+    /// first factors and of their others, the variables already in each, and whether an
+    /// invariant factor counts through `bound`.
+    keys: Option<u32>,
+    keyed: Vec<u32>,
+    others: Option<u32>,
+    othered: Vec<u32>,
+    bounded: bool,
     /// Variables already flushed: (variable, its flush).
     flushes: Vec<(u32, u32)>,
     /// Every expression emitted, and its variable: each lane operation is pure, so one
@@ -191,6 +208,7 @@ fn word_info(w: u32) -> Info {
         m125: false,
         bit_of: None,
         invariant: false,
+        product: false,
     }
 }
 
@@ -481,6 +499,7 @@ impl<'a> Gen<'a> {
                     m125: true,
                     bit_of: None,
                     invariant: false,
+                    product: false,
                 };
                 self.var(format!("v{x}.sqrt()"), info)
             }
@@ -493,10 +512,11 @@ impl<'a> Gen<'a> {
                     m125,
                     bit_of: None,
                     invariant: false,
+                    product: false,
                 };
                 let r = self.var(format!("v{x}.abs()"), info);
                 if self.mode == Mode::Plain && !m125 {
-                    self.check(r, false);
+                    self.check(r, Check::NotNegative);
                 }
                 r
             }
@@ -520,19 +540,36 @@ impl<'a> Gen<'a> {
                             m125: true,
                             bit_of: None,
                             invariant: false,
+                            product: matches!(kind, OpKind::Mul | OpKind::Div),
                         };
                         let r = self.var(e, info);
-                        if checked && kind == OpKind::Mul && ix.invariant != iy.invariant {
+                        let mul = kind == OpKind::Mul && x != y;
+                        if checked && mul && ix.invariant != iy.invariant {
                             // A product of an invariant word (often exactly zero) and
-                            // another is zero or at least the invariant words' least
-                            // non-zero magnitude times the other's: the step checks that
-                            // bound once for all such products.
-                            self.factor(if ix.invariant { y } else { x });
+                            // another: bounded through the invariant words' least
+                            // non-zero magnitude (see `Gen::factor`).
+                            self.factor(if ix.invariant { y } else { x }, None);
+                        } else if checked && mul && !ix.invariant && (ix.product || iy.product) {
+                            // A product with a factor that is itself a product or
+                            // quotient: bounded with the others alike.
+                            let (k, o) = if ix.product { (x, y) } else { (y, x) };
+                            self.factor(k, Some(o));
                         } else if checked {
-                            // A product of invariant words is checked so that zeros
-                            // pass; the others by their least magnitude.
+                            // A square is not negative; a product of invariant words is
+                            // checked so that zeros pass; the others by their least
+                            // magnitude.
                             let zeros = kind == OpKind::Mul && (ix.invariant || iy.invariant);
-                            self.check(r, zeros);
+                            let square = kind == OpKind::Mul && x == y;
+                            self.check(
+                                r,
+                                if square {
+                                    Check::NotNegative
+                                } else if zeros {
+                                    Check::Zeros
+                                } else {
+                                    Check::Magnitude
+                                },
+                            );
                         }
                         r
                     }
@@ -546,6 +583,7 @@ impl<'a> Gen<'a> {
                             m125: false,
                             bit_of: None,
                             invariant: false,
+                            product: false,
                         };
                         if sum_nonneg {
                             self.var(e, info)
@@ -572,35 +610,60 @@ impl<'a> Gen<'a> {
     /// One more word for the guard to check: one that may be zero (`zeros`: a zero
     /// passes), or one whose least magnitude must reach the floor (cheaper, and a zero
     /// goes to the flushing step).
-    fn check(&mut self, r: u32, zeros: bool) {
+    fn check(&mut self, r: u32, how: Check) {
         let g = match self.f.least {
             Some(g) => g,
             None => self.var("L::unbounded()".into(), Info::default()),
         };
-        let op = if zeros { "min_nonzero" } else { "min_abs" };
+        let op = match how {
+            Check::Magnitude => "min_abs",
+            Check::Zeros => "min_nonzero",
+            Check::NotNegative => "min_nonneg",
+        };
         self.f.least = Some(self.var(format!("v{g}.{op}(v{r})"), Info::default()));
     }
 
-    /// `b`, a factor of a product with an invariant factor, into the guard's bound of those
-    /// products (or, with no bound word, the product checked as one with zeros).
-    fn factor(&mut self, b: u32) {
-        if self.f.factored.contains(&b) {
-            return;
-        }
-        self.f.factored.push(b);
-        let g = match self.f.factors {
-            Some(g) => g,
-            None => self.var("L::unbounded()".into(), Info::default()),
+    /// One more product for the guard's bound of products: the product of `k` and `o`
+    /// (`None`: an invariant word) is zero or at least the least magnitude of the `k`s
+    /// times the least of the `o`s, where the invariant words count through the carried
+    /// word of their least non-zero magnitude (`Shape::BOUND`). The step checks that one
+    /// product instead of each.
+    fn factor(&mut self, k: u32, o: Option<u32>) {
+        let add = |g: &mut Self, chain: Option<u32>, seen: &mut Vec<u32>, v: u32| {
+            if seen.contains(&v) {
+                return chain;
+            }
+            seen.push(v);
+            let c = match chain {
+                Some(c) => c,
+                None => g.var("L::unbounded()".into(), Info::default()),
+            };
+            Some(g.var(format!("v{c}.min_abs(v{v})"), Info::default()))
         };
-        self.f.factors = Some(self.var(format!("v{g}.min_abs(v{b})"), Info::default()));
+        let mut seen = std::mem::take(&mut self.f.keyed);
+        self.f.keys = add(self, self.f.keys, &mut seen, k);
+        self.f.keyed = seen;
+        match o {
+            Some(o) => {
+                let mut seen = std::mem::take(&mut self.f.othered);
+                self.f.others = add(self, self.f.others, &mut seen, o);
+                self.f.othered = seen;
+            }
+            None => self.f.bounded = true,
+        }
     }
 
-    /// The guard's check of the products with an invariant factor, through their bound.
+    /// The guard's check of the products [`Self::factor`] collected, through their bound.
     fn check_factors(&mut self) {
-        if let (Some(f), Some(b)) = (self.f.factors, self.f.bound) {
-            let t = self.var(format!("v{f}.fmul(v{b})"), Info::default());
-            self.check(t, false);
-        }
+        let Some(k) = self.f.keys else { return };
+        let bound = if self.f.bounded { self.f.bound } else { None };
+        let o = match (self.f.others, bound) {
+            (Some(o), Some(b)) => self.var(format!("v{o}.min_nonneg(v{b})"), Info::default()),
+            (Some(x), None) | (None, Some(x)) => x,
+            (None, None) => return,
+        };
+        let t = self.var(format!("v{k}.fmul(v{o})"), Info::default());
+        self.check(t, Check::NotNegative);
     }
 
     fn ops(&mut self, prog: &Program, st: &mut State, ops: &[Op], sink: &mut Sink) -> R<()> {
@@ -673,6 +736,7 @@ impl<'a> Gen<'a> {
                                     m125: false,
                                     bit_of: None,
                                     invariant: false,
+                                    product: false,
                                 });
                             // CHANGE_K's table, as selects over the counts it converts.
                             let m = self.param(0xF);
@@ -930,6 +994,7 @@ impl<'a> Gen<'a> {
                         m125: false,
                         bit_of: None,
                         invariant: false,
+                        product: false,
                     };
                     Some(Val::Var(
                         self.var(format!("L::select(v{ma}, v{x}, v{y})"), info),

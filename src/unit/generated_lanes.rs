@@ -50,7 +50,7 @@ pub(crate) mod lk0 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xd0bc907b51b3aa54;
+    pub(crate) const SHAPE: u64 = 0xa2482f58a4d5ee20;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -737,7 +737,7 @@ pub(crate) mod lk1 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x11ea755f9b7385c6;
+    pub(crate) const SHAPE: u64 = 0x8c1d342ce12fbab2;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -1424,7 +1424,7 @@ pub(crate) mod lk2 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xca8b000b97e15dad;
+    pub(crate) const SHAPE: u64 = 0x03ba101317988391;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -2114,7 +2114,7 @@ pub(crate) mod lk3 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x1e52422ff567944b;
+    pub(crate) const SHAPE: u64 = 0x15d8a24cee416c3f;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 185;
@@ -2804,7 +2804,7 @@ pub(crate) mod lk4 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0x0b569670efd9db60;
+    pub(crate) const SHAPE: u64 = 0xdf5dfae5db10af1e;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -3516,7 +3516,7 @@ pub(crate) mod lk5 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xc2526bf98e85b00e;
+    pub(crate) const SHAPE: u64 = 0x1e8fc42c9eae3d9c;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -4228,7 +4228,7 @@ pub(crate) mod lk6 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xa76d2fba7e7a1d4c;
+    pub(crate) const SHAPE: u64 = 0xa54f8f5e348b27a6;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;
@@ -4943,7 +4943,7 @@ pub(crate) mod lk7 {
     use super::*;
 
     /// The hash of this kernel's structure (see `lanes_gen::body_hash`).
-    pub(crate) const SHAPE: u64 = 0xf17f1ec0a954343a;
+    pub(crate) const SHAPE: u64 = 0x326bf2843e979484;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 186;

@@ -1105,7 +1105,12 @@ impl<'a> Gen<'a> {
 
 /// The emitted body of a lane kernel, its parameters and its iteration's cycles.
 pub(crate) struct Emitted {
+    /// The kernel's text (empty unless asked for: only the staleness test writes it).
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) body: String,
+    /// The hash that names the kernel's structure: of its text before the point loop is
+    /// rolled back up, which decides the rolled text (see [`body_hash`]).
+    pub(crate) key: u64,
     pub(crate) params: Vec<u32>,
     pub(crate) first: [u64; 8],
     pub(crate) trip: [u64; 8],
@@ -1206,7 +1211,12 @@ impl Gen<'_> {
 /// The lane kernel of `prog`'s structure: `readout` are the slots of K_CNT, N_CNT, the
 /// determinant, NX, NY, NZ and the stop decision's probe, `waits` the slots of the
 /// counters wait states count on.
-pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> R<Emitted> {
+pub(crate) fn emit(
+    prog: &Program,
+    readout: [Slot; READOUT],
+    waits: &[Slot],
+    write: bool,
+) -> R<Emitted> {
     let lp = find_loop(prog)?;
     let mut wait_counter = vec![false; SLOTS];
     for &w in waits {
@@ -1558,14 +1568,15 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
     }
     // The point loop written back as a loop where its copies are alike (the setup's first
     // 27 variables are the ROM words: `v{j}` is `rom[j]`).
-    let text = format!("{}{stores}", g.f.out);
-    let text = super::reroll::reroll(&text, &g.snaps, 27).unwrap_or(text);
-    let setup = format!(
-        "    #[inline(never)]\n    \
-         fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {{\n        \
-         let p: &[Param; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
-         type L = Setup;\n{text}    }}\n\n",
-    );
+    let unrolled = format!("{}{stores}", g.f.out);
+    let setup = |text: &str| {
+        format!(
+            "    #[inline(never)]\n    \
+             fn setup(p: &[Param], rom: &[Setup; 27], r: &mut Records) {{\n        \
+             let p: &[Param; PARAMS] = p.try_into().expect(\"the kernel's parameters\");\n        \
+             type L = Setup;\n{text}    }}\n\n",
+        )
+    };
 
     let bound_of = if bounded {
         let inv: Vec<usize> = (0..carried.len()).filter(|&j| invariant[j]).collect();
@@ -1573,21 +1584,32 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
     } else {
         "None".to_string()
     };
-    let body = format!(
-        "/// Parameter words the kernel reads.\npub(crate) const PARAMS: usize = {};\n\n\
-         /// The kernel.\npub(crate) struct K;\n\n\
-         impl Shape for K {{\n    \
-         const FROM_LOOP: [bool; READOUT] = {from_loop:?};\n    \
-         type S = [Iter; {}];\n    \
-         type N = [Iter; {}];\n    \
-         const CHANGED: &'static [usize] = &{changed:?};\n    \
-         const BOUND: Option<(usize, &'static [usize])> = {bound_of};\n    \
-         type E = [Iter; {}];\n\n{setup}{steps}{finish}}}\n",
-        g.params.len(),
-        carried.len() + usize::from(bounded),
-        changed.len(),
-        exit_in.len(),
-    );
+    let body = |setup: String| {
+        format!(
+            "/// Parameter words the kernel reads.\npub(crate) const PARAMS: usize = {};\n\n\
+             /// The kernel.\npub(crate) struct K;\n\n\
+             impl Shape for K {{\n    \
+             const FROM_LOOP: [bool; READOUT] = {from_loop:?};\n    \
+             type S = [Iter; {}];\n    \
+             type N = [Iter; {}];\n    \
+             const CHANGED: &'static [usize] = &{changed:?};\n    \
+             const BOUND: Option<(usize, &'static [usize])> = {bound_of};\n    \
+             type E = [Iter; {}];\n\n{setup}{steps}{finish}}}\n",
+            g.params.len(),
+            carried.len() + usize::from(bounded),
+            changed.len(),
+            exit_in.len(),
+        )
+    };
+    let key = body_hash(&body(setup(&unrolled)));
+    // The point loop written back as a loop only for the text, which the run time does
+    // not need.
+    let body = if write {
+        let rolled = super::reroll::reroll(&unrolled, &g.snaps, 27).unwrap_or(unrolled);
+        body(setup(&rolled))
+    } else {
+        String::new()
+    };
     // The setup counts cycles in 32-bit lanes.
     if g.overflow || g.bound >= u64::from(u32::MAX) {
         return Err("a cycle count overflows".into());
@@ -1595,6 +1617,7 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
     let add = |a: [u64; 8], b: [u64; 8]| std::array::from_fn(|q| a[q] + b[q]);
     Ok(Emitted {
         body,
+        key,
         params: g.params,
         first: i_dyn,
         trip: add(add(head_stat, p_dyn), i_dyn),
@@ -1602,7 +1625,8 @@ pub(crate) fn emit(prog: &Program, readout: [Slot; READOUT], waits: &[Slot]) -> 
     })
 }
 
-/// FNV-1a of a kernel's emitted text: the lanes name a structure by the code it needs.
+/// FNV-1a of a kernel's emitted text: the lanes name a structure by the code it needs (the
+/// text with the point loop's copies written out, from which the rolled loop follows).
 fn body_hash(body: &str) -> u64 {
     body.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
         (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
@@ -1616,8 +1640,8 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
     let mut shapes = Vec::new();
     let (mut arms, mut step_arms) = (String::new(), String::new());
     for (i, (prog, readout, waits)) in progs.iter().enumerate() {
-        let e = emit(prog, *readout, waits)?;
-        let h = body_hash(&e.body);
+        let e = emit(prog, *readout, waits, true)?;
+        let h = e.key;
         shapes.push(format!("lk{i}::SHAPE"));
         let _ = writeln!(
             arms,
@@ -1679,8 +1703,8 @@ pub(crate) fn lane_kernel(
     nan: u32,
 ) -> Option<LaneKernel> {
     prog.fast?;
-    let e = emit(prog, readout, waits).ok()?;
-    let h = body_hash(&e.body);
+    let e = emit(prog, readout, waits, false).ok()?;
+    let h = e.key;
     let kernel = super::generated_lanes::SHAPES
         .iter()
         .position(|&s| s == h)?;
@@ -1710,7 +1734,7 @@ mod tests {
     fn the_point_loop_is_written_as_a_loop() {
         for c in variants() {
             let hw = Hardware::new(&c).unwrap();
-            let e = emit(&hw.prog, hw.readout_slots(), &hw.wait_slots()).unwrap();
+            let e = emit(&hw.prog, hw.readout_slots(), &hw.wait_slots(), true).unwrap();
             let setup =
                 &e.body[e.body.find("fn setup").unwrap()..e.body.find("fn step_plain").unwrap()];
             assert_eq!(setup.matches("for i in 0..").count(), 1, "{c:?}");

@@ -664,7 +664,7 @@ impl Hardware {
 
     /// The latency formula of this configuration, from the state table.
     pub fn latency(&self) -> LatencyFormula {
-        LatencyFormula::of(&self.st)
+        LatencyFormula::of(self)
     }
 }
 
@@ -1318,176 +1318,88 @@ impl UntimedModel {
     }
 }
 
-/// The terms of [`LatencyFormula`] per phase (indexed like [`Phase::ALL`]): the untimed
-/// models charge each state's cycles to its phase, and so do these sums.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct PhaseCosts {
-    centroid: [i64; 8],
-    point: [i64; 8],
-    inside: [i64; 8],
-    setup_and_output: [i64; 8],
-    too_few_tail: [i64; 8],
-    iteration: [i64; 8],
-    sigma_trace: [i64; 8],
-    start_vector: [i64; 8],
-    norm_wait: [i64; 8],
+/// A run of the cycle model on one neighbourhood, a state per counted cycle.
+struct StateTrace {
+    states: Vec<u16>,
+    out: Output,
 }
 
-impl PhaseCosts {
-    pub(crate) fn of(st: &Static) -> Self {
-        let d = &st.design;
-        // A state's cycles, all charged to the state's phase.
-        let cost = |name: &str| -> Pv {
-            let s = d.state_id(name).unwrap_or_else(|| panic!("state {name}"));
-            let cycles = match &d.states[s as usize].next {
-                Next::Wait { .. } => st.wait_target(s) as u64 + 1,
-                Next::WaitChild { child, .. } => {
-                    let ch = &st.children()[*child as usize];
-                    let cd = &ch.design;
-                    let mut c = 0;
-                    for (i, s) in cd.states.iter().enumerate() {
-                        if i as u16 == cd.done_state {
-                            continue;
-                        }
-                        c += match s.next {
-                            Next::Wait { .. } => ch.wait_target(i as u16) as u64 + 1,
-                            _ => 1,
-                        };
-                    }
-                    c + 1
-                }
-                _ => 1,
-            };
-            let mut v = [0; 8];
-            v[d.states[s as usize].phase as usize] = cycles as i64;
-            Pv(v)
-        };
-        let sum = |names: &[&str]| names.iter().fold(Pv([0; 8]), |a, n| a + cost(n));
-        let centroid = sum(&["S0"])
-            + sum(&["C_FETCH", "C_ADD", "C_ACC"]) * 9
-            + sum(&["C_FETCH", "C_MUL_SETUP", "C_MUL", "C_STORE"]);
-        let common = sum(&[
-            "D_FETCH", "D_SUB", "D_SUB_ST", "D_SQ", "D_SQ_ST", "D_XY", "D_XY_ST", "D_XYZ",
-            "D_XYZ_ST", "D_CMP", "D_CMP_ST", "D_DECIDE",
-        ]);
-        let point = common + sum(&["D_SKIP"]);
-        let inside = sum(&["V_MUL", "V_MUL_ST", "V_SUM", "V_SUM_ST"]) - sum(&["D_SKIP"]);
-        let exit = sum(&["D_FETCH", "K_CHECK"]);
-        let setup = sum(&[
-            "V_DIV",
-            "V_DIV_ST",
-            "S_SUB",
-            "S_SUB_ST",
-            "INV_M6",
-            "INV_M6_ST",
-            "INV_M7",
-            "INV_M7_ST",
-            "INV_A9",
-            "INV_A9_ST",
-            "INV_A10",
-            "INV_A10_ST",
-            "INV_S3",
-            "INV_S3_ST",
-            "INV_D4",
-            "INV_D4_ST",
-        ]);
-        let iter_states = [
-            "E_NORM",
-            "E_NORM_ST",
-            "E_DIV",
-            "E_DIV_ST",
-            "E_MUL",
-            "E_MUL_ST",
-            "E_ADD1",
-            "E_ADD1_ST",
-            "E_ADD2",
-            "E_ADD2_ST",
-            "T_MUL",
-            "T_MUL_ST",
-            "T_ADD1",
-            "T_ADD1_ST",
-            "T_ADD2",
-            "T_ADD2_ST",
-            "P_MUL",
-            "P_MUL_ST",
-            "P_SUB",
-            "P_SUB_ST",
-            "P_NORM",
-            "P_NORM_ST",
-            "P_ABS",
-            "P_ABS_ST",
-            "P_THR",
-            "P_THR_ST",
-            "P_CMP",
-            "P_DECIDE",
-        ];
-        // E_START begins the first iteration and E_NEXT every later one; both cost 1.
-        let iteration = sum(&iter_states) + sum(&["E_NEXT"]);
-        let output = sum(&["O_DIV", "O_DIV_ST"]);
-        let sigma_trace = if st.cfg.cfg_bits[design::cfg_bit::SIGMA_TRACE as usize] {
-            sum(&[
-                "TR_ADD1",
-                "TR_ADD1_ST",
-                "TR_ADD2",
-                "TR_ADD2_ST",
-                "TR_MUL",
-                "TR_MUL_ST",
-            ])
-        } else {
-            Pv([0; 8])
-        };
-        // The data start vector's path: every branch of its decision costs the same (one
-        // state per level, E_START_X, _Y and _Z one cycle each).
-        let start = if st.cfg.cfg_bits[design::cfg_bit::START_DATA as usize] {
-            sum(&[
-                "SV_CLR",
-                "SV_ABS",
-                "SV_ABS_ST",
-                "SV_CMP",
-                "SV_DECIDE",
-                "SV_DECIDE1",
-                "E_START_X",
-            ])
-        } else {
-            sum(&["E_START"])
-        };
-        Self {
-            centroid: centroid.0,
-            point: point.0,
-            inside: inside.0,
-            setup_and_output: (exit + setup + sigma_trace + output + start - sum(&["E_NEXT"])).0,
-            too_few_tail: (exit + sum(&["Z_OUT"])).0,
-            iteration: iteration.0,
-            sigma_trace: sigma_trace.0,
-            start_vector: (start - sum(&["E_START"])).0,
-            norm_wait: cost("E_NORM").0,
+impl StateTrace {
+    fn of(hw: &Hardware, points: &[[f32; 3]; 9]) -> Self {
+        let mut u = hw.unit();
+        u.load_points(points);
+        u.reset();
+        let mut states = Vec::new();
+        // N_MAX bounds the iteration: a run longer than this is no run of the table.
+        while !u.is_done() && states.len() < 1 << 22 {
+            states.push(u.m.state);
+            u.tick();
         }
+        let out = u.output();
+        Self { states, out }
+    }
+
+    /// The cycles at which the controller enters `s`.
+    fn entries(&self, s: u16) -> Vec<usize> {
+        (0..self.states.len())
+            .filter(|&i| self.states[i] == s && (i == 0 || self.states[i - 1] != s))
+            .collect()
+    }
+
+    /// The first state of `phase` the run visits.
+    fn first_of(&self, hw: &Hardware, phase: Phase) -> Option<u16> {
+        let d = &hw.st.design;
+        self.states
+            .iter()
+            .copied()
+            .find(|&s| d.states[s as usize].phase == phase)
     }
 }
 
-/// Per-phase cycle counts, summed like vectors.
-#[derive(Clone, Copy)]
-struct Pv([i64; 8]);
-
-impl std::ops::Add for Pv {
-    type Output = Pv;
-    fn add(self, o: Pv) -> Pv {
-        Pv(std::array::from_fn(|i| self.0[i] + o.0[i]))
-    }
-}
-
-impl std::ops::Sub for Pv {
-    type Output = Pv;
-    fn sub(self, o: Pv) -> Pv {
-        Pv(std::array::from_fn(|i| self.0[i] - o.0[i]))
-    }
-}
-
-impl std::ops::Mul<i64> for Pv {
-    type Output = Pv;
-    fn mul(self, k: i64) -> Pv {
-        Pv(self.0.map(|v| v * k))
-    }
+/// The probe neighbourhoods [`LatencyFormula::of`] runs, in units of the distance
+/// threshold `d`: nine points on a circle of radius 4 d (all beyond it: k = 0), and the
+/// corners and centre of boxes turned off the axes (k = 9), flat ones first (whose
+/// normal the start vector (1, 1, 1) is far from) and nearly cubic ones (whose inverse's
+/// columns are far from every eigenvector). Around the origin, so that a word of any
+/// format holds them.
+fn latency_probes(d: f64) -> ([[f32; 3]; 9], Vec<[[f32; 3]; 9]>) {
+    let circle = std::array::from_fn(|j| {
+        let a = j as f64 * std::f64::consts::TAU / 9.0;
+        [(4.0 * d * a.cos()) as f32, (4.0 * d * a.sin()) as f32, 0.0]
+    });
+    // A rotation about (1, 2, 3) by 0.7 rad (Rodrigues).
+    let n = [1.0f64, 2.0, 3.0].map(|v| v / 14f64.sqrt());
+    let (c, si) = (0.7f64.cos(), 0.7f64.sin());
+    let rot = |p: [f64; 3]| -> [f64; 3] {
+        let d = n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
+        let x = [
+            n[1] * p[2] - n[2] * p[1],
+            n[2] * p[0] - n[0] * p[2],
+            n[0] * p[1] - n[1] * p[0],
+        ];
+        std::array::from_fn(|i| p[i] * c + x[i] * si + n[i] * d * (1.0 - c))
+    };
+    let boxes = [
+        [0.35, 0.30, 0.03],
+        [0.05, 0.35, 0.30],
+        [0.33, 0.34, 0.35],
+        [0.25, 0.30, 0.35],
+    ]
+    .iter()
+    .map(|&[a, b, e]| {
+        let [a, b, e] = [a * d, b * d, e * d];
+        std::array::from_fn(|j| {
+            let corner = if j == 8 {
+                [0.0; 3]
+            } else {
+                let sign = |bit: usize| if j >> bit & 1 == 1 { 1.0 } else { -1.0 };
+                [a * sign(0), b * sign(1), e * sign(2)]
+            };
+            rot(corner).map(|v| v as f32)
+        })
+    })
+    .collect();
+    (circle, boxes)
 }
 
 /// The unit's latency in clock cycles as a function of k (points inside the threshold) and
@@ -1520,19 +1432,82 @@ pub struct LatencyFormula {
 }
 
 impl LatencyFormula {
-    fn of(st: &Static) -> Self {
-        let g = PhaseCosts::of(st);
-        let total = |v: [i64; 8]| v.iter().sum::<i64>() as u64;
+    /// The formula read off the cycle model's runs on [`latency_probes`], segmented by the
+    /// states it visits: the point loop's head is the first state of the distance phase
+    /// (entered once per point and once more to leave), the iteration's the first state
+    /// of the norm phase (entered once per trip). An option's extra cycles are the
+    /// difference to the same configuration without it.
+    ///
+    /// ```
+    /// use normal_rtl::unit::{Config, Hardware};
+    /// let l = Hardware::new(&Config::default()).unwrap().latency();
+    /// // Thesis 4.3.2 and 5.3: L(N) = 827 + 206 N for nine points inside.
+    /// assert_eq!((l.l0(9), l.iteration), (827, 206));
+    /// ```
+    fn of(hw: &Hardware) -> Self {
+        let (circle, boxes) = latency_probes(hw.config().params.d_thr);
+        let few = StateTrace::of(hw, &circle);
+        let head = |t: &StateTrace| {
+            let h = t.first_of(hw, Phase::Distance).expect("a distance phase");
+            let e = t.entries(h);
+            assert_eq!(e.len(), 10, "the point loop's head is entered 10 times");
+            e
+        };
+        let fe = head(&few);
+        assert_eq!(few.out.k, 0, "the circle's points are all beyond d_THR");
+        let centroid = fe[0] as u64;
+        let point = (fe[1] - fe[0]) as u64;
+        let too_few_tail = (few.states.len() - fe[9]) as u64;
+        // The first box whose iteration runs at least twice, with a negative stop
+        // threshold (a constant that changes no state's cost), which no residual's norm
+        // meets, so that it runs to N_MAX.
+        let mut endless = hw.config().clone();
+        endless.params.delta = -1.0;
+        let endless = Hardware::new(&endless).expect("the configuration with delta -1");
+        let (full, trips) = boxes
+            .iter()
+            .find_map(|b| {
+                let t = StateTrace::of(&endless, b);
+                let norm = t.first_of(hw, Phase::Norm)?;
+                let trips = t.entries(norm);
+                (t.out.k == 9 && trips.len() >= 2).then_some((t, trips))
+            })
+            .expect("a probe that iterates twice");
+        let ke = head(&full);
+        let inside = (ke[1] - ke[0]) as u64 - point;
+        let iteration = (trips[1] - trips[0]) as u64;
+        let norm = full.states[trips[0]];
+        let norm_wait = full.states[trips[0]..]
+            .iter()
+            .take_while(|&&s| s == norm)
+            .count() as u64;
+        let setup_and_output =
+            (full.states.len() - ke[9]) as u64 - u64::from(full.out.iterations) * iteration;
+        let c = hw.config();
+        let without = |off: fn(&mut Config)| {
+            let mut c = c.clone();
+            off(&mut c);
+            let h = Hardware::new(&c).expect("the configuration without the option");
+            setup_and_output - h.latency().setup_and_output
+        };
+        let sigma_trace = match c.params.sigma_mode {
+            SigmaMode::Fixed => 0,
+            SigmaMode::Trace => without(|c| c.params.sigma_mode = SigmaMode::Fixed),
+        };
+        let start_vector = match c.params.start_vector {
+            StartVector::Fixed => 0,
+            StartVector::Data => without(|c| c.params.start_vector = StartVector::Fixed),
+        };
         Self {
-            centroid: total(g.centroid),
-            point: total(g.point),
-            inside: total(g.inside),
-            setup_and_output: total(g.setup_and_output),
-            too_few_tail: total(g.too_few_tail),
-            iteration: total(g.iteration),
-            sigma_trace: total(g.sigma_trace),
-            start_vector: total(g.start_vector),
-            norm_wait: total(g.norm_wait),
+            centroid,
+            point,
+            inside,
+            setup_and_output,
+            too_few_tail,
+            iteration,
+            sigma_trace,
+            start_vector,
+            norm_wait,
         }
     }
 

@@ -1403,7 +1403,7 @@ fn latency_probes(d: f64) -> ([[f32; 3]; 9], Vec<[[f32; 3]; 9]>) {
 }
 
 /// The unit's latency in clock cycles as a function of k (points inside the threshold) and
-/// N (iterations), summed from the state table:
+/// N (iterations), read off the cycle model's runs (see `LatencyFormula::of`):
 /// `L(k, N) = fixed + 9 * point + k * inside + N * iteration` when k > 6, and
 /// `fixed_few + 9 * point + k * inside` otherwise.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -1445,7 +1445,27 @@ impl LatencyFormula {
     /// assert_eq!((l.l0(9), l.iteration), (827, 206));
     /// ```
     fn of(hw: &Hardware) -> Self {
-        let (circle, boxes) = latency_probes(hw.config().params.d_thr);
+        // The probes run on the configuration with the thesis's constants, which change
+        // no state's cost, except for a negative stop threshold, which no residual's norm
+        // meets, so that the iteration runs to N_MAX.
+        let c = hw.config();
+        let mut probe = c.clone();
+        let thesis = Params::default();
+        probe.params = Params {
+            delta: -1.0,
+            n_max: 256,
+            sigma: match c.params.sigma_mode {
+                SigmaMode::Fixed => thesis.sigma,
+                SigmaMode::Trace => -0.017,
+            },
+            stop_rule: c.params.stop_rule,
+            sigma_mode: c.params.sigma_mode,
+            rom_coordinates: c.params.rom_coordinates,
+            start_vector: c.params.start_vector,
+            ..thesis
+        };
+        let hw = &Hardware::new(&probe).expect("the configuration with the thesis's constants");
+        let (circle, boxes) = latency_probes(thesis.d_thr);
         let few = StateTrace::of(hw, &circle);
         let head = |t: &StateTrace| {
             let h = t.first_of(hw, Phase::Distance).expect("a distance phase");
@@ -1458,16 +1478,11 @@ impl LatencyFormula {
         let centroid = fe[0] as u64;
         let point = (fe[1] - fe[0]) as u64;
         let too_few_tail = (few.states.len() - fe[9]) as u64;
-        // The first box whose iteration runs at least twice, with a negative stop
-        // threshold (a constant that changes no state's cost), which no residual's norm
-        // meets, so that it runs to N_MAX.
-        let mut endless = hw.config().clone();
-        endless.params.delta = -1.0;
-        let endless = Hardware::new(&endless).expect("the configuration with delta -1");
+        // The first box whose iteration runs at least twice.
         let (full, trips) = boxes
             .iter()
             .find_map(|b| {
-                let t = StateTrace::of(&endless, b);
+                let t = StateTrace::of(hw, b);
                 let norm = t.first_of(hw, Phase::Norm)?;
                 let trips = t.entries(norm);
                 (t.out.k == 9 && trips.len() >= 2).then_some((t, trips))
@@ -1483,7 +1498,6 @@ impl LatencyFormula {
             .count() as u64;
         let setup_and_output =
             (full.states.len() - ke[9]) as u64 - u64::from(full.out.iterations) * iteration;
-        let c = hw.config();
         let without = |off: fn(&mut Config)| {
             let mut c = c.clone();
             off(&mut c);

@@ -60,6 +60,12 @@ pub(crate) const READOUT: usize = 7;
 /// - a square root of a word that is not subnormal is zero, at least 2^-63 or a NaN, and
 ///   an absolute value keeps the magnitude.
 ///
+/// Many products are checked together rather than each: a product `a * b` is zero or at
+/// least |a| |b| rounded, so products whose first factors have a least magnitude `ka`
+/// and whose others `kb` (the invariant ones counted through their least non-zero
+/// magnitude, carried as a word of its own) are all zero or at least `ka * kb` rounded,
+/// which the step checks once (`Gen::factor` in `lanes_gen.rs`).
+///
 /// A lane that fails the check sends the whole step to the flushing arithmetic, which
 /// costs time, not exactness.
 pub(crate) const PLAIN_FLOOR: f32 = f32::from_bits((127 - 102) << 23);

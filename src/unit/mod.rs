@@ -1445,15 +1445,36 @@ impl LatencyFormula {
     /// assert_eq!((l.l0(9), l.iteration), (827, 206));
     /// ```
     fn of(hw: &Hardware) -> Self {
+        let c = hw.config();
+        let m = Self::measured(c);
+        let without = |off: fn(&mut Config)| {
+            let mut c = c.clone();
+            off(&mut c);
+            m.setup_and_output - Self::measured(&c).setup_and_output
+        };
+        Self {
+            sigma_trace: match c.params.sigma_mode {
+                SigmaMode::Fixed => 0,
+                SigmaMode::Trace => without(|c| c.params.sigma_mode = SigmaMode::Fixed),
+            },
+            start_vector: match c.params.start_vector {
+                StartVector::Fixed => 0,
+                StartVector::Data => without(|c| c.params.start_vector = StartVector::Fixed),
+            },
+            ..m
+        }
+    }
+
+    /// The terms of `c` but the options' (zero here).
+    fn measured(c: &Config) -> Self {
         // The probes run on the configuration with the thesis's constants, which change
         // no state's cost, except for a negative stop threshold, which no residual's norm
-        // meets, so that the iteration runs to N_MAX.
-        let c = hw.config();
+        // meets, and N_MAX = 2: the iteration runs exactly twice.
         let mut probe = c.clone();
         let thesis = Params::default();
         probe.params = Params {
             delta: -1.0,
-            n_max: 256,
+            n_max: 2,
             sigma: match c.params.sigma_mode {
                 SigmaMode::Fixed => thesis.sigma,
                 SigmaMode::Trace => -0.017,
@@ -1498,20 +1519,6 @@ impl LatencyFormula {
             .count() as u64;
         let setup_and_output =
             (full.states.len() - ke[9]) as u64 - u64::from(full.out.iterations) * iteration;
-        let without = |off: fn(&mut Config)| {
-            let mut c = c.clone();
-            off(&mut c);
-            let h = Hardware::new(&c).expect("the configuration without the option");
-            setup_and_output - h.latency().setup_and_output
-        };
-        let sigma_trace = match c.params.sigma_mode {
-            SigmaMode::Fixed => 0,
-            SigmaMode::Trace => without(|c| c.params.sigma_mode = SigmaMode::Fixed),
-        };
-        let start_vector = match c.params.start_vector {
-            StartVector::Fixed => 0,
-            StartVector::Data => without(|c| c.params.start_vector = StartVector::Fixed),
-        };
         Self {
             centroid,
             point,
@@ -1519,8 +1526,8 @@ impl LatencyFormula {
             setup_and_output,
             too_few_tail,
             iteration,
-            sigma_trace,
-            start_vector,
+            sigma_trace: 0,
+            start_vector: 0,
             norm_wait,
         }
     }

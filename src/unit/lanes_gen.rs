@@ -611,16 +611,21 @@ impl<'a> Gen<'a> {
     /// passes), or one whose least magnitude must reach the floor (cheaper, and a zero
     /// goes to the flushing step).
     fn check(&mut self, r: u32, how: Check) {
-        let g = match self.f.least {
-            Some(g) => g,
-            None => self.var("L::unbounded()".into(), Info::default()),
-        };
         let op = match how {
             Check::Magnitude => "min_abs",
             Check::Zeros => "min_nonzero",
             Check::NotNegative => "min_nonneg",
         };
-        self.f.least = Some(self.var(format!("v{g}.{op}(v{r})"), Info::default()));
+        self.f.least = Some(self.least_with(self.f.least, op, r));
+    }
+
+    /// A running least (`W::unbounded()` when `chain` is none) with `v`, by `op`.
+    fn least_with(&mut self, chain: Option<u32>, op: &str, v: u32) -> u32 {
+        let c = match chain {
+            Some(c) => c,
+            None => self.var("L::unbounded()".into(), Info::default()),
+        };
+        self.var(format!("v{c}.{op}(v{v})"), Info::default())
     }
 
     /// One more product for the guard's bound of products: the product of `k` and `o`
@@ -629,26 +634,16 @@ impl<'a> Gen<'a> {
     /// word of their least non-zero magnitude (`Shape::BOUND`). The step checks that one
     /// product instead of each.
     fn factor(&mut self, k: u32, o: Option<u32>) {
-        let add = |g: &mut Self, chain: Option<u32>, seen: &mut Vec<u32>, v: u32| {
-            if seen.contains(&v) {
-                return chain;
-            }
-            seen.push(v);
-            let c = match chain {
-                Some(c) => c,
-                None => g.var("L::unbounded()".into(), Info::default()),
-            };
-            Some(g.var(format!("v{c}.min_abs(v{v})"), Info::default()))
-        };
-        let mut seen = std::mem::take(&mut self.f.keyed);
-        self.f.keys = add(self, self.f.keys, &mut seen, k);
-        self.f.keyed = seen;
+        if !self.f.keyed.contains(&k) {
+            self.f.keyed.push(k);
+            self.f.keys = Some(self.least_with(self.f.keys, "min_abs", k));
+        }
         match o {
-            Some(o) => {
-                let mut seen = std::mem::take(&mut self.f.othered);
-                self.f.others = add(self, self.f.others, &mut seen, o);
-                self.f.othered = seen;
+            Some(o) if !self.f.othered.contains(&o) => {
+                self.f.othered.push(o);
+                self.f.others = Some(self.least_with(self.f.others, "min_abs", o));
             }
+            Some(_) => {}
             None => self.f.bounded = true,
         }
     }
@@ -1542,11 +1537,7 @@ pub(crate) fn emit(
         let v = if flushed { g.fopnd(v) } else { g.wopnd(v) };
         ca_out.push(format!("v{v}"));
         if invariant[j] {
-            let b = match bound {
-                Some(b) => b,
-                None => g.var("L::unbounded()".into(), Info::default()),
-            };
-            bound = Some(g.var(format!("v{b}.min_nonzero(v{v})"), Info::default()));
+            bound = Some(g.least_with(bound, "min_nonzero", v));
         }
     }
     if let Some(b) = bound {

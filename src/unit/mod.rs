@@ -1356,50 +1356,30 @@ impl StateTrace {
     }
 }
 
-/// The probe neighbourhoods [`LatencyFormula::of`] runs, in units of the distance
+/// The probe neighbourhoods [`LatencyFormula::measured`] runs, in units of the distance
 /// threshold `d`: nine points on a circle of radius 4 d (all beyond it: k = 0), and the
-/// corners and centre of boxes turned off the axes (k = 9), flat ones first (whose
-/// normal the start vector (1, 1, 1) is far from) and nearly cubic ones (whose inverse's
-/// columns are far from every eigenvector). Around the origin, so that a word of any
-/// format holds them.
-fn latency_probes(d: f64) -> ([[f32; 3]; 9], Vec<[[f32; 3]; 9]>) {
+/// corners and centre of a box within it (k = 9). Around the origin, so that a word of any
+/// format holds them. Which normal the box has does not matter: the probes' stop rule
+/// never stops the iteration before N_MAX.
+fn latency_probes(d: f64) -> ([[f32; 3]; 9], [[f32; 3]; 9]) {
     let circle = std::array::from_fn(|j| {
         let a = j as f64 * std::f64::consts::TAU / 9.0;
         [(4.0 * d * a.cos()) as f32, (4.0 * d * a.sin()) as f32, 0.0]
     });
-    // A rotation about (1, 2, 3) by 0.7 rad (Rodrigues).
-    let n = [1.0f64, 2.0, 3.0].map(|v| v / 14f64.sqrt());
-    let (c, si) = (0.7f64.cos(), 0.7f64.sin());
-    let rot = |p: [f64; 3]| -> [f64; 3] {
-        let d = n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
-        let x = [
-            n[1] * p[2] - n[2] * p[1],
-            n[2] * p[0] - n[0] * p[2],
-            n[0] * p[1] - n[1] * p[0],
-        ];
-        std::array::from_fn(|i| p[i] * c + x[i] * si + n[i] * d * (1.0 - c))
-    };
-    let boxes = [
-        [0.35, 0.30, 0.03],
-        [0.05, 0.35, 0.30],
-        [0.33, 0.34, 0.35],
-        [0.25, 0.30, 0.35],
-    ]
-    .iter()
-    .map(|&[a, b, e]| {
-        let [a, b, e] = [a * d, b * d, e * d];
-        std::array::from_fn(|j| {
-            let corner = if j == 8 {
-                [0.0; 3]
+    let cube = std::array::from_fn(|j| {
+        let side = |bit: usize, s: f64| {
+            let v = if j == 8 {
+                0.0
+            } else if j >> bit & 1 == 1 {
+                s
             } else {
-                let sign = |bit: usize| if j >> bit & 1 == 1 { 1.0 } else { -1.0 };
-                [a * sign(0), b * sign(1), e * sign(2)]
+                -s
             };
-            rot(corner).map(|v| v as f32)
-        })
-    })
-    .collect();
-    (circle, boxes)
+            (v * d) as f32
+        };
+        [side(0, 0.35), side(1, 0.30), side(2, 0.05)]
+    });
+    (circle, cube)
 }
 
 /// The unit's latency in clock cycles as a function of k (points inside the threshold) and
@@ -1486,7 +1466,7 @@ impl LatencyFormula {
             ..thesis
         };
         let hw = &Hardware::new(&probe).expect("the configuration with the thesis's constants");
-        let (circle, boxes) = latency_probes(thesis.d_thr);
+        let (circle, cube) = latency_probes(thesis.d_thr);
         let few = StateTrace::of(hw, &circle);
         let head = |t: &StateTrace| {
             let h = t.first_of(hw, Phase::Distance).expect("a distance phase");
@@ -1499,16 +1479,11 @@ impl LatencyFormula {
         let centroid = fe[0] as u64;
         let point = (fe[1] - fe[0]) as u64;
         let too_few_tail = (few.states.len() - fe[9]) as u64;
-        // The first box whose iteration runs at least twice.
-        let (full, trips) = boxes
-            .iter()
-            .find_map(|b| {
-                let t = StateTrace::of(hw, b);
-                let norm = t.first_of(hw, Phase::Norm)?;
-                let trips = t.entries(norm);
-                (t.out.k == 9 && trips.len() >= 2).then_some((t, trips))
-            })
-            .expect("a probe that iterates twice");
+        let full = StateTrace::of(hw, &cube);
+        assert_eq!(full.out.k, 9, "the box's points are all within d_THR");
+        let norm = full.first_of(hw, Phase::Norm).expect("a norm phase");
+        let trips = full.entries(norm);
+        assert_eq!(trips.len(), 2, "N_MAX = 2 iterations");
         let ke = head(&full);
         let inside = (ke[1] - ke[0]) as u64 - point;
         let iteration = (trips[1] - trips[0]) as u64;

@@ -26,7 +26,7 @@ use crate::arith::OpKind;
 
 /// FNV-1a with every integer written little-endian and every length as a `u64`, so that
 /// a shape's hash is the same on every platform.
-struct Fnv(u64);
+pub(super) struct Fnv(pub(super) u64);
 
 impl Hasher for Fnv {
     fn finish(&self) -> u64 {
@@ -75,7 +75,7 @@ fn phase_sums(blk: &Block) -> [Option<u64>; 8] {
 }
 
 /// `t` with its parameter word moved to `params`.
-fn lift_test(t: SlotTest, params: &mut Vec<u32>) -> SlotTest {
+pub(super) fn lift_test(t: SlotTest, params: &mut Vec<u32>) -> SlotTest {
     match t {
         SlotTest::Eq(s, k) => {
             params.push(k);
@@ -87,7 +87,7 @@ fn lift_test(t: SlotTest, params: &mut Vec<u32>) -> SlotTest {
 
 /// `o` with its parameter words moved to `params`; `None` for the cycles a block's
 /// per-phase sums hold.
-fn lift_op(o: Op, params: &mut Vec<u32>) -> Option<Op> {
+pub(super) fn lift_op(o: Op, params: &mut Vec<u32>) -> Option<Op> {
     let mut p = |v: u32| {
         params.push(v);
         0

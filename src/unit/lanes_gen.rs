@@ -26,38 +26,115 @@
 //!
 //! As with `generated.rs`, only the structure is fixed in the emitted text: every number
 //! the configuration chooses (stored words, counter masks, wait targets, cycles) is read
-//! from a parameter table extracted at run time from the program being run, and a hash
-//! of the text names the structure. Regenerate after changing the design tables, the
-//! compiler or this emitter:
+//! from a parameter table. The emitter runs only here, in the crate's tests: with each
+//! kernel it writes a recipe (`recipe.rs`) that tells, from a walk over a program, whether
+//! emitting it would give this kernel, and with which parameters and cycles, so that
+//! `Hardware::new` chooses a kernel without emitting. Regenerate after changing the
+//! design tables, the compiler or this emitter:
 //! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_lanes_are_current`.
 
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::fmt::Write;
 
-use super::engine::{BlockExit, Op, Program, SLOTS, Slot, SlotTest};
-use super::lanes::{LaneKernel, MAX_CARRIED, READOUT};
+use super::engine::{Block, BlockExit, Op, Program, SLOTS, Slot, SlotTest};
+use super::lanes::{MAX_CARRIED, READOUT};
+use super::recipe::{PHASE_FIELD, Places, Term};
 use crate::arith::{Format, OpKind};
 
 type R<T> = Result<T, String>;
+
+/// A number fixed while emitting, and its term on the recipe's tape (see `recipe.rs`).
+#[derive(Clone, Copy, Debug)]
+struct Fx {
+    v: u64,
+    t: u32,
+}
+
+impl Fx {
+    fn w(self) -> u32 {
+        self.v as u32
+    }
+}
 
 /// What a slot holds while emitting.
 #[derive(Clone, Copy, Debug)]
 enum Val {
     /// A word fixed by the program, and where it came from (so that one constant read
     /// twice is emitted once, whatever its value).
-    Word(u32, u32),
+    Word(Fx, u32),
     /// A lane variable `v{n}`.
     Var(u32),
 }
 
-impl Val {
-    /// The same value (fixed words by value, variables by name).
-    fn same(self, o: Val) -> bool {
-        match (self, o) {
-            (Val::Word(a, _), Val::Word(b, _)) => a == b,
-            (Val::Var(a), Val::Var(b)) => a == b,
-            _ => false,
+/// The recipe's tape while emitting: each number fixed while emitting is computed here
+/// from the program's numbers, and each fact about them the emitter decides on is kept.
+struct Tape {
+    leaves: Vec<u64>,
+    places: Places,
+    terms: Vec<Term>,
+    vals: Vec<u64>,
+    /// The terms that read no program number (their facts hold for every program).
+    fixed: Vec<bool>,
+    memo: HashMap<Term, u32>,
+    facts: Vec<(u32, u64)>,
+}
+
+impl Tape {
+    fn push(&mut self, t: Term) -> Fx {
+        if let Some(&i) = self.memo.get(&t) {
+            return Fx {
+                v: self.vals[i as usize],
+                t: i,
+            };
+        }
+        let v = super::recipe::value(t, &self.vals, &self.leaves);
+        let fixed = match t {
+            Term::Leaf(_) => false,
+            Term::Const(_) => true,
+            Term::ChangeK(a) | Term::Succ(a) | Term::Gt6(a) | Term::Normal(a) | Term::NonNeg(a) => {
+                self.fixed[a as usize]
+            }
+            Term::And(a, b)
+            | Term::Inc(a, b)
+            | Term::Add(a, b)
+            | Term::Wait(a, b)
+            | Term::Eq(a, b)
+            | Term::Lt(a, b) => self.fixed[a as usize] && self.fixed[b as usize],
+        };
+        let i = self.terms.len() as u32;
+        self.terms.push(t);
+        self.vals.push(v);
+        self.fixed.push(fixed);
+        self.memo.insert(t, i);
+        Fx { v, t: i }
+    }
+
+    /// `t`'s value, kept as a fact of the recipe.
+    fn fact(&mut self, t: Term) -> u64 {
+        let x = self.push(t);
+        self.pin(x);
+        x.v
+    }
+
+    fn pin(&mut self, x: Fx) {
+        if !self.fixed[x.t as usize] && !self.facts.contains(&(x.t, x.v)) {
+            self.facts.push((x.t, x.v));
         }
     }
+
+    /// The program's number at `place`.
+    fn leaf(&mut self, place: (usize, u8)) -> Fx {
+        let i = *self
+            .places
+            .get(&place)
+            .expect("every number the emitter reads is a program number");
+        self.push(Term::Leaf(i))
+    }
+}
+
+fn place_of<T>(x: &T, field: u8) -> (usize, u8) {
+    (std::ptr::from_ref(x) as usize, field)
 }
 
 /// What the emitter knows of a lane variable's words.
@@ -67,6 +144,9 @@ struct Info {
     flushed: bool,
     /// Not negative (or a NaN).
     nonneg: bool,
+    /// The fixed words' terms `nonneg` follows from (an index into `Gen::deps`): the
+    /// recipe keeps their values as facts only where a decision reads `nonneg`.
+    nonneg_from: u32,
     /// Zero, a multiple of 2^-125, or not a number (see `lanes::PLAIN_FLOOR`).
     m125: bool,
     /// 1 where the lane mask `v{n}` is set, 0 elsewhere (a comparator's or a probe's
@@ -94,7 +174,7 @@ enum Check {
 /// two paths that did not touch it since they split keep it fixed), or a lane variable.
 #[derive(Clone, Copy, Debug)]
 enum Cyc {
-    Known(u64, u32),
+    Known(Fx, u32),
     Var(u32),
 }
 
@@ -109,7 +189,7 @@ enum Mode {
 /// Where cycles go: the lane cycles of a setup path, or a fixed sum.
 enum Sink<'a> {
     Path(&'a mut [Cyc; 8]),
-    Fixed(&'a mut [u64; 8]),
+    Fixed(&'a mut [Fx; 8]),
 }
 
 type State = Vec<Option<Val>>;
@@ -186,8 +266,9 @@ struct Gen<'a> {
     /// A cycle count overflowed a parameter word.
     overflow: bool,
     /// The most cycles any setup path can count (the sum of all it might).
-    bound: u64,
-    params: Vec<u32>,
+    bound: Fx,
+    /// The parameter words: their values and terms.
+    params: Vec<Fx>,
     /// The masks a test split a path's mask into, and that mask (`None`: all lanes), so
     /// that the two ways merge back into the mask they came from.
     splits: Vec<(u32, u32, Option<u32>)>,
@@ -197,14 +278,18 @@ struct Gen<'a> {
     origin: u32,
     /// Where the setup's one all-lanes path stood, block by block (see `reroll.rs`).
     snaps: Vec<super::reroll::Snapshot>,
+    tape: RefCell<Tape>,
+    /// Lists of terms (see `Info::nonneg_from`); the first is empty.
+    deps: RefCell<Vec<Vec<u32>>>,
 }
 
 /// What a fixed binary32 word's value proves.
 fn word_info(w: u32) -> Info {
-    let subnormal = w & 0x7F80_0000 == 0 && w & 0x007F_FFFF != 0;
+    let (flushed, nonneg) = super::recipe::class(w);
     Info {
-        flushed: !subnormal,
-        nonneg: !subnormal && w >> 31 == 0,
+        flushed,
+        nonneg,
+        nonneg_from: 0,
         m125: false,
         bit_of: None,
         invariant: false,
@@ -221,27 +306,18 @@ fn same_cyc(x: Cyc, y: Cyc) -> bool {
     }
 }
 
-fn stripped(ops: &[Op]) -> Vec<Op> {
+/// A block's operations but its cycles, as they stand in the program (where their
+/// numbers are read from).
+fn stripped(ops: &[Op]) -> Vec<&Op> {
     ops.iter()
-        .copied()
         .filter(|o| !matches!(o, Op::Cycles(..)))
         .collect()
 }
 
-fn static_cycles(ops: &[Op]) -> [u64; 8] {
-    let mut c = [0u64; 8];
-    for o in ops {
-        if let Op::Cycles(p, n) = *o {
-            c[p as usize & 7] += u64::from(n);
-        }
-    }
-    c
-}
-
 /// Slots `ops` may read (a child's whole program for a child run), and slots they write.
-fn reads_writes(prog: &Program, ops: &[Op], r: &mut Vec<Slot>, w: &mut Vec<Slot>) {
+fn reads_writes(prog: &Program, ops: &[&Op], r: &mut Vec<Slot>, w: &mut Vec<Slot>) {
     let (mut ri, mut wi) = (Vec::new(), Vec::new());
-    for &o in ops {
+    for &&o in ops {
         super::periodic::op_slots(o, prog, &mut ri, &mut wi);
     }
     // Slot indices are slots (below SLOTS).
@@ -306,9 +382,106 @@ fn find_loop(prog: &Program) -> R<Loop> {
 }
 
 impl<'a> Gen<'a> {
-    fn param(&mut self, w: u32) -> String {
+    fn param(&mut self, w: Fx) -> String {
         self.params.push(w);
         format!("p[{}]", self.params.len() - 1)
+    }
+
+    fn fx(&self, t: Term) -> Fx {
+        self.tape.borrow_mut().push(t)
+    }
+
+    fn konst_fx(&self, k: u64) -> Fx {
+        self.fx(Term::Const(k))
+    }
+
+    /// The value of `t`, which the emitter decides on.
+    fn fact(&self, t: Term) -> u64 {
+        self.tape.borrow_mut().fact(t)
+    }
+
+    fn leaf(&self, place: (usize, u8)) -> Fx {
+        self.tape.borrow_mut().leaf(place)
+    }
+
+    /// `x`'s value, which the emitter decides on.
+    fn pin(&self, x: Fx) -> u64 {
+        self.tape.borrow_mut().pin(x);
+        x.v
+    }
+
+    fn add(&self, a: Fx, b: Fx) -> Fx {
+        self.fx(Term::Add(a.t, b.t))
+    }
+
+    /// A fixed word's class: whether it is subnormal, which the emitter decides on, and
+    /// whether it is negative, which a later decision may read (see [`Self::nonneg`]).
+    fn word_class(&self, w: Fx) -> Info {
+        self.fact(Term::Normal(w.t));
+        let n = self.fx(Term::NonNeg(w.t));
+        let mut deps = self.deps.borrow_mut();
+        deps.push(vec![n.t]);
+        Info {
+            nonneg_from: deps.len() as u32 - 1,
+            ..word_info(w.w())
+        }
+    }
+
+    /// `i.nonneg`, which the emitter decides on.
+    fn nonneg(&self, i: Info) -> bool {
+        for &t in &self.deps.borrow()[i.nonneg_from as usize] {
+            let v = self.tape.borrow().vals[t as usize];
+            self.tape.borrow_mut().pin(Fx { v, t });
+        }
+        i.nonneg
+    }
+
+    fn deps_union(&self, a: u32, b: u32) -> u32 {
+        let mut deps = self.deps.borrow_mut();
+        if deps[b as usize].is_empty() {
+            return a;
+        }
+        if deps[a as usize].is_empty() {
+            return b;
+        }
+        let mut u = deps[a as usize].clone();
+        u.extend_from_slice(&deps[b as usize]);
+        deps.push(u);
+        deps.len() as u32 - 1
+    }
+
+    /// The same value (fixed words by value, variables by name).
+    fn same(&self, a: Val, b: Val) -> bool {
+        match (a, b) {
+            (Val::Word(a, _), Val::Word(b, _)) => self.fact(Term::Eq(a.t, b.t)) == 1,
+            (Val::Var(a), Val::Var(b)) => a == b,
+            _ => false,
+        }
+    }
+
+    fn same_opt(&self, a: Option<Val>, b: Option<Val>) -> bool {
+        a.zip(b).is_some_and(|(a, b)| self.same(a, b))
+    }
+
+    /// Each phase's cycles block `blk` counts, as the program states them.
+    fn static_cycles(&self, blk: &Block) -> [Fx; 8] {
+        let mut has = [false; 8];
+        for o in &blk.ops {
+            if let Op::Cycles(p, _) = *o {
+                has[p as usize & 7] = true;
+            }
+        }
+        std::array::from_fn(|p| {
+            if has[p] {
+                self.leaf(place_of(blk, PHASE_FIELD + p as u8))
+            } else {
+                self.konst_fx(0)
+            }
+        })
+    }
+
+    fn zeros(&self) -> [Fx; 8] {
+        [self.konst_fx(0); 8]
     }
 
     fn var(&mut self, expr: String, info: Info) -> u32 {
@@ -327,15 +500,16 @@ impl<'a> Gen<'a> {
         self.origin
     }
 
-    fn word(&mut self, w: u32) -> Val {
+    fn word(&mut self, w: Fx) -> Val {
         Val::Word(w, self.fresh_origin())
     }
 
     /// A fixed word as a lane variable, flushed if a core reads it.
-    fn konst(&mut self, w: u32, origin: u32, flushed: bool) -> u32 {
+    fn konst(&mut self, w: Fx, origin: u32, flushed: bool) -> u32 {
         // A word that is not subnormal needs no flush (the emitted structure then depends
         // on the value: a configuration whose constant is subnormal gets another kernel).
-        let flushed = flushed && !word_info(w).flushed;
+        let info = self.word_class(w);
+        let flushed = flushed && !info.flushed;
         if let Some(&(_, v)) = self.f.consts.iter().find(|(k, _)| *k == (origin, flushed)) {
             return v;
         }
@@ -349,7 +523,7 @@ impl<'a> Gen<'a> {
                 },
             )
         } else {
-            self.var(format!("L::of({p})"), word_info(w))
+            self.var(format!("L::of({p})"), info)
         };
         self.f.consts.push(((origin, flushed), v));
         v
@@ -385,7 +559,7 @@ impl<'a> Gen<'a> {
 
     fn info(&self, v: Val) -> Info {
         match v {
-            Val::Word(w, _) => word_info(w),
+            Val::Word(w, _) => self.word_class(w),
             Val::Var(x) => self.f.info[x as usize],
         }
     }
@@ -420,26 +594,36 @@ impl<'a> Gen<'a> {
         match c {
             Cyc::Var(x) => Ok(x),
             Cyc::Known(k, _) => {
-                let k = u32::try_from(k).map_err(|_| "a cycle count overflows")?;
+                if !self.fits(k) {
+                    return Err("a cycle count overflows".into());
+                }
                 let p = self.param(k);
                 Ok(self.cyc_var(format!("L::of({p})")))
             }
         }
     }
 
-    fn add_cycles(&mut self, sink: &mut Sink, phase: usize, n: u64) {
+    /// Whether a number of cycles fits a 32-bit word, which the emitter decides on.
+    fn fits(&self, k: Fx) -> bool {
+        let top = self.konst_fx(1 << 32);
+        self.fact(Term::Lt(k.t, top.t)) == 1
+    }
+
+    fn add_cycles(&mut self, sink: &mut Sink, phase: usize, n: Fx) {
         match sink {
-            Sink::Fixed(c) => c[phase] += n,
+            Sink::Fixed(c) => c[phase] = self.add(c[phase], n),
             Sink::Path(c) => {
-                self.bound += n;
+                self.bound = self.add(self.bound, n);
                 self.version += 1;
                 c[phase] = match c[phase] {
-                    Cyc::Known(k, _) => Cyc::Known(k + n, self.version),
+                    Cyc::Known(k, _) => Cyc::Known(self.add(k, n), self.version),
                     Cyc::Var(x) => {
-                        let w = u32::try_from(n).unwrap_or_else(|_| {
+                        let w = if self.fits(n) {
+                            n
+                        } else {
                             self.overflow = true;
-                            0
-                        });
+                            self.konst_fx(0)
+                        };
                         let p = self.param(w);
                         Cyc::Var(self.cyc_var(format!("c{x}.addk({p})")))
                     }
@@ -448,25 +632,38 @@ impl<'a> Gen<'a> {
         }
     }
 
-    fn test(&mut self, st: &State, t: SlotTest) -> R<Tv> {
+    /// Test `t`, whose number (if any) stands at `place` in the program.
+    fn test(&mut self, st: &State, t: SlotTest, place: (usize, u8)) -> R<Tv> {
         let mask = |g: &mut Self, e: String| Tv::Mask(g.var(e, Info::default()));
         Ok(match t {
-            SlotTest::Eq(s, k) => match self.get(st, s)? {
-                Val::Word(w, _) => Tv::Fold(w == k),
-                Val::Var(x) if k == 1 && self.f.info[x as usize].bit_of.is_some() => {
-                    Tv::Mask(self.f.info[x as usize].bit_of.expect("a bit"))
+            SlotTest::Eq(s, _) => {
+                let k = self.leaf(place);
+                match self.get(st, s)? {
+                    Val::Word(w, _) => Tv::Fold(self.fact(Term::Eq(w.t, k.t)) == 1),
+                    Val::Var(x)
+                        if self.f.info[x as usize].bit_of.is_some() && {
+                            let one = self.konst_fx(1);
+                            self.fact(Term::Eq(k.t, one.t)) == 1
+                        } =>
+                    {
+                        Tv::Mask(self.f.info[x as usize].bit_of.expect("a bit"))
+                    }
+                    Val::Var(x) => {
+                        let k = self.param(k);
+                        mask(self, format!("v{x}.eq_k({k})"))
+                    }
                 }
-                Val::Var(x) => {
-                    let k = self.param(k);
-                    mask(self, format!("v{x}.eq_k({k})"))
-                }
-            },
+            }
             SlotTest::Gt6(s) => match self.get(st, s)? {
-                Val::Word(w, _) => Tv::Fold(crate::blocks::CMP_GT_6::gt(w)),
+                Val::Word(w, _) => Tv::Fold(self.fact(Term::Gt6(w.t)) == 1),
                 Val::Var(x) => mask(self, format!("v{x}.gt6()")),
             },
             SlotTest::Bit0(s) => match self.get(st, s)? {
-                Val::Word(w, _) => Tv::Fold(w & 1 == 1),
+                Val::Word(w, _) => {
+                    let one = self.konst_fx(1);
+                    let b = self.fx(Term::And(w.t, one.t));
+                    Tv::Fold(self.fact(Term::Eq(b.t, one.t)) == 1)
+                }
                 Val::Var(x) => match self.f.info[x as usize].bit_of {
                     Some(m) => Tv::Mask(m),
                     None => mask(self, format!("v{x}.odd()")),
@@ -496,6 +693,7 @@ impl<'a> Gen<'a> {
                 let info = Info {
                     flushed: true,
                     nonneg: true,
+                    nonneg_from: 0,
                     m125: true,
                     bit_of: None,
                     invariant: false,
@@ -509,6 +707,7 @@ impl<'a> Gen<'a> {
                 let info = Info {
                     flushed: true,
                     nonneg: true,
+                    nonneg_from: 0,
                     m125,
                     bit_of: None,
                     invariant: false,
@@ -537,6 +736,7 @@ impl<'a> Gen<'a> {
                         let info = Info {
                             flushed: true,
                             nonneg: false,
+                            nonneg_from: 0,
                             m125: true,
                             bit_of: None,
                             invariant: false,
@@ -576,10 +776,11 @@ impl<'a> Gen<'a> {
                     Mode::Flush => {
                         // A sum of two words that are zero or normal and not negative is
                         // zero or at least the larger: nothing to flush.
-                        let sum_nonneg = kind == OpKind::Add && ix.nonneg && iy.nonneg;
+                        let sum_nonneg = kind == OpKind::Add && self.nonneg(ix) && self.nonneg(iy);
                         let info = Info {
                             flushed: true,
                             nonneg: sum_nonneg || (kind == OpKind::Mul && x == y),
+                            nonneg_from: 0,
                             m125: false,
                             bit_of: None,
                             invariant: false,
@@ -661,9 +862,10 @@ impl<'a> Gen<'a> {
         self.check(t, Check::NotNegative);
     }
 
-    fn ops(&mut self, prog: &Program, st: &mut State, ops: &[Op], sink: &mut Sink) -> R<()> {
-        for &o in ops {
-            match o {
+    fn ops(&mut self, prog: &Program, st: &mut State, ops: &[&Op], sink: &mut Sink) -> R<()> {
+        for &op in ops {
+            let num = |g: &Self, j: u8| g.leaf(place_of(op, j));
+            match *op {
                 Op::Add(d, a, b) => self.arith(st, OpKind::Add, d, a, b)?,
                 Op::Sub(d, a, b) => self.arith(st, OpKind::Sub, d, a, b)?,
                 Op::Mul(d, a, b) => self.arith(st, OpKind::Mul, d, a, b)?,
@@ -676,15 +878,25 @@ impl<'a> Gen<'a> {
                     let v = self.get(st, a)?;
                     Self::set(st, d, v);
                 }
-                Op::Set(d, k) => {
-                    let v = self.word(k);
+                Op::Set(d, _) => {
+                    let v = self.word(num(self, 0));
                     Self::set(st, d, v);
                 }
-                Op::Mask(d, m) => {
+                Op::Mask(d, _) => {
+                    let m = num(self, 0);
                     let v = match self.get(st, d)? {
-                        Val::Word(w, _) => self.word(w & m),
+                        Val::Word(w, _) => {
+                            let r = self.fx(Term::And(w.t, m.t));
+                            self.word(r)
+                        }
                         // A bit the mask keeps.
-                        Val::Var(x) if m & 1 == 1 && self.f.info[x as usize].bit_of.is_some() => {
+                        Val::Var(x)
+                            if self.f.info[x as usize].bit_of.is_some() && {
+                                let one = self.konst_fx(1);
+                                let b = self.fx(Term::And(m.t, one.t));
+                                self.fact(Term::Eq(b.t, one.t)) == 1
+                            } =>
+                        {
                             Val::Var(x)
                         }
                         Val::Var(x) => {
@@ -694,9 +906,13 @@ impl<'a> Gen<'a> {
                     };
                     Self::set(st, d, v);
                 }
-                Op::Inc(d, m) => {
+                Op::Inc(d, _) => {
+                    let m = num(self, 0);
                     let v = match self.get(st, d)? {
-                        Val::Word(w, _) => self.word(w.wrapping_add(1) & m),
+                        Val::Word(w, _) => {
+                            let r = self.fx(Term::Inc(w.t, m.t));
+                            self.word(r)
+                        }
                         Val::Var(x) => {
                             let m = self.param(m);
                             Val::Var(self.var(format!("v{x}.inc({m})"), Info::default()))
@@ -708,18 +924,21 @@ impl<'a> Gen<'a> {
                     let Val::Word(a, _) = self.get(st, c)? else {
                         return Err("a ROM address from lane data".into());
                     };
-                    let a = a & 0xF;
+                    let m = self.konst_fx(0xF);
+                    let a = self.fact(Term::And(a.t, m.t));
                     let v = if a < 9 {
                         self.get(st, base + a as Slot)?
                     } else {
-                        self.word(0)
+                        let z = self.konst_fx(0);
+                        self.word(z)
                     };
                     Self::set(st, d, v);
                 }
                 Op::ChangeK(d, c) => {
                     let v = match self.get(st, c)? {
                         Val::Word(w, _) => {
-                            self.word(crate::blocks::CHANGE_K::q(Format::Binary32, w))
+                            let r = self.fx(Term::ChangeK(w.t));
+                            self.word(r)
                         }
                         Val::Var(x) => {
                             // What CHANGE_K can give, whatever the counter holds.
@@ -728,18 +947,21 @@ impl<'a> Gen<'a> {
                                 .fold(word_info(0), |a, b| Info {
                                     flushed: a.flushed && b.flushed,
                                     nonneg: a.nonneg && b.nonneg,
+                                    nonneg_from: 0,
                                     m125: false,
                                     bit_of: None,
                                     invariant: false,
                                     product: false,
                                 });
                             // CHANGE_K's table, as selects over the counts it converts.
-                            let m = self.param(0xF);
+                            let m = self.param(self.konst_fx(0xF));
                             let d4 = self.var(format!("v{x}.and_k({m})"), Info::default());
                             let mut r = self.var("L::zero()".into(), info);
                             for d in 0..16 {
                                 let q = crate::blocks::CHANGE_K::q(Format::Binary32, d);
                                 if q != 0 {
+                                    let (d, q) =
+                                        (self.konst_fx(u64::from(d)), self.konst_fx(u64::from(q)));
                                     let (pd, pq) = (self.param(d), self.param(q));
                                     let m = self.var(format!("v{d4}.eq_k({pd})"), Info::default());
                                     let w = self.var(format!("L::of({pq})"), info);
@@ -751,16 +973,13 @@ impl<'a> Gen<'a> {
                     };
                     Self::set(st, d, v);
                 }
-                Op::Wait {
-                    counter,
-                    target,
-                    forced,
-                    phase,
-                } => {
+                Op::Wait { counter, phase, .. } => {
                     let phase = phase as usize & 7;
+                    let (target, forced) = (num(self, 0), num(self, 1));
                     match self.get(st, counter)? {
                         Val::Word(v, _) => {
-                            self.add_cycles(sink, phase, u64::from(target.wrapping_sub(v)) + 1)
+                            let n = self.fx(Term::Wait(target.t, v.t));
+                            self.add_cycles(sink, phase, n)
                         }
                         Val::Var(x) => {
                             let Sink::Path(c) = sink else {
@@ -768,10 +987,12 @@ impl<'a> Gen<'a> {
                             };
                             let from = self.cyc_opnd(c[phase])?;
                             // The parameter is the target and the cycle that sees it.
-                            let t = self.param(target.wrapping_add(1));
+                            let t = self.param(self.fx(Term::Succ(target.t)));
                             c[phase] =
                                 Cyc::Var(self.cyc_var(format!("c{from}.add_wait({t}, v{x})")));
-                            self.bound += u64::from(target) + 1;
+                            let one = self.konst_fx(1);
+                            let most = self.add(target, one);
+                            self.bound = self.add(self.bound, most);
                         }
                     }
                     let v = self.word(forced);
@@ -780,11 +1001,16 @@ impl<'a> Gen<'a> {
                 Op::Cycles(..) => {}
                 Op::RunChild(ch, phase) => {
                     let cost = self.child(&prog.children[ch as usize], st)?;
-                    self.add_cycles(sink, phase as usize & 7, cost + 1);
+                    let one = self.konst_fx(1);
+                    let n = self.add(cost, one);
+                    self.add_cycles(sink, phase as usize & 7, n);
                 }
                 Op::Probe(d, t) => {
-                    let v = match self.test(st, t)? {
-                        Tv::Fold(b) => self.word(u32::from(b)),
+                    let v = match self.test(st, t, place_of(op, 0))? {
+                        Tv::Fold(b) => {
+                            let b = self.konst_fx(u64::from(b));
+                            self.word(b)
+                        }
                         Tv::Mask(m) => Val::Var(self.bit(m)),
                     };
                     Self::set(st, d, v);
@@ -795,16 +1021,17 @@ impl<'a> Gen<'a> {
     }
 
     /// A child run from the state its state slot holds to DONE; its cycles.
-    fn child(&mut self, child: &Program, st: &mut State) -> R<u64> {
+    fn child(&mut self, child: &Program, st: &mut State) -> R<Fx> {
         let Val::Word(at, _) = self.get(st, child.layout.state)? else {
             return Err("a child entered in a lane-dependent state".into());
         };
+        let at = self.pin(at);
         let mut b = *child
             .state_block
             .get(at as usize)
             .filter(|&&b| b != u32::MAX)
             .ok_or("a child entered in no block")?;
-        let mut c = [0u64; 8];
+        let mut c = self.zeros();
         for _ in 0..1000 {
             let blk = &child.blocks[b as usize];
             let ops = stripped(&blk.ops);
@@ -815,8 +1042,9 @@ impl<'a> Gen<'a> {
                 BlockExit::Done => None,
                 BlockExit::Cond(tests, d) => {
                     let mut next = *d;
-                    for &(t, n) in tests {
-                        match self.test(st, t)? {
+                    for tn in tests {
+                        let (t, n) = *tn;
+                        match self.test(st, t, place_of(tn, 0))? {
                             Tv::Fold(false) => {}
                             Tv::Fold(true) => {
                                 next = n;
@@ -829,12 +1057,12 @@ impl<'a> Gen<'a> {
                 }
             };
             self.ops(child, st, &ops[split..], &mut Sink::Fixed(&mut c))?;
-            for (s, k) in c.iter_mut().zip(static_cycles(&blk.ops)) {
-                *s += k;
+            for (s, k) in c.iter_mut().zip(self.static_cycles(blk)) {
+                *s = self.add(*s, k);
             }
             match next {
                 Some(n) => b = n,
-                None => return Ok(c.iter().sum()),
+                None => return Ok(c.into_iter().fold(self.konst_fx(0), |a, x| self.add(a, x))),
             }
         }
         Err("a child runs too long".into())
@@ -866,10 +1094,11 @@ impl<'a> Gen<'a> {
         let prog = self.prog;
         let blk = &prog.blocks[path.at as usize];
         let ops = stripped(&blk.ops);
-        let stat = static_cycles(&blk.ops);
+        let stat = self.static_cycles(blk);
         let add_static = |g: &mut Self, path: &mut Path| {
+            let zero = g.konst_fx(0);
             for (q, &k) in stat.iter().enumerate() {
-                if k > 0 {
+                if g.fact(Term::Lt(zero.t, k.t)) == 1 {
                     g.add_cycles(&mut Sink::Path(&mut path.cyc), q, k);
                 }
             }
@@ -898,8 +1127,9 @@ impl<'a> Gen<'a> {
             BlockExit::Cond(tests, d) => {
                 let mut rest = path.mask;
                 let mut open = true;
-                for &(t, n) in tests {
-                    match self.test(&path.st, t)? {
+                for tn in tests {
+                    let (t, n) = *tn;
+                    match self.test(&path.st, t, place_of(tn, 0))? {
                         Tv::Fold(false) => {}
                         Tv::Fold(true) => {
                             options.push((rest, n));
@@ -940,7 +1170,7 @@ impl<'a> Gen<'a> {
                         &mut path,
                         Path {
                             st: Vec::new(),
-                            cyc: [Cyc::Known(0, 0); 8],
+                            cyc: [Cyc::Known(self.konst_fx(0), 0); 8],
                             mask: None,
                             at: 0,
                         },
@@ -976,7 +1206,7 @@ impl<'a> Gen<'a> {
         for (i, (s, (x, y))) in st.iter_mut().zip(a.st.iter().zip(&b.st)).enumerate() {
             let same = |x: Val, y: Val| match (x, y) {
                 (Val::Word(_, o), Val::Word(_, p)) if self.wait_counter[i] => o == p,
-                _ => x.same(y),
+                _ => self.same(x, y),
             };
             *s = match (*x, *y) {
                 (Some(x), Some(y)) if same(x, y) => Some(x),
@@ -986,6 +1216,7 @@ impl<'a> Gen<'a> {
                     let info = Info {
                         flushed: ix.flushed && iy.flushed,
                         nonneg: ix.nonneg && iy.nonneg,
+                        nonneg_from: self.deps_union(ix.nonneg_from, iy.nonneg_from),
                         m125: false,
                         bit_of: None,
                         invariant: false,
@@ -1032,8 +1263,9 @@ impl<'a> Gen<'a> {
     fn setup(&mut self, lp: &Loop) -> R<(Option<Path>, Path)> {
         let prog = self.prog;
         let mut st: State = vec![None; SLOTS];
-        for &(s, w) in prog.init_words() {
-            st[s as usize & (SLOTS - 1)] = Some(Val::Word(w, self.fresh_origin()));
+        for iw in prog.init_words() {
+            let w = self.leaf(place_of(iw, 0));
+            st[iw.0 as usize & (SLOTS - 1)] = Some(Val::Word(w, self.fresh_origin()));
         }
         for j in 0..27 {
             let info = Info {
@@ -1045,7 +1277,7 @@ impl<'a> Gen<'a> {
         }
         let mut live = vec![Path {
             st,
-            cyc: [Cyc::Known(0, 0); 8],
+            cyc: [Cyc::Known(self.konst_fx(0), 0); 8],
             mask: None,
             at: prog.state_block[0],
         }];
@@ -1098,18 +1330,95 @@ impl<'a> Gen<'a> {
     }
 }
 
-/// The emitted body of a lane kernel, its parameters and its iteration's cycles.
+/// The emitted body of a lane kernel, its parameters, its iteration's cycles and the
+/// recipe that rebuilds them (see `recipe.rs`).
 pub(crate) struct Emitted {
-    /// The kernel's text (empty unless asked for: only the staleness test writes it).
-    #[cfg_attr(not(test), allow(dead_code))]
+    /// The kernel's text (empty unless asked for).
     pub(crate) body: String,
-    /// The hash that names the kernel's structure: of its text before the point loop is
-    /// rolled back up, which decides the rolled text (see [`body_hash`]).
-    pub(crate) key: u64,
     pub(crate) params: Vec<u32>,
     pub(crate) first: [u64; 8],
     pub(crate) trip: [u64; 8],
     pub(crate) exit: [u64; 8],
+    pub(crate) recipe: Written,
+}
+
+/// A recipe as the generated file writes it: the program's structure, the tape with only
+/// the terms the rest reads (renumbered), the facts, and the terms of the parameters and
+/// of the cycles.
+pub(crate) struct Written {
+    pub(crate) shape: u64,
+    pub(crate) tape: Vec<Term>,
+    pub(crate) facts: Vec<(u32, u64)>,
+    pub(crate) params: Vec<u32>,
+    pub(crate) first: [u32; 8],
+    pub(crate) trip: [u32; 8],
+    pub(crate) exit: [u32; 8],
+}
+
+impl Written {
+    /// `tape`'s terms that `roots` read, in order, and the roots renumbered.
+    fn of(shape: u64, tape: &Tape, params: &[Fx], cycles: [[Fx; 8]; 3]) -> Self {
+        let n = tape.terms.len();
+        let mut keep = vec![false; n];
+        let mut stack: Vec<u32> = params.iter().map(|x| x.t).collect();
+        stack.extend(tape.facts.iter().map(|f| f.0));
+        stack.extend(cycles.iter().flatten().map(|x| x.t));
+        while let Some(i) = stack.pop() {
+            if std::mem::replace(&mut keep[i as usize], true) {
+                continue;
+            }
+            match tape.terms[i as usize] {
+                Term::Leaf(_) | Term::Const(_) => {}
+                Term::ChangeK(a)
+                | Term::Succ(a)
+                | Term::Gt6(a)
+                | Term::Normal(a)
+                | Term::NonNeg(a) => stack.push(a),
+                Term::And(a, b)
+                | Term::Inc(a, b)
+                | Term::Add(a, b)
+                | Term::Wait(a, b)
+                | Term::Eq(a, b)
+                | Term::Lt(a, b) => stack.extend([a, b]),
+            }
+        }
+        let mut new = vec![u32::MAX; n];
+        let mut out = Vec::new();
+        for i in 0..n {
+            if keep[i] {
+                new[i] = out.len() as u32;
+                let r = |a: u32| new[a as usize];
+                out.push(match tape.terms[i] {
+                    t @ (Term::Leaf(_) | Term::Const(_)) => t,
+                    Term::ChangeK(a) => Term::ChangeK(r(a)),
+                    Term::Succ(a) => Term::Succ(r(a)),
+                    Term::Gt6(a) => Term::Gt6(r(a)),
+                    Term::Normal(a) => Term::Normal(r(a)),
+                    Term::NonNeg(a) => Term::NonNeg(r(a)),
+                    Term::And(a, b) => Term::And(r(a), r(b)),
+                    Term::Inc(a, b) => Term::Inc(r(a), r(b)),
+                    Term::Add(a, b) => Term::Add(r(a), r(b)),
+                    Term::Wait(a, b) => Term::Wait(r(a), r(b)),
+                    Term::Eq(a, b) => Term::Eq(r(a), r(b)),
+                    Term::Lt(a, b) => Term::Lt(r(a), r(b)),
+                });
+            }
+        }
+        let r = |x: &Fx| new[x.t as usize];
+        Written {
+            shape,
+            tape: out,
+            facts: tape
+                .facts
+                .iter()
+                .map(|&(t, v)| (new[t as usize], v))
+                .collect(),
+            params: params.iter().map(r).collect(),
+            first: cycles[0].each_ref().map(r),
+            trip: cycles[1].each_ref().map(r),
+            exit: cycles[2].each_ref().map(r),
+        }
+    }
 }
 
 /// What one trip through the iteration leaves.
@@ -1118,8 +1427,8 @@ struct Trip {
     after_i: State,
     after_p: State,
     /// `I`'s and `P`'s run-time cycles.
-    i_dyn: [u64; 8],
-    p_dyn: [u64; 8],
+    i_dyn: [Fx; 8],
+    p_dyn: [Fx; 8],
     done: u32,
 }
 
@@ -1133,14 +1442,14 @@ impl Gen<'_> {
         let (p_ops, i_ops) = ops.split_at(n - lp.body);
         let (i_pre, i_post) = i_ops.split_at(lp.body - lp.tail);
         let mut st = head.clone();
-        let mut i_dyn = [0u64; 8];
+        let mut i_dyn = self.zeros();
         self.ops(prog, &mut st, i_pre, &mut Sink::Fixed(&mut i_dyn))?;
         let BlockExit::Cond(tests, _) = &blk.exit else {
             unreachable!("the head tests")
         };
         let mut done = None;
-        for &(t, _) in tests {
-            match self.test(&st, t)? {
+        for tn in tests {
+            match self.test(&st, tn.0, place_of(tn, 0))? {
                 Tv::Fold(false) => {}
                 Tv::Fold(true) => {
                     done = Some(self.var("L::splat(!0)".into(), Info::default()));
@@ -1160,7 +1469,7 @@ impl Gen<'_> {
         };
         self.ops(prog, &mut st, i_post, &mut Sink::Fixed(&mut i_dyn))?;
         let after_i = st.clone();
-        let mut p_dyn = [0u64; 8];
+        let mut p_dyn = self.zeros();
         self.ops(prog, &mut st, p_ops, &mut Sink::Fixed(&mut p_dyn))?;
         Ok(Trip {
             after_i,
@@ -1217,12 +1526,24 @@ pub(crate) fn emit(
     for &w in waits {
         wait_counter[w as usize & (SLOTS - 1)] = true;
     }
+    let mut places = Places::new();
+    let (shape, leaves) = super::recipe::numbers(prog, readout, waits, Some(&mut places));
+    let mut tape = Tape {
+        leaves,
+        places,
+        terms: Vec::new(),
+        vals: Vec::new(),
+        fixed: Vec::new(),
+        memo: HashMap::new(),
+        facts: Vec::new(),
+    };
+    let zero = tape.push(Term::Const(0));
     let mut g = Gen {
         prog,
         wait_counter,
         track: None,
         overflow: false,
-        bound: 0,
+        bound: zero,
         params: Vec::new(),
         splits: Vec::new(),
         f: Func::default(),
@@ -1230,6 +1551,8 @@ pub(crate) fn emit(
         version: 0,
         origin: 0,
         snaps: Vec::new(),
+        tape: RefCell::new(tape),
+        deps: RefCell::new(vec![Vec::new()]),
     };
     let (fin, ent) = g.setup(&lp)?;
     let setup_info = std::mem::take(&mut g.f.info);
@@ -1297,11 +1620,11 @@ pub(crate) fn emit(
         });
         let t = g.trip(&lp, &head)?;
         let mut st = t.after_i.clone();
-        g.ops(prog, &mut st, &exit_ops, &mut Sink::Fixed(&mut [0; 8]))?;
+        g.ops(prog, &mut st, &exit_ops, &mut Sink::Fixed(&mut g.zeros()))?;
         // A status word comes from the loop when the exit writes it or a trip changes it.
         let from_loop: [bool; READOUT] = readout.map(|r| {
             let same = |v: Option<Val>| match (v, head[ix(r)]) {
-                (Some(a), Some(b)) => a.same(b),
+                (Some(a), Some(b)) => g.same(a, b),
                 (None, None) => true,
                 _ => false,
             };
@@ -1317,11 +1640,11 @@ pub(crate) fn emit(
         for s in 0..SLOTS {
             match (head[s], t.after_p[s]) {
                 (Some(a @ Val::Word(..)), b)
-                    if used[s] && g.wait_counter[s] && !b.is_some_and(|b| a.same(b)) =>
+                    if used[s] && g.wait_counter[s] && !b.is_some_and(|b| g.same(a, b)) =>
                 {
                     return Err("a wait counter differs between trips".into());
                 }
-                (Some(a @ Val::Word(..)), b) if used[s] && !b.is_some_and(|b| a.same(b)) => {
+                (Some(a @ Val::Word(..)), b) if used[s] && !b.is_some_and(|b| g.same(a, b)) => {
                     promoted[s] = true;
                     float_word[s] =
                         b.is_some_and(|b| matches!(b, Val::Var(_)) && g.info(b).flushed);
@@ -1353,12 +1676,12 @@ pub(crate) fn emit(
     let mut aliases: Vec<(Slot, usize)> = Vec::new();
     let mut reps: Vec<(Slot, bool)> = Vec::new();
     for &(s, fl) in &carried {
-        let same = |a: Option<Val>, b: Option<Val>| a.zip(b).is_some_and(|(a, b)| a.same(b));
         let rep = reps.iter().position(|&(r, rfl)| {
+            // The variables first: a fixed word's value is a fact only where it decides.
             rfl == fl
-                && same(ent.st[ix(r)], ent.st[ix(s)])
-                && same(trip.after_p[ix(r)], trip.after_p[ix(s)])
                 && matches!(trip.after_p[ix(s)], Some(Val::Var(_)))
+                && g.same_opt(trip.after_p[ix(r)], trip.after_p[ix(s)])
+                && g.same_opt(ent.st[ix(r)], ent.st[ix(s)])
         });
         match rep {
             Some(j) => aliases.push((s, j)),
@@ -1370,8 +1693,8 @@ pub(crate) fn emit(
     if carried.len() + 1 > MAX_CARRIED {
         return Err(format!("{} carried words", carried.len()));
     }
-    let head_stat = static_cycles(&head_blk.ops);
-    let exit_stat = static_cycles(&prog.blocks[lp.exit as usize].ops);
+    let head_stat = g.static_cycles(head_blk);
+    let exit_stat = g.static_cycles(&prog.blocks[lp.exit as usize]);
 
     // The exit reads the words after `I`.
     let mut exit_in: Vec<Slot> = Vec::new();
@@ -1392,10 +1715,7 @@ pub(crate) fn emit(
     // The carried words a trip gives back unchanged.
     let invariant: Vec<bool> = carried
         .iter()
-        .map(|&(s, _)| {
-            let (a, b) = (head[ix(s)], trip.after_p[ix(s)]);
-            a.zip(b).is_some_and(|(a, b)| a.same(b))
-        })
+        .map(|&(s, _)| g.same_opt(head[ix(s)], trip.after_p[ix(s)]))
         .collect();
 
     // The two steps, emitted for good; with invariant carried words, one more carried word
@@ -1422,7 +1742,7 @@ pub(crate) fn emit(
         let mut changed = Vec::new();
         for (j, &(s, _)) in carried.iter().enumerate() {
             let v = t.after_p[ix(s)].ok_or("a carried word is lost")?;
-            if !head[ix(s)].is_some_and(|h| h.same(v)) {
+            if !head[ix(s)].is_some_and(|h| g.same(h, v)) {
                 s_out.push(format!("v{}", g.wopnd(v)));
                 changed.push(j);
             }
@@ -1476,7 +1796,7 @@ pub(crate) fn emit(
         );
         st[ix(s)] = Some(Val::Var(v));
     }
-    let mut d_dyn = [0u64; 8];
+    let mut d_dyn = g.zeros();
     g.ops(prog, &mut st, &exit_ops, &mut Sink::Fixed(&mut d_dyn))?;
     let mut outs = Vec::new();
     for (j, &r) in readout.iter().enumerate() {
@@ -1515,10 +1835,13 @@ pub(crate) fn emit(
         cy_out.push(format!("c{c}"));
     }
     for &r in &readout {
-        let zero = |g: &mut Gen| g.word(0);
+        let zero = |g: &mut Gen| {
+            let z = g.konst_fx(0);
+            g.word(z)
+        };
         let e = ent.st[ix(r)].unwrap_or_else(|| zero(&mut g));
         let v = match &fin {
-            Some(f) if !f.st[ix(r)].zip(Some(e)).is_some_and(|(a, b)| a.same(b)) => {
+            Some(f) if !g.same_opt(f.st[ix(r)], Some(e)) => {
                 let fv = f.st[ix(r)].unwrap_or_else(|| zero(&mut g));
                 let (a, b) = (g.wopnd(fv), g.wopnd(e));
                 g.var(
@@ -1592,9 +1915,6 @@ pub(crate) fn emit(
             exit_in.len(),
         )
     };
-    let key = body_hash(&body(setup(&unrolled)));
-    // The point loop written back as a loop only for the text, which the run time does
-    // not need.
     let body = if write {
         let rolled = super::reroll::reroll(&unrolled, &g.snaps, 27).unwrap_or(unrolled);
         body(setup(&rolled))
@@ -1602,38 +1922,36 @@ pub(crate) fn emit(
         String::new()
     };
     // The setup counts cycles in 32-bit lanes.
-    if g.overflow || g.bound >= u64::from(u32::MAX) {
+    let most = g.konst_fx(u64::from(u32::MAX));
+    if g.overflow || g.fact(Term::Lt(g.bound.t, most.t)) == 0 {
         return Err("a cycle count overflows".into());
     }
-    let add = |a: [u64; 8], b: [u64; 8]| std::array::from_fn(|q| a[q] + b[q]);
+    let add = |a: [Fx; 8], b: [Fx; 8]| std::array::from_fn(|q| g.add(a[q], b[q]));
+    let cycles = [
+        i_dyn,
+        add(add(head_stat, p_dyn), i_dyn),
+        add(exit_stat, d_dyn),
+    ];
+    let recipe = Written::of(shape, &g.tape.borrow(), &g.params, cycles);
+    let v = |c: [Fx; 8]| c.map(|x| x.v);
     Ok(Emitted {
         body,
-        key,
-        params: g.params,
-        first: i_dyn,
-        trip: add(add(head_stat, p_dyn), i_dyn),
-        exit: add(exit_stat, d_dyn),
-    })
-}
-
-/// FNV-1a of a kernel's emitted text: the lanes name a structure by the code it needs (the
-/// text with the point loop's copies written out, from which the rolled loop follows).
-fn body_hash(body: &str) -> u64 {
-    body.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+        params: g.params.iter().map(|x| x.w()).collect(),
+        first: v(cycles[0]),
+        trip: v(cycles[1]),
+        exit: v(cycles[2]),
+        recipe,
     })
 }
 
 /// The whole text of `src/unit/generated_lanes.rs`: one lane kernel per program.
-#[cfg(test)]
 pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<String> {
     let mut mods = String::new();
-    let mut shapes = Vec::new();
+    let mut recipes = String::new();
     let (mut arms, mut step_arms) = (String::new(), String::new());
     for (i, (prog, readout, waits)) in progs.iter().enumerate() {
         let e = emit(prog, *readout, waits, true)?;
-        let h = e.key;
-        shapes.push(format!("lk{i}::SHAPE"));
+        let _ = writeln!(recipes, "{},", recipe_text(&e.recipe, i));
         let _ = writeln!(
             arms,
             "        {i} => drive::<lk{i}::K>(lk, hoods, out, recs),"
@@ -1648,8 +1966,6 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
             "/// Lane kernel {i}.\n\
              pub(crate) mod lk{i} {{\n    \
              use super::*;\n\n    \
-             /// The hash of this kernel's structure (see `lanes_gen::body_hash`).\n    \
-             pub(crate) const SHAPE: u64 = {h:#018x};\n\n    \
              {}\n}}\n\n",
             body.trim_end()
         );
@@ -1665,9 +1981,10 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
          // Merged words a later block overwrites before reading are left to the compiler.\n\
          #![allow(unused_variables)]\n\n\
          use super::lanes::{{drive, Iter, LaneKernel, Param, Records, Setup, Shape, Step, READOUT}};\n\
+         use super::recipe::{{Recipe, Term as T}};\n\
          use super::Output;\n\n\
-         /// The structure of each lane kernel.\n\
-         pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
+         /// How each program that has a lane kernel finds it (see `recipe.rs`).\n\
+         pub(crate) const RECIPES: &[Recipe] = &[\n{recipes}];\n\n\
          /// Runs `lk`'s kernel on every neighbourhood of `hoods`.\n\
          pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Records>) {{\n    \
          match lk.kernel {{\n{arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
@@ -1677,36 +1994,44 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
          pub(crate) fn steps(kernel: usize) -> (fn(bool, &[Param], &[Iter]) -> super::lanes::StepWords, Option<(usize, &'static [usize])>) {{\n    \
          match kernel {{\n{step_arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
          }}\n\n{mods}",
-        n = progs.len(),
-        shapes = shapes.join(", "),
     )
     .trim_end()
     .to_string()
         + "\n")
 }
 
-/// The lane kernel that runs `prog` exactly, or `None` when `prog` has another structure
-/// or another arithmetic.
-pub(crate) fn lane_kernel(
-    prog: &Program,
-    readout: [Slot; READOUT],
-    waits: &[Slot],
-    nan: u32,
-) -> Option<LaneKernel> {
-    prog.fast?;
-    let e = emit(prog, readout, waits, false).ok()?;
-    let h = e.key;
-    let kernel = super::generated_lanes::SHAPES
-        .iter()
-        .position(|&s| s == h)?;
-    Some(LaneKernel {
-        kernel,
-        params: e.params.iter().map(|&w| super::lanes::param(w)).collect(),
-        first: e.first,
-        trip: e.trip,
-        exit: e.exit,
-        nan,
-    })
+/// A recipe as Rust: a `Recipe` value for kernel `kernel`, its lists wrapped.
+fn recipe_text(r: &Written, kernel: usize) -> String {
+    let list = |items: Vec<String>| {
+        let mut out = String::from("&[");
+        let mut line = 0;
+        for (j, it) in items.iter().enumerate() {
+            if j > 0 {
+                out.push(',');
+                if line + it.len() > 80 {
+                    out.push_str("\n        ");
+                    line = 0;
+                } else {
+                    out.push(' ');
+                }
+            }
+            line += it.len() + 2;
+            out.push_str(it);
+        }
+        out + "]"
+    };
+    format!(
+        "    Recipe {{\n        shape: {:#018x},\n        kernel: {kernel},\n        \
+         tape: {},\n        facts: {},\n        params: {},\n        \
+         first: {:?},\n        trip: {:?},\n        exit: {:?},\n    }}",
+        r.shape,
+        list(r.tape.iter().map(|t| format!("T::{t:?}")).collect()),
+        list(r.facts.iter().map(|f| format!("{f:?}")).collect()),
+        list(r.params.iter().map(|p| p.to_string()).collect()),
+        r.first,
+        r.trip,
+        r.exit,
+    )
 }
 
 #[cfg(test)]
@@ -1732,6 +2057,92 @@ mod tests {
             // The loop reads each point's ROM words by its index.
             assert!(setup.contains("rom[") && setup.contains(" * i]"), "{c:?}");
         }
+    }
+
+    /// A recipe (see `recipe.rs`) chooses a kernel only where emitting the program gives
+    /// that kernel's text, with the emitter's parameters and cycles, and nearly wherever
+    /// it does: on every
+    /// structure with other latencies (each kind, one instance, the largest a wait
+    /// counter holds), stop thresholds, shifts of either sign, start vectors with zero
+    /// and negative components, iteration limits and distance thresholds.
+    #[test]
+    fn recipes_give_what_emitting_gives() {
+        use crate::generate::SplitMix64;
+        use crate::unit::Latencies;
+        let texts: Vec<String> = variants()
+            .iter()
+            .map(|c| {
+                let hw = Hardware::new(c).unwrap();
+                emit(&hw.prog, hw.readout_slots(), &hw.wait_slots(), true)
+                    .unwrap()
+                    .body
+            })
+            .collect();
+        let mut rng = SplitMix64(15);
+        let (mut chosen, mut lost) = (0, Vec::new());
+        for t in 0..96 {
+            let mut c = variants()[t % 8].clone();
+            let mut lat = |n: u64| 1 + (rng.next_u64() % n) as u32;
+            c.latencies = Latencies {
+                add: lat(16),
+                sub: lat(16),
+                mul: lat(16),
+                div: lat(32),
+                cmp: lat(4),
+                sqrt: lat(16),
+                abs: lat(3),
+                overrides: if t % 5 == 0 {
+                    vec![("DIV4_1".into(), 40)]
+                } else {
+                    Vec::new()
+                },
+            };
+            if t % 7 == 3 {
+                c.latencies.div = 255;
+            }
+            c.params.n_max = 1 + (rng.next_u64() % 40) as u32;
+            c.params.d_thr = rng.range(0.0, 2.0);
+            c.params.delta = rng.range(-0.1, 0.1);
+            c.params.sigma = rng.range(-0.05, 0.05);
+            c.params.ev0 = [0.0, rng.range(-1.0, 1.0), 1.0];
+            let hw = Hardware::new(&c).unwrap();
+            let e = emit(&hw.prog, hw.readout_slots(), &hw.wait_slots(), true);
+            let same_text = e
+                .as_ref()
+                .ok()
+                .and_then(|e| texts.iter().position(|t| *t == e.body));
+            match &hw.lanes {
+                Some(k) => {
+                    chosen += 1;
+                    let e = e.as_ref().expect("a chosen kernel is emitted");
+                    assert_eq!(same_text, Some(k.kernel), "{c:?}");
+                    let params: Vec<_> = e
+                        .params
+                        .iter()
+                        .map(|&w| crate::unit::lanes::param(w))
+                        .collect();
+                    assert_eq!(*k.params, params[..], "{c:?}");
+                    assert_eq!(
+                        (k.first, k.trip, k.exit),
+                        (e.first, e.trip, e.exit),
+                        "{c:?}"
+                    );
+                }
+                None => {
+                    if same_text.is_some() {
+                        lost.push(c.clone());
+                    }
+                }
+            }
+        }
+        // A recipe keeps every decision the emitter made; with N_MAX = 1 the first stop
+        // test is decided another way while emitting, which can leave the text as it was:
+        // such a program runs one neighbourhood at a time.
+        assert!(
+            lost.iter().all(|c| c.params.n_max == 1),
+            "kernels lost: {lost:?}"
+        );
+        assert!(chosen >= 90, "{chosen} of 96 have a kernel");
     }
 
     #[test]

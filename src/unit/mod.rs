@@ -29,11 +29,14 @@ mod generated;
 mod generated_lanes;
 mod kernel_gen;
 mod lanes;
+#[cfg(test)]
 mod lanes_gen;
 #[cfg(test)]
 mod machine_tests;
 pub(crate) mod names;
 mod periodic;
+mod recipe;
+#[cfg(test)]
 mod reroll;
 
 use std::fmt;
@@ -564,7 +567,7 @@ impl Hardware {
         // The lanes, where the emitter finds the program's shape (binary32, native, Intel
         // conditioning); relative coordinates reach them as points already made relative.
         let nan = crate::arith::Binary32Intel::of(&arith).map_or(0, |k| k.nan());
-        let lanes = lanes_gen::lane_kernel(
+        let lanes = recipe::lane_kernel(
             &prog,
             readout_slots(&prog, &ids),
             &wait_slots(&st, &prog),

@@ -32,7 +32,7 @@ pub(super) fn ix(s: Slot) -> usize {
 }
 
 /// Where one machine's elements live in the slot array.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Hash)]
 pub(crate) struct Layout {
     pub(crate) regs: Slot,
     pub(crate) counters: Slot,
@@ -317,6 +317,7 @@ impl Program {
     }
 
     /// The first of the 27 ROM slots (ROMx, ROMy, ROMz, nine words each).
+    #[cfg(test)]
     pub(crate) fn rom_slot(&self) -> Slot {
         self.layout.roms
     }

@@ -196,45 +196,57 @@ package body fp_pkg is
         return fp32_add(a, (not b(31)) & b(30 downto 0));
     end function;
 
-    function fp32_mul(a, b : fp_word) return fp_word is
-        variable ua, ub : fp_unpacked;
-        variable sign : std_logic;
+    -- The class of 1 / x for the class of x: an infinity for a zero, a zero for an
+    -- infinity, so that a / b has the special cases of a * (1 / b).
+    function reciprocal(u : fp_unpacked) return fp_unpacked is
+        variable r : fp_unpacked := u;
     begin
-        ua := unpack(a);
-        ub := unpack(b);
-        sign := ua.sign xor ub.sign;
+        if u.cls = FP_ZERO then
+            r.cls := FP_INF;
+        elsif u.cls = FP_INF then
+            r.cls := FP_ZERO;
+        end if;
+        return r;
+    end function;
+
+    -- a * b when an operand is not normal (a NaN, an infinity or a zero): a NaN for a NaN
+    -- operand or inf * 0 (also with a flushed subnormal), else an infinity or a zero of
+    -- the product's sign.
+    function special_product(ua, ub : fp_unpacked) return fp_word is
+        constant sign : std_logic := ua.sign xor ub.sign;
+    begin
         if ua.cls = FP_NAN_CLASS or ub.cls = FP_NAN_CLASS then
             return FP_NAN;
         elsif (ua.cls = FP_INF and ub.cls = FP_ZERO)
             or (ua.cls = FP_ZERO and ub.cls = FP_INF) then
-            return FP_NAN;                       -- inf * 0, also with a flushed subnormal
+            return FP_NAN;
         elsif ua.cls = FP_INF or ub.cls = FP_INF then
             return inf(sign);
-        elsif ua.cls = FP_ZERO or ub.cls = FP_ZERO then
-            return zero(sign);
+        end if;
+        return zero(sign);
+    end function;
+
+    function fp32_mul(a, b : fp_word) return fp_word is
+        constant ua : fp_unpacked := unpack(a);
+        constant ub : fp_unpacked := unpack(b);
+    begin
+        if ua.cls /= FP_NORMAL or ub.cls /= FP_NORMAL then
+            return special_product(ua, ub);
         end if;
         -- The 48-bit product is exact.
-        return round_pack(sign, ua.m * ub.m, (ua.e - 150) + (ub.e - 150), false);
+        return round_pack(ua.sign xor ub.sign, ua.m * ub.m, (ua.e - 150) + (ub.e - 150),
+                          false);
     end function;
 
     function fp32_div(a, b : fp_word) return fp_word is
-        variable ua, ub : fp_unpacked;
-        variable sign : std_logic;
+        constant ua : fp_unpacked := unpack(a);
+        constant ub : fp_unpacked := unpack(b);
         variable r : unsigned(24 downto 0);
         variable quo : unsigned(26 downto 0);
     begin
-        ua := unpack(a);
-        ub := unpack(b);
-        sign := ua.sign xor ub.sign;
-        if ua.cls = FP_NAN_CLASS or ub.cls = FP_NAN_CLASS then
-            return FP_NAN;
-        elsif (ua.cls = FP_ZERO and ub.cls = FP_ZERO)
-            or (ua.cls = FP_INF and ub.cls = FP_INF) then
-            return FP_NAN;                       -- 0 / 0, inf / inf
-        elsif ua.cls = FP_INF or ub.cls = FP_ZERO then
-            return inf(sign);                    -- x / 0 is an infinity, not a NaN
-        elsif ua.cls = FP_ZERO or ub.cls = FP_INF then
-            return zero(sign);
+        if ua.cls /= FP_NORMAL or ub.cls /= FP_NORMAL then
+            -- 0 / 0 and inf / inf are NaNs, x / 0 an infinity, not a NaN, x / inf a zero.
+            return special_product(ua, reciprocal(ub));
         end if;
         -- Restoring division: 27 quotient bits of ma / mb (in (1/2, 2)), the last of
         -- weight 2^-26, and the remainder as sticky: enough for any rounding.
@@ -247,7 +259,7 @@ package body fp_pkg is
             end if;
             r := shift_left(r, 1);               -- r < mb < 2^24: no bit is lost
         end loop;
-        return round_pack(sign, quo, ua.e - ub.e - 26, r /= 0);
+        return round_pack(ua.sign xor ub.sign, quo, ua.e - ub.e - 26, r /= 0);
     end function;
 
     function fp32_sqrt(a : fp_word) return fp_word is
@@ -323,27 +335,25 @@ package body fp_pkg is
         return ua.sign = '1';                    -- opposite signs, not both zero
     end function;
 
-    function fp32_lt(a, b : fp_word) return std_logic is
-        constant ua : fp_unpacked := unpack(a);
-        constant ub : fp_unpacked := unpack(b);
+    -- '1' when neither operand is a NaN and the comparison holds, else '0' (unordered:
+    -- false).
+    function ordered_and(a, b : fp_word; holds : boolean) return std_logic is
     begin
-        if ua.cls = FP_NAN_CLASS or ub.cls = FP_NAN_CLASS then
-            return '0';                          -- unordered: false
-        elsif less(ua, ub, a, b) then
+        if unpack(a).cls /= FP_NAN_CLASS and unpack(b).cls /= FP_NAN_CLASS and holds then
             return '1';
         end if;
         return '0';
     end function;
 
-    function fp32_le(a, b : fp_word) return std_logic is
-        constant ua : fp_unpacked := unpack(a);
-        constant ub : fp_unpacked := unpack(b);
+    -- less is called on NaN operands too, where it compares payloads; ordered_and
+    -- discards that answer.
+    function fp32_lt(a, b : fp_word) return std_logic is
     begin
-        if ua.cls = FP_NAN_CLASS or ub.cls = FP_NAN_CLASS then
-            return '0';
-        elsif less(ub, ua, b, a) then
-            return '0';
-        end if;
-        return '1';                              -- not b < a, and ordered
+        return ordered_and(a, b, less(unpack(a), unpack(b), a, b));
+    end function;
+
+    function fp32_le(a, b : fp_word) return std_logic is
+    begin
+        return ordered_and(a, b, not less(unpack(b), unpack(a), b, a));   -- not b < a
     end function;
 end package body;

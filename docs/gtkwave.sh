@@ -22,7 +22,7 @@ cargo run --release --quiet -- trace --region 1 --vcd "$work/model_region1.vcd"
 # Region 1 is the bench's first vector (vectors/index.txt).
 mapfile -t files < <(bash hdl/sources.sh)
 ghdl -a --std=08 --workdir="$work" "${files[@]}" vectors/rom_vectors.vhd \
-    hdl/tb_normal_estimation.vhd
+    hdl/tb_pkg.vhd hdl/tb_normal_estimation.vhd
 ghdl -e --std=08 --workdir="$work" -o "$work/tb" tb_normal_estimation
 "$work/tb" -gFIRST=0 -gLAST=0 --vcd="$work/ghdl_region1.vcd" >"$work/ghdl.log"
 # Both windows get the same signal pane width, so that their time axes line up.

@@ -18,6 +18,7 @@
 #   bash hdl/cosim.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. hdl/bench.sh
 cores=${CORES:-hdl/cores}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -34,7 +35,7 @@ nrtl=target/release/normal-rtl
 mapfile -t unit < <(CORES=$cores bash hdl/sources.sh)
 [ "${#unit[@]}" -gt 0 ] || { echo "cosim.sh: no VHDL files" >&2; exit 1; }
 mapfile -t core_models < <(printf '%s\n' "${unit[@]}" | grep -v '^hdl/gen/')
-files=("${unit[@]}" vectors/rom_vectors.vhd vectors/norm_vectors.vhd
+files=("${unit[@]}" vectors/rom_vectors.vhd vectors/norm_vectors.vhd hdl/tb_pkg.vhd
     hdl/tb_norm_computation.vhd hdl/tb_normal_estimation.vhd)
 
 start=$(now)
@@ -44,27 +45,10 @@ for tb in tb_norm_computation tb_normal_estimation; do
 done
 echo "cosim.sh: analysed and elaborated in $(elapsed "$start") s"
 
-# Runs a bench (an executable with the GCC and LLVM back ends, `ghdl -r` with mcode)
-# elaborated in the GHDL workdir $lib, its output in $work/log; fails on a failed run or
-# any reported error.
+# Runs a bench elaborated in the GHDL workdir $lib, its output in $work/log
+# (hdl/bench.sh); fails on a failed run or any reported error.
 lib=$work
-run() {
-    local tb=$1
-    shift
-    set +e
-    if [ -x "$lib/$tb" ]; then
-        "$lib/$tb" "$@" >"$work/log" 2>&1
-    else
-        ghdl -r --std=08 --workdir="$lib" "$tb" "$@" >"$work/log" 2>&1
-    fi
-    local rc=$?
-    set -e
-    if [ "$rc" -ne 0 ] || grep -qE '\((report|assertion) (error|failure)\)|error:' "$work/log"; then
-        cat "$work/log"
-        echo "cosim.sh: $tb $* failed" >&2
-        exit 1
-    fi
-}
+run() { run_bench "$lib" "$work/log" "$@"; }
 
 cases=$(grep -c '^    [0-9]* => (' vectors/norm_vectors.vhd)
 start=$(now)
@@ -133,7 +117,7 @@ while read -r f; do
     esac
 done <"$work/options/compile_order.txt"
 ghdl -a --std=08 --workdir="$lib" "${opt_files[@]}" vectors/options/rom_vectors.vhd \
-    hdl/tb_rom_vectors.vhd hdl/tb_normal_estimation.vhd
+    hdl/tb_pkg.vhd hdl/tb_rom_vectors.vhd hdl/tb_normal_estimation.vhd
 for tb in tb_rom_vectors tb_normal_estimation; do
     ghdl -e --std=08 --workdir="$lib" -o "$lib/$tb" "$tb"
 done

@@ -4,32 +4,17 @@
 # vectors/index.txt matched.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. hdl/bench.sh
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 opts=(--std=08 --workdir="$work")
-ghdl -a "${opts[@]}" hdl/gen/normal_rtl_types.vhd vectors/rom_vectors.vhd hdl/tb_rom_vectors.vhd
+ghdl -a "${opts[@]}" hdl/gen/normal_rtl_types.vhd vectors/rom_vectors.vhd hdl/tb_pkg.vhd \
+    hdl/tb_rom_vectors.vhd
 ghdl -e "${opts[@]}" -o "$work/tb_rom_vectors" tb_rom_vectors
-set +e
-if [ -x "$work/tb_rom_vectors" ]; then
-    # GCC and LLVM back ends: an executable.
-    "$work/tb_rom_vectors" >"$work/log" 2>&1
-else
-    # mcode back end: GHDL runs the design itself.
-    ghdl -r "${opts[@]}" tb_rom_vectors >"$work/log" 2>&1
-fi
-rc=$?
-set -e
+run_bench "$work" "$work/log" tb_rom_vectors
 cat "$work/log"
 vectors=$(grep -c . vectors/index.txt)
 words=$((27 * vectors))
-if [ "$rc" -ne 0 ]; then
-    echo "run_ghdl.sh: the test bench failed (exit status $rc)" >&2
-    exit 1
-fi
-if grep -qE '\((report|assertion) (error|failure)\)|error:' "$work/log"; then
-    echo "run_ghdl.sh: GHDL reported errors" >&2
-    exit 1
-fi
 if ! grep -q "tb_rom_vectors: $words of $words ROM words matched in $vectors vectors, 0 failures" "$work/log"; then
     echo "run_ghdl.sh: expected $words of $words words of $vectors vectors to match" >&2
     exit 1

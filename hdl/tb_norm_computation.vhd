@@ -11,6 +11,7 @@ library ieee;
 use ieee.std_logic_1164.all;
 
 use work.norm_vectors.all;
+use work.tb_pkg.all;
 
 entity tb_norm_computation is
 end entity tb_norm_computation;
@@ -20,26 +21,14 @@ architecture sim of tb_norm_computation is
   signal CLOCK    : std_logic := '0';
   signal RESET    : std_logic := '1';
   signal START    : std_logic := '0';
-  signal V1       : std_logic_vector(31 downto 0) := (others => '0');
-  signal V2       : std_logic_vector(31 downto 0) := (others => '0');
-  signal V3       : std_logic_vector(31 downto 0) := (others => '0');
+  signal V1, V2, V3 : std_logic_vector(31 downto 0) := (others => '0');
   signal NORM     : std_logic_vector(31 downto 0);
   signal DONE     : std_logic;
   signal FINISHED : boolean := false;
 begin
 
   -- Rising edges at PERIOD, 2 * PERIOD, ...: edge 1 is the first after RESET falls.
-  CLOCK_GENERATOR : process
-  begin
-    wait for PERIOD;
-    while not FINISHED loop
-      CLOCK <= '1';
-      wait for PERIOD / 2;
-      CLOCK <= '0';
-      wait for PERIOD / 2;
-    end loop;
-    wait;
-  end process CLOCK_GENERATOR;
+  CLOCK_GENERATOR : clock_until(CLOCK, FINISHED, PERIOD);
   RESET <= '0' after PERIOD / 2;
 
   NORM_COMPUTATION_1 : entity work.NORM_COMPUTATION

@@ -18,6 +18,7 @@ use ieee.numeric_std.all;
 
 use work.normal_rtl_types.all;
 use work.rom_vectors.all;
+use work.tb_pkg.all;
 
 entity tb_normal_estimation is
   generic (
@@ -40,17 +41,6 @@ architecture sim of tb_normal_estimation is
 
   constant LAST_V : natural := last_vector;
 
-  -- The name in VECTOR_NAMES, without its padding.
-  function trimmed(s : VECTOR_NAME) return string is
-  begin
-    for i in s'range loop
-      if s(i) = ' ' then
-        return s(1 to i - 1);
-      end if;
-    end loop;
-    return s;
-  end function trimmed;
-
   signal CLOCK    : std_logic := '0';
   signal RESET    : std_logic := '1';
   signal FINISHED : std_logic_vector(FIRST to LAST_V) := (others => '0');
@@ -60,17 +50,7 @@ architecture sim of tb_normal_estimation is
 begin
 
   -- Rising edges at PERIOD, 2 * PERIOD, ...: edge 1 is the first after RESET falls.
-  CLOCK_GENERATOR : process
-  begin
-    wait for PERIOD;
-    while not ALL_DONE loop
-      CLOCK <= '1';
-      wait for PERIOD / 2;
-      CLOCK <= '0';
-      wait for PERIOD / 2;
-    end loop;
-    wait;
-  end process CLOCK_GENERATOR;
+  CLOCK_GENERATOR : clock_until(CLOCK, ALL_DONE, PERIOD);
   RESET <= '0' after PERIOD / 2;
 
   VECTORS : for i in FIRST to LAST_V generate

@@ -14,6 +14,7 @@ use std.textio.all;
 
 use work.normal_rtl_types.all;
 use work.rom_vectors.all;
+use work.tb_pkg.all;
 
 entity tb_rom_vectors is
   generic (DIR : string := "vectors");
@@ -39,17 +40,6 @@ architecture sim of tb_rom_vectors is
     end loop;
     return s;
   end function hex;
-
-  -- The name in VECTOR_NAMES, without its padding.
-  function trimmed(s : VECTOR_NAME) return string is
-  begin
-    for i in s'range loop
-      if s(i) = ' ' then
-        return s(1 to i - 1);
-      end if;
-    end loop;
-    return s;
-  end function trimmed;
 
 begin
 

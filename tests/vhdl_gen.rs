@@ -35,6 +35,47 @@ fn committed_vhdl_is_current() {
     );
 }
 
+/// The core models of hdl/cores/ and their bench's top entity are what the core list
+/// writes (rewritten first under `NORMAL_RTL_REGENERATE`), and every other `fp_*.vhd`
+/// there is one of the two hand-written files, so that a core dropped from the list
+/// leaves no stale model behind.
+#[test]
+fn core_models_are_current() {
+    let hdl = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/hdl"));
+    let files = normal_rtl::vhdl::cores::model_files();
+    let mut stale = Vec::new();
+    for f in &files {
+        let path = hdl.join(&f.path);
+        if std::env::var_os("NORMAL_RTL_REGENERATE").is_some() {
+            std::fs::write(&path, &f.contents).unwrap();
+        }
+        if std::fs::read_to_string(&path).ok().as_deref() != Some(f.contents.as_str()) {
+            stale.push(format!("hdl/{}", f.path));
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "stale: {}; regenerate with `{}`",
+        stale.join(", "),
+        normal_rtl::vhdl::cores::COMMAND
+    );
+    let mut models: Vec<String> = common::files(&hdl.join("cores"))
+        .into_keys()
+        .filter(|p| p.starts_with("fp_") && p.ends_with(".vhd"))
+        .filter(|p| p != "fp_pkg.vhd" && p != "fp_pipe.vhd")
+        .map(|p| format!("cores/{p}"))
+        .collect();
+    let mut listed: Vec<String> = files
+        .iter()
+        .map(|f| f.path.clone())
+        .filter(|p| p.starts_with("cores/"))
+        .collect();
+    models.sort();
+    listed.sort();
+    assert_eq!(models, listed, "hdl/cores/fp_*.vhd against the core list");
+    assert_eq!(listed.len(), 8);
+}
+
 /// Every register, core and counter of both blocks (as the model names them) is an
 /// instance under its own name, every state of the unit a row of its controller's case
 /// statements, every control signal an output of a controller.

@@ -1,209 +1,68 @@
--- Checks the behavioural models of the floating-point cores (hdl/cores/) against the
--- vectors that `cargo run --release --example core_vectors -- DIR` writes from the
--- crate's arithmetic, bit for bit and cycle for cycle. hdl/run_cores.sh runs it.
---
--- fp_core_check drives one core through its entity, so the pipeline itself is tested:
---   1. the cycle check (DIR/<core>.cycles.txt): one line per clock cycle with areset
---      pulses, areset held across an edge, and en toggling; q must equal IpCore::q after
---      every edge, and read 0 while areset is high;
---   2. the arithmetic (DIR/<core>.txt): a new operand pair on every enabled edge, q
---      compared with the expected word LATENCY edges later.
--- Inputs change on the falling edge and q is read there, half a cycle after the rising
--- edge that moved it. A comparator's one-bit q is compared as the word 0 or 1, the form
--- the Rust model gives it.
-
-library ieee;
-use ieee.std_logic_1164.all;
-use std.textio.all;
-
-entity fp_core_check is
-    generic (
-        KIND    : string;      -- entity name of the core, also the vector files' name
-        LATENCY : positive;    -- the latency the cycle vectors were written for
-        DIR     : string       -- directory of the vector files
-    );
-    port (
-        clk  : in  std_logic;
-        done : out boolean := false
-    );
-end entity;
-
-architecture bench of fp_core_check is
-    constant PERIOD : time := 10 ns;
-    constant SHOWN : natural := 10;        -- mismatches reported in full per check
-    subtype word is std_logic_vector(31 downto 0);
-    type word_ring is array (0 to LATENCY - 1) of word;
-
-    signal areset, en : std_logic := '0';
-    signal a, b : word := (others => '0');
-    signal q : word;                       -- the core's q (a comparator's bit at q(0))
-begin
-    g_add : if KIND = "fp_add" generate
-        u : entity work.fp_add generic map (LATENCY => LATENCY)
-            port map (clk => clk, areset => areset, en => en, a => a, b => b, q => q);
-    end generate;
-    g_sub : if KIND = "fp_sub" generate
-        u : entity work.fp_sub generic map (LATENCY => LATENCY)
-            port map (clk => clk, areset => areset, en => en, a => a, b => b, q => q);
-    end generate;
-    g_mul : if KIND = "fp_mul" generate
-        u : entity work.fp_mul generic map (LATENCY => LATENCY)
-            port map (clk => clk, areset => areset, en => en, a => a, b => b, q => q);
-    end generate;
-    g_div : if KIND = "fp_div" generate
-        u : entity work.fp_div generic map (LATENCY => LATENCY)
-            port map (clk => clk, areset => areset, en => en, a => a, b => b, q => q);
-    end generate;
-    g_sqrt : if KIND = "fp_sqrt" generate
-        u : entity work.fp_sqrt generic map (LATENCY => LATENCY)
-            port map (clk => clk, areset => areset, en => en, a => a, q => q);
-    end generate;
-    g_abs : if KIND = "fp_abs" generate
-        u : entity work.fp_abs generic map (LATENCY => LATENCY)
-            port map (clk => clk, areset => areset, en => en, a => a, q => q);
-    end generate;
-    g_lt : if KIND = "fp_lt" generate
-        u : entity work.fp_lt generic map (LATENCY => LATENCY)
-            port map (clk => clk, areset => areset, en => en, a => a, b => b,
-                      q => q(0 downto 0));
-        q(31 downto 1) <= (others => '0');
-    end generate;
-    g_le : if KIND = "fp_le" generate
-        u : entity work.fp_le generic map (LATENCY => LATENCY)
-            port map (clk => clk, areset => areset, en => en, a => a, b => b,
-                      q => q(0 downto 0));
-        q(31 downto 1) <= (others => '0');
-    end generate;
-
-    process
-        file f : text;
-        variable l : line;
-        variable rst, ven : integer;
-        variable va, vb, vr : word;
-        variable ra, rb, rr : word_ring;     -- pairs in flight, by index mod LATENCY
-        variable n, k, total, matched, bad, cycles : natural;
-
-        procedure mismatch(what : string; x, y, want, got : word) is
-        begin
-            bad := bad + 1;
-            if bad <= SHOWN then
-                report "tb_fp_cores: " & KIND & " mismatch (" & what & "): a="
-                    & to_hstring(x) & " b=" & to_hstring(y) & " expected "
-                    & to_hstring(want) & " got " & to_hstring(got) severity error;
-            end if;
-        end procedure;
-    begin
-        -- 1. The cycle check, from the first falling edge.
-        file_open(f, DIR & "/" & KIND & ".cycles.txt", read_mode);
-        cycles := 0;
-        matched := 0;
-        bad := 0;
-        wait until falling_edge(clk);
-        while not endfile(f) loop
-            readline(f, l);
-            read(l, rst);
-            read(l, ven);
-            hread(l, va);
-            hread(l, vb);
-            hread(l, vr);
-            a <= va;
-            b <= vb;
-            if ven = 1 then
-                en <= '1';
-            else
-                en <= '0';
-            end if;
-            if rst /= 0 then
-                -- Within the low half of the cycle: q must clear without a clock edge.
-                wait for PERIOD / 5;
-                areset <= '1';
-                wait for PERIOD / 10;
-                if q /= x"00000000" then
-                    mismatch("q during areset, cycle " & integer'image(cycles), va, vb,
-                             x"00000000", q);
-                end if;
-                if rst = 1 then
-                    areset <= '0';           -- released before the rising edge
-                end if;
-            end if;
-            wait until falling_edge(clk);
-            areset <= '0';                   -- rst = 2: held across the rising edge
-            cycles := cycles + 1;
-            if q = vr then
-                matched := matched + 1;
-            else
-                mismatch("q after cycle " & integer'image(cycles), va, vb, vr, q);
-            end if;
-        end loop;
-        file_close(f);
-        report "tb_fp_cores: " & KIND & " cycle check " & integer'image(matched) & " of "
-            & integer'image(cycles) & " cycles matched, " & integer'image(bad)
-            & " mismatches";
-
-        -- 2. The arithmetic: after n enabled edges, q holds pair n - LATENCY.
-        file_open(f, DIR & "/" & KIND & ".txt", read_mode);
-        en <= '1';
-        n := 0;
-        total := 0;
-        matched := 0;
-        bad := 0;
-        loop
-            if n >= LATENCY and n - LATENCY < total then
-                k := (n - LATENCY) mod LATENCY;
-                if q = rr(k) then
-                    matched := matched + 1;
-                else
-                    mismatch("pair " & integer'image(n - LATENCY), ra(k), rb(k), rr(k), q);
-                end if;
-            end if;
-            exit when endfile(f) and n + 1 >= total + LATENCY;
-            if not endfile(f) then
-                readline(f, l);
-                hread(l, va);
-                hread(l, vb);
-                hread(l, vr);
-                ra(n mod LATENCY) := va;
-                rb(n mod LATENCY) := vb;
-                rr(n mod LATENCY) := vr;
-                a <= va;
-                b <= vb;
-                total := total + 1;
-            else
-                a <= (others => '0');        -- draining the pipeline
-                b <= (others => '0');
-            end if;
-            wait until falling_edge(clk);
-            n := n + 1;
-        end loop;
-        file_close(f);
-        report "tb_fp_cores: " & KIND & " " & integer'image(matched) & " of "
-            & integer'image(total) & " matched, " & integer'image(bad) & " mismatches";
-        done <= true;
-        wait;
-    end process;
-end architecture;
+-- tb_fp_cores: every core model of hdl/cores/ at the thesis's latency (4.3.2,
+-- normal_rtl::ip::thesis_latency), each driven and checked by an fp_core_check
+-- (fp_core_check.vhd), all on one clock, which stops when every check is done.
+-- hdl/run_cores.sh runs it.
+-- Generated from the core list of src/vhdl/cores.rs; do not edit. Rewritten by
+--   NORMAL_RTL_REGENERATE=1 cargo test --release --test vhdl_gen core_models_are_current
 
 library ieee;
 use ieee.std_logic_1164.all;
 
--- Every core at the thesis's latency (4.3.2, normal_rtl::ip::thesis_latency), all on one
--- clock, which stops when every check is done.
 entity tb_fp_cores is
     generic (DIR : string := ".");
 end entity;
 
 architecture bench of tb_fp_cores is
+    subtype word is std_logic_vector(31 downto 0);
+    type word_array is array (1 to 8) of word;
     signal clk : std_logic := '0';
     signal done : boolean_vector(1 to 8);
+    signal areset, en : std_logic_vector(1 to 8);
+    -- A comparator's one-bit q is q(i)(0), the rest of its word 0.
+    signal a, b, q : word_array;
 begin
-    c_add : entity work.fp_core_check generic map ("fp_add", 7, DIR) port map (clk, done(1));
-    c_sub : entity work.fp_core_check generic map ("fp_sub", 10, DIR) port map (clk, done(2));
-    c_mul : entity work.fp_core_check generic map ("fp_mul", 9, DIR) port map (clk, done(3));
-    c_div : entity work.fp_core_check generic map ("fp_div", 16, DIR) port map (clk, done(4));
-    c_sqrt : entity work.fp_core_check generic map ("fp_sqrt", 9, DIR) port map (clk, done(5));
-    c_abs : entity work.fp_core_check generic map ("fp_abs", 1, DIR) port map (clk, done(6));
-    c_lt : entity work.fp_core_check generic map ("fp_lt", 2, DIR) port map (clk, done(7));
-    c_le : entity work.fp_core_check generic map ("fp_le", 2, DIR) port map (clk, done(8));
+    check_fp_add : entity work.fp_core_check generic map ("fp_add", 7, DIR)
+        port map (clk, areset(1), en(1), a(1), b(1), q(1), done(1));
+    core_fp_add : entity work.fp_add generic map (LATENCY => 7)
+        port map (clk => clk, areset => areset(1), en => en(1), a => a(1), b => b(1),
+                  q => q(1));
+    check_fp_sub : entity work.fp_core_check generic map ("fp_sub", 10, DIR)
+        port map (clk, areset(2), en(2), a(2), b(2), q(2), done(2));
+    core_fp_sub : entity work.fp_sub generic map (LATENCY => 10)
+        port map (clk => clk, areset => areset(2), en => en(2), a => a(2), b => b(2),
+                  q => q(2));
+    check_fp_mul : entity work.fp_core_check generic map ("fp_mul", 9, DIR)
+        port map (clk, areset(3), en(3), a(3), b(3), q(3), done(3));
+    core_fp_mul : entity work.fp_mul generic map (LATENCY => 9)
+        port map (clk => clk, areset => areset(3), en => en(3), a => a(3), b => b(3),
+                  q => q(3));
+    check_fp_div : entity work.fp_core_check generic map ("fp_div", 16, DIR)
+        port map (clk, areset(4), en(4), a(4), b(4), q(4), done(4));
+    core_fp_div : entity work.fp_div generic map (LATENCY => 16)
+        port map (clk => clk, areset => areset(4), en => en(4), a => a(4), b => b(4),
+                  q => q(4));
+    check_fp_sqrt : entity work.fp_core_check generic map ("fp_sqrt", 9, DIR)
+        port map (clk, areset(5), en(5), a(5), b(5), q(5), done(5));
+    core_fp_sqrt : entity work.fp_sqrt generic map (LATENCY => 9)
+        port map (clk => clk, areset => areset(5), en => en(5), a => a(5),
+                  q => q(5));
+    check_fp_abs : entity work.fp_core_check generic map ("fp_abs", 1, DIR)
+        port map (clk, areset(6), en(6), a(6), b(6), q(6), done(6));
+    core_fp_abs : entity work.fp_abs generic map (LATENCY => 1)
+        port map (clk => clk, areset => areset(6), en => en(6), a => a(6),
+                  q => q(6));
+    check_fp_lt : entity work.fp_core_check generic map ("fp_lt", 2, DIR)
+        port map (clk, areset(7), en(7), a(7), b(7), q(7), done(7));
+    core_fp_lt : entity work.fp_lt generic map (LATENCY => 2)
+        port map (clk => clk, areset => areset(7), en => en(7), a => a(7), b => b(7),
+                  q => q(7)(0 downto 0));
+    q(7)(31 downto 1) <= (others => '0');
+    check_fp_le : entity work.fp_core_check generic map ("fp_le", 2, DIR)
+        port map (clk, areset(8), en(8), a(8), b(8), q(8), done(8));
+    core_fp_le : entity work.fp_le generic map (LATENCY => 2)
+        port map (clk => clk, areset => areset(8), en => en(8), a => a(8), b => b(8),
+                  q => q(8)(0 downto 0));
+    q(8)(31 downto 1) <= (others => '0');
 
     process
     begin

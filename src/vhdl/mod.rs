@@ -26,6 +26,7 @@
 
 mod blocks;
 mod controller;
+pub mod cores;
 mod datapath;
 mod names;
 
@@ -57,31 +58,19 @@ impl fmt::Display for VhdlError {
 impl std::error::Error for VhdlError {}
 
 /// The entity of each IP core kind: Intel's ALTERA_FP_FUNCTIONS functions, as the
-/// behavioural models in `hdl/cores/` name them.
+/// behavioural models in `hdl/cores/` name them ([`cores::CORES`]).
 pub fn core_entity(kind: OpKind) -> &'static str {
-    match kind {
-        OpKind::Add => "fp_add",
-        OpKind::Sub => "fp_sub",
-        OpKind::Mul => "fp_mul",
-        OpKind::Div => "fp_div",
-        OpKind::Sqrt => "fp_sqrt",
-        OpKind::Abs => "fp_abs",
-        OpKind::Lt => "fp_lt",
-        OpKind::Le => "fp_le",
-    }
+    cores::core_model(kind).entity
 }
 
 /// Whether a core of `kind` has a `b` operand (square root and absolute value do not).
 pub fn has_b(kind: OpKind) -> bool {
-    !matches!(kind, OpKind::Sqrt | OpKind::Abs)
+    cores::core_model(kind).has_b
 }
 
 /// The width of a core's `q`: one bit for a comparator, a word otherwise.
 pub fn q_bits(kind: OpKind) -> u32 {
-    match kind {
-        OpKind::Lt | OpKind::Le => 1,
-        _ => 32,
-    }
+    cores::core_model(kind).q_bits
 }
 
 /// The width in bits of the `STATE` number of a controller with `states` states.
@@ -93,7 +82,8 @@ pub fn state_bits(states: usize) -> u32 {
 /// directories): the package `normal_rtl_types`, the basic blocks, every block's datapath,
 /// controller and joining entity, the top entity [`TOP_ENTITY`], a GTKWave translate file
 /// per controller (`<block>_states.txt`: the `STATE` numbers as names) and
-/// `compile_order.txt`. The IP core models (`hdl/cores/`) are not among them.
+/// `compile_order.txt`. The IP core models (`hdl/cores/`) are not among them ([`cores`]
+/// writes them).
 ///
 /// Fails for a configuration other than binary32 with Intel's arithmetic (round to
 /// nearest even, flush of subnormals both ways, NaN 0x7FC00000), which the cores model,

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Synthesises the generated unit (hdl/gen/, with the behavioural core models hdl/cores/ and
-# region 1's ROM contents, hdl/synth_top.vhd) with GHDL's synthesis (`ghdl --synth`,
+# region 1's ROM contents, hdl/gen/synth_top.vhd) with GHDL's synthesis (`ghdl --synth`,
 # written out as Verilog) and Yosys, and prints Yosys's inventory (`stat`) of the
 # flattened netlist: flip-flop bits and multipliers. MAP=1 maps it to Cyclone IV cells
 # first (`synth_intel -family cycloneiv`; slow). Not part of hdl/cosim.sh or CI.
@@ -15,7 +15,7 @@ out=${1:-$work}
 mkdir -p "$out"
 opts=(--std=08 --workdir="$work")
 mapfile -t files < <(bash hdl/sources.sh)
-ghdl -a "${opts[@]}" "${files[@]}" vectors/rom_vectors.vhd hdl/synth_top.vhd
+ghdl -a "${opts[@]}" "${files[@]}" vectors/rom_vectors.vhd hdl/gen/synth_top.vhd
 ghdl --synth "${opts[@]}" --out=verilog synth_top >"$work/ghdl.v" 2>"$out/ghdl_synth.log"
 # GHDL 2.0's Verilog writer drops the default of a case over an enumeration that the VHDL
 # covers fully (the controller's states), so Yosys would infer a latch for values the

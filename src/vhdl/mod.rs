@@ -82,8 +82,8 @@ pub fn state_bits(states: usize) -> u32 {
 /// directories): the package `normal_rtl_types`, the basic blocks, every block's datapath,
 /// controller and joining entity, the top entity [`TOP_ENTITY`], a GTKWave translate file
 /// per controller (`<block>_states.txt`: the `STATE` numbers as names) and
-/// `compile_order.txt`. The IP core models (`hdl/cores/`) are not among them ([`cores`]
-/// writes them).
+/// `compile_order.txt`, and [`SYNTH_TOP`] for synthesis. The IP core models (`hdl/cores/`)
+/// are not among them ([`cores`] writes them).
 ///
 /// Fails for a configuration other than binary32 with Intel's arithmetic (round to
 /// nearest even, flush of subnormals both ways, NaN 0x7FC00000), which the cores model,
@@ -149,6 +149,12 @@ pub fn emit(hw: &Hardware) -> Result<Vec<GeneratedFile>, VhdlError> {
             path: format!("{lower}_states.txt"),
             contents: translate_file(&b.st.design),
         });
+        if b.is_top {
+            files.push(GeneratedFile {
+                path: format!("{SYNTH_TOP}.vhd"),
+                contents: synth_top(b, &header),
+            });
+        }
     }
     let mut o = String::from(
         "# The order in which to analyse the unit's VHDL (VHDL-2008), one file per line,\n\
@@ -634,6 +640,83 @@ fn child_entity(b: &Block, header: &str) -> Result<String, VhdlError> {
     Ok(s)
 }
 
+/// The ports of the top entity [`TOP_ENTITY`] (and of [`SYNTH_TOP`]).
+fn top_ports() -> Vec<(String, &'static str, String)> {
+    vec![
+        ("CLOCK".into(), "in", "std_logic".into()),
+        ("RESET".into(), "in", "std_logic".into()),
+        ("DONE".into(), "out", "std_logic".into()),
+        ("NX".into(), "out", slv(32)),
+        ("NY".into(), "out", slv(32)),
+        ("NZ".into(), "out", slv(32)),
+        ("K".into(), "out", slv(4)),
+        ("N_ITER".into(), "out", slv(9)),
+    ]
+}
+
+/// The entity `hdl/synth.sh` synthesises: [`TOP_ENTITY`] with the ROM contents of the
+/// test vector [`SYNTH_VECTOR`] and the same ports, without generics.
+pub const SYNTH_TOP: &str = "synth_top";
+
+/// The test vector whose ROM contents [`SYNTH_TOP`] takes from the package `rom_vectors`
+/// (`vectors/rom_vectors.vhd`): thesis region 1.
+pub const SYNTH_VECTOR: &str = "region_1";
+
+/// [`SYNTH_TOP`]'s file: the top entity instantiated with the ROM constants of
+/// [`SYNTH_VECTOR`] (`X_ROM_region_1`, ...), its ports passed through. It is not in
+/// `compile_order.txt`, since it needs the vectors' package.
+fn synth_top(b: &Block, header: &str) -> String {
+    let ports = top_ports();
+    let generics: Vec<String> = datapath::rom_axes(b.design())
+        .iter()
+        .map(|&ax| {
+            let (generic, rom, _) = crate::vectors::ROMS[ax as usize];
+            format!("{generic} => {rom}_{SYNTH_VECTOR}")
+        })
+        .collect();
+    let assoc: Vec<String> = ports
+        .iter()
+        .map(|p| format!("{n} => {n}", n = p.0))
+        .collect();
+    let mut s = format!(
+        "-- {SYNTH_TOP}: {TOP_ENTITY} with the ROM contents of {SYNTH_VECTOR} (package rom_vectors,\n\
+         -- vectors/rom_vectors.vhd), a top entity without generics for synthesis (hdl/synth.sh).\n"
+    );
+    s.push_str(header);
+    let _ = write!(
+        s,
+        "\nlibrary ieee;\nuse ieee.std_logic_1164.all;\nuse work.normal_rtl_types.all;\nuse work.rom_vectors.all;\n\n\
+         entity {SYNTH_TOP} is\n  port (\n{}\n  );\nend entity {SYNTH_TOP};\n\n\
+         architecture structure of {SYNTH_TOP} is\nbegin\n  NE1 : entity work.{TOP_ENTITY}\n\
+         \x20   generic map ({})\n    port map ({});\nend architecture structure;\n",
+        port_list(&ports),
+        generics.join(", "),
+        wrapped(&assoc, 14, 90)
+    );
+    s
+}
+
+/// `items` joined by `, `, broken before an item that would end past column `width`, the
+/// next line indented by `indent` spaces.
+fn wrapped(items: &[String], indent: usize, width: usize) -> String {
+    let mut s = String::new();
+    let mut col = indent;
+    for (i, it) in items.iter().enumerate() {
+        if i > 0 {
+            if col + 2 + it.len() + 1 > width {
+                let _ = write!(s, ",\n{:indent$}", "");
+                col = indent;
+            } else {
+                s.push_str(", ");
+                col += 2;
+            }
+        }
+        s.push_str(it);
+        col += it.len();
+    }
+    s
+}
+
 /// The top entity [`TOP_ENTITY`]: the thesis's NE1 interface (CLOCK, RESET) and the
 /// results DONE, NX, NY, NZ, K (K_CNT) and N_ITER (the iterations the model reports: N_CNT
 /// + 1 when the iteration ran, K_GT_6, else 0).
@@ -650,16 +733,7 @@ fn top_entity(b: &Block, header: &str) -> Result<String, VhdlError> {
     let k_cnt = d.counter_id("K_CNT").expect("collect checked K_CNT");
     let n_cnt = d.counter_id("N_CNT").expect("collect checked N_CNT");
     let cbits = b.st.counter_bits();
-    let ports: Vec<(String, &str, String)> = vec![
-        ("CLOCK".into(), "in", "std_logic".into()),
-        ("RESET".into(), "in", "std_logic".into()),
-        ("DONE".into(), "out", "std_logic".into()),
-        ("NX".into(), "out", slv(32)),
-        ("NY".into(), "out", slv(32)),
-        ("NZ".into(), "out", slv(32)),
-        ("K".into(), "out", slv(4)),
-        ("N_ITER".into(), "out", slv(9)),
-    ];
+    let ports = top_ports();
     for p in &ports {
         region.declare(&p.0)?;
     }

@@ -28,79 +28,64 @@ const MIN_SUB: u32 = 0x0000_0001;
 const MIN_NORMAL: u32 = 0x0080_0000;
 const HALF: u32 = 0x3F00_0000;
 
+/// One expected result: `kind` on `a` and `b` in a format under a conditioning.
+type Case = (Format, Conditioning, OpKind, u32, u32, u32);
+
+/// Checks every case on every backend.
+fn check_cases(cases: &[Case]) {
+    for be in backends() {
+        for &(f, c, k, a, b, want) in cases {
+            let got = arith(f, be, c).op(k, a, b);
+            assert_eq!(got, want, "{be:?} {f:?} {c:?} {k:?}({a:#x}, {b:#x})");
+        }
+    }
+}
+
+const B32: Format = Format::Binary32;
+const B16: Format = Format::Binary16;
+const BF16: Format = Format::Bfloat16;
+const INTEL: Conditioning = Conditioning::INTEL;
+const IEEE: Conditioning = Conditioning::IEEE;
+
 #[test]
 fn subnormal_input_is_flushed() {
-    for be in backends() {
-        let intel = arith(Format::Binary32, be, Conditioning::INTEL);
-        let ieee = arith(Format::Binary32, be, Conditioning::IEEE);
+    use OpKind::{Add, Div, Mul};
+    check_cases(&[
         // 2^-149 * 2^100 = 2^-49, biased exponent 78.
-        assert_eq!(
-            ieee.op(OpKind::Mul, MIN_SUB, TWO_POW_100),
-            0x2700_0000,
-            "{be:?}"
-        );
-        assert_eq!(intel.op(OpKind::Mul, MIN_SUB, TWO_POW_100), 0, "{be:?}");
-        assert_eq!(
-            intel.op(OpKind::Mul, 0x8000_0001, TWO_POW_100),
-            0x8000_0000,
-            "{be:?}"
-        );
+        (B32, IEEE, Mul, MIN_SUB, TWO_POW_100, 0x2700_0000),
+        (B32, INTEL, Mul, MIN_SUB, TWO_POW_100, 0),
+        (B32, INTEL, Mul, 0x8000_0001, TWO_POW_100, 0x8000_0000),
         // A flushed operand is a zero: x + subnormal = x exactly, and 1 / subnormal = inf.
-        assert_eq!(intel.op(OpKind::Add, ONE_B32, 0x007F_FFFF), ONE_B32);
-        assert_eq!(intel.op(OpKind::Div, ONE_B32, MIN_SUB), 0x7F80_0000);
-        assert_eq!(ieee.op(OpKind::Div, ONE_B32, 0x0040_0000), 0x7F00_0000); // 2^127
+        (B32, INTEL, Add, ONE_B32, 0x007F_FFFF, ONE_B32),
+        (B32, INTEL, Div, ONE_B32, MIN_SUB, 0x7F80_0000),
+        (B32, IEEE, Div, ONE_B32, 0x0040_0000, 0x7F00_0000), // 2^127
         // bfloat16: 2^-133 * 2^100 = 2^-33, biased exponent 94 = 0x5E.
-        let intel = arith(Format::Bfloat16, be, Conditioning::INTEL);
-        let ieee = arith(Format::Bfloat16, be, Conditioning::IEEE);
-        assert_eq!(ieee.op(OpKind::Mul, 0x0001, 0x7180), 0x2F00, "{be:?}");
-        assert_eq!(intel.op(OpKind::Mul, 0x0001, 0x7180), 0, "{be:?}");
+        (BF16, IEEE, Mul, 0x0001, 0x7180, 0x2F00),
+        (BF16, INTEL, Mul, 0x0001, 0x7180, 0),
         // binary16: 2^-24 * 2^15 = 2^-9, biased exponent 6.
-        let intel = arith(Format::Binary16, be, Conditioning::INTEL);
-        let ieee = arith(Format::Binary16, be, Conditioning::IEEE);
-        assert_eq!(ieee.op(OpKind::Mul, 0x0001, 0x7800), 0x1800, "{be:?}");
-        assert_eq!(intel.op(OpKind::Mul, 0x0001, 0x7800), 0, "{be:?}");
-    }
+        (B16, IEEE, Mul, 0x0001, 0x7800, 0x1800),
+        (B16, INTEL, Mul, 0x0001, 0x7800, 0),
+    ]);
 }
 
 #[test]
 fn subnormal_output_is_flushed() {
-    for be in backends() {
-        let intel = arith(Format::Binary32, be, Conditioning::INTEL);
-        let ieee = arith(Format::Binary32, be, Conditioning::IEEE);
+    use OpKind::{Mul, Sub};
+    check_cases(&[
         // 2^-126 * 0.5 = 2^-127, a subnormal with the top fraction bit set.
-        assert_eq!(
-            ieee.op(OpKind::Mul, MIN_NORMAL, HALF),
-            0x0040_0000,
-            "{be:?}"
-        );
-        assert_eq!(intel.op(OpKind::Mul, MIN_NORMAL, HALF), 0, "{be:?}");
-        assert_eq!(
-            ieee.op(OpKind::Mul, 0x8080_0000, HALF),
-            0x8040_0000,
-            "{be:?}"
-        );
-        assert_eq!(
-            intel.op(OpKind::Mul, 0x8080_0000, HALF),
-            0x8000_0000,
-            "{be:?}"
-        );
+        (B32, IEEE, Mul, MIN_NORMAL, HALF, 0x0040_0000),
+        (B32, INTEL, Mul, MIN_NORMAL, HALF, 0),
+        (B32, IEEE, Mul, 0x8080_0000, HALF, 0x8040_0000),
+        (B32, INTEL, Mul, 0x8080_0000, HALF, 0x8000_0000),
         // Difference of the two smallest normals: 2^-149.
-        assert_eq!(
-            ieee.op(OpKind::Sub, 0x0080_0001, MIN_NORMAL),
-            MIN_SUB,
-            "{be:?}"
-        );
-        assert_eq!(intel.op(OpKind::Sub, 0x0080_0001, MIN_NORMAL), 0, "{be:?}");
-        let intel = arith(Format::Bfloat16, be, Conditioning::INTEL);
-        let ieee = arith(Format::Bfloat16, be, Conditioning::IEEE);
-        assert_eq!(ieee.op(OpKind::Mul, 0x0080, 0x3F00), 0x0040, "{be:?}");
-        assert_eq!(intel.op(OpKind::Mul, 0x0080, 0x3F00), 0, "{be:?}");
-        assert_eq!(intel.op(OpKind::Mul, 0x8080, 0x3F00), 0x8000, "{be:?}");
-        let intel = arith(Format::Binary16, be, Conditioning::INTEL);
-        let ieee = arith(Format::Binary16, be, Conditioning::IEEE);
-        assert_eq!(ieee.op(OpKind::Mul, 0x0400, 0x3800), 0x0200, "{be:?}");
-        assert_eq!(intel.op(OpKind::Mul, 0x0400, 0x3800), 0, "{be:?}");
-    }
+        (B32, IEEE, Sub, 0x0080_0001, MIN_NORMAL, MIN_SUB),
+        (B32, INTEL, Sub, 0x0080_0001, MIN_NORMAL, 0),
+        (BF16, IEEE, Mul, 0x0080, 0x3F00, 0x0040),
+        (BF16, INTEL, Mul, 0x0080, 0x3F00, 0),
+        (BF16, INTEL, Mul, 0x8080, 0x3F00, 0x8000),
+        (B16, IEEE, Mul, 0x0400, 0x3800, 0x0200),
+        (B16, INTEL, Mul, 0x0400, 0x3800, 0),
+    ]);
 }
 
 #[test]

@@ -25,32 +25,21 @@ const PAIRS_16: usize = 200_000;
 /// bfloat16 pairs per operation and per rounding direction against the oracle.
 const PAIRS_ORACLE: usize = 100_000;
 
-const ALL_MODES: [Rounding; 5] = [
-    Rounding::NearestEven,
-    Rounding::NearestAway,
-    Rounding::TowardZero,
-    Rounding::TowardPositive,
-    Rounding::TowardNegative,
-];
-
 // ---------------------------------------------------------------------------------------
 // Random numbers.
 
-/// The binary32 pairs' mix: of the hard pairs more ties, cancellations and edges than
-/// [`Mix::DEFAULT`] (which also aims at results around 2^-126, covered here by the other
-/// pairs), and more uniform words and spread exponents, for overflows.
+/// The binary32 pairs' mix: [`Mix::DEFAULT`] with, of the hard pairs, more ties,
+/// cancellations and edges (DEFAULT also aims at results around 2^-126, covered here by the
+/// other pairs), and more uniform words and spread exponents, for overflows.
 const MIX: Mix = Mix {
     uniform: 4,
-    biased: 3,
-    special_biased: 1,
-    specials: 1,
     normals: 0,
     normals_spread: 1,
-    hard: 8,
     add: [2, 1, 1, 0],
     mul: [2, 1, 0],
     div: [2, 1, 1, 0],
     sqrt: [3, 1, 1],
+    ..Mix::DEFAULT
 };
 
 /// Stream `stream` of the seed `ARITH_SEED` names (a fixed one by default).
@@ -274,15 +263,11 @@ fn binary32_le() {
 // ---------------------------------------------------------------------------------------
 // binary16 and bfloat16.
 
-const KINDS: [OpKind; 7] = [
-    OpKind::Add,
-    OpKind::Sub,
-    OpKind::Mul,
-    OpKind::Div,
-    OpKind::Sqrt,
-    OpKind::Lt,
-    OpKind::Le,
-];
+/// The operations the backends compute: all but Abs, which clears the sign bit before any
+/// backend is asked.
+fn kinds() -> impl Iterator<Item = OpKind> {
+    OpKind::ALL.into_iter().filter(|&k| k != OpKind::Abs)
+}
 
 /// Exponent and fraction widths.
 fn widths(f: Format) -> (u32, u32) {
@@ -385,7 +370,7 @@ fn check_16(f: Format) {
     } else {
         "bfloat16"
     };
-    for (ki, kind) in KINDS.into_iter().enumerate() {
+    for (ki, kind) in kinds().enumerate() {
         let is_cmp = matches!(kind, OpKind::Lt | OpKind::Le);
         let mut rng = seeded(100 + ki as u64 + 10 * f as u64);
         for (cname, c) in [("IEEE", Conditioning::IEEE), ("INTEL", Conditioning::INTEL)] {
@@ -507,8 +492,8 @@ fn bf16_oracle(kind: OpKind, rnd: Rounding, a: u32, b: u32) -> (u32, Flags) {
 fn bfloat16_softfloat_matches_binary32_round_to_odd_oracle() {
     let start = Instant::now();
     let mut total = 0u64;
-    for (ki, kind) in KINDS.into_iter().enumerate() {
-        for (mi, rnd) in ALL_MODES.into_iter().enumerate() {
+    for (ki, kind) in kinds().enumerate() {
+        for (mi, rnd) in Rounding::ALL.into_iter().enumerate() {
             let soft = arith(
                 Format::Bfloat16,
                 Backend::SoftFloat,
@@ -701,7 +686,7 @@ const CASES: &[Case] = &[
 #[test]
 fn directed_roundings_hand_computed() {
     for c in CASES {
-        for (rnd, want) in ALL_MODES.into_iter().zip(c.want) {
+        for (rnd, want) in Rounding::ALL.into_iter().zip(c.want) {
             let a = arith(c.f, Backend::SoftFloat, rnd, Conditioning::IEEE);
             let (got, fl) = a.op_flags(c.kind, c.a, c.b);
             assert_eq!(
@@ -739,7 +724,7 @@ fn directed_rounding_flags_hand_computed() {
         underflow,
         inexact,
     };
-    for r in ALL_MODES {
+    for r in Rounding::ALL {
         // Overflow is overflow and inexact, whether the result is infinite or max.
         let (_, fl) = soft(BF, r).op_flags(OpKind::Add, 0x7F7F, 0x7F7F);
         assert_eq!(fl, flags(false, false, true, false, true), "{r:?}");

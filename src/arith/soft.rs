@@ -234,15 +234,6 @@ mod tests {
     #[test]
     fn via_f64_matches_softfloat_binary16() {
         let mut rng = Rng(0x5EED_0002);
-        let kinds = [
-            OpKind::Add,
-            OpKind::Sub,
-            OpKind::Mul,
-            OpKind::Div,
-            OpKind::Sqrt,
-            OpKind::Lt,
-            OpKind::Le,
-        ];
         let specials = [
             0x0000, 0x8000, 0x0001, 0x03FF, 0x0400, 0x7BFF, 0x7C00, 0xFC00, 0x7E00, 0x7C01, 0x3C00,
             0xBC00, 0x3BFF, 0x3C01,
@@ -254,7 +245,8 @@ mod tests {
                 _ => (r >> 16) as u32 & 0xFFFF,
             }
         };
-        for kind in kinds {
+        // Abs is a sign-bit operation, done before any backend.
+        for kind in OpKind::ALL.into_iter().filter(|&k| k != OpKind::Abs) {
             for _ in 0..60_000 {
                 let a = pick(&mut rng);
                 let mut b = pick(&mut rng);

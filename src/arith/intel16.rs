@@ -44,20 +44,19 @@ impl Narrow16Intel {
 
     /// The `f32` bits of a flushed operand (no subnormals).
     #[inline(always)]
-    fn widen(self, x: u32) -> f32 {
+    fn widen(self, x: u32) -> u32 {
         if self.bf16 {
-            return f32::from_bits(x << 16);
+            return x << 16;
         }
         let sign = (x & 0x8000) << 16;
         let e = x & 0x7C00;
         let frac = (x & 0x03FF) << 13;
-        let bits = match e {
+        match e {
             0 => sign,
             0x7C00 => sign | 0x7F80_0000 | frac,
             // Rebias the exponent: 127 - 15 = 112.
             _ => sign | (((e >> 10) + 112) << 23) | frac,
-        };
-        f32::from_bits(bits)
+        }
     }
 
     /// A flushed operand: a subnormal becomes a zero of its sign.
@@ -108,18 +107,13 @@ impl Narrow16Intel {
         if matches!(kind, OpKind::Abs) {
             return a & 0x7FFF;
         }
-        let (x, y) = (self.widen(a), self.widen(b));
-        let r = match kind {
-            OpKind::Add => x + y,
-            OpKind::Sub => x - y,
-            OpKind::Mul => x * y,
-            OpKind::Div => x / y,
-            OpKind::Sqrt => x.sqrt(),
-            OpKind::Lt => return u32::from(x < y),
-            OpKind::Le => return u32::from(x <= y),
-            OpKind::Abs => unreachable!("handled above"),
-        };
-        self.narrow(r)
+        let r = super::native::op_f32(kind, self.widen(a), self.widen(b));
+        // A comparison's 1 or 0 is the result as it is; anything else rounds to the format.
+        if matches!(kind, OpKind::Lt | OpKind::Le) {
+            r
+        } else {
+            self.narrow(f32::from_bits(r))
+        }
     }
 }
 

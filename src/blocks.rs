@@ -58,8 +58,8 @@ impl RegN {
 /// configured IP latency does not fit in it (the VHDL `CounterN`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct CounterN {
-    q: u32,
-    mask: u32,
+    /// The count: a register that loads its own `q + 1`.
+    reg: RegN,
 }
 
 impl CounterN {
@@ -82,32 +82,27 @@ impl CounterN {
             "counter width {bits} out of 1..=31"
         );
         Self {
-            q: 0,
-            mask: (1 << bits) - 1,
+            reg: RegN::new(bits),
         }
     }
     /// The count.
     #[inline]
     pub fn q(&self) -> u32 {
-        self.q
+        self.reg.q()
     }
     /// The width in bits.
     pub fn bits(&self) -> u32 {
-        self.mask.count_ones()
+        self.reg.bits()
     }
     /// Rising edge: `Rst` clears, otherwise `Ld` adds one modulo 2^bits.
     #[inline]
     pub fn clock(&mut self, rst: bool, ld: bool) {
-        if rst {
-            self.q = 0;
-        } else if ld {
-            self.q = (self.q + 1) & self.mask;
-        }
+        self.reg.clock(rst, ld, self.reg.q() + 1);
     }
     /// Sets the count directly (the untimed model skips the cycles of a wait).
     #[inline]
     pub fn force(&mut self, v: u32) {
-        self.q = v & self.mask;
+        self.reg.clock(false, true, v);
     }
 }
 

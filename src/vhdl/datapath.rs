@@ -34,6 +34,14 @@ pub(crate) fn rom_axes(d: &Design) -> Vec<u8> {
     v
 }
 
+/// The VHDL expression of a multiplexer input.
+fn mux_input(d: &Design, i: MuxIn) -> String {
+    match i {
+        MuxIn::Reg(r) => format!("{}_Q", d.regs[r as usize].name),
+        MuxIn::Const(k) => d.constants[k as usize].to_string(),
+    }
+}
+
 /// A source that is the output of a block of its own (multiplexer, ROM, CHANGE_K).
 struct Derived {
     src: Src,
@@ -367,6 +375,13 @@ impl Net<'_> {
         })
     }
 
+    /// Counter `c` as the 4-bit address of the ROM or CHANGE_K labelled `user`.
+    fn counter_address(&mut self, d: &Design, c: u16, user: &str) -> Result<String, VhdlError> {
+        let bits = self.b.st.counter_bits()[c as usize];
+        let cnt = format!("{}_Q", d.counters[c as usize].name);
+        self.fit(cnt, bits, 4, user)
+    }
+
     fn registers(&mut self) -> Result<(), VhdlError> {
         let d = self.b.st.design.clone();
         let mut group = "";
@@ -531,10 +546,7 @@ impl Net<'_> {
     /// MUX_2TO1 whose first select picks one input, fed on `D1` by the MUX_4TO1 `inner`
     /// of the other inputs (MUX_EV0_x after MUX_SV_x).
     fn mux(&mut self, d: &Design, m: &MuxSpec, label: &str, out: &str) -> Result<(), VhdlError> {
-        let input = |i: MuxIn| match i {
-            MuxIn::Reg(r) => format!("{}_Q", d.regs[r as usize].name),
-            MuxIn::Const(k) => d.constants[k as usize].to_string(),
-        };
+        let input = |i: MuxIn| mux_input(d, i);
         let sig = |s: u16| d.signals[s as usize];
         let mux4 = |this: &mut Self, label: &str, sel: [u16; 2], dd: &[MuxIn], out: &str| {
             let _ = writeln!(
@@ -595,39 +607,27 @@ impl Net<'_> {
             self.region.declare(&label)?;
             match src {
                 Src::Mux(m) => self.mux(&d, &d.muxes[m as usize], &label, &out)?,
-                Src::CfgMux {
-                    bit,
-                    konst_when,
-                    konst,
-                    reg,
-                } => {
+                Src::CfgMux { .. } => {
                     // The build option selects: D2 when it is on.
-                    let (k, r) = (d.constants[konst as usize], d.regs[reg as usize].name);
-                    let (d1, d2) = if konst_when {
-                        (format!("{r}_Q"), k.to_string())
-                    } else {
-                        (k.to_string(), format!("{r}_Q"))
-                    };
+                    let (bit, [d1, d2]) = src.cfg_mux().expect("a CfgMux");
                     let _ = writeln!(
                         self.body,
-                        "  {label} : entity work.MUX_2TO1 generic map (N => 32)\n    port map (SEL => CFG_{}, D1 => {d1}, D2 => {d2}, Q => {out});",
-                        d.cfg_names[bit as usize]
+                        "  {label} : entity work.MUX_2TO1 generic map (N => 32)\n    port map (SEL => CFG_{}, D1 => {}, D2 => {}, Q => {out});",
+                        d.cfg_names[bit],
+                        mux_input(&d, d1),
+                        mux_input(&d, d2)
                     );
                 }
                 Src::Rom(ax, c) => {
                     let (rom, ent, _) = ROMS[ax as usize];
-                    let bits = self.b.st.counter_bits()[c as usize];
-                    let cnt = format!("{}_Q", d.counters[c as usize].name);
-                    let a = self.fit(cnt, bits, 4, &label)?;
+                    let a = self.counter_address(&d, c, &label)?;
                     let _ = writeln!(
                         self.body,
                         "  {label} : entity work.{ent} generic map ({rom} => {rom}_CONTENTS)\n    port map (Address => {a}, Q => {out});"
                     );
                 }
                 Src::ChangeK(c) => {
-                    let bits = self.b.st.counter_bits()[c as usize];
-                    let cnt = format!("{}_Q", d.counters[c as usize].name);
-                    let a = self.fit(cnt, bits, 4, &label)?;
+                    let a = self.counter_address(&d, c, &label)?;
                     let _ = writeln!(
                         self.body,
                         "  {label} : entity work.CHANGE_K\n    port map (D_4 => {a}, D_16 => {out});"

@@ -68,6 +68,22 @@ pub enum Operand {
 }
 
 impl Src {
+    /// A [`Src::CfgMux`] as the MUX_2TO1 it is: the configuration bit on its `SEL` and its
+    /// inputs `[D1, D2]` (`SEL` high gives `D2`); `None` for any other source.
+    pub fn cfg_mux(self) -> Option<(usize, [MuxIn; 2])> {
+        let Src::CfgMux {
+            bit,
+            konst_when,
+            konst,
+            reg,
+        } = self
+        else {
+            return None;
+        };
+        let (k, r) = (MuxIn::Const(konst), MuxIn::Reg(reg));
+        Some((usize::from(bit), if konst_when { [r, k] } else { [k, r] }))
+    }
+
     /// What the source reads in a state that asserts the control signals `on` reports,
     /// under the configuration bits `cfg_bits`: the one place a multiplexer is resolved.
     #[inline]
@@ -88,18 +104,9 @@ impl Src {
             Src::Rom(axis, c) => Operand::Rom(axis, c),
             Src::ChangeK(c) => Operand::ChangeK(c),
             Src::Mux(m) => of(design.muxes[m as usize].pick(on)),
-            Src::CfgMux {
-                bit,
-                konst_when,
-                konst,
-                reg,
-            } => {
-                // MUX_2TO1: SEL high gives D2, the constant.
-                if cfg_bits[bit as usize] == konst_when {
-                    Operand::Const(konst)
-                } else {
-                    Operand::Reg(reg)
-                }
+            Src::CfgMux { .. } => {
+                let (bit, d) = self.cfg_mux().expect("a CfgMux");
+                of(d[usize::from(cfg_bits[bit])])
             }
             Src::Input(k) => Operand::Input(k),
             Src::Child(ch, r) => Operand::Child(ch, r),

@@ -64,6 +64,16 @@ fn plane(x0: f64, y0: f64, z0: f64, a: f64, b: f64) -> [[f32; 3]; 9] {
     grid(x0, y0, H, H, |dx, dy| z0 + a * dx + b * dy)
 }
 
+/// The names of the vectors of the five neighbourhoods of thesis 5.2, in the order of
+/// [`thesis::regions`]: region 2 twice, with z as printed and as the text says.
+pub const REGION_NAMES: [&str; 5] = [
+    "region_1",
+    "region_2_printed",
+    "region_2_text",
+    "region_3",
+    "region_4",
+];
+
 /// The fixed set of test vectors: the five neighbourhoods of thesis 5.2 (region 2 with z as
 /// printed and as the text says), then generated ones, each from a closed formula.
 pub fn vector_set() -> Vec<TestVector> {
@@ -75,14 +85,7 @@ pub fn vector_set() -> Vec<TestVector> {
             points,
         })
     };
-    let names = [
-        "region_1",
-        "region_2_printed",
-        "region_2_text",
-        "region_3",
-        "region_4",
-    ];
-    for (name, r) in names.iter().zip(thesis::regions()) {
+    for (name, r) in REGION_NAMES.iter().zip(thesis::regions()) {
         add(
             name,
             format!("thesis {}, region {}", r.section, r.id),

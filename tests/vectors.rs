@@ -7,7 +7,9 @@ mod common;
 
 use normal_rtl::thesis;
 use normal_rtl::unit::{Config, Hardware, Status};
-use normal_rtl::vectors::{committed_sets, config_flags, describe_config, vector_set};
+use normal_rtl::vectors::{
+    REGION_NAMES, committed_sets, config_flags, describe_config, vector_set,
+};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -108,16 +110,7 @@ fn the_option_sets_name_their_command_and_options() {
 
 /// Runs the binary, failing on an error; its standard output.
 fn run_cli(args: &[String]) -> String {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
+    common::ok(common::bin().args(args))
 }
 
 fn strings(a: &[&str]) -> Vec<String> {
@@ -419,14 +412,24 @@ fn mif_words_are_the_thesis_coordinates() {
     // Thesis 5.2: the printed neighbourhoods, written into ROMx, ROMy and ROMz in ROM order
     // as binary32 (4.3.1.5: 9 words of 32 bits).
     let regions = thesis::regions();
-    let names = [
-        "region_1",
-        "region_2_printed",
-        "region_2_text",
-        "region_3",
-        "region_4",
-    ];
-    for (r, name) in regions.iter().zip(names) {
+    for (r, name) in regions.iter().zip(REGION_NAMES) {
+        // Each vector is named after its region's number in 5.2, and region 2's after its z.
+        let number = r.id.split(' ').next().unwrap();
+        assert!(
+            name.starts_with(&format!("region_{number}")),
+            "{name}: {}",
+            r.id
+        );
+        assert_eq!(
+            name.ends_with("_printed"),
+            r.id.contains("as printed"),
+            "{name}"
+        );
+        assert_eq!(
+            name.ends_with("_text"),
+            r.id.contains("as the text"),
+            "{name}"
+        );
         for (axis, rom) in ["ROMx", "ROMy", "ROMz"].iter().enumerate() {
             let w = mif_words(&format!("mif/{name}_{rom}.mif"));
             assert_eq!(w.len(), 9);
@@ -650,16 +653,7 @@ fn thesis_regions_give_the_published_orientation() {
     // region 2 gives one result whether z is 0 or 0.5 (5.2.2).
     let csv = csv();
     let n = |name: &str, c: &str| f32::from_bits(bits(&csv[name][c])) as f64;
-    for (name, r) in [
-        "region_1",
-        "region_2_printed",
-        "region_2_text",
-        "region_3",
-        "region_4",
-    ]
-    .iter()
-    .zip(thesis::regions())
-    {
+    for (name, r) in REGION_NAMES.iter().zip(thesis::regions()) {
         assert_eq!(csv[*name]["status"], "ok");
         assert_eq!(csv[*name]["k"], "9");
         for (i, c) in ["NX", "NY", "NZ"].iter().enumerate() {

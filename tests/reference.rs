@@ -21,16 +21,8 @@ fn read_bunny() -> Pcd {
         let mut w = l.split_whitespace();
         match w.next() {
             Some("FIELDS") => assert_eq!(
-                w.collect::<Vec<_>>(),
-                [
-                    "x",
-                    "y",
-                    "z",
-                    "normal_x",
-                    "normal_y",
-                    "normal_z",
-                    "curvature"
-                ]
+                w.collect::<Vec<_>>().join(" "),
+                "x y z normal_x normal_y normal_z curvature"
             ),
             Some("POINTS") => points = Some(w.next().unwrap().parse::<usize>().unwrap()),
             Some("DATA") => {

@@ -2,20 +2,19 @@
 //! normal and the angle beside the unit's, and warn when a well-posed neighbourhood's
 //! normal is more than 1 degree off.
 
-use std::path::PathBuf;
 use std::process::Command;
 
+mod common;
+
+use common::{bin, scratch};
 use normal_rtl::reference::{angle_deg, reference_normal};
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli_check_{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// Runs `cmd`, which must succeed without a word on stderr; its standard output.
+fn quiet(cmd: &mut Command) -> String {
+    let out = cmd.output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success() && err.is_empty(), "{cmd:?}: {err}");
+    String::from_utf8(out.stdout).unwrap()
 }
 
 /// A level plane 5 cm across: a 3 x 3 grid 2.5 cm apart, at z = 1.2.
@@ -92,24 +91,16 @@ fn a_small_plane_under_the_thesis_sigma_warns_and_names_sigma() {
     assert!(String::from_utf8(out.stderr).unwrap().contains("warning"));
 
     // The trace-following shift fixes it: no warning, the normal is right.
-    let out = bin()
-        .args([
-            "neighbourhood",
-            &f,
-            "--json",
-            "--sigma-mode",
-            "trace",
-            "--sigma",
-            "-0.017",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.stderr.is_empty(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&quiet(bin().args([
+        "neighbourhood",
+        &f,
+        "--json",
+        "--sigma-mode",
+        "trace",
+        "--sigma",
+        "-0.017",
+    ])))
+    .unwrap();
     assert!(v[0]["angle_deg"].as_f64().unwrap() < 0.1);
     assert!(v[0]["warning"].is_null());
 }
@@ -120,33 +111,17 @@ fn thesis_region_1_has_no_warning_and_its_reference() {
     let r = normal_rtl::thesis::regions()[0];
     let pts: Vec<[f64; 3]> = r.points.iter().map(|p| p.map(f64::from)).collect();
     let f = write_hood(&d, &pts);
-    let out = bin().args(["neighbourhood", &f]).output().unwrap();
-    assert!(out.status.success());
-    assert!(
-        out.stderr.is_empty(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = quiet(bin().args(["neighbourhood", &f]));
     assert!(text.contains("ref NZ") && text.contains("angle"), "{text}");
-    let out = bin()
-        .args([
-            "trace",
-            "--region",
-            "1",
-            "--vcd",
-            d.join("r1.vcd").to_str().unwrap(),
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    assert!(
-        out.stderr.is_empty(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&quiet(bin().args([
+        "trace",
+        "--region",
+        "1",
+        "--vcd",
+        d.join("r1.vcd").to_str().unwrap(),
+        "--json",
+    ])))
+    .unwrap();
     let re = reference_normal(&pts, Some(0.3)).unwrap();
     let a = v["angle_deg"].as_f64().unwrap();
     assert!(a < 0.01, "{a}");
@@ -160,17 +135,8 @@ fn an_ill_posed_neighbourhood_is_not_warned_about() {
     let d = scratch("line");
     let pts: Vec<[f64; 3]> = (0..9).map(|i| [0.05 * i as f64, 0.0, 1.0]).collect();
     let f = write_hood(&d, &pts);
-    let out = bin()
-        .args(["neighbourhood", &f, "--json"])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    assert!(
-        out.stderr.is_empty(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&quiet(bin().args(["neighbourhood", &f, "--json"]))).unwrap();
     if !v[0]["reference"].is_null() {
         assert_eq!(v[0]["reference"]["well_posed"], false);
     }

@@ -3,24 +3,16 @@
 //! front, a cloud's sample is deterministic, and bad grids are refused before anything
 //! runs.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
+mod common;
+
+use common::{bin, ok, scratch};
 use normal_rtl::unit::{Config, Format, Hardware, StopRule};
 use serde_json::Value;
 
 const CAPTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/capture0001.pcd");
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli_explore_{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 fn run(args: &[&str]) -> Output {
     bin().arg("explore").args(args).output().unwrap()
@@ -29,13 +21,10 @@ fn run(args: &[&str]) -> Output {
 /// Runs explore with `--out DIR/rows.json` and returns the rows.
 fn rows(dir: &Path, args: &[&str]) -> Vec<Value> {
     let out = dir.join("rows.json");
-    let o = bin()
+    ok(bin()
         .arg("explore")
         .args(args)
-        .args(["--out", out.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        .args(["--out", out.to_str().unwrap()]));
     let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     v.as_array().unwrap().clone()
 }

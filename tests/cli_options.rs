@@ -1,25 +1,17 @@
 //! Every subcommand that runs the unit takes the same configuration options; negative
 //! values parse; a configuration the library refuses is one line on stderr, exit 2.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Command;
 
+mod common;
+
+use common::{bin, ok, ok_json, scratch};
 use normal_rtl::unit::{Config, Hardware, SigmaMode, StopRule};
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli_options_{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// Region 3 and region 4 of the thesis as a neighbourhood file.
-fn regions_file(dir: &std::path::Path) -> String {
-    let f = dir.join("regions.txt");
+/// Region 3 and region 4 of the thesis as a neighbourhood file, in the scratch directory
+/// `name`.
+fn regions_file(name: &str) -> String {
+    let f = scratch(name).join("regions.txt");
     let mut s = String::new();
     for r in &normal_rtl::thesis::regions()[3..5] {
         for p in &r.points {
@@ -84,18 +76,10 @@ fn all_config() -> Config {
     c
 }
 
-fn ok(out: &Output) -> String {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout.clone()).unwrap()
-}
-
-/// Exit status 2 and exactly one line on stderr, which is returned.
-fn refused(out: &Output) -> String {
-    let err = String::from_utf8(out.stderr.clone()).unwrap();
+/// Runs `cmd`: exit status 2 and exactly one line on stderr, which is returned.
+fn refused(cmd: &mut Command) -> String {
+    let out = cmd.output().unwrap();
+    let err = String::from_utf8(out.stderr).unwrap();
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert_eq!(err.lines().count(), 1, "{err}");
     err
@@ -103,14 +87,8 @@ fn refused(out: &Output) -> String {
 
 #[test]
 fn neighbourhood_runs_the_configuration_given() {
-    let d = scratch("neighbourhood");
-    let f = regions_file(&d);
-    let out = bin()
-        .args(["neighbourhood", &f, "--json"])
-        .args(ALL)
-        .output()
-        .unwrap();
-    let v: serde_json::Value = serde_json::from_str(&ok(&out)).unwrap();
+    let f = regions_file("neighbourhood");
+    let v = ok_json(bin().args(["neighbourhood", &f, "--json"]).args(ALL));
     let hw = Hardware::new(&all_config()).unwrap();
     let l = hw.latency();
     let thesis = Hardware::new(&Config::default()).unwrap().latency();
@@ -137,89 +115,69 @@ fn neighbourhood_runs_the_configuration_given() {
 fn trace_vectors_cloud_thesis_and_vhdl_take_the_same_options() {
     let d = scratch("others");
     let vcd = d.join("r.vcd");
-    let out = bin()
-        .args([
-            "trace",
-            "--region",
-            "3",
-            "--vcd",
-            vcd.to_str().unwrap(),
-            "--json",
-        ])
-        .args(ALL)
-        .output()
-        .unwrap();
-    let v: serde_json::Value = serde_json::from_str(&ok(&out)).unwrap();
+    let v = ok_json(
+        bin()
+            .args([
+                "trace",
+                "--region",
+                "3",
+                "--vcd",
+                vcd.to_str().unwrap(),
+                "--json",
+            ])
+            .args(ALL),
+    );
     let hw = Hardware::new(&all_config()).unwrap();
     let o = hw.untimed(&normal_rtl::thesis::regions()[3].points);
     assert_eq!(v["cycles"]["total"].as_u64().unwrap(), o.cycles.total);
     let vec_dir = d.join("vectors");
-    ok(&bin()
+    ok(bin()
         .args(["vectors", "--out", vec_dir.to_str().unwrap()])
-        .args(ALL)
-        .output()
-        .unwrap());
+        .args(ALL));
     let expected = std::fs::read_to_string(vec_dir.join("expected.json")).unwrap();
     assert!(expected.contains("0.25"), "d_THR reaches the vectors");
-    let out = bin()
-        .args(["cloud", "thesis:surface", "--json-summary"])
-        .args(ALL)
-        .output()
-        .unwrap();
-    let s: serde_json::Value = serde_json::from_str(&ok(&out)).unwrap();
+    let s = ok_json(
+        bin()
+            .args(["cloud", "thesis:surface", "--json-summary"])
+            .args(ALL),
+    );
     assert_eq!(s["processed"], 529);
-    let out = bin().args(["thesis", "--json"]).args(ALL).output().unwrap();
-    ok(&out);
+    ok(bin().args(["thesis", "--json"]).args(ALL));
     let vhdl_dir = d.join("vhdl");
-    ok(&bin()
+    ok(bin()
         .args(["vhdl", "--out", vhdl_dir.to_str().unwrap()])
-        .args(ALL)
-        .output()
-        .unwrap());
+        .args(ALL));
     assert!(std::fs::read_dir(&vhdl_dir).unwrap().count() > 0);
 }
 
 #[test]
 fn non_positive_d_thr_is_refused_however_written() {
-    let d = scratch("dthr");
-    let f = regions_file(&d);
+    let f = regions_file("dthr");
     for args in [
         vec!["--d-thr", "-1"],
         vec!["--d-thr=-1"],
         vec!["--d-thr", "0"],
         vec!["--d-thr", "NaN"],
     ] {
-        let err = refused(
-            &bin()
-                .args(["neighbourhood", &f])
-                .args(&args)
-                .output()
-                .unwrap(),
-        );
+        let err = refused(bin().args(["neighbourhood", &f]).args(&args));
         assert!(err.contains("d_THR must be a positive"), "{args:?}: {err}");
     }
     // The square is all the hardware sees, so before this check -1 acted as 1.
-    let err = refused(
-        &bin()
-            .args([
-                "trace",
-                "--region",
-                "1",
-                "--vcd",
-                "/nonexistent/x.vcd",
-                "--d-thr",
-                "-0.3",
-            ])
-            .output()
-            .unwrap(),
-    );
+    let err = refused(bin().args([
+        "trace",
+        "--region",
+        "1",
+        "--vcd",
+        "/nonexistent/x.vcd",
+        "--d-thr",
+        "-0.3",
+    ]));
     assert!(err.contains("-0.3"), "{err}");
 }
 
 #[test]
 fn refused_configurations_are_one_line() {
-    let d = scratch("refused");
-    let f = regions_file(&d);
+    let f = regions_file("refused");
     for (args, says) in [
         // A threshold whose relative-coordinate scale 2^s is beyond binary32's exponents.
         (
@@ -236,30 +194,18 @@ fn refused_configurations_are_one_line() {
         (vec!["--n-max", "0"], "N_MAX"),
         (vec!["--rounding", "toward-zero"], "nearest even"),
     ] {
-        let err = refused(
-            &bin()
-                .args(["neighbourhood", &f])
-                .args(&args)
-                .output()
-                .unwrap(),
-        );
+        let err = refused(bin().args(["neighbourhood", &f]).args(&args));
         assert!(err.starts_with("normal-rtl: "), "{err}");
         assert!(err.contains(says), "{args:?}: {err}");
     }
     // The nearest instance names help with a typo.
-    let err = refused(
-        &bin()
-            .args(["neighbourhood", &f, "--latency", "DIV4-1=3"])
-            .output()
-            .unwrap(),
-    );
+    let err = refused(bin().args(["neighbourhood", &f, "--latency", "DIV4-1=3"]));
     assert!(err.contains("DIV4_1"), "{err}");
 }
 
 #[test]
 fn flag_values_parse_to_the_library_options() {
-    let d = scratch("flags");
-    let f = regions_file(&d);
+    let f = regions_file("flags");
     // Each value is accepted by the parser (the library may still refuse it, with its own
     // message, which is not the parser's "invalid value").
     for (flag, values) in [
@@ -287,22 +233,16 @@ fn flag_values_parse_to_the_library_options() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("\"nine\""));
     // The default of each new option is the thesis.
-    let a = ok(&bin()
-        .args(["neighbourhood", &f, "--json"])
-        .output()
-        .unwrap());
-    let b = ok(&bin()
-        .args([
-            "neighbourhood",
-            &f,
-            "--json",
-            "--rom-coordinates",
-            "absolute",
-            "--start-vector",
-            "fixed",
-        ])
-        .output()
-        .unwrap());
+    let a = ok(bin().args(["neighbourhood", &f, "--json"]));
+    let b = ok(bin().args([
+        "neighbourhood",
+        &f,
+        "--json",
+        "--rom-coordinates",
+        "absolute",
+        "--start-vector",
+        "fixed",
+    ]));
     assert_eq!(a, b);
 }
 
@@ -310,21 +250,19 @@ fn flag_values_parse_to_the_library_options() {
 /// the library's with `rom_scale_log2 = Some(S)` (thesis regions 3 and 4).
 #[test]
 fn rom_scale_sets_the_power_of_two() {
-    let d = scratch("rom_scale");
-    let f = regions_file(&d);
+    let f = regions_file("rom_scale");
     let run = |s: &str| -> serde_json::Value {
-        let out = bin()
-            .args([
-                "neighbourhood",
-                &f,
-                "--json",
-                "--rom-coordinates",
-                "relative",
-            ])
-            .args(["--rom-scale", s])
-            .output()
-            .unwrap();
-        serde_json::from_str(&ok(&out)).unwrap()
+        ok_json(
+            bin()
+                .args([
+                    "neighbourhood",
+                    &f,
+                    "--json",
+                    "--rom-coordinates",
+                    "relative",
+                ])
+                .args(["--rom-scale", s]),
+        )
     };
     for s in ["-2", "0", "4"] {
         let mut c = Config::default();

@@ -218,21 +218,25 @@ mod tests {
 
     #[test]
     fn errors_name_the_line() {
-        assert_eq!(
-            parse("1 2 3\n1 2\n").unwrap_err(),
-            "c.csv:2: expected 3 fields like the first line, found 2"
-        );
-        assert_eq!(
-            parse("x,y,z\n1,2,3\n1,,3\n").unwrap_err(),
-            "c.csv:3: y value \"\" is not a number"
-        );
-        assert_eq!(
-            parse("a,b,c\n1,2,3\n").unwrap_err(),
-            "c.csv:1: the header names no column \"x\" (it needs x, y and z)"
-        );
-        assert_eq!(
-            parse("x y z\n").unwrap_err(),
-            "c.csv: no points (the file is empty, all comments or only a header)"
-        );
+        for (text, err) in [
+            (
+                "1 2 3\n1 2\n",
+                "c.csv:2: expected 3 fields like the first line, found 2",
+            ),
+            (
+                "x,y,z\n1,2,3\n1,,3\n",
+                "c.csv:3: y value \"\" is not a number",
+            ),
+            (
+                "a,b,c\n1,2,3\n",
+                "c.csv:1: the header names no column \"x\" (it needs x, y and z)",
+            ),
+            (
+                "x y z\n",
+                "c.csv: no points (the file is empty, all comments or only a header)",
+            ),
+        ] {
+            assert_eq!(parse(text).unwrap_err(), err, "{text:?}");
+        }
     }
 }

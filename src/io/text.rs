@@ -107,21 +107,25 @@ mod tests {
 
     #[test]
     fn errors_name_file_and_line() {
-        assert_eq!(
-            parse("1 2\n").unwrap_err(),
-            "n.txt:1: expected 3 coordinates \"x y z\", found 2 fields"
-        );
-        assert_eq!(
-            parse("1 2 3\n1 x 3\n").unwrap_err(),
-            "n.txt:2: y coordinate \"x\" is not a number"
-        );
-        assert_eq!(
-            parse("1 2 3\n\n4 5 6\n").unwrap_err(),
-            "n.txt:3: 2 points is not a multiple of 9: the last neighbourhood has only 2"
-        );
-        assert_eq!(
-            parse("# nothing\n").unwrap_err(),
-            "n.txt: no points (the file is empty or all comments)"
-        );
+        for (text, err) in [
+            (
+                "1 2\n",
+                "n.txt:1: expected 3 coordinates \"x y z\", found 2 fields",
+            ),
+            (
+                "1 2 3\n1 x 3\n",
+                "n.txt:2: y coordinate \"x\" is not a number",
+            ),
+            (
+                "1 2 3\n\n4 5 6\n",
+                "n.txt:3: 2 points is not a multiple of 9: the last neighbourhood has only 2",
+            ),
+            (
+                "# nothing\n",
+                "n.txt: no points (the file is empty or all comments)",
+            ),
+        ] {
+            assert_eq!(parse(text).unwrap_err(), err, "{text:?}");
+        }
     }
 }

@@ -230,10 +230,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         j["threads"] = json!(threads);
         j["wall_seconds"] = json!(wall);
         j["orient"] = json!(viewpoint);
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&j).expect("JSON of plain values")
-        );
+        super::print_json(&j);
     } else {
         println!(
             "{}: {} x {}{}",

@@ -54,6 +54,14 @@ impl From<normal_rtl::unit::ConfigError> for CliError {
     }
 }
 
+/// Prints `v` as indented JSON on standard output: what `--json` asks for.
+fn print_json(v: &impl serde::Serialize) {
+    println!(
+        "{}",
+        serde_json::to_string_pretty(v).expect("JSON of plain values")
+    );
+}
+
 /// A rayon pool of `threads` workers (all cores when `None`).
 fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
     let mut b = rayon::ThreadPoolBuilder::new();

@@ -55,10 +55,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 serde_json::Value::Object(m)
             })
             .collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&arr).expect("JSON of plain values")
-        );
+        super::print_json(&arr);
     } else {
         println!(
             "{:>4} {:>13} {:>13} {:>13} {:>2} {:>4} {:>15} {:>7}   {:>10} {:>10} {:>10} {:>9}",

@@ -65,10 +65,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 Value::Object(m)
             })
             .collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&arr).expect("JSON of plain values")
-        );
+        super::print_json(&arr);
         return Ok(());
     }
     println!(

@@ -104,10 +104,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         m.insert("source".into(), serde_json::json!(label));
         m.insert("vcd".into(), serde_json::json!(a.vcd.display().to_string()));
         m.insert("vcd_bytes".into(), serde_json::json!(bytes));
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&m).expect("JSON of plain values")
-        );
+        super::print_json(&m);
     } else {
         let n = out.normal();
         println!(

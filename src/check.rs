@@ -176,11 +176,16 @@ mod tests {
         std::array::from_fn(|i| [step * (i % 3) as f32, step * (i / 3) as f32, 1.0])
     }
 
+    /// The thesis configuration's run on `pts`, checked.
+    fn thesis_check(pts: &[[f32; 3]; 9]) -> Check {
+        let hw = Hardware::new(&Config::default()).unwrap();
+        check(&hw, pts, &hw.untimed(pts))
+    }
+
     #[test]
     fn the_thesis_shift_on_a_small_plane_is_named() {
-        let hw = Hardware::new(&Config::default()).unwrap();
         let pts = plane(0.025);
-        let c = check(&hw, &pts, &hw.untimed(&pts));
+        let c = thesis_check(&pts);
         assert!(c.well_posed);
         assert!(c.angle_deg > 80.0, "{}", c.angle_deg);
         let w = c.warning.unwrap();
@@ -190,23 +195,24 @@ mod tests {
 
     #[test]
     fn a_good_normal_has_no_warning() {
-        let hw = Hardware::new(&Config::default()).unwrap();
         let pts = plane(0.2);
-        let c = check(&hw, &pts, &hw.untimed(&pts));
+        let c = thesis_check(&pts);
         assert!(c.well_posed);
         assert!(c.angle_deg < 0.01, "{}", c.angle_deg);
         assert_eq!(c.warning, None);
         // The reference is shown on the unit's side.
-        let n = hw.untimed(&pts).normal();
+        let n = Hardware::new(&Config::default())
+            .unwrap()
+            .untimed(&pts)
+            .normal();
         assert!(c.reference_normal.unwrap()[2] * n[2] as f64 > 0.0);
     }
 
     #[test]
     fn no_normal_no_angle() {
-        let hw = Hardware::new(&Config::default()).unwrap();
         let mut pts = plane(0.2);
         pts[0][0] = f32::NAN;
-        let c = check(&hw, &pts, &hw.untimed(&pts));
+        let c = thesis_check(&pts);
         assert!(c.reference.is_none() && c.angle_deg.is_nan() && c.warning.is_none());
     }
 
@@ -214,13 +220,12 @@ mod tests {
     fn a_start_vector_in_the_plane_is_named() {
         // A square grid on the plane x = y: its normal (1, -1, 0) is perpendicular to
         // EV0 = (1, 1, 1), which lies in the tangents' eigenspace.
-        let hw = Hardware::new(&Config::default()).unwrap();
         let pts: [[f32; 3]; 9] = std::array::from_fn(|i| {
             let (a, b) = (0.2 * (i % 3) as f32, 0.2 * (i / 3) as f32);
             let t = a / std::f32::consts::SQRT_2;
             [1.0 + t, 1.0 + t, b]
         });
-        let c = check(&hw, &pts, &hw.untimed(&pts));
+        let c = thesis_check(&pts);
         assert!(c.well_posed);
         assert!(c.angle_deg > 45.0, "{}", c.angle_deg);
         let w = c.warning.unwrap();

@@ -39,6 +39,17 @@ fn run(n: &mut NORM_COMPUTATION, x: u32, y: u32, z: u32, limit: u64) -> u64 {
     edges
 }
 
+/// A block with the thesis latencies `edges` edges into computing |(3, 4, 12)|, START high.
+fn started_3_4_12(edges: usize) -> NORM_COMPUTATION {
+    let mut n = NORM_COMPUTATION::new(Arith::default(), &Latencies::default());
+    n.set_inputs(3.0f32.to_bits(), 4.0f32.to_bits(), 12.0f32.to_bits());
+    n.set_start(true);
+    for _ in 0..edges {
+        n.tick();
+    }
+    n
+}
+
 fn bits(v: [f32; 3]) -> [u32; 3] {
     v.map(f32::to_bits)
 }
@@ -208,13 +219,7 @@ fn done_rises_on_the_43rd_cycle_and_not_before() {
 
 #[test]
 fn start_dropped_midway_aborts_and_a_restart_takes_the_full_count() {
-    let lat = Latencies::default();
-    let mut n = NORM_COMPUTATION::new(Arith::default(), &lat);
-    n.set_inputs(3.0f32.to_bits(), 4.0f32.to_bits(), 12.0f32.to_bits());
-    n.set_start(true);
-    for _ in 0..15 {
-        n.tick();
-    }
+    let mut n = started_3_4_12(15);
     assert_eq!(n.state_name(), "N_ADD1");
     n.set_start(false);
     n.tick();
@@ -228,13 +233,7 @@ fn start_dropped_midway_aborts_and_a_restart_takes_the_full_count() {
 
 #[test]
 fn areset_midway_returns_to_s0() {
-    let lat = Latencies::default();
-    let mut n = NORM_COMPUTATION::new(Arith::default(), &lat);
-    n.set_inputs(3.0f32.to_bits(), 4.0f32.to_bits(), 12.0f32.to_bits());
-    n.set_start(true);
-    for _ in 0..35 {
-        n.tick();
-    }
+    let mut n = started_3_4_12(35);
     assert_eq!(n.state_name(), "N_SQRT");
     n.areset();
     assert_eq!(n.state_name(), "S0");

@@ -485,15 +485,18 @@ fn input_file_and_index() {
     let input = tmp("two.txt");
     std::fs::write(&input, text).unwrap();
     let vcd = tmp("two.vcd");
-    let out = normal_rtl(&[
-        "trace",
-        "--input",
-        input.to_str().unwrap(),
-        "--index",
-        "1",
-        "--vcd",
-        vcd.to_str().unwrap(),
-    ]);
+    let trace_index = |i: &str| {
+        normal_rtl(&[
+            "trace",
+            "--input",
+            input.to_str().unwrap(),
+            "--index",
+            i,
+            "--vcd",
+            vcd.to_str().unwrap(),
+        ])
+    };
+    let out = trace_index("1");
     assert!(
         out.status.success(),
         "{}",
@@ -508,15 +511,7 @@ fn input_file_and_index() {
         o.normal_bits[0] as u64
     );
     // No neighbourhood 2: a usage error naming the file.
-    let out = normal_rtl(&[
-        "trace",
-        "--input",
-        input.to_str().unwrap(),
-        "--index",
-        "2",
-        "--vcd",
-        vcd.to_str().unwrap(),
-    ]);
+    let out = trace_index("2");
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("two.txt") && err.contains("has 2"), "{err}");

@@ -113,23 +113,16 @@ fn regions_reproduce_the_published_normals() {
             let p = r.published;
             let sign = if n[2] * p[2] < 0.0 { -1.0 } else { 1.0 };
             let n = n.map(|v| v * sign);
-            assert!(
-                (n[2] - p[2]).abs() < 2e-3,
-                "{} NZ {} vs {}",
-                r.id,
-                n[2],
-                p[2]
-            );
+            let near_published = |axis: usize, tol: f64| {
+                let name = ["NX", "NY", "NZ"][axis];
+                let (got, want) = (n[axis], p[axis]);
+                assert!((got - want).abs() < tol, "{} {name} {got} vs {want}", r.id);
+            };
+            near_published(2, 2e-3);
             let sloped = p[0].abs() > 0.01;
             if sloped {
                 // Regions 3 and 4: NX is the slope component, NY a flat one.
-                assert!(
-                    (n[0] - p[0]).abs() < 1e-3,
-                    "{} NX {} vs {}",
-                    r.id,
-                    n[0],
-                    p[0]
-                );
+                near_published(0, 1e-3);
             }
             let flats: Vec<usize> = if sloped { vec![1] } else { vec![0, 1] };
             for a in flats {

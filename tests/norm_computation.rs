@@ -50,6 +50,14 @@ fn started_3_4_12(edges: usize) -> NORM_COMPUTATION {
     n
 }
 
+/// Runs `n` on `v` from S0: DONE after the thesis's 42 edges, with `norm` the result.
+#[track_caller]
+fn assert_full_run(n: &mut NORM_COMPUTATION, v: [f32; 3], norm: f32) {
+    let [x, y, z] = bits(v);
+    assert_eq!(run(n, x, y, z, 1000), 42);
+    assert_eq!(n.norm(), norm.to_bits());
+}
+
 fn bits(v: [f32; 3]) -> [u32; 3] {
     v.map(f32::to_bits)
 }
@@ -58,9 +66,7 @@ fn bits(v: [f32; 3]) -> [u32; 3] {
 fn three_four_twelve_is_thirteen() {
     let lat = Latencies::default();
     let mut n = NORM_COMPUTATION::new(Arith::default(), &lat);
-    let [x, y, z] = bits([3.0, 4.0, 12.0]);
-    assert_eq!(run(&mut n, x, y, z, 1000), 42);
-    assert_eq!(n.norm(), 13.0f32.to_bits());
+    assert_full_run(&mut n, [3.0, 4.0, 12.0], 13.0);
     assert_eq!(n.norm(), 0x4150_0000);
     // Every intermediate register holds its exact value.
     for (r, v) in [
@@ -212,9 +218,7 @@ fn done_rises_on_the_43rd_cycle_and_not_before() {
         assert_eq!(n.reg(r), Ok(0), "{r} cleared by S0");
     }
     // A second computation takes the same 42 edges.
-    let [x, y, z] = bits([2.0, 3.0, 6.0]);
-    assert_eq!(run(&mut n, x, y, z, 1000), 42);
-    assert_eq!(n.norm(), 7.0f32.to_bits());
+    assert_full_run(&mut n, [2.0, 3.0, 6.0], 7.0);
 }
 
 #[test]
@@ -226,9 +230,7 @@ fn start_dropped_midway_aborts_and_a_restart_takes_the_full_count() {
     assert_eq!(n.state_name(), "S0");
     assert!(!n.done());
     // Restart at once with other inputs: stale pipeline contents must not leak.
-    let [x, y, z] = bits([1.0, 4.0, 8.0]);
-    assert_eq!(run(&mut n, x, y, z, 1000), 42);
-    assert_eq!(n.norm(), 9.0f32.to_bits());
+    assert_full_run(&mut n, [1.0, 4.0, 8.0], 9.0);
 }
 
 #[test]
@@ -239,9 +241,7 @@ fn areset_midway_returns_to_s0() {
     assert_eq!(n.state_name(), "S0");
     assert_eq!(n.core_q("SQR_ROOT1"), Ok(0), "pipeline emptied");
     assert_eq!(n.core_q("ADDER2"), Ok(0));
-    let [x, y, z] = bits([2.0, 6.0, 9.0]);
-    assert_eq!(run(&mut n, x, y, z, 1000), 42);
-    assert_eq!(n.norm(), 11.0f32.to_bits());
+    assert_full_run(&mut n, [2.0, 6.0, 9.0], 11.0);
 }
 
 #[test]

@@ -31,15 +31,13 @@ const PAIRS_ORACLE: usize = 100_000;
 /// The binary32 pairs' mix: [`Mix::DEFAULT`] with, of the hard pairs, more ties,
 /// cancellations and edges (DEFAULT also aims at results around 2^-126, covered here by the
 /// other pairs), and more uniform words and spread exponents, for overflows.
-const MIX: Mix = Mix {
-    uniform: 4,
-    normals: 0,
-    normals_spread: 1,
-    add: [2, 1, 1, 0],
-    mul: [2, 1, 0],
-    div: [2, 1, 1, 0],
-    sqrt: [3, 1, 1],
-    ..Mix::DEFAULT
+const MIX: Mix = {
+    let mut m = Mix::DEFAULT;
+    // More uniform words and spread exponents, for overflows.
+    (m.uniform, m.normals, m.normals_spread) = (4, 0, 1);
+    // None aimed at results around 2^-126 (the others reach them); more near ties of roots.
+    (m.add[3], m.mul[2], m.div[3], m.sqrt[0]) = (0, 0, 0, 3);
+    m
 };
 
 /// Stream `stream` of the seed `ARITH_SEED` names (a fixed one by default).

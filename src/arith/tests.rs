@@ -47,11 +47,12 @@ const BF16: Format = Format::Bfloat16;
 const INTEL: Conditioning = Conditioning::INTEL;
 const IEEE: Conditioning = Conditioning::IEEE;
 
+/// The Intel conditioning flushes subnormal operands and results to zero; IEEE keeps both.
 #[test]
-fn subnormal_input_is_flushed() {
-    use OpKind::{Add, Div, Mul};
+fn subnormal_inputs_and_outputs_are_flushed() {
+    use OpKind::{Add, Div, Mul, Sub};
     check_cases(&[
-        // 2^-149 * 2^100 = 2^-49, biased exponent 78.
+        // Subnormal operands: 2^-149 * 2^100 = 2^-49, biased exponent 78.
         (B32, IEEE, Mul, MIN_SUB, TWO_POW_100, 0x2700_0000),
         (B32, INTEL, Mul, MIN_SUB, TWO_POW_100, 0),
         (B32, INTEL, Mul, 0x8000_0001, TWO_POW_100, 0x8000_0000),
@@ -65,14 +66,7 @@ fn subnormal_input_is_flushed() {
         // binary16: 2^-24 * 2^15 = 2^-9, biased exponent 6.
         (B16, IEEE, Mul, 0x0001, 0x7800, 0x1800),
         (B16, INTEL, Mul, 0x0001, 0x7800, 0),
-    ]);
-}
-
-#[test]
-fn subnormal_output_is_flushed() {
-    use OpKind::{Mul, Sub};
-    check_cases(&[
-        // 2^-126 * 0.5 = 2^-127, a subnormal with the top fraction bit set.
+        // Subnormal results: 2^-126 * 0.5 = 2^-127, a subnormal with the top fraction bit set.
         (B32, IEEE, Mul, MIN_NORMAL, HALF, 0x0040_0000),
         (B32, INTEL, Mul, MIN_NORMAL, HALF, 0),
         (B32, IEEE, Mul, 0x8080_0000, HALF, 0x8040_0000),

@@ -265,7 +265,7 @@ impl BlockKind {
             BlockKind::CmpGt6 => named(&["CMP_GT_6"]),
             BlockKind::Mux2To1 => named(&["MUX_2TO1"]),
             BlockKind::Mux4To1 => named(&["MUX_4TO1"]),
-            BlockKind::Rom => named(&["X_ROM", "Y_ROM", "Z_ROM"]),
+            BlockKind::Rom => named(&["ROM9", "X_ROM", "Y_ROM", "Z_ROM"]),
             BlockKind::ChangeK => named(&["CHANGE_K"]),
         }
     }

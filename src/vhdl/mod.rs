@@ -113,11 +113,11 @@ pub fn emit(hw: &Hardware) -> Result<Vec<GeneratedFile>, VhdlError> {
     let top = hw.statics();
     let blocks = collect(top)?;
     let header = header(hw);
-    let mut files: Vec<GeneratedFile> = blocks::FILES
-        .iter()
-        .map(|(n, t)| GeneratedFile {
+    let mut files: Vec<GeneratedFile> = blocks::files()
+        .into_iter()
+        .map(|(n, contents)| GeneratedFile {
             path: n.to_string(),
-            contents: t.to_string(),
+            contents,
         })
         .collect();
     let mut order: Vec<String> = files.iter().map(|f| f.path.clone()).collect();

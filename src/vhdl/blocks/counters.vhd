@@ -1,8 +1,10 @@
 -- Counter3, Counter4, Counter5, Counter8 (thesis 4.3.1.2): up counters of 3, 4, 5 and 8
 -- bits. On a rising edge of Clk, Rst (synchronous, priority) clears the count and
 -- otherwise Ld adds one, wrapping at 2^N; the count CURRENT_I drives the output I.
--- CounterN is the common body; a wait counter whose configured IP latency does not fit
--- the thesis's width is instantiated as a wider CounterN directly.
+-- CounterN is the common body, a RegN that loads its count plus one; the four thesis-named
+-- entities, which only fix N, follow it in the emitted file (src/vhdl/blocks.rs writes
+-- them). A wait counter whose configured IP latency does not fit the thesis's width is
+-- instantiated as a wider CounterN directly.
 
 library ieee;
 use ieee.std_logic_1164.all;
@@ -18,81 +20,10 @@ entity CounterN is
 end entity CounterN;
 
 architecture rtl of CounterN is
-  signal CURRENT_I : unsigned(N - 1 downto 0) := (others => '0');
+  signal CURRENT_I : std_logic_vector(N - 1 downto 0) := (others => '0');
 begin
-  process (Clk)
-  begin
-    if rising_edge(Clk) then
-      if Rst = '1' then
-        CURRENT_I <= (others => '0');
-      elsif Ld = '1' then
-        CURRENT_I <= CURRENT_I + 1;
-      end if;
-    end if;
-  end process;
-  I <= std_logic_vector(CURRENT_I);
-end architecture rtl;
-
-library ieee;
-use ieee.std_logic_1164.all;
-
-entity Counter3 is
-  port (
-    Clk : in  std_logic;
-    Rst : in  std_logic;
-    Ld  : in  std_logic;
-    I   : out std_logic_vector(2 downto 0));
-end entity Counter3;
-
-architecture rtl of Counter3 is
-begin
-  COUNT : entity work.CounterN generic map (N => 3) port map (Clk, Rst, Ld, I);
-end architecture rtl;
-
-library ieee;
-use ieee.std_logic_1164.all;
-
-entity Counter4 is
-  port (
-    Clk : in  std_logic;
-    Rst : in  std_logic;
-    Ld  : in  std_logic;
-    I   : out std_logic_vector(3 downto 0));
-end entity Counter4;
-
-architecture rtl of Counter4 is
-begin
-  COUNT : entity work.CounterN generic map (N => 4) port map (Clk, Rst, Ld, I);
-end architecture rtl;
-
-library ieee;
-use ieee.std_logic_1164.all;
-
-entity Counter5 is
-  port (
-    Clk : in  std_logic;
-    Rst : in  std_logic;
-    Ld  : in  std_logic;
-    I   : out std_logic_vector(4 downto 0));
-end entity Counter5;
-
-architecture rtl of Counter5 is
-begin
-  COUNT : entity work.CounterN generic map (N => 5) port map (Clk, Rst, Ld, I);
-end architecture rtl;
-
-library ieee;
-use ieee.std_logic_1164.all;
-
-entity Counter8 is
-  port (
-    Clk : in  std_logic;
-    Rst : in  std_logic;
-    Ld  : in  std_logic;
-    I   : out std_logic_vector(7 downto 0));
-end entity Counter8;
-
-architecture rtl of Counter8 is
-begin
-  COUNT : entity work.CounterN generic map (N => 8) port map (Clk, Rst, Ld, I);
+  COUNT_REG : entity work.RegN generic map (N => N)
+    port map (Clk => Clk, Rst => Rst, Ld => Ld,
+              D => std_logic_vector(unsigned(CURRENT_I) + 1), Q => CURRENT_I);
+  I <= CURRENT_I;
 end architecture rtl;

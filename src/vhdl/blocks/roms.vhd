@@ -2,58 +2,24 @@
 -- ROMz, read at the 4-bit Address. The constants are generics, so that one entity serves
 -- every neighbourhood of a test bench. Addresses 9 to 15 lie outside the array and read
 -- as zero (the unit never uses them: I_CNT stops at 9 and the state that sees I_EQS_9
--- does not read the word).
+-- does not read the word). ROM9 is the common body, its words the generic WORDS; the
+-- three thesis-named entities, which pass their constant on as WORDS, follow it in the
+-- emitted file (src/vhdl/blocks.rs writes them).
 
 library ieee;
 use ieee.std_logic_1164.all;
 use ieee.numeric_std.all;
 use work.normal_rtl_types.all;
 
-entity X_ROM is
-  generic (ROMx : ROM_ARRAY);
+entity ROM9 is
+  generic (WORDS : ROM_ARRAY);
   port (
     Address : in  std_logic_vector(3 downto 0);
     Q       : out ROM_WORD);
-end entity X_ROM;
+end entity ROM9;
 
-architecture rtl of X_ROM is
+architecture rtl of ROM9 is
 begin
-  Q <= ROMx(to_integer(unsigned(Address))) when unsigned(Address) <= 8
-       else (others => '0');
-end architecture rtl;
-
-library ieee;
-use ieee.std_logic_1164.all;
-use ieee.numeric_std.all;
-use work.normal_rtl_types.all;
-
-entity Y_ROM is
-  generic (ROMy : ROM_ARRAY);
-  port (
-    Address : in  std_logic_vector(3 downto 0);
-    Q       : out ROM_WORD);
-end entity Y_ROM;
-
-architecture rtl of Y_ROM is
-begin
-  Q <= ROMy(to_integer(unsigned(Address))) when unsigned(Address) <= 8
-       else (others => '0');
-end architecture rtl;
-
-library ieee;
-use ieee.std_logic_1164.all;
-use ieee.numeric_std.all;
-use work.normal_rtl_types.all;
-
-entity Z_ROM is
-  generic (ROMz : ROM_ARRAY);
-  port (
-    Address : in  std_logic_vector(3 downto 0);
-    Q       : out ROM_WORD);
-end entity Z_ROM;
-
-architecture rtl of Z_ROM is
-begin
-  Q <= ROMz(to_integer(unsigned(Address))) when unsigned(Address) <= 8
+  Q <= WORDS(to_integer(unsigned(Address))) when unsigned(Address) <= 8
        else (others => '0');
 end architecture rtl;

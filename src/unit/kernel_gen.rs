@@ -96,17 +96,7 @@ pub(super) fn lift_op(o: Op, params: &mut Vec<u32>) -> Option<Op> {
         Op::Set(d, k) => Op::Set(d, p(k)),
         Op::Mask(d, m) => Op::Mask(d, p(m)),
         Op::Inc(d, m) => Op::Inc(d, p(m)),
-        Op::Wait {
-            counter,
-            target,
-            forced,
-            phase,
-        } => Op::Wait {
-            counter,
-            target: p(target),
-            forced: p(forced),
-            phase,
-        },
+        Op::Wait(counter, target, forced, phase) => Op::Wait(counter, p(target), p(forced), phase),
         Op::Cycles(..) => return None,
         Op::Probe(d, t) => Op::Probe(d, lift_test(t, params)),
         o => o,
@@ -267,12 +257,7 @@ impl Emitter {
             Op::ChangeK(d, c) => {
                 format!("v[{}] = CHANGE_K::q(k.format(), v[{}]);", slot(d), slot(c))
             }
-            Op::Wait {
-                counter,
-                target,
-                forced,
-                phase,
-            } => {
+            Op::Wait(counter, target, forced, phase) => {
                 let t = self.param(target);
                 let f = self.param(forced);
                 let c = slot(counter);

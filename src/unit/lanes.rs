@@ -161,7 +161,7 @@ impl<const K: usize> W<K> {
     /// Lane by lane on the words (for the rare operations with no vector form).
     #[inline(always)]
     fn lanes(self, g: impl Fn(u32) -> u32) -> Self {
-        self.umap(|x| u32x4::new(x.to_array().map(&g)))
+        self.umap(|x| u32x4::from(x.to_array().map(&g)))
     }
 
     /// IEEE sum, without the cores' flush.
@@ -561,7 +561,7 @@ fn load(chunk: &[[[f32; 3]; 9]]) -> ([Setup; 27], Setup) {
     let mut rom = [Setup::zero(); 27];
     for q in 0..7 {
         let four = |w: &[f32]| {
-            wide::f32x4::new(std::array::from_fn(|m| {
+            wide::f32x4::from(std::array::from_fn(|m| {
                 w.get(4 * q + m).copied().unwrap_or(0.0)
             }))
         };

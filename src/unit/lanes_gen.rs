@@ -973,7 +973,7 @@ impl<'a> Gen<'a> {
                     };
                     Self::set(st, d, v);
                 }
-                Op::Wait { counter, phase, .. } => {
+                Op::Wait(counter, _, _, phase) => {
                     let phase = phase as usize & 7;
                     let (target, forced) = (num(self, 0), num(self, 1));
                     match self.get(st, counter)? {

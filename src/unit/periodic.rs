@@ -87,7 +87,7 @@ pub(crate) fn op_slots(o: Op, prog: &Program, r: &mut Vec<usize>, w: &mut Vec<us
             r.extend((0..9).map(|i| ix(base + i)));
             w.push(ix(d));
         }
-        Op::Wait { counter, .. } => {
+        Op::Wait(counter, ..) => {
             r.push(ix(counter));
             w.push(ix(counter));
         }

@@ -491,12 +491,7 @@ impl<'a> Compiler<'a> {
                     match self.value(slot) {
                         Some(v) => self.cycles[phase] += target.wrapping_sub(v) as u64 + 1,
                         None => {
-                            ops.push(Op::Wait {
-                                counter: slot,
-                                target,
-                                forced,
-                                phase: phase as u8,
-                            });
+                            ops.push(Op::Wait(slot, target, forced, phase as u8));
                             self.known[slot as usize] = Some((forced, false));
                         }
                     }

@@ -108,13 +108,9 @@ pub(crate) enum Op {
     Rom(Slot, Slot, Slot),
     /// CHANGE_K of a counter.
     ChangeK(Slot, Slot),
-    /// A wait state entered with its counter unknown.
-    Wait {
-        counter: Slot,
-        target: u32,
-        forced: u32,
-        phase: u8,
-    },
+    /// A wait state entered with its counter unknown: (counter, the count it waits for,
+    /// the word it leaves in the counter, phase). Its cycles are target - counter + 1.
+    Wait(Slot, u32, u32, u8),
     /// Cycles known at compile time.
     Cycles(u8, u32),
     /// Runs a child from its current state to DONE (START held high); its cycles and one
@@ -487,12 +483,7 @@ impl Program {
                 v[ix(d)] = if a < 9 { v[ix(base + a as Slot)] } else { 0 };
             }
             Op::ChangeK(d, c) => v[ix(d)] = CHANGE_K::q(ar.config().format, v[ix(c)]),
-            Op::Wait {
-                counter,
-                target,
-                forced,
-                phase,
-            } => {
+            Op::Wait(counter, target, forced, phase) => {
                 cycles[phase as usize & 7] += target.wrapping_sub(v[ix(counter)]) as u64 + 1;
                 v[ix(counter)] = forced;
             }

@@ -89,19 +89,8 @@ impl Tape {
             };
         }
         let v = super::recipe::value(t, &self.vals, &self.leaves);
-        let fixed = match t {
-            Term::Leaf(_) => false,
-            Term::Const(_) => true,
-            Term::ChangeK(a) | Term::Succ(a) | Term::Gt6(a) | Term::Normal(a) | Term::NonNeg(a) => {
-                self.fixed[a as usize]
-            }
-            Term::And(a, b)
-            | Term::Inc(a, b)
-            | Term::Add(a, b)
-            | Term::Wait(a, b)
-            | Term::Eq(a, b)
-            | Term::Lt(a, b) => self.fixed[a as usize] && self.fixed[b as usize],
-        };
+        let fixed =
+            !matches!(t, Term::Leaf(_)) && t.operands().iter().all(|&a| self.fixed[a as usize]);
         let i = self.terms.len() as u32;
         self.terms.push(t);
         self.vals.push(v);
@@ -404,6 +393,18 @@ impl<'a> Gen<'a> {
         self.tape.borrow_mut().leaf(place)
     }
 
+    /// Whether `x` is 1, which the emitter decides on.
+    fn is_one(&self, x: Fx) -> bool {
+        let one = self.konst_fx(1);
+        self.fact(Term::Eq(x.t, one.t)) == 1
+    }
+
+    /// Whether `x`'s bit 0 is set, which the emitter decides on.
+    fn odd(&self, x: Fx) -> bool {
+        let one = self.konst_fx(1);
+        self.is_one(self.fx(Term::And(x.t, one.t)))
+    }
+
     /// `x`'s value, which the emitter decides on.
     fn pin(&self, x: Fx) -> u64 {
         self.tape.borrow_mut().pin(x);
@@ -429,9 +430,10 @@ impl<'a> Gen<'a> {
 
     /// `i.nonneg`, which the emitter decides on.
     fn nonneg(&self, i: Info) -> bool {
+        let mut tape = self.tape.borrow_mut();
         for &t in &self.deps.borrow()[i.nonneg_from as usize] {
-            let v = self.tape.borrow().vals[t as usize];
-            self.tape.borrow_mut().pin(Fx { v, t });
+            let v = tape.vals[t as usize];
+            tape.pin(Fx { v, t });
         }
         i.nonneg
     }
@@ -640,12 +642,7 @@ impl<'a> Gen<'a> {
                 let k = self.leaf(place);
                 match self.get(st, s)? {
                     Val::Word(w, _) => Tv::Fold(self.fact(Term::Eq(w.t, k.t)) == 1),
-                    Val::Var(x)
-                        if self.f.info[x as usize].bit_of.is_some() && {
-                            let one = self.konst_fx(1);
-                            self.fact(Term::Eq(k.t, one.t)) == 1
-                        } =>
-                    {
+                    Val::Var(x) if self.f.info[x as usize].bit_of.is_some() && self.is_one(k) => {
                         Tv::Mask(self.f.info[x as usize].bit_of.expect("a bit"))
                     }
                     Val::Var(x) => {
@@ -659,11 +656,7 @@ impl<'a> Gen<'a> {
                 Val::Var(x) => mask(self, format!("v{x}.gt6()")),
             },
             SlotTest::Bit0(s) => match self.get(st, s)? {
-                Val::Word(w, _) => {
-                    let one = self.konst_fx(1);
-                    let b = self.fx(Term::And(w.t, one.t));
-                    Tv::Fold(self.fact(Term::Eq(b.t, one.t)) == 1)
-                }
+                Val::Word(w, _) => Tv::Fold(self.odd(w)),
                 Val::Var(x) => match self.f.info[x as usize].bit_of {
                     Some(m) => Tv::Mask(m),
                     None => mask(self, format!("v{x}.odd()")),
@@ -890,13 +883,7 @@ impl<'a> Gen<'a> {
                             self.word(r)
                         }
                         // A bit the mask keeps.
-                        Val::Var(x)
-                            if self.f.info[x as usize].bit_of.is_some() && {
-                                let one = self.konst_fx(1);
-                                let b = self.fx(Term::And(m.t, one.t));
-                                self.fact(Term::Eq(b.t, one.t)) == 1
-                            } =>
-                        {
+                        Val::Var(x) if self.f.info[x as usize].bit_of.is_some() && self.odd(m) => {
                             Val::Var(x)
                         }
                         Val::Var(x) => {
@@ -1367,41 +1354,14 @@ impl Written {
             if std::mem::replace(&mut keep[i as usize], true) {
                 continue;
             }
-            match tape.terms[i as usize] {
-                Term::Leaf(_) | Term::Const(_) => {}
-                Term::ChangeK(a)
-                | Term::Succ(a)
-                | Term::Gt6(a)
-                | Term::Normal(a)
-                | Term::NonNeg(a) => stack.push(a),
-                Term::And(a, b)
-                | Term::Inc(a, b)
-                | Term::Add(a, b)
-                | Term::Wait(a, b)
-                | Term::Eq(a, b)
-                | Term::Lt(a, b) => stack.extend([a, b]),
-            }
+            stack.extend(tape.terms[i as usize].operands());
         }
         let mut new = vec![u32::MAX; n];
         let mut out = Vec::new();
         for i in 0..n {
             if keep[i] {
                 new[i] = out.len() as u32;
-                let r = |a: u32| new[a as usize];
-                out.push(match tape.terms[i] {
-                    t @ (Term::Leaf(_) | Term::Const(_)) => t,
-                    Term::ChangeK(a) => Term::ChangeK(r(a)),
-                    Term::Succ(a) => Term::Succ(r(a)),
-                    Term::Gt6(a) => Term::Gt6(r(a)),
-                    Term::Normal(a) => Term::Normal(r(a)),
-                    Term::NonNeg(a) => Term::NonNeg(r(a)),
-                    Term::And(a, b) => Term::And(r(a), r(b)),
-                    Term::Inc(a, b) => Term::Inc(r(a), r(b)),
-                    Term::Add(a, b) => Term::Add(r(a), r(b)),
-                    Term::Wait(a, b) => Term::Wait(r(a), r(b)),
-                    Term::Eq(a, b) => Term::Eq(r(a), r(b)),
-                    Term::Lt(a, b) => Term::Lt(r(a), r(b)),
-                });
+                out.push(tape.terms[i].map(|a| new[a as usize]));
             }
         }
         let r = |x: &Fx| new[x.t as usize];

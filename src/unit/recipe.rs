@@ -53,6 +53,37 @@ pub(crate) enum Term {
     NonNeg(u32),
 }
 
+#[cfg(test)]
+impl Term {
+    /// The same term reading `f(i)` for each earlier term `i` it reads.
+    pub(crate) fn map(self, mut f: impl FnMut(u32) -> u32) -> Term {
+        match self {
+            t @ (Term::Leaf(_) | Term::Const(_)) => t,
+            Term::ChangeK(a) => Term::ChangeK(f(a)),
+            Term::Succ(a) => Term::Succ(f(a)),
+            Term::Gt6(a) => Term::Gt6(f(a)),
+            Term::Normal(a) => Term::Normal(f(a)),
+            Term::NonNeg(a) => Term::NonNeg(f(a)),
+            Term::And(a, b) => Term::And(f(a), f(b)),
+            Term::Inc(a, b) => Term::Inc(f(a), f(b)),
+            Term::Add(a, b) => Term::Add(f(a), f(b)),
+            Term::Wait(a, b) => Term::Wait(f(a), f(b)),
+            Term::Eq(a, b) => Term::Eq(f(a), f(b)),
+            Term::Lt(a, b) => Term::Lt(f(a), f(b)),
+        }
+    }
+
+    /// The earlier terms this one reads.
+    pub(crate) fn operands(self) -> Vec<u32> {
+        let mut v = Vec::new();
+        self.map(|i| {
+            v.push(i);
+            i
+        });
+        v
+    }
+}
+
 /// What the emitter's tests read of a binary32 word: (not subnormal, not negative either).
 pub(crate) fn class(w: u32) -> (bool, bool) {
     let subnormal = w & 0x7F80_0000 == 0 && w & 0x007F_FFFF != 0;

@@ -93,6 +93,8 @@ pub mod picture;
 #[cfg(feature = "cloud")]
 pub mod point;
 pub mod reference;
+#[cfg(any(test, feature = "regen"))]
+pub mod regen;
 pub mod report;
 pub mod thesis;
 pub mod trace;

@@ -14,14 +14,14 @@
 //! Regenerate after changing the design tables or the compiler:
 //! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.
 
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 use std::fmt::Write;
 use std::hash::{Hash, Hasher};
 
 use super::engine::{Block, BlockExit, Op, Program, SlotTest};
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 use super::engine::{SLOTS, Slot};
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 use crate::arith::OpKind;
 
 /// FNV-1a with every integer written little-endian and every length as a `u64`, so that
@@ -156,7 +156,7 @@ pub(crate) fn shape(prog: &Program) -> Option<Shape> {
 }
 
 /// The emitted body of a kernel and the parameters it reads, in order.
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 pub(crate) struct Emitted {
     /// Rust source of the kernel's functions.
     pub(crate) body: String,
@@ -164,12 +164,12 @@ pub(crate) struct Emitted {
     pub(crate) params: Vec<u32>,
 }
 
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 fn slot(s: Slot) -> usize {
     s as usize & (SLOTS - 1)
 }
 
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 fn kind_name(k: OpKind) -> &'static str {
     match k {
         OpKind::Add => "Add",
@@ -183,7 +183,7 @@ fn kind_name(k: OpKind) -> &'static str {
     }
 }
 
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 struct Emitter {
     out: String,
     params: Vec<u32>,
@@ -191,7 +191,7 @@ struct Emitter {
     overflow: bool,
 }
 
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 impl Emitter {
     fn param(&mut self, v: u32) -> String {
         self.params.push(v);
@@ -395,7 +395,7 @@ impl Emitter {
 }
 
 /// The kernel of `prog`'s structure and its parameters.
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 pub(crate) fn emit(prog: &Program) -> Option<Emitted> {
     let mut e = Emitter {
         out: String::new(),
@@ -416,7 +416,7 @@ pub(crate) fn emit(prog: &Program) -> Option<Emitted> {
 
 /// The whole text of `src/unit/generated.rs`: one kernel module per program of `progs`
 /// (structures that the stop rule and the shift option select).
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
     let mut mods = String::new();
     let mut shapes = Vec::new();
@@ -479,6 +479,17 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
     ).trim_end().to_string() + "\n")
 }
 
+/// The whole text of `src/unit/generated.rs`: one kernel per structure of [`variants`].
+#[cfg(any(test, feature = "regen"))]
+pub(crate) fn generated_text() -> String {
+    let hws: Vec<crate::unit::Hardware> = variants()
+        .iter()
+        .map(|c| crate::unit::Hardware::new(c).expect("the variants are valid"))
+        .collect();
+    let progs: Vec<&Program> = hws.iter().map(|h| &*h.prog).collect();
+    file_text(&progs).expect("the thesis programs have kernels")
+}
+
 /// The generated kernel that runs `prog` exactly and its parameter table, or `None`
 /// when `prog` has another structure or another arithmetic.
 pub(crate) fn kernel_params(prog: &Program) -> Option<(usize, Box<[u32]>)> {
@@ -511,7 +522,7 @@ pub(crate) fn check_generated(path: &str, test: &str, now: &str) {
 /// `variants()[i]`: the thesis's configuration under each stop rule x shift option x start
 /// vector (latencies and the other parameters select no other structure; the lanes rely
 /// on the first four's order).
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 pub(crate) fn variants() -> Vec<crate::unit::Config> {
     use crate::unit::{Config, SigmaMode, StartVector, StopRule};
     let mut v = Vec::new();

@@ -1322,9 +1322,14 @@ impl<'a> Gen<'a> {
 pub(crate) struct Emitted {
     /// The kernel's text (empty unless asked for).
     pub(crate) body: String,
+    // What a kernel's recipe must give again (read by the tests that check recipes).
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) params: Vec<u32>,
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) first: [u64; 8],
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) trip: [u64; 8],
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) exit: [u64; 8],
     pub(crate) recipe: Written,
 }
@@ -1958,6 +1963,20 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
     .trim_end()
     .to_string()
         + "\n")
+}
+
+/// The whole text of `src/unit/generated_lanes.rs`: one lane kernel per structure of
+/// `kernel_gen::variants`.
+pub(crate) fn generated_text() -> String {
+    let hws: Vec<crate::unit::Hardware> = super::kernel_gen::variants()
+        .iter()
+        .map(|c| crate::unit::Hardware::new(c).expect("the variants are valid"))
+        .collect();
+    let progs: Vec<(&Program, [Slot; READOUT], Vec<Slot>)> = hws
+        .iter()
+        .map(|h| (&*h.prog, h.readout_slots(), h.wait_slots()))
+        .collect();
+    file_text(&progs).expect("the thesis programs have lane kernels")
 }
 
 /// A recipe as Rust: a `Recipe` value for kernel `kernel`, its lists wrapped.

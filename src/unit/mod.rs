@@ -29,14 +29,14 @@ mod generated;
 mod generated_lanes;
 mod kernel_gen;
 mod lanes;
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 mod lanes_gen;
 #[cfg(test)]
 mod machine_tests;
 pub(crate) mod names;
 mod periodic;
 mod recipe;
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 mod reroll;
 
 use std::fmt;
@@ -47,6 +47,18 @@ use crate::blocks::Rom9;
 use crate::blocks::comparator_name;
 use crate::ip::default_latency;
 use engine::{Machine, MachineConfig, Next, Static};
+
+/// The text of `src/unit/generated.rs` as the emitter writes it now (see [`crate::regen`]).
+#[cfg(any(test, feature = "regen"))]
+pub(crate) fn generated_kernel_text() -> String {
+    kernel_gen::generated_text()
+}
+
+/// The text of `src/unit/generated_lanes.rs` as the emitter writes it now.
+#[cfg(any(test, feature = "regen"))]
+pub(crate) fn generated_lanes_text() -> String {
+    lanes_gen::generated_text()
+}
 
 pub use crate::arith::{ArithConfig, Backend, Conditioning, Format, Rounding};
 pub use engine::Phase;
@@ -654,13 +666,13 @@ impl Hardware {
     }
 
     /// The slots the status is read from in the compiled program (for the lane emitter).
-    #[cfg(test)]
+    #[cfg(any(test, feature = "regen"))]
     pub(crate) fn readout_slots(&self) -> [engine::Slot; lanes::READOUT] {
         readout_slots(&self.prog, &self.ids)
     }
 
     /// The slots of the counters the wait states count on (for the lane emitter).
-    #[cfg(test)]
+    #[cfg(any(test, feature = "regen"))]
     pub(crate) fn wait_slots(&self) -> Vec<engine::Slot> {
         wait_slots(&self.st, &self.prog)
     }

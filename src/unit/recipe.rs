@@ -31,7 +31,7 @@ pub(crate) enum Term {
     Inc(u32, u32),
     /// CHANGE_K's binary32 word of the count `a`.
     // The thesis programs convert only lane counts, so no written recipe holds it.
-    #[cfg_attr(not(test), allow(dead_code))]
+    #[cfg_attr(not(any(test, feature = "regen")), allow(dead_code))]
     ChangeK(u32),
     /// `a + b` (cycles).
     Add(u32, u32),
@@ -45,7 +45,7 @@ pub(crate) enum Term {
     Lt(u32, u32),
     /// 1 if CMP_GT_6 holds for the word `a`, else 0.
     // As `ChangeK`: the thesis programs test only lane counts against six.
-    #[cfg_attr(not(test), allow(dead_code))]
+    #[cfg_attr(not(any(test, feature = "regen")), allow(dead_code))]
     Gt6(u32),
     /// 1 if the binary32 word `a` is not subnormal, else 0.
     Normal(u32),
@@ -53,7 +53,7 @@ pub(crate) enum Term {
     NonNeg(u32),
 }
 
-#[cfg(test)]
+#[cfg(any(test, feature = "regen"))]
 impl Term {
     /// The same term reading `f(i)` for each earlier term `i` it reads.
     pub(crate) fn map(self, mut f: impl FnMut(u32) -> u32) -> Term {

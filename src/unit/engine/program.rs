@@ -313,7 +313,7 @@ impl Program {
     }
 
     /// The first of the 27 ROM slots (ROMx, ROMy, ROMz, nine words each).
-    #[cfg(test)]
+    #[cfg(any(test, feature = "regen"))]
     pub(crate) fn rom_slot(&self) -> Slot {
         self.layout.roms
     }

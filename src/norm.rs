@@ -9,23 +9,9 @@
 use crate::arith::{Arith, OpKind};
 use crate::unit::Latencies;
 use crate::unit::design::norm_design;
-use crate::unit::engine::{Machine, MachineConfig, Static};
+use crate::unit::engine::{Machine, Static};
+use crate::unit::norm_config;
 use crate::unit::{Name, NameError, NameKind};
-
-/// The configuration of a NORM_COMPUTATION whose cores take the per-kind latencies of
-/// `latencies`: the block alone and each of the unit's two children.
-pub(crate) fn norm_config(latencies: &Latencies) -> MachineConfig {
-    let design = norm_design();
-    MachineConfig {
-        constants: vec![0; design.constants.len()],
-        cfg_bits: vec![],
-        latencies: design.cores.iter().map(|c| latencies.of(c.kind)).collect(),
-        per_kind: latencies.per_kind(),
-        // The block has no N_CNT; the value is never compared.
-        n_last: 255,
-        children: vec![],
-    }
-}
 
 /// The NORM_COMPUTATION block of thesis 4.3.3.5: `NORM = sqrt((X^2 + Y^2) + Z^2)`, each
 /// operation rounded by its IP core (MULT1..3, ADDER1, ADDER2, SQR_ROOT1).

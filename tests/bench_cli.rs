@@ -23,10 +23,8 @@ fn quick_bench_reports_every_figure() {
     for key in [
         "cycle_model_cycles_per_s",
         "cycle_model_ticked_cycles_per_s",
-        "cycle_model_softfloat_cycles_per_s",
         "cycle_model_normals_per_s",
         "untimed_native_normals_per_s",
-        "untimed_softfloat_normals_per_s",
         "reference_normals_per_s",
     ] {
         let v = j[key]
@@ -35,9 +33,14 @@ fn quick_bench_reports_every_figure() {
         assert!(v > 0.0 && v.is_finite(), "{key} = {v}");
     }
     for key in [
+        "cycle_model_softfloat_cycles_per_s",
+        "untimed_softfloat_normals_per_s",
+    ] {
+        assert_softfloat_figure(&j[key], key);
+    }
+    for key in [
         "untimed_native_over_reference",
         "untimed_native_over_cycle_model",
-        "untimed_native_over_softfloat",
     ] {
         let v = j["ratios"][key]
             .as_f64()
@@ -61,18 +64,30 @@ fn quick_bench_reports_every_figure() {
         (per - ops as f64 / hoods.len() as f64).abs() < 1e-6,
         "{per}"
     );
+    assert_softfloat_figure(
+        &j["ratios"]["untimed_native_over_softfloat"],
+        "untimed_native_over_softfloat",
+    );
     // SoftFloat's cost per operation, and the ceiling it sets, are reported for the
     // arithmetic operations (Abs is a sign-bit operation and costs nothing).
     for k in ["Add", "Sub", "Mul", "Div", "Sqrt", "Lt", "Le"] {
-        let v = j["softfloat_ns_per_operation"][k].as_f64().unwrap();
-        assert!(v > 0.0 && v.is_finite(), "{k} = {v}");
+        assert_softfloat_figure(&j["softfloat_ns_per_operation"][k], k);
     }
-    assert!(
-        j["untimed_softfloat_ceiling_normals_per_s"]
-            .as_f64()
-            .unwrap()
-            > 0.0
+    assert_softfloat_figure(
+        &j["untimed_softfloat_ceiling_normals_per_s"],
+        "untimed_softfloat_ceiling_normals_per_s",
     );
+}
+
+/// A SoftFloat figure: a positive rate when the `softfloat` feature is built, `null`
+/// (not measured) without it.
+fn assert_softfloat_figure(v: &serde_json::Value, key: &str) {
+    if cfg!(feature = "softfloat") {
+        let x = v.as_f64().unwrap_or_else(|| panic!("{key} missing: {v}"));
+        assert!(x > 0.0 && x.is_finite(), "{key} = {x}");
+    } else {
+        assert!(v.is_null(), "{key} is {v} without the softfloat feature");
+    }
 }
 
 #[test]
@@ -108,12 +123,15 @@ fn quick_bench_measures_a_frame_too() {
     for key in [
         "cycle_model_cycles_per_s",
         "untimed_native_normals_per_s",
-        "untimed_softfloat_normals_per_s",
         "reference_normals_per_s",
     ] {
         let v = f[key].as_f64().unwrap_or_else(|| panic!("{key}: {f}"));
         assert!(v > 0.0 && v.is_finite(), "{key} = {v}");
     }
+    assert_softfloat_figure(
+        &f["untimed_softfloat_normals_per_s"],
+        "untimed_softfloat_normals_per_s",
+    );
     // The frame's points iterate longer than the mixed set's (thesis constants).
     assert!(f["cycles_per_normal"].as_f64() > j["cycles_per_normal"].as_f64());
 }

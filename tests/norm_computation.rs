@@ -135,6 +135,8 @@ fn random_vectors_match_binary32_rounding_at_each_step() {
     assert!(inexact > 0, "no vector tells the addition orders apart");
 }
 
+// Needs Berkeley SoftFloat (the `softfloat` feature).
+#[cfg(feature = "softfloat")]
 #[test]
 fn softfloat_backend_gives_the_same_bits() {
     let arith = Arith::new(ArithConfig {

@@ -46,8 +46,37 @@ pub mod cfg_bit {
     pub const START_DATA: u8 = 2;
 }
 
+/// The error of a design table that does not hold together: every row or block that names
+/// something no block declares, and every declared signal that nothing uses.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DesignError {
+    /// The design (NE1, NORM_COMPUTATION).
+    pub design: &'static str,
+    /// One line per problem.
+    pub problems: Vec<String>,
+}
+
+impl std::fmt::Display for DesignError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "the design table of {} does not hold together: {}",
+            self.design,
+            self.problems.join("; ")
+        )
+    }
+}
+
+impl std::error::Error for DesignError {}
+
+/// Builds a [`Design`]. Blocks declare the control signals they read; a lookup of a name
+/// nothing declares is recorded as a problem (and answered with index 0, so that building
+/// goes on and every problem is found), and [`Self::finish`] reports them all.
 struct Builder {
     d: Design,
+    problems: Vec<String>,
+    /// What the lookups are made for, at the head of their problems (e.g. "state S0").
+    context: String,
 }
 
 impl Builder {
@@ -68,8 +97,11 @@ impl Builder {
                 gated,
                 cfg_names: Vec::new(),
             },
+            problems: Vec::new(),
+            context: String::new(),
         }
     }
+    /// Declares a control signal (a block's input, or an output port of the design).
     fn sig(&mut self, name: &'static str) -> u16 {
         if let Some(i) = self.d.signal_id(name) {
             return i;
@@ -77,20 +109,54 @@ impl Builder {
         self.d.signals.push(name);
         (self.d.signals.len() - 1) as u16
     }
-    fn reg_id(&self, name: &str) -> u16 {
-        self.d
-            .reg_id(name)
-            .unwrap_or_else(|| panic!("no register {name}"))
+    /// Records that `name`, a `what` the current context reads, is declared by nothing.
+    fn missing<'a>(&mut self, what: &str, name: &str, names: impl Iterator<Item = &'a str>) -> u16 {
+        let hint = super::names::nearest_hint(names, name);
+        let ctx = if self.context.is_empty() {
+            String::new()
+        } else {
+            format!("{}: ", self.context)
+        };
+        self.problems
+            .push(format!("{ctx}no {what} named {name} is declared{hint}"));
+        0
     }
-    fn core_id(&self, name: &str) -> u16 {
-        self.d
-            .core_id(name)
-            .unwrap_or_else(|| panic!("no core {name}"))
+    /// A control signal a state asserts: one some block declared.
+    fn asserted(&mut self, name: &str) -> u16 {
+        match self.d.signal_id(name) {
+            Some(i) => i,
+            None => {
+                let names: Vec<&str> = self.d.signals.clone();
+                self.missing("control signal", name, names.into_iter())
+            }
+        }
     }
-    fn cnt_id(&self, name: &str) -> u16 {
-        self.d
-            .counter_id(name)
-            .unwrap_or_else(|| panic!("no counter {name}"))
+    fn reg_id(&mut self, name: &str) -> u16 {
+        match self.d.reg_id(name) {
+            Some(i) => i,
+            None => {
+                let names: Vec<&str> = self.d.regs.iter().map(|r| r.name).collect();
+                self.missing("register", name, names.into_iter())
+            }
+        }
+    }
+    fn core_id(&mut self, name: &str) -> u16 {
+        match self.d.core_id(name) {
+            Some(i) => i,
+            None => {
+                let names: Vec<&str> = self.d.cores.iter().map(|c| c.name).collect();
+                self.missing("IP core", name, names.into_iter())
+            }
+        }
+    }
+    fn cnt_id(&mut self, name: &str) -> u16 {
+        match self.d.counter_id(name) {
+            Some(i) => i,
+            None => {
+                let names: Vec<&str> = self.d.counters.iter().map(|c| c.name).collect();
+                self.missing("counter", name, names.into_iter())
+            }
+        }
     }
     /// A 32-bit register; its D input is set later with [`Self::wire`].
     fn reg(
@@ -110,7 +176,10 @@ impl Builder {
         load: &'static str,
         clear: &'static str,
     ) {
-        assert!(self.d.reg_id(name).is_none(), "register {name} twice");
+        if self.d.reg_id(name).is_some() {
+            self.problems
+                .push(format!("register {name} declared twice"));
+        }
         let load = self.sig(load);
         let clear = self.sig(clear);
         self.d.regs.push(RegSpec {
@@ -135,7 +204,9 @@ impl Builder {
         a: Src,
         b: Src,
     ) {
-        assert!(self.d.core_id(name).is_none(), "core {name} twice");
+        if self.d.core_id(name).is_some() {
+            self.problems.push(format!("IP core {name} declared twice"));
+        }
         let en = self.sig(en);
         self.d.cores.push(CoreSpec {
             name,
@@ -167,26 +238,62 @@ impl Builder {
     fn status(&mut self, name: &'static str, expr: StatusExpr) {
         self.d.statuses.push(StatusSpec { name, expr });
     }
-    fn r(&self, name: &str) -> Src {
+    fn r(&mut self, name: &str) -> Src {
         Src::Reg(self.reg_id(name))
     }
-    fn c(&self, name: &str) -> Src {
+    fn c(&mut self, name: &str) -> Src {
         Src::Core(self.core_id(name))
     }
-    fn st_id(&self, name: &str) -> u16 {
-        self.d
-            .state_id(name)
-            .unwrap_or_else(|| panic!("no state {name}"))
+    fn st_id(&mut self, name: &str) -> u16 {
+        match self.d.state_id(name) {
+            Some(i) => i,
+            None => {
+                let names: Vec<&str> = self.d.states.iter().map(|s| s.name).collect();
+                self.missing("state", name, names.into_iter())
+            }
+        }
     }
-    fn status_id(&self, name: &str) -> u16 {
-        self.d
-            .status_id(name)
-            .unwrap_or_else(|| panic!("no status {name}"))
+    fn status_id(&mut self, name: &str) -> u16 {
+        match self.d.status_id(name) {
+            Some(i) => i,
+            None => {
+                let names: Vec<&str> = self.d.statuses.iter().map(|s| s.name).collect();
+                self.missing("status signal", name, names.into_iter())
+            }
+        }
+    }
+
+    /// The design, or every problem found while building it and every declared control
+    /// signal that no state asserts (a block input that never acts, or an output port
+    /// that never rises).
+    fn finish(mut self, done: &str) -> Result<Design, DesignError> {
+        self.context.clear();
+        self.d.done_state = self.st_id(done);
+        for (i, name) in self.d.signals.iter().enumerate() {
+            let asserted = self
+                .d
+                .states
+                .iter()
+                .any(|s| s.asserts.contains(&(i as u16)));
+            if !asserted {
+                self.problems.push(format!(
+                    "control signal {name} is declared but no state asserts it"
+                ));
+            }
+        }
+        if self.problems.is_empty() {
+            Ok(self.d)
+        } else {
+            Err(DesignError {
+                design: self.d.name,
+                problems: self.problems,
+            })
+        }
     }
 }
 
 /// A state row before its names are resolved.
-struct Row {
+pub(crate) struct Row {
     name: &'static str,
     phase: Phase,
     asserts: &'static [&'static str],
@@ -206,7 +313,8 @@ enum RowNext {
 
 fn add_states(b: &mut Builder, rows: &[Row]) {
     for row in rows {
-        let asserts = row.asserts.iter().map(|s| b.sig(s)).collect();
+        b.context = format!("state {}", row.name);
+        let asserts = row.asserts.iter().map(|s| b.asserted(s)).collect();
         b.d.states.push(StateSpec {
             name: row.name,
             phase: row.phase,
@@ -216,6 +324,7 @@ fn add_states(b: &mut Builder, rows: &[Row]) {
         });
     }
     for (i, row) in rows.iter().enumerate() {
+        b.context = format!("state {}", row.name);
         let next = match &row.next {
             RowNext::Go(s) => Next::Go(b.st_id(s)),
             RowNext::Wait(c, s) => Next::Wait {
@@ -240,12 +349,21 @@ fn add_states(b: &mut Builder, rows: &[Row]) {
 
 /// NORM_COMPUTATION (4.3.3.5): `NORM = sqrt((X^2 + Y^2) + Z^2)` with its own controller;
 /// held in S0 while START is low, DONE in state N_DONE.
+///
+/// # Panics
+///
+/// If its table does not hold together, which `Hardware::new` reports as an error first
+/// (the unit's design holds two instances) and the crate's tests rule out.
 pub fn norm_design() -> Arc<Design> {
-    static D: OnceLock<Arc<Design>> = OnceLock::new();
-    D.get_or_init(|| Arc::new(build_norm())).clone()
+    norm_table().unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn build_norm() -> Design {
+fn norm_table() -> Result<Arc<Design>, DesignError> {
+    static D: OnceLock<Result<Arc<Design>, DesignError>> = OnceLock::new();
+    D.get_or_init(|| build_norm().map(Arc::new)).clone()
+}
+
+fn build_norm() -> Result<Design, DesignError> {
     use OpKind::*;
     use RowNext::*;
     let mut b = Builder::new("NORM_COMPUTATION", true);
@@ -293,6 +411,8 @@ fn build_norm() -> Design {
     b.status("OP1_EQS_7", StatusExpr::CounterEqLatency(op1, Add));
     b.status("OP2_EQS_9", StatusExpr::CounterEqLatency(op2, Mul));
     b.status("START", StatusExpr::Start);
+    // NORM_COMPUTATION's DONE output port.
+    b.sig("DONE");
     add_states(
         &mut b,
         &[
@@ -387,17 +507,25 @@ fn build_norm() -> Design {
             },
         ],
     );
-    b.d.done_state = b.st_id("N_DONE");
-    b.d
+    b.finish("N_DONE")
 }
 
 /// The normal-estimation unit (4.3.3).
-pub fn unit_design() -> Arc<Design> {
-    static D: OnceLock<Arc<Design>> = OnceLock::new();
-    D.get_or_init(|| Arc::new(build_unit())).clone()
+pub fn unit_design() -> Result<Arc<Design>, DesignError> {
+    static D: OnceLock<Result<Arc<Design>, DesignError>> = OnceLock::new();
+    D.get_or_init(|| build_unit(|_| {}).map(Arc::new)).clone()
 }
 
-fn build_unit() -> Design {
+/// The unit's design with its state rows changed by `edit` first (for the tests of the
+/// table's checks).
+#[cfg(test)]
+pub(crate) fn unit_design_edited(
+    edit: impl FnOnce(&mut Vec<Row>),
+) -> Result<Arc<Design>, DesignError> {
+    build_unit(edit).map(Arc::new)
+}
+
+fn build_unit(edit: impl FnOnce(&mut Vec<Row>)) -> Result<Design, DesignError> {
     use OpKind::*;
     let mut b = Builder::new("NE1", false);
     // Indexed like `cfg_bit`.
@@ -673,13 +801,13 @@ fn build_unit() -> Design {
         let s = b.c(core);
         b.wire(reg, s);
     }
-    let p = |b: &Builder, i: u32| b.r(&format!("AUX{i}_MULT6"));
+    let p = |b: &mut Builder, i: u32| b.r(&format!("AUX{i}_MULT6"));
     let m7 = [
-        ("MULT7_1", "AUX1_MULT7", p(&b, 5), a33),
-        ("MULT7_2", "AUX2_MULT7", p(&b, 9), p(&b, 13)),
-        ("MULT7_3", "AUX3_MULT7", p(&b, 4), a22),
-        ("MULT7_4", "AUX4_MULT7", p(&b, 2), a11),
-        ("MULT7_5", "AUX5_MULT7", p(&b, 6), a33),
+        ("MULT7_1", "AUX1_MULT7", p(&mut b, 5), a33),
+        ("MULT7_2", "AUX2_MULT7", p(&mut b, 9), p(&mut b, 13)),
+        ("MULT7_3", "AUX3_MULT7", p(&mut b, 4), a22),
+        ("MULT7_4", "AUX4_MULT7", p(&mut b, 2), a11),
+        ("MULT7_5", "AUX5_MULT7", p(&mut b, 6), a33),
     ];
     for (core, reg, x, y) in m7 {
         b.reg(g, reg, "LOAD_AUX_MULT7", "CLEAR_AUX_MULT7");
@@ -687,10 +815,10 @@ fn build_unit() -> Design {
         let s = b.c(core);
         b.wire(reg, s);
     }
-    let q = |b: &Builder, i: u32| b.r(&format!("AUX{i}_MULT7"));
+    let q = |b: &mut Builder, i: u32| b.r(&format!("AUX{i}_MULT7"));
     let a9 = [
-        ("ADDER9_1", "AUX1_ADDER9", q(&b, 1), q(&b, 2)),
-        ("ADDER9_2", "AUX2_ADDER9", q(&b, 3), q(&b, 4)),
+        ("ADDER9_1", "AUX1_ADDER9", q(&mut b, 1), q(&mut b, 2)),
+        ("ADDER9_2", "AUX2_ADDER9", q(&mut b, 3), q(&mut b, 4)),
     ];
     for (core, reg, x, y) in a9 {
         b.reg(g, reg, "LOAD_AUX_ADDER9", "CLEAR_AUX_ADDER9");
@@ -699,17 +827,17 @@ fn build_unit() -> Design {
         b.wire(reg, s);
     }
     b.reg(g, "AUX_ADDER10", "LOAD_AUX_ADDER10", "CLEAR_AUX_ADDER10");
-    let (r2, q5) = (b.r("AUX2_ADDER9"), q(&b, 5));
+    let (r2, q5) = (b.r("AUX2_ADDER9"), q(&mut b, 5));
     b.core(g, "ADDER10", Add, "EN_ADDER10", r2, q5);
     let s = b.c("ADDER10");
     b.wire("AUX_ADDER10", s);
     let s3 = [
-        ("SUB3_1", "AUX1_SUB3", p(&b, 1), p(&b, 2)), // A11 = a22 a33 - a23^2
-        ("SUB3_2", "AUX2_SUB3", p(&b, 3), p(&b, 4)), // A22 = a11 a33 - a13^2
-        ("SUB3_3", "AUX3_SUB3", p(&b, 5), p(&b, 6)), // A33 = a11 a22 - a12^2
-        ("SUB3_4", "AUX4_SUB3", p(&b, 7), p(&b, 8)), // A12 = a13 a23 - a12 a33
-        ("SUB3_5", "AUX5_SUB3", p(&b, 9), p(&b, 10)), // A13 = a12 a23 - a13 a22
-        ("SUB3_6", "AUX6_SUB3", p(&b, 11), p(&b, 12)), // A23 = a13 a12 - a11 a23
+        ("SUB3_1", "AUX1_SUB3", p(&mut b, 1), p(&mut b, 2)), // A11 = a22 a33 - a23^2
+        ("SUB3_2", "AUX2_SUB3", p(&mut b, 3), p(&mut b, 4)), // A22 = a11 a33 - a13^2
+        ("SUB3_3", "AUX3_SUB3", p(&mut b, 5), p(&mut b, 6)), // A33 = a11 a22 - a12^2
+        ("SUB3_4", "AUX4_SUB3", p(&mut b, 7), p(&mut b, 8)), // A12 = a13 a23 - a12 a33
+        ("SUB3_5", "AUX5_SUB3", p(&mut b, 9), p(&mut b, 10)), // A13 = a12 a23 - a13 a22
+        ("SUB3_6", "AUX6_SUB3", p(&mut b, 11), p(&mut b, 12)), // A23 = a13 a12 - a11 a23
         (
             "SUB3_7",
             "AUX7_SUB3",
@@ -842,7 +970,7 @@ fn build_unit() -> Design {
         b.core(g_sv, core, Lt, "EN_CMP_DIAG", x, y);
     }
     let (sv0, sv1) = (b.sig("SEL_SV0"), b.sig("SEL_SV1"));
-    let inv = |b: &Builder, n: &str| MuxIn::Reg(b.reg_id(n));
+    let inv = |b: &mut Builder, n: &str| MuxIn::Reg(b.reg_id(n));
     let columns = [
         ["INV_COVXX", "INV_COVXY", "INV_COVXZ"],
         ["INV_COVXY", "INV_COVYY", "INV_COVYZ"],
@@ -862,11 +990,11 @@ fn build_unit() -> Design {
         let d = vec![
             init,
             new,
-            inv(&b, columns[0][i]),
+            inv(&mut b, columns[0][i]),
             new,
-            inv(&b, columns[1][i]),
+            inv(&mut b, columns[1][i]),
             new,
-            inv(&b, columns[2][i]),
+            inv(&mut b, columns[2][i]),
             new,
         ];
         b.d.muxes.push(MuxSpec {
@@ -1026,7 +1154,7 @@ fn build_unit() -> Design {
     }
 
     // --- NORM_COMPUTATION instances: one normalises EV0, the other measures VEC_CHECK.
-    let nd = norm_design();
+    let nd = norm_table()?;
     let (e1, e2, e3) = (b.r("EV0_1"), b.r("EV0_2"), b.r("EV0_3"));
     let start0 = b.sig("START_NORM_EV0");
     b.d.children.push(ChildSpec {
@@ -1080,10 +1208,12 @@ fn build_unit() -> Design {
         b.status(st, StatusExpr::CoreBit(c));
     }
 
-    let rows = unit_rows(&mut b);
+    // The unit's DONE output port (4.3.3.4).
+    b.sig("DONE");
+    let mut rows = unit_rows(&mut b);
+    edit(&mut rows);
     add_states(&mut b, &rows);
-    b.d.done_state = b.st_id("DONE");
-    b.d
+    b.finish("DONE")
 }
 
 fn unit_rows(b: &mut Builder) -> Vec<Row> {
@@ -1794,4 +1924,90 @@ fn unit_rows(b: &mut Builder) -> Vec<Row> {
             doc: "normal available; wait for RESET",
         },
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::unit::{Config, Hardware};
+
+    /// `Hardware::new`'s error for the unit's table with `edit` applied to its rows.
+    fn error_with(edit: impl FnOnce(&mut Vec<Row>)) -> String {
+        match Hardware::with_design(&Config::default(), unit_design_edited(edit)) {
+            Ok(_) => panic!("the edited table was accepted"),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    fn row<'a>(rows: &'a mut [Row], name: &str) -> &'a mut Row {
+        rows.iter_mut().find(|r| r.name == name).unwrap()
+    }
+
+    #[test]
+    fn the_thesis_tables_hold_together() {
+        assert!(unit_design().is_ok());
+        assert!(norm_table().is_ok());
+        // Every control signal is asserted somewhere: none is declared for nothing.
+        let d = unit_design().unwrap();
+        assert!(d.signals.iter().any(|&s| s == "DONE"));
+        assert_eq!(unit_design_edited(|_| {}).unwrap().signals, d.signals);
+    }
+
+    #[test]
+    fn a_misspelt_signal_in_a_row_names_the_row_and_the_nearest_signals() {
+        let e =
+            error_with(|rows| row(rows, "C_STORE").asserts = &["LOAD_XCC", "LOAD_YC", "LOAD_ZC"]);
+        assert!(e.contains("NE1"), "{e}");
+        assert!(
+            e.contains(
+                "state C_STORE: no control signal named LOAD_XCC is declared (nearest: LOAD_XC"
+            ),
+            "{e}"
+        );
+        // LOAD_XC is now asserted by no state: reported too.
+        assert!(
+            e.contains("control signal LOAD_XC is declared but no state asserts it"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn an_unknown_status_or_state_in_a_transition_is_an_error() {
+        let e = error_with(|rows| {
+            row(rows, "S0").next = RowNext::Cond(&[("I_EQS_99", "C_FETCH")], "S0");
+        });
+        assert!(
+            e.contains("state S0: no status signal named I_EQS_99 is declared (nearest: I_EQS_9)"),
+            "{e}"
+        );
+        let e = error_with(|rows| row(rows, "S0").next = RowNext::Go("C_LAOD"));
+        assert!(
+            e.contains("state S0: no state named C_LAOD is declared"),
+            "{e}"
+        );
+        let e = error_with(|rows| row(rows, "S0").next = RowNext::Wait("OP1_CT", "S0"));
+        assert!(
+            e.contains("state S0: no counter named OP1_CT is declared (nearest: OP1_CNT"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_declared_signal_no_state_asserts_is_an_error() {
+        let e = error_with(|rows| {
+            let r = row(rows, "C_STORE");
+            let kept: Vec<&'static str> = r
+                .asserts
+                .iter()
+                .copied()
+                .filter(|&s| s != "LOAD_ZC")
+                .collect();
+            r.asserts = Box::leak(kept.into_boxed_slice());
+        });
+        assert_eq!(
+            e,
+            "the design table of NE1 does not hold together: \
+             control signal LOAD_ZC is declared but no state asserts it"
+        );
+    }
 }

@@ -675,13 +675,6 @@ mod tests {
     /// Intel's flushing.
     #[test]
     fn other_arithmetic_keeps_the_interpreter() {
-        let soft = Config {
-            arith: ArithConfig {
-                backend: Backend::SoftFloat,
-                ..ArithConfig::default()
-            },
-            ..Config::default()
-        };
         let mut half = Config {
             arith: ArithConfig {
                 format: Format::Binary16,
@@ -690,7 +683,14 @@ mod tests {
             ..Config::default()
         };
         half.arith.conditioning.flush_subnormal_outputs = false;
-        for cfg in [soft, half] {
+        let mut cfgs = vec![half];
+        // SoftFloat exists only with the `softfloat` feature.
+        if cfg!(feature = "softfloat") {
+            let mut soft = Config::default();
+            soft.arith.backend = Backend::SoftFloat;
+            cfgs.push(soft);
+        }
+        for cfg in cfgs {
             let hw = Hardware::new(&cfg).unwrap();
             assert!(!hw.prog.uses_generated_kernel());
         }

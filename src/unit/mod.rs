@@ -420,6 +420,21 @@ impl Ids {
     }
 }
 
+/// The configuration of a NORM_COMPUTATION whose cores take the per-kind latencies of
+/// `latencies`: the block alone ([`crate::norm`]) and each of the unit's two children.
+pub(crate) fn norm_config(latencies: &Latencies) -> MachineConfig {
+    let design = design::norm_design();
+    MachineConfig {
+        constants: vec![0; design.constants.len()],
+        cfg_bits: vec![],
+        latencies: design.cores.iter().map(|c| latencies.of(c.kind)).collect(),
+        per_kind: latencies.per_kind(),
+        // The block has no N_CNT; the value is never compared.
+        n_last: 255,
+        children: vec![],
+    }
+}
+
 /// One configuration of the unit, resolved: make [`Unit`]s and [`UntimedModel`]s from it.
 #[derive(Clone, Debug)]
 pub struct Hardware {
@@ -452,6 +467,16 @@ impl Hardware {
     /// latency of 0, on an unknown instance in the overrides, on N_MAX outside 1..=256, or
     /// on a d_THR that is not a positive number.
     pub fn new(config: &Config) -> Result<Self, ConfigError> {
+        Self::with_design(config, design::unit_design())
+    }
+
+    /// [`Self::new`] on a design table as its builder gave it (another one in the tests of
+    /// the table's checks).
+    pub(crate) fn with_design(
+        config: &Config,
+        design: Result<Arc<engine::Design>, design::DesignError>,
+    ) -> Result<Self, ConfigError> {
+        let design = design.map_err(|e| ConfigError(e.to_string()))?;
         let arith = Arith::new(config.arith)?;
         let p = &config.params;
         if !(1..=256).contains(&p.n_max) {
@@ -490,29 +515,9 @@ impl Hardware {
                 )));
             }
         }
-        let design = design::unit_design();
         for (name, l) in &lat.overrides {
             if design.core_id(name).is_none() {
-                let upper = name.to_ascii_uppercase();
-                let mut near: Vec<(usize, &str)> = design
-                    .cores
-                    .iter()
-                    .map(|c| {
-                        (
-                            strsim::levenshtein(&c.name.to_ascii_uppercase(), &upper),
-                            c.name,
-                        )
-                    })
-                    .filter(|(d, _)| *d <= 3)
-                    .collect();
-                near.sort();
-                let hint = match &near[..near.len().min(3)] {
-                    [] => String::new(),
-                    n => format!(
-                        " (nearest: {})",
-                        n.iter().map(|(_, s)| *s).collect::<Vec<_>>().join(", ")
-                    ),
-                };
+                let hint = names::nearest_hint(design.cores.iter().map(|c| c.name), name);
                 return Err(ConfigError(format!(
                     "no IP core instance named {name}{hint}"
                 )));
@@ -555,7 +560,7 @@ impl Hardware {
         constants[design::konst::EV0_Z as usize] = f(p.ev0[2]);
         constants[design::konst::ZERO as usize] = 0;
         constants[design::konst::TWO as usize] = f(2.0);
-        let norm_cfg = crate::norm::norm_config(lat);
+        let norm_cfg = norm_config(lat);
         let cfg = MachineConfig {
             constants,
             cfg_bits: vec![

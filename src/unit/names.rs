@@ -185,22 +185,32 @@ pub(crate) fn design_names(d: &Design, prefix: &str, out: &mut Vec<Name>) {
 /// Up to three names of `kind` (any kind for [`NameKind::Component`], which reads every
 /// block) closest to `name`: same letters up to case, or a small edit distance.
 pub(crate) fn nearest(names: &[Name], name: &str, kind: NameKind) -> Vec<String> {
+    nearest_of(
+        names
+            .iter()
+            .filter(|c| {
+                kind == NameKind::Component
+                    || c.kind == kind
+                    || (kind == NameKind::Control && c.kind == NameKind::Status)
+            })
+            .map(|c| c.name.as_str()),
+        name,
+    )
+}
+
+/// Up to three of `candidates` closest to `name`: same letters up to case, or an edit
+/// distance of at most a third of its length (1 to 3).
+pub(crate) fn nearest_of<'a>(candidates: impl Iterator<Item = &'a str>, name: &str) -> Vec<String> {
     let upper = name.to_ascii_uppercase();
     let limit = (name.len() / 3).clamp(1, 3);
-    let mut scored: Vec<(usize, &str)> = names
-        .iter()
-        .filter(|c| {
-            kind == NameKind::Component
-                || c.kind == kind
-                || (kind == NameKind::Control && c.kind == NameKind::Status)
-        })
+    let mut scored: Vec<(usize, &str)> = candidates
         .map(|c| {
-            let d = if c.name.to_ascii_uppercase() == upper {
+            let d = if c.to_ascii_uppercase() == upper {
                 0
             } else {
-                strsim::levenshtein(&c.name.to_ascii_uppercase(), &upper)
+                strsim::levenshtein(&c.to_ascii_uppercase(), &upper)
             };
-            (d, c.name.as_str())
+            (d, c)
         })
         .filter(|(d, _)| *d <= limit)
         .collect();
@@ -211,6 +221,16 @@ pub(crate) fn nearest(names: &[Name], name: &str, kind: NameKind) -> Vec<String>
         .take(3)
         .map(|(_, s)| s.to_string())
         .collect()
+}
+
+/// `" (nearest: A, B)"` for the names [`nearest_of`] finds, or nothing.
+pub(crate) fn nearest_hint<'a>(candidates: impl Iterator<Item = &'a str>, name: &str) -> String {
+    let near = nearest_of(candidates, name);
+    if near.is_empty() {
+        String::new()
+    } else {
+        format!(" (nearest: {})", near.join(", "))
+    }
 }
 
 /// The error for `name`, which a lookup of `asked` did not find among `names`.

@@ -1,5 +1,7 @@
-//! Whole point clouds: the [`Cloud`] type, [`read_cloud`], which picks a reader by the
-//! file's extension, and [`write_cloud`], which writes a cloud with its normals.
+//! Whole point clouds by file: [`read_cloud`], which picks a reader by the file's
+//! extension, and [`write_cloud`], which picks a writer. The [`Cloud`] type and the
+//! encodings live in [`super::types`], which the readers and writers share; they are
+//! re-exported here.
 //!
 //! | extension | reader | writer |
 //! |---|---|---|
@@ -13,96 +15,9 @@
 
 use std::path::{Path, PathBuf};
 
+pub use super::types::{Cloud, PcdData, PlyEncoding, Viewpoint};
 use super::{InputError, Location};
-use crate::point::{PointNormal, PointStatus};
-
-/// A PCD viewpoint: the sensor's position and orientation (PCD `VIEWPOINT tx ty tz qw qx qy
-/// qz`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Viewpoint {
-    /// Position (tx, ty, tz) in the cloud's frame.
-    pub translation: [f64; 3],
-    /// Orientation as a quaternion (qw, qx, qy, qz).
-    pub rotation: [f64; 4],
-}
-
-impl Default for Viewpoint {
-    fn default() -> Self {
-        Self {
-            translation: [0.0; 3],
-            rotation: [1.0, 0.0, 0.0, 0.0],
-        }
-    }
-}
-
-/// A point cloud as read from a file.
-///
-/// Points are row-major for organized clouds: point `(row, column)` is at
-/// `row * width + column`. Points where a sensor saw nothing are NaN.
-#[derive(Clone, Debug, PartialEq, Default)]
-pub struct Cloud {
-    /// The points.
-    pub points: Vec<[f32; 3]>,
-    /// Columns of an organized cloud; the number of points otherwise.
-    pub width: usize,
-    /// Rows of an organized cloud; 1 otherwise.
-    pub height: usize,
-    /// Whether the points form a grid (a sensor image): `height > 1`, or a width given by
-    /// the user for a format without one.
-    pub organized: bool,
-    /// The viewpoint the file declares (PCD `VIEWPOINT`), if any.
-    pub viewpoint: Option<Viewpoint>,
-    /// Normals stored in the file (`normal_x normal_y normal_z`), if any.
-    pub normals: Option<Vec<[f32; 3]>>,
-    /// Curvatures stored in the file (`curvature`), if any.
-    pub curvature: Option<Vec<f32>>,
-    /// Statuses stored in the file (the `status` column of this crate's CSV), if any.
-    pub status: Option<Vec<PointStatus>>,
-}
-
-impl Cloud {
-    /// An unorganized cloud of points.
-    pub fn unorganized(points: Vec<[f32; 3]>) -> Self {
-        Self {
-            width: points.len(),
-            height: 1,
-            points,
-            ..Self::default()
-        }
-    }
-
-    /// An organized cloud, `width` columns by `points.len() / width` rows.
-    ///
-    /// Returns `None` unless `width` divides the number of points.
-    pub fn organized(points: Vec<[f32; 3]>, width: usize) -> Option<Self> {
-        if width == 0 || !points.len().is_multiple_of(width) {
-            return None;
-        }
-        Some(Self {
-            height: points.len() / width,
-            width,
-            points,
-            organized: true,
-            ..Self::default()
-        })
-    }
-
-    /// The thesis's reconstructed 25 x 25 surface (thesis 3.4), organized.
-    pub fn thesis_surface() -> Self {
-        Self::organized(crate::thesis::surface(), crate::thesis::SIZE)
-            .expect("the surface is 25 x 25")
-    }
-
-    /// Number of points.
-    pub fn len(&self) -> usize {
-        self.points.len()
-    }
-
-    /// Whether there are no points.
-    pub fn is_empty(&self) -> bool {
-        self.points.is_empty()
-    }
-}
+use crate::point::PointNormal;
 
 /// Options of the readers that a file cannot carry itself.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -201,28 +116,6 @@ pub(crate) fn read_bytes(path: &Path) -> Result<Vec<u8>, InputError> {
         .map_err(|e| InputError::new(path, Location::File, format!("cannot read: {e}")))
 }
 
-/// PCD data encodings.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum PcdData {
-    /// `DATA ascii`.
-    Ascii,
-    /// `DATA binary` (little endian).
-    #[default]
-    Binary,
-    /// `DATA binary_compressed` (LZF, one column after another).
-    BinaryCompressed,
-}
-
-/// PLY encodings this crate writes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum PlyEncoding {
-    /// `format ascii 1.0`.
-    Ascii,
-    /// `format binary_little_endian 1.0`.
-    #[default]
-    BinaryLittleEndian,
-}
-
 /// Options of [`write_cloud`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct WriteOptions {
@@ -311,9 +204,4 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
         return Err(WriteError::new(path, e.to_string()));
     }
     Ok(())
-}
-
-/// normal_x, normal_y, normal_z and curvature of one output point.
-pub(crate) fn record(n: &PointNormal) -> [f32; 4] {
-    [n.normal[0], n.normal[1], n.normal[2], n.curvature]
 }

@@ -15,7 +15,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use super::cloud::Cloud;
+use super::types::Cloud;
 use super::{InputError, Location, NumberError, OUT_OF_RANGE, parse_f32};
 use crate::point::{PointNormal, PointStatus};
 
@@ -182,7 +182,7 @@ pub fn encode_csv(cloud: &Cloud, normals: &[PointNormal]) -> Vec<u8> {
     let mut s = String::with_capacity(64 * cloud.points.len() + 64);
     s.push_str("x,y,z,normal_x,normal_y,normal_z,curvature,status\n");
     for (p, n) in cloud.points.iter().zip(normals) {
-        let r = super::cloud::record(n);
+        let r = super::types::record(n);
         let _ = writeln!(
             s,
             "{},{},{},{},{},{},{},{}",

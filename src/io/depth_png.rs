@@ -15,7 +15,7 @@ use std::path::Path;
 
 use png::{BitDepth, ColorType, Decoder, Transformations};
 
-use super::cloud::Cloud;
+use super::types::Cloud;
 use super::{InputError, Location};
 
 /// Pinhole intrinsics; a `None` takes the default named on each field.

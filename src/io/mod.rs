@@ -9,6 +9,7 @@ pub mod depth_png;
 pub mod pcd;
 pub mod ply;
 pub mod text;
+pub mod types;
 
 use std::fmt;
 use std::path::{Path, PathBuf};

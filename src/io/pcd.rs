@@ -20,7 +20,7 @@ use std::path::Path;
 
 use pcd_rs::{DataKind, DynReader, DynRecord, Field, ValueKind};
 
-use super::cloud::{Cloud, PcdData, Viewpoint};
+use super::types::{Cloud, PcdData, Viewpoint};
 use super::{InputError, Location, NumberError, OUT_OF_RANGE, narrow_f64, parse_f32};
 use crate::point::PointNormal;
 
@@ -909,7 +909,7 @@ fn encode_binary(cloud: &Cloud, normals: &[PointNormal], compressed: bool) -> Ve
     )
     .into_bytes();
     let records = cloud.points.iter().zip(normals).map(|(p, n)| {
-        let r = super::cloud::record(n);
+        let r = super::types::record(n);
         [p[0], p[1], p[2], r[0], r[1], r[2], r[3]]
     });
     let record = 4 * OUT_FIELDS.len();
@@ -1084,7 +1084,7 @@ fn encode_with_pcd_rs(
         .map_err(|e| e.to_string())?;
     let mut pushed = Ok(());
     for (p, n) in cloud.points.iter().zip(normals) {
-        let r = super::cloud::record(n);
+        let r = super::types::record(n);
         let rec = DynRecord(
             [p[0], p[1], p[2], r[0], r[1], r[2], r[3]]
                 .iter()

@@ -20,7 +20,7 @@ use ply_rs_bw::ply::{
 };
 use ply_rs_bw::writer::Writer;
 
-use super::cloud::{Cloud, PlyEncoding};
+use super::types::{Cloud, PlyEncoding};
 use super::{InputError, Location, OUT_OF_RANGE, narrow_f64};
 use crate::point::PointNormal;
 
@@ -505,7 +505,7 @@ pub fn encode_ply(
     w.write_header(&mut out, &header)
         .map_err(|e| e.to_string())?;
     for (p, n) in cloud.points.iter().zip(normals) {
-        let r = super::cloud::record(n);
+        let r = super::types::record(n);
         let v = Vertex {
             v: [p[0], p[1], p[2], r[0], r[1], r[2], r[3]],
             overflow: None,

@@ -435,6 +435,20 @@ pub(crate) fn norm_config(latencies: &Latencies) -> MachineConfig {
     }
 }
 
+/// Which of the untimed model's executors runs a configuration. All give the same bits
+/// and cycles; they differ only in speed (docs/speed.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Executor {
+    /// The compiled program's interpreter, one neighbourhood at a time.
+    Interpreter,
+    /// A generated straight-line kernel (`src/unit/generated.rs`), one neighbourhood at a
+    /// time.
+    Kernel,
+    /// The generated lane kernels (`src/unit/generated_lanes.rs`), many neighbourhoods at
+    /// a time.
+    Lanes,
+}
+
 /// One configuration of the unit, resolved: make [`Unit`]s and [`UntimedModel`]s from it.
 #[derive(Clone, Debug)]
 pub struct Hardware {
@@ -1288,8 +1302,30 @@ impl UntimedModel {
         }
     }
 
-    /// Neighbourhoods [`Self::run_batch`] has in flight at once: 8 with the thesis's
-    /// arithmetic, 1 otherwise.
+    /// What runs [`Self::run`]: the generated straight-line kernel where one has this
+    /// configuration's structure and arithmetic, otherwise the program's interpreter.
+    pub fn executor(&self) -> Executor {
+        if self.prog.kernel.is_some() {
+            Executor::Kernel
+        } else {
+            Executor::Interpreter
+        }
+    }
+
+    /// What runs [`Self::run_batch`]: the lanes where a lane kernel has this
+    /// configuration's structure (binary32, native, Intel conditioning), otherwise
+    /// [`Self::run`] on each neighbourhood ([`Self::executor`]).
+    pub fn batch_executor(&self) -> Executor {
+        if self.lanes.is_some() {
+            Executor::Lanes
+        } else {
+            self.executor()
+        }
+    }
+
+    /// Neighbourhoods [`Self::run_batch`] has in flight at once: 16 in
+    /// the iteration when the lanes run this configuration ([`Self::batch_executor`]), 1
+    /// otherwise.
     pub fn lanes(&self) -> usize {
         if self.lanes.is_some() {
             lanes::LANES

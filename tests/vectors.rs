@@ -49,31 +49,18 @@ const OPTION_SETS: [(&str, &[&str]); 2] = [
     ),
 ];
 
+/// The committed sets are the thesis's unit and the two option sets, one directory each
+/// (`regen::every_generated_file_is_current` checks that each is current).
 #[test]
-fn committed_vectors_are_current() {
+fn the_committed_sets_are_the_thesis_and_the_options() {
     let sets = committed_sets();
     let dirs: Vec<&str> = sets.iter().map(|(d, _)| d.trim_end_matches('/')).collect();
     assert_eq!(dirs, ["vectors", "vectors/options", "vectors/binary16"]);
-    let mut report = Vec::new();
-    for (dir, config) in &sets {
-        let dir = dir.trim_end_matches('/');
-        // The other sets inside this one's directory are checked on their own.
-        let inner: Vec<&str> = dirs
-            .iter()
-            .filter_map(|d| d.strip_prefix(dir)?.strip_prefix('/'))
-            .collect();
-        let flags = config_flags(config).unwrap();
-        let problems = common::stale_with("vectors", &flags, &root().join(dir), dir, &inner);
-        if !problems.is_empty() {
-            report.push(format!(
-                "the committed test vectors in {dir}/ are not what the model gives now:\n  {}\n\
-                 Regenerate them with `{}` (and delete the files no longer generated).",
-                problems.join("\n  "),
-                normal_rtl::vectors::command(config).unwrap()
-            ));
-        }
+    for ((dir, config), (option_dir, flags)) in sets[1..].iter().zip(OPTION_SETS) {
+        assert_eq!(dir.trim_end_matches('/'), option_dir);
+        assert_eq!(config_flags(config).unwrap(), flags);
     }
-    assert!(report.is_empty(), "{}", report.join("\n"));
+    assert!(config_flags(&sets[0].1).unwrap().is_empty());
 }
 
 #[test]

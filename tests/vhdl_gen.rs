@@ -1,19 +1,13 @@
-//! The emitted VHDL: the committed hdl/gen/ is current, and the text follows the design
-//! tables and the configuration. (Its behaviour is checked by GHDL: hdl/cosim.sh.)
+//! The emitted VHDL follows the design tables and the configuration. (That the committed
+//! hdl/gen/ is current is `regen::every_generated_file_is_current`'s to check; its
+//! behaviour is checked by GHDL: hdl/cosim.sh.)
 
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 use std::process::Command;
-
-mod common;
 
 use normal_rtl::arith::Format;
 use normal_rtl::unit::{Config, Hardware, NameKind, SigmaMode, StopRule, state_table_markdown};
 use normal_rtl::vhdl::emit;
-
-fn committed() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/hdl/gen"))
-}
 
 fn emitted(c: &Config) -> BTreeMap<String, String> {
     emit(&Hardware::new(c).unwrap())
@@ -23,57 +17,34 @@ fn emitted(c: &Config) -> BTreeMap<String, String> {
         .collect()
 }
 
+/// The core models of hdl/cores/ are one per kind of core the design uses, beside the two
+/// hand-written files; `regen::every_generated_file_is_current` checks that the committed
+/// ones are current and that no model of a dropped kind is left.
 #[test]
-fn committed_vhdl_is_current() {
-    let problems = common::stale("vhdl", &committed(), "hdl/gen");
-    assert!(
-        problems.is_empty(),
-        "the committed VHDL is not what the design tables give now:\n  {}\n\
-         Regenerate it with `{}` (and delete the files no longer generated).",
-        problems.join("\n  "),
-        normal_rtl::vhdl::COMMAND
-    );
-}
-
-/// The core models of hdl/cores/ and their bench's top entity are what the core list
-/// writes (rewritten first under `NORMAL_RTL_REGENERATE`), and every other `fp_*.vhd`
-/// there is one of the two hand-written files, so that a core dropped from the list
-/// leaves no stale model behind.
-#[test]
-fn core_models_are_current() {
-    let hdl = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/hdl"));
+fn one_core_model_per_kind() {
     let files = normal_rtl::vhdl::cores::model_files();
-    let mut stale = Vec::new();
-    for f in &files {
-        let path = hdl.join(&f.path);
-        if std::env::var_os("NORMAL_RTL_REGENERATE").is_some() {
-            std::fs::write(&path, &f.contents).unwrap();
-        }
-        if std::fs::read_to_string(&path).ok().as_deref() != Some(f.contents.as_str()) {
-            stale.push(format!("hdl/{}", f.path));
-        }
-    }
-    assert!(
-        stale.is_empty(),
-        "stale: {}; regenerate with `{}`",
-        stale.join(", "),
-        normal_rtl::vhdl::cores::COMMAND
-    );
-    let mut models: Vec<String> = common::files(&hdl.join("cores"))
-        .into_keys()
-        .filter(|p| p.starts_with("fp_") && p.ends_with(".vhd"))
-        .filter(|p| p != "fp_pkg.vhd" && p != "fp_pipe.vhd")
-        .map(|p| format!("cores/{p}"))
-        .collect();
-    let mut listed: Vec<String> = files
+    let mut listed: Vec<&str> = files
         .iter()
-        .map(|f| f.path.clone())
-        .filter(|p| p.starts_with("cores/"))
+        .map(|f| f.path.as_str())
+        .filter(|p| p.starts_with("cores/fp_"))
         .collect();
-    models.sort();
     listed.sort();
-    assert_eq!(models, listed, "hdl/cores/fp_*.vhd against the core list");
-    assert_eq!(listed.len(), 8);
+    // Thesis 4.3.2: adder, subtractor, multiplier, divider, square root, absolute value,
+    // and the comparator as LT and LE.
+    assert_eq!(
+        listed,
+        [
+            "cores/fp_abs.vhd",
+            "cores/fp_add.vhd",
+            "cores/fp_div.vhd",
+            "cores/fp_le.vhd",
+            "cores/fp_lt.vhd",
+            "cores/fp_mul.vhd",
+            "cores/fp_sqrt.vhd",
+            "cores/fp_sub.vhd"
+        ]
+    );
+    assert!(files.iter().any(|f| f.path == "tb/tb_fp_cores.vhd"));
 }
 
 /// Every register, core and counter of both blocks (as the model names them) is an

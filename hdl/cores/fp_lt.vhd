@@ -1,6 +1,6 @@
 -- fp_lt: the ALTERA_FP_FUNCTIONS comparator, less-than output (a < b), binary32.
 -- Generated from the core list of src/vhdl/cores.rs; do not edit. Rewritten by
---   NORMAL_RTL_REGENERATE=1 cargo test --release --test vhdl_gen core_models_are_current
+--   cargo xtask regen
 -- A behavioural model for simulation: in Quartus, the ALTERA_FP_FUNCTIONS core generated
 -- under this entity name with the same ports (and the same latency) replaces this file.
 --

@@ -3,7 +3,7 @@
 -- (fp_core_check.vhd), all on one clock, which stops when every check is done.
 -- hdl/run_cores.sh runs it.
 -- Generated from the core list of src/vhdl/cores.rs; do not edit. Rewritten by
---   NORMAL_RTL_REGENERATE=1 cargo test --release --test vhdl_gen core_models_are_current
+--   cargo xtask regen
 
 library ieee;
 use ieee.std_logic_1164.all;

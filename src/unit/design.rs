@@ -1949,7 +1949,7 @@ mod tests {
         assert!(norm_table().is_ok());
         // Every control signal is asserted somewhere: none is declared for nothing.
         let d = unit_design().unwrap();
-        assert!(d.signals.iter().any(|&s| s == "DONE"));
+        assert!(d.signals.contains(&"DONE"));
         assert_eq!(unit_design_edited(|_| {}).unwrap().signals, d.signals);
     }
 

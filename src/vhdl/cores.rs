@@ -14,9 +14,9 @@ use crate::arith::OpKind;
 use crate::ip::thesis_latency;
 use crate::vectors::GeneratedFile;
 
-/// The test that rewrites the core models (see [`model_files`]).
-pub const COMMAND: &str =
-    "NORMAL_RTL_REGENERATE=1 cargo test --release --test vhdl_gen core_models_are_current";
+/// The command that rewrites the core models (see [`model_files`]), with every other
+/// generated file.
+pub const COMMAND: &str = "cargo xtask regen";
 
 /// One kind of IP core as its VHDL model has it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -72,8 +72,8 @@ pub fn core_model(kind: OpKind) -> &'static CoreModel {
 }
 
 /// The generated files, by path relative to `hdl/`: `cores/<entity>.vhd` for every core
-/// of [`CORES`] and `tb/tb_fp_cores.vhd`. `cargo test --release --test vhdl_gen` fails
-/// when the committed ones differ; [`COMMAND`] rewrites them.
+/// of [`CORES`] and `tb/tb_fp_cores.vhd`. The staleness test of the generated files
+/// fails when the committed ones differ; [`COMMAND`] rewrites them.
 pub fn model_files() -> Vec<GeneratedFile> {
     let mut files: Vec<GeneratedFile> = CORES
         .iter()

@@ -1,4 +1,4 @@
-//! Tests of crate internals, so they live beside the engine rather than under `tests/`:
+//! Tests of crate internals, so they live in `src/unit/` rather than under `tests/`:
 //! the clocking discipline of the engine's machine on a design of one register and one
 //! core (what a register loaded from an advancing core sees), and every generated kernel
 //! against the interpreter of its program and the cycle model.

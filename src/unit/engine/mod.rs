@@ -37,7 +37,9 @@ mod tests;
 pub(crate) use machine::PlanStatus;
 pub use machine::{Machine, MachineConfig, Static};
 pub use program::{Program, UntimedState};
-// The compiled program's whole shape, for the emitters that read it (`kernel_gen.rs`).
+// The compiled program's whole shape, for what reads it outside the engine: the kernel
+// emitters and their choice (`kernel_gen.rs`, `lanes_gen.rs`, `recipe.rs`), the periodic
+// tail (`periodic.rs`), the generated kernels, and the slots `hardware.rs` reads.
 #[allow(unused_imports)]
 pub(crate) use program::{Alu, Block, BlockExit, Inst, Layout, Op, SLOTS, Slot, SlotTest};
 pub use table::{

@@ -122,7 +122,9 @@ fn files_under(dir: &Path) -> BTreeMap<String, PathBuf> {
     out
 }
 
-/// Every family of committed generated files, as the code writes them now.
+/// Every family of committed generated files, as the code writes them now. (The SVG
+/// renderings of the state diagrams are Graphviz's, whose output depends on its version;
+/// `cargo xtask regen` draws them where Graphviz is installed, and they are not checked.)
 pub fn families() -> Result<Vec<Family>, String> {
     let thesis = Hardware::new(&Config::default()).map_err(|e| e.to_string())?;
     let mut out = vec![
@@ -166,6 +168,16 @@ pub fn families() -> Result<Vec<Family>, String> {
             }],
             owns: Owns::Written,
         },
+        Family {
+            name: "the controllers' state diagrams".into(),
+            dir: "docs".into(),
+            files: state_diagrams(&thesis, &options_config())?,
+            owns: Owns::Pattern {
+                prefixes: vec!["states_"],
+                suffix: ".dot",
+                hand_written: Vec::new(),
+            },
+        },
     ];
     let sets = crate::vectors::committed_sets();
     let dirs: Vec<String> = sets
@@ -189,6 +201,32 @@ pub fn families() -> Result<Vec<Family>, String> {
         });
     }
     Ok(out)
+}
+
+/// The thesis's unit with both options that add states: the trace-following shift and the
+/// data start vector.
+fn options_config() -> Config {
+    let mut c = Config::default();
+    c.params.sigma_mode = crate::unit::SigmaMode::Trace;
+    c.params.start_vector = crate::unit::StartVector::Data;
+    c
+}
+
+/// `states_ne1.dot` and `states_norm_computation.dot` for the thesis's configuration, and
+/// `states_ne1_options.dot` with the options of `options`.
+fn state_diagrams(thesis: &Hardware, options: &Config) -> Result<Vec<GeneratedFile>, String> {
+    let opt = Hardware::new(options).map_err(|e| e.to_string())?;
+    let file = |name: &str, suffix: &str, contents: String| GeneratedFile {
+        path: format!("states_{}{suffix}.dot", name.to_ascii_lowercase()),
+        contents,
+    };
+    let mut files: Vec<GeneratedFile> = crate::unit::state_diagrams_dot(thesis)
+        .into_iter()
+        .map(|(n, dot)| file(n, "", dot))
+        .collect();
+    let (n, dot) = crate::unit::state_diagrams_dot(&opt).swap_remove(0);
+    files.push(file(n, "_options", dot));
+    Ok(files)
 }
 
 /// How the committed files under `root` differ from what the code writes now: one line

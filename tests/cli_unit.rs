@@ -82,3 +82,37 @@ fn malformed_neighbourhood_file_exits_2_naming_file_and_line() {
     assert!(err.contains(&format!("{}:2:", f.display())), "{err}");
     assert!(out.stdout.is_empty());
 }
+
+/// `thesis --states --format dot` prints the two controllers' diagrams as the library
+/// draws them for the configuration given, the options' states included when they are on;
+/// `--format` alone is refused.
+#[test]
+fn thesis_states_as_dot_follows_the_options() {
+    let run = |args: &[&str]| {
+        let out = bin().args(args).output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let thesis = run(&["thesis", "--states", "--format", "dot"]);
+    let dots = normal_rtl::unit::state_diagrams_dot(
+        &normal_rtl::unit::Hardware::new(&normal_rtl::unit::Config::default()).unwrap(),
+    );
+    assert_eq!(thesis, format!("{}{}", dots[0].1, dots[1].1));
+    assert!(!thesis.contains("SV_CLR ["));
+    let options = run(&[
+        "thesis",
+        "--states",
+        "--format",
+        "dot",
+        "--start-vector",
+        "data",
+    ]);
+    assert!(options.contains("SV_CLR ["));
+    let out = bin().args(["thesis", "--format", "dot"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--states"));
+}

@@ -22,8 +22,21 @@ pub struct Args {
     /// Print the controller's state table (Markdown, with each state's cost) and exit.
     #[arg(long)]
     pub states: bool,
+    /// The form of `--states`: a Markdown table, or Graphviz DOT state diagrams of NE1 and
+    /// NORM_COMPUTATION (render with `dot -Tsvg`), as this configuration builds them.
+    #[arg(long, value_enum, default_value_t = StatesFormat::Markdown, requires = "states")]
+    pub format: StatesFormat,
     #[command(flatten)]
     pub unit: UnitArgs,
+}
+
+/// The forms `--states` prints.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StatesFormat {
+    /// The state table as Markdown (docs/states.md).
+    Markdown,
+    /// Graphviz DOT: one digraph for NE1, one for NORM_COMPUTATION.
+    Dot,
 }
 
 fn to64(p: &[[f32; 3]; 9]) -> Vec<[f64; 3]> {
@@ -33,7 +46,14 @@ fn to64(p: &[[f32; 3]; 9]) -> Vec<[f64; 3]> {
 pub fn run(a: Args) -> Result<(), CliError> {
     if a.states {
         let hw = Hardware::new(&a.unit.config(None))?;
-        print!("{}", normal_rtl::unit::state_table_markdown(&hw));
+        match a.format {
+            StatesFormat::Markdown => print!("{}", normal_rtl::unit::state_table_markdown(&hw)),
+            StatesFormat::Dot => {
+                for (_, dot) in normal_rtl::unit::state_diagrams_dot(&hw) {
+                    print!("{dot}");
+                }
+            }
+        }
         return Ok(());
     }
     let regions = thesis::regions();

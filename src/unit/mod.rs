@@ -94,7 +94,7 @@ pub use hardware::Hardware;
 pub use latency::LatencyFormula;
 pub use names::{Name, NameError, NameKind};
 pub use output::{Cycles, Output, Status, Timeout};
-pub use states::state_table_markdown;
+pub use states::{state_diagrams_dot, state_table_markdown};
 pub use untimed::{Executor, UntimedModel};
 
 pub(crate) use hardware::norm_config;

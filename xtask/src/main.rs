@@ -5,10 +5,12 @@
 //!   `hdl/gen/`, the IP core models, `docs/states.md`, the test vectors) and removes the
 //!   files a family no longer writes. Run it once after a change to the design table,
 //!   then the tests.
+//!   Where Graphviz's `dot` is installed, it also draws each state diagram
+//!   (`docs/states_*.dot`) as the SVG beside it; without it, it says so and leaves them.
 //! - `regen --check`: writes nothing; lists the stale files and fails if there are any.
 
 use std::path::Path;
-use std::process::ExitCode;
+use std::process::{Command, ExitCode};
 
 const USAGE: &str = "usage: cargo xtask regen [--check]";
 
@@ -63,11 +65,48 @@ fn main() -> ExitCode {
                 ch.removed.len(),
                 ch.unchanged
             );
-            ExitCode::SUCCESS
+            render_state_diagrams(root, &families)
         }
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::FAILURE
         }
     }
+}
+
+/// Draws every `docs/states_*.dot` as the SVG beside it with Graphviz, where it is
+/// installed (Debian `graphviz`); its output depends on its version, so the SVGs are not
+/// checked for staleness.
+fn render_state_diagrams(root: &Path, families: &[normal_rtl::regen::Family]) -> ExitCode {
+    let dots: Vec<_> = families
+        .iter()
+        .filter(|f| f.dir == "docs")
+        .flat_map(|f| &f.files)
+        .filter(|f| f.path.ends_with(".dot"))
+        .map(|f| root.join("docs").join(&f.path))
+        .collect();
+    if Command::new("dot").arg("-V").output().is_err() {
+        println!("Graphviz's dot is not installed: the state diagrams' SVGs are left as they are");
+        return ExitCode::SUCCESS;
+    }
+    for dot in dots {
+        let svg = dot.with_extension("svg");
+        match Command::new("dot")
+            .arg("-Tsvg")
+            .arg(&dot)
+            .arg("-o")
+            .arg(&svg)
+            .status()
+        {
+            Ok(s) if s.success() => println!(
+                "drew    {}",
+                svg.strip_prefix(root).unwrap_or(&svg).display()
+            ),
+            _ => {
+                eprintln!("error: dot -Tsvg {} failed", dot.display());
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    ExitCode::SUCCESS
 }

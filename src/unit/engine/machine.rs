@@ -489,6 +489,11 @@ impl Static {
         })
     }
 
+    /// The resolved child machine `i` (a NORM_COMPUTATION instance).
+    pub fn child(&self, i: usize) -> &Arc<Static> {
+        &self.children[i]
+    }
+
     /// The latency a wait state counts to (0 for other states).
     pub fn wait_target(&self, state: u16) -> u32 {
         self.plans[state as usize].wait_target

@@ -116,30 +116,22 @@ fn quoted() -> Vec<Quoted> {
         ),
     ];
     for (format, rom, start, delta) in rows {
-        let mut c = frame_config();
-        c.arith.format = format;
-        c.params.rom_coordinates = rom;
-        c.params.start_vector = start;
-        c.params.delta = delta;
-        v.push(Quoted {
-            config: c,
-            quoted_in: "README.md and docs/design-space.md (the design-space table)",
-        });
+        let mut config = frame_config();
+        config.arith.format = format;
+        config.params.rom_coordinates = rom;
+        config.params.start_vector = start;
+        config.params.delta = delta;
+        let quoted_in = "README.md and docs/design-space.md (the design-space table)";
+        v.push(Quoted { config, quoted_in });
     }
     // docs/design.md: the lanes run all eight structures (stop rule x shift x start).
-    for stop_rule in [StopRule::Relative, StopRule::Absolute] {
-        for sigma_mode in [SigmaMode::Fixed, SigmaMode::Trace] {
-            for start_vector in [StartVector::Fixed, StartVector::Data] {
-                let mut c = Config::default();
-                c.params.stop_rule = stop_rule;
-                c.params.sigma_mode = sigma_mode;
-                c.params.start_vector = start_vector;
-                v.push(Quoted {
-                    config: c,
-                    quoted_in: "docs/design.md (the eight structures on the lanes)",
-                });
-            }
-        }
+    for i in 0..8 {
+        let mut config = Config::default();
+        config.params.stop_rule = [StopRule::Relative, StopRule::Absolute][i & 1];
+        config.params.sigma_mode = [SigmaMode::Fixed, SigmaMode::Trace][i >> 1 & 1];
+        config.params.start_vector = [StartVector::Fixed, StartVector::Data][i >> 2];
+        let quoted_in = "docs/design.md (the eight structures on the lanes)";
+        v.push(Quoted { config, quoted_in });
     }
     v
 }

@@ -121,42 +121,37 @@ impl Builder {
             .push(format!("{ctx}no {what} named {name} is declared{hint}"));
         0
     }
+    /// The index of `name` among the names `names` lists (in index order), or a problem.
+    fn lookup(
+        &mut self,
+        what: &str,
+        name: &str,
+        names: impl Fn(&Design) -> Vec<&'static str>,
+    ) -> u16 {
+        let names = names(&self.d);
+        match names.iter().position(|&n| n == name) {
+            Some(i) => i as u16,
+            None => self.missing(what, name, names.into_iter()),
+        }
+    }
     /// A control signal a state asserts: one some block declared.
     fn asserted(&mut self, name: &str) -> u16 {
-        match self.d.signal_id(name) {
-            Some(i) => i,
-            None => {
-                let names: Vec<&str> = self.d.signals.clone();
-                self.missing("control signal", name, names.into_iter())
-            }
-        }
+        self.lookup("control signal", name, |d| d.signals.clone())
     }
     fn reg_id(&mut self, name: &str) -> u16 {
-        match self.d.reg_id(name) {
-            Some(i) => i,
-            None => {
-                let names: Vec<&str> = self.d.regs.iter().map(|r| r.name).collect();
-                self.missing("register", name, names.into_iter())
-            }
-        }
+        self.lookup("register", name, |d| {
+            d.regs.iter().map(|r| r.name).collect()
+        })
     }
     fn core_id(&mut self, name: &str) -> u16 {
-        match self.d.core_id(name) {
-            Some(i) => i,
-            None => {
-                let names: Vec<&str> = self.d.cores.iter().map(|c| c.name).collect();
-                self.missing("IP core", name, names.into_iter())
-            }
-        }
+        self.lookup("IP core", name, |d| {
+            d.cores.iter().map(|c| c.name).collect()
+        })
     }
     fn cnt_id(&mut self, name: &str) -> u16 {
-        match self.d.counter_id(name) {
-            Some(i) => i,
-            None => {
-                let names: Vec<&str> = self.d.counters.iter().map(|c| c.name).collect();
-                self.missing("counter", name, names.into_iter())
-            }
-        }
+        self.lookup("counter", name, |d| {
+            d.counters.iter().map(|c| c.name).collect()
+        })
     }
     /// A 32-bit register; its D input is set later with [`Self::wire`].
     fn reg(
@@ -245,22 +240,12 @@ impl Builder {
         Src::Core(self.core_id(name))
     }
     fn st_id(&mut self, name: &str) -> u16 {
-        match self.d.state_id(name) {
-            Some(i) => i,
-            None => {
-                let names: Vec<&str> = self.d.states.iter().map(|s| s.name).collect();
-                self.missing("state", name, names.into_iter())
-            }
-        }
+        self.lookup("state", name, |d| d.states.iter().map(|s| s.name).collect())
     }
     fn status_id(&mut self, name: &str) -> u16 {
-        match self.d.status_id(name) {
-            Some(i) => i,
-            None => {
-                let names: Vec<&str> = self.d.statuses.iter().map(|s| s.name).collect();
-                self.missing("status signal", name, names.into_iter())
-            }
-        }
+        self.lookup("status signal", name, |d| {
+            d.statuses.iter().map(|s| s.name).collect()
+        })
     }
 
     /// The design, or every problem found while building it and every declared control

@@ -22,10 +22,6 @@ pub const MIN_MAP_WIDTH: usize = 256;
 pub const NO_NORMAL: [u8; 3] = [128, 128, 128];
 
 const BACKGROUND: [u8; 3] = [255, 255, 255];
-const INK: [u8; 3] = [0, 0, 0];
-const GAP: usize = 8;
-/// Font scale: each font pixel becomes a 2 x 2 block.
-const TEXT_SCALE: usize = 2;
 
 /// An RGB image, row-major, 3 bytes a pixel.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -177,17 +173,6 @@ fn glyph(c: char) -> [u8; 7] {
     }
 }
 
-const GLYPH_W: usize = 6 * TEXT_SCALE;
-const GLYPH_H: usize = 7 * TEXT_SCALE;
-
-fn text_width(s: &str) -> usize {
-    s.chars().count() * GLYPH_W
-}
-
-fn draw_text(img: &mut Image, x: usize, y: usize, s: &str) {
-    draw_text_scaled(img, x, y, s, TEXT_SCALE, INK);
-}
-
 /// Draws `s` in the 5 x 7 font (upper case; characters it lacks are blank), each font
 /// pixel a `scale` x `scale` block, from the top-left corner (x, y).
 pub(crate) fn draw_text_scaled(
@@ -221,21 +206,82 @@ pub(crate) fn text_width_scaled(s: &str, scale: usize) -> usize {
     s.chars().count() * 6 * scale
 }
 
+/// The embedded font's family name, registered with plotters on first use: Liberation Sans
+/// (`assets/fonts/`, SIL Open Font License 1.1), so that text is drawn the same on every
+/// machine and no system font is looked up.
+pub(crate) fn font_family() -> &'static str {
+    static REGISTERED: std::sync::Once = std::sync::Once::new();
+    REGISTERED.call_once(|| {
+        plotters::style::register_font(
+            "sans-serif",
+            plotters::style::FontStyle::Normal,
+            include_bytes!("../assets/fonts/LiberationSans-Regular.ttf"),
+        )
+        .unwrap_or_else(|_| panic!("the embedded font is a valid TrueType font"));
+    });
+    "sans-serif"
+}
+
+/// Layout of [`render`], in pixels.
+const MARGIN: usize = 12;
+const TITLE_H: usize = 28;
+const LEGEND_H: usize = 112;
+/// Diameter of the normal map's colour wheels.
+const WHEEL: usize = 64;
+const BAR_H: usize = 14;
+
+/// Where [`render`] puts the two maps and the colour wheels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MapLayout {
+    /// The normal map's left edge.
+    pub normal_x: usize,
+    /// The slope map's left edge.
+    pub slope_x: usize,
+    /// The maps' top edge.
+    pub top: usize,
+    /// Width and height of each map (the cloud's, scaled up by a whole factor).
+    pub size: (usize, usize),
+    /// The centres of the two colour wheels under the normal map: normals with `nz > 0`,
+    /// then `nz < 0`.
+    pub wheel_centres: [(usize, usize); 2],
+}
+
+impl MapLayout {
+    /// The layout for a cloud of `width` x `height` points.
+    pub fn of(width: usize, height: usize) -> Self {
+        let scale = MIN_MAP_WIDTH.div_ceil(width.max(1)).max(1);
+        let size = (width * scale, height * scale);
+        let top = MARGIN + TITLE_H;
+        let (r, y) = (WHEEL / 2, top + size.1 + MARGIN + WHEEL / 2);
+        Self {
+            normal_x: MARGIN,
+            slope_x: 2 * MARGIN + size.0,
+            top,
+            size,
+            wheel_centres: [(MARGIN + r, y), (2 * MARGIN + WHEEL + r, y)],
+        }
+    }
+
+    fn image_size(&self) -> (usize, usize) {
+        (
+            self.slope_x + self.size.0 + MARGIN,
+            self.top + self.size.1 + LEGEND_H,
+        )
+    }
+}
+
 /// The picture of an organized cloud's normals (`normals[row * width + column]`, NaN
-/// where there is none), with slopes measured from `up`.
+/// where there is none), with slopes measured from `up`: the two maps side by side
+/// ([`MapLayout`]), titled; under the normal map its colour wheels (the colour of every
+/// normal, `nx` to the right and `ny` up, for `nz > 0` and for `nz < 0`) and the no-normal
+/// grey; under the slope map its scale in degrees.
 pub fn render(width: usize, height: usize, normals: &[[f32; 3]], up: [f64; 3]) -> Image {
     assert_eq!(normals.len(), width * height, "one normal per pixel");
-    let scale = MIN_MAP_WIDTH.div_ceil(width.max(1)).max(1);
-    let (mw, mh) = (width * scale, height * scale);
-    let title_h = GLYPH_H + GAP;
-    let bar_h = 16;
-    let legend_h = GAP + bar_h + 4 + GLYPH_H + GAP;
-    let img_w = GAP + mw + GAP + mw + GAP;
-    let img_h = GAP + title_h + mh + legend_h;
+    let l = MapLayout::of(width, height);
+    let scale = l.size.0 / width.max(1);
+    let (img_w, img_h) = l.image_size();
     let mut img = Image::new(img_w, img_h, BACKGROUND);
-    let (x0, x1, y0) = (GAP, 2 * GAP + mw, GAP + title_h);
-    draw_text(&mut img, x0, GAP, "NORMALS (N+1)/2 = RGB");
-    draw_text(&mut img, x1, GAP, "SLOPE TO UP");
+    // The maps are images: their pixels are written directly.
     for r in 0..height {
         for c in 0..width {
             let n = normals[r * width + c];
@@ -246,27 +292,89 @@ pub fn render(width: usize, height: usize, normals: &[[f32; 3]], up: [f64; 3]) -
             } else {
                 NO_NORMAL
             };
-            img.fill(x0 + c * scale, y0 + r * scale, scale, scale, nc);
-            img.fill(x1 + c * scale, y0 + r * scale, scale, scale, sc);
+            let (x, y) = (c * scale, l.top + r * scale);
+            img.fill(l.normal_x + x, y, scale, scale, nc);
+            img.fill(l.slope_x + x, y, scale, scale, sc);
         }
     }
-    // Colour bar under the slope map, 0 to 90 degrees left to right.
-    let by = y0 + mh + GAP;
-    for x in 0..mw {
-        let deg = 90.0 * x as f64 / (mw.max(2) - 1) as f64;
-        img.fill(x1 + x, by, 1, bar_h, slope_colour(deg));
+    // The colour wheels: the normal (u, v, +-sqrt(1 - u^2 - v^2)) at offset (u, -v) R.
+    let rad = (WHEEL / 2) as f64;
+    for (&(cx, cy), sign) in l.wheel_centres.iter().zip([1.0, -1.0]) {
+        for dy in 0..WHEEL {
+            for dx in 0..WHEEL {
+                let u = (dx as f64 + 0.5 - rad) / rad;
+                let v = (rad - dy as f64 - 0.5) / rad;
+                let rr = u * u + v * v;
+                if rr <= 1.0 {
+                    let n = [u as f32, v as f32, (sign * (1.0 - rr).sqrt()) as f32];
+                    img.set(cx + dx - WHEEL / 2, cy + dy - WHEEL / 2, normal_colour(n));
+                }
+            }
+        }
     }
-    let ty = by + bar_h + 4;
-    for (deg, label) in [(0.0, "0°"), (45.0, "45°"), (90.0, "90°")] {
-        let cx = x1 + (mw.saturating_sub(1) as f64 * deg / 90.0).round() as usize;
-        img.fill(cx, by + bar_h, 1, 3, INK);
-        let w = text_width(label);
-        let lx = cx.saturating_sub(w / 2).clamp(x1, x1 + mw - w.min(mw));
-        draw_text(&mut img, lx, ty, label);
+    // The slope scale, 0 to 90 degrees left to right.
+    let bar_y = l.top + l.size.1 + MARGIN + 20;
+    let (bx, bw) = (l.slope_x, l.size.0);
+    for x in 0..bw {
+        let deg = 90.0 * x as f64 / (bw.max(2) - 1) as f64;
+        img.fill(bx + x, bar_y, 1, BAR_H, slope_colour(deg));
     }
-    // Under the normal map: what grey means.
-    img.fill(x0, by, bar_h, bar_h, NO_NORMAL);
-    draw_text(&mut img, x0 + bar_h + 6, by + 1, "NO NORMAL");
+    // The no-normal swatch beside the wheels.
+    let (wx, wy) = l.wheel_centres[1];
+    let lx = wx + WHEEL / 2 + MARGIN;
+    let sw_y = wy + 4;
+    img.fill(lx, sw_y, BAR_H, BAR_H, NO_NORMAL);
+    let text = |img: &mut Image| -> Result<(), String> {
+        use plotters::prelude::*;
+        let (w, h) = (img.width as u32, img.height as u32);
+        let root = BitMapBackend::with_buffer(&mut img.rgb, (w, h)).into_drawing_area();
+        let e = |e: DrawingAreaErrorKind<_>| e.to_string();
+        let font = font_family();
+        let title = TextStyle::from((font, 16).into_font()).color(&BLACK);
+        let small = TextStyle::from((font, 13).into_font()).color(&BLACK);
+        let at = |x: usize, y: usize| (x as i32, y as i32);
+        let centred = |s: &str, x: usize, y: usize| -> Result<(), String> {
+            let tw = root.estimate_text_size(s, &small).map_err(e)?.0 as usize;
+            root.draw_text(s, &small, at(x.saturating_sub(tw / 2), y))
+                .map_err(e)
+        };
+        root.draw_text(
+            "Normals: (n + 1) / 2 as RGB",
+            &title,
+            at(l.normal_x, MARGIN),
+        )
+        .map_err(e)?;
+        root.draw_text("Slope from the up axis", &title, at(l.slope_x, MARGIN))
+            .map_err(e)?;
+        for (&(cx, cy), label) in l.wheel_centres.iter().zip(["nz > 0", "nz < 0"]) {
+            centred(label, cx, cy + WHEEL / 2 + 4)?;
+        }
+        root.draw_text("nx to the right, ny up", &small, at(lx, wy - 22))
+            .map_err(e)?;
+        root.draw_text("no normal", &small, at(lx + BAR_H + 6, sw_y))
+            .map_err(e)?;
+        root.draw_text(
+            "slope in degrees (0: facing up, 90: vertical)",
+            &small,
+            at(bx, bar_y - 18),
+        )
+        .map_err(e)?;
+        for deg in [0, 30, 60, 90] {
+            let x = bx + ((bw.saturating_sub(1)) as f64 * f64::from(deg) / 90.0).round() as usize;
+            root.draw(&Rectangle::new(
+                [at(x, bar_y + BAR_H), at(x + 1, bar_y + BAR_H + 4)],
+                BLACK.filled(),
+            ))
+            .map_err(e)?;
+            let label = format!("{deg}°");
+            let tw = root.estimate_text_size(&label, &small).map_err(e)?.0 as usize;
+            let tx = x.saturating_sub(tw / 2).clamp(bx, bx + bw - tw.min(bw));
+            root.draw_text(&label, &small, at(tx, bar_y + BAR_H + 6))
+                .map_err(e)?;
+        }
+        root.present().map_err(e)
+    };
+    text(&mut img).unwrap_or_else(|e| panic!("drawing into a bitmap of its own size: {e}"));
     img
 }
 
@@ -305,13 +413,46 @@ mod tests {
         // 2 x 1 cloud: a flat normal and a missing one; scaled up to 256 px per map.
         let n = [[0.0, 0.0, 1.0], [f32::NAN; 3]];
         let img = render(2, 1, &n, [0.0, 0.0, 1.0]);
-        let y = GAP + GLYPH_H + GAP + 10;
-        assert_eq!(img.pixel(GAP + 10, y), [128, 128, 255]);
-        assert_eq!(img.pixel(GAP + 200, y), NO_NORMAL);
-        let x1 = 2 * GAP + 256;
-        assert_eq!(img.pixel(x1 + 10, y), slope_colour(0.0));
-        assert_eq!(img.pixel(x1 + 200, y), NO_NORMAL);
-        assert_eq!(img.width, 3 * GAP + 512);
+        let l = MapLayout::of(2, 1);
+        assert_eq!(l.size, (256, 128));
+        let y = l.top + 10;
+        assert_eq!(img.pixel(l.normal_x + 10, y), [128, 128, 255]);
+        assert_eq!(img.pixel(l.normal_x + 200, y), NO_NORMAL);
+        assert_eq!(img.pixel(l.slope_x + 10, y), slope_colour(0.0));
+        assert_eq!(img.pixel(l.slope_x + 200, y), NO_NORMAL);
+        assert_eq!(l.slope_x, l.normal_x + 256 + MARGIN);
+        assert_eq!(img.width, l.slope_x + 256 + MARGIN);
         assert!(img.encode_png().unwrap().starts_with(b"\x89PNG"));
+    }
+
+    #[test]
+    fn the_wheels_show_the_normal_colours_and_the_titles_are_drawn() {
+        let img = render(4, 4, &[[0.0, 0.0, 1.0]; 16], [0.0, 0.0, 1.0]);
+        let l = MapLayout::of(4, 4);
+        // (0, 0, 1) and (0, 0, -1) at the centres; a normal tilted to +x (more red) right
+        // of them, to +y (more green) above them.
+        for (&(cx, cy), blue) in l.wheel_centres.iter().zip([255u8, 0]) {
+            let c = img.pixel(cx, cy);
+            assert!(c[0].abs_diff(128) <= 3 && c[1].abs_diff(128) <= 3, "{c:?}");
+            assert!(c[2].abs_diff(blue) <= 3, "{c:?}");
+            assert!(img.pixel(cx + 28, cy)[0] > 225);
+            assert!(img.pixel(cx, cy - 28)[1] > 225);
+            // Outside the wheel, the background.
+            assert_eq!(
+                img.pixel(cx + WHEEL / 2 - 2, cy - WHEEL / 2 + 2),
+                BACKGROUND
+            );
+        }
+        // The titles are text: dark pixels in the title band above both maps.
+        let dark = |x0: usize, x1: usize| {
+            (MARGIN..MARGIN + 20)
+                .any(|y| (x0..x1).any(|x| img.pixel(x, y).iter().all(|&v| v < 100)))
+        };
+        assert!(dark(l.normal_x, l.normal_x + 200));
+        assert!(dark(l.slope_x, l.slope_x + 200));
+        // Nothing is drawn over the maps.
+        for y in l.top..l.top + l.size.1 {
+            assert_eq!(img.pixel(l.normal_x + l.size.0 / 2, y), [128, 128, 255]);
+        }
     }
 }

@@ -19,6 +19,35 @@ use std::path::{Path, PathBuf};
 use crate::unit::{Config, Hardware, state_table_markdown};
 use crate::vectors::GeneratedFile;
 
+/// One generated file: its path relative to its family's directory, and its bytes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct File {
+    /// Relative path, `/`-separated.
+    pub path: String,
+    /// Contents (text or, for a picture, binary).
+    pub bytes: Vec<u8>,
+}
+
+impl From<GeneratedFile> for File {
+    fn from(f: GeneratedFile) -> Self {
+        Self {
+            path: f.path,
+            bytes: f.contents.into_bytes(),
+        }
+    }
+}
+
+fn text(path: &str, contents: String) -> File {
+    File {
+        path: path.into(),
+        bytes: contents.into_bytes(),
+    }
+}
+
+fn files(v: Vec<GeneratedFile>) -> Vec<File> {
+    v.into_iter().map(File::from).collect()
+}
+
 /// The one command that regenerates every committed generated file.
 pub const COMMAND: &str = "cargo xtask regen";
 
@@ -54,7 +83,7 @@ pub struct Family {
     /// Their directory, relative to the repository's root (`""` for the root itself).
     pub dir: String,
     /// The files as the code writes them now (paths relative to `dir`).
-    pub files: Vec<GeneratedFile>,
+    pub files: Vec<File>,
     /// Which files under `dir` the family owns.
     pub owns: Owns,
 }
@@ -132,27 +161,21 @@ pub fn families() -> Result<Vec<Family>, String> {
             name: "the straight-line and lane kernels of the untimed model".into(),
             dir: "src/unit".into(),
             files: vec![
-                GeneratedFile {
-                    path: "generated.rs".into(),
-                    contents: crate::unit::generated_kernel_text(),
-                },
-                GeneratedFile {
-                    path: "generated_lanes.rs".into(),
-                    contents: crate::unit::generated_lanes_text(),
-                },
+                text("generated.rs", crate::unit::generated_kernel_text()),
+                text("generated_lanes.rs", crate::unit::generated_lanes_text()),
             ],
             owns: Owns::Written,
         },
         Family {
             name: "the unit's VHDL".into(),
             dir: "hdl/gen".into(),
-            files: crate::vhdl::emit(&thesis).map_err(|e| e.to_string())?,
+            files: files(crate::vhdl::emit(&thesis).map_err(|e| e.to_string())?),
             owns: Owns::Tree { except: Vec::new() },
         },
         Family {
             name: "the IP core models and their bench".into(),
             dir: "hdl".into(),
-            files: crate::vhdl::cores::model_files(),
+            files: files(crate::vhdl::cores::model_files()),
             owns: Owns::Pattern {
                 prefixes: vec!["cores/fp_"],
                 suffix: ".vhd",
@@ -162,10 +185,7 @@ pub fn families() -> Result<Vec<Family>, String> {
         Family {
             name: "the controller's state table".into(),
             dir: "docs".into(),
-            files: vec![GeneratedFile {
-                path: "states.md".into(),
-                contents: state_table_markdown(&thesis),
-            }],
+            files: vec![text("states.md", state_table_markdown(&thesis))],
             owns: Owns::Written,
         },
         Family {
@@ -179,6 +199,13 @@ pub fn families() -> Result<Vec<Family>, String> {
             },
         },
     ];
+    #[cfg(feature = "cloud")]
+    out.push(Family {
+        name: "the normal and slope maps".into(),
+        dir: "docs".into(),
+        files: maps()?,
+        owns: Owns::Written,
+    });
     let sets = crate::vectors::committed_sets();
     let dirs: Vec<String> = sets
         .iter()
@@ -195,7 +222,7 @@ pub fn families() -> Result<Vec<Family>, String> {
         let hw = Hardware::new(config).map_err(|e| format!("{dir}: {e}"))?;
         out.push(Family {
             name: format!("the test vectors of {dir}/"),
-            files: crate::vectors::generate(&hw, &set),
+            files: files(crate::vectors::generate(&hw, &set)),
             dir,
             owns: Owns::Tree { except },
         });
@@ -214,19 +241,74 @@ fn options_config() -> Config {
 
 /// `states_ne1.dot` and `states_norm_computation.dot` for the thesis's configuration, and
 /// `states_ne1_options.dot` with the options of `options`.
-fn state_diagrams(thesis: &Hardware, options: &Config) -> Result<Vec<GeneratedFile>, String> {
+fn state_diagrams(thesis: &Hardware, options: &Config) -> Result<Vec<File>, String> {
     let opt = Hardware::new(options).map_err(|e| e.to_string())?;
-    let file = |name: &str, suffix: &str, contents: String| GeneratedFile {
-        path: format!("states_{}{suffix}.dot", name.to_ascii_lowercase()),
-        contents,
+    let file = |name: &str, suffix: &str, contents: String| {
+        text(
+            &format!("states_{}{suffix}.dot", name.to_ascii_lowercase()),
+            contents,
+        )
     };
-    let mut files: Vec<GeneratedFile> = crate::unit::state_diagrams_dot(thesis)
+    let mut files: Vec<File> = crate::unit::state_diagrams_dot(thesis)
         .into_iter()
         .map(|(n, dot)| file(n, "", dot))
         .collect();
     let (n, dot) = crate::unit::state_diagrams_dot(&opt).swap_remove(0);
     files.push(file(n, "_options", dot));
     Ok(files)
+}
+
+/// The normal and slope maps of docs/clouds.md, each as `normal-rtl cloud` draws it with
+/// the options that page gives.
+#[cfg(feature = "cloud")]
+fn maps() -> Result<Vec<File>, String> {
+    use crate::cloud::{CloudOptions, Model, estimate_normals};
+    use crate::io::cloud::{Cloud, ReadOptions, read_cloud};
+    let frame = || {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/capture0001.pcd");
+        read_cloud(&path, &ReadOptions::default()).map_err(|e| e.to_string())
+    };
+    let mut surface = Cloud::thesis_surface();
+    surface.viewpoint = None;
+    let mut trace = Config::default();
+    trace.params.sigma_mode = crate::unit::SigmaMode::Trace;
+    trace.params.sigma = -0.017;
+    let down = [0.0, -1.0, 0.0];
+    // (file, cloud, configuration, orient to the viewpoint, up)
+    let maps = [
+        (
+            "thesis_surface.png",
+            surface,
+            Config::default(),
+            false,
+            [0.0, 0.0, 1.0],
+        ),
+        ("capture0001_trace.png", frame()?, trace, true, down),
+        (
+            "capture0001_thesis.png",
+            frame()?,
+            Config::default(),
+            true,
+            down,
+        ),
+    ];
+    let mut out = Vec::new();
+    for (path, cloud, config, orient, up) in maps {
+        let hw = Hardware::new(&config).map_err(|e| e.to_string())?;
+        let opts = CloudOptions {
+            model: Model::Untimed,
+            orient: orient.then(|| cloud.viewpoint.map(|v| v.translation).unwrap_or([0.0; 3])),
+            no_reference: true,
+        };
+        let results = estimate_normals(&hw, &cloud, &opts, &|_| {}).map_err(|e| e.to_string())?;
+        let normals: Vec<[f32; 3]> = results.iter().map(|r| r.normal).collect();
+        let img = crate::picture::render(cloud.width, cloud.height, &normals, up);
+        out.push(File {
+            path: path.into(),
+            bytes: img.encode_png()?,
+        });
+    }
+    Ok(out)
 }
 
 /// How the committed files under `root` differ from what the code writes now: one line
@@ -236,29 +318,14 @@ pub fn stale(root: &Path, families: &[Family]) -> Vec<String> {
     for fam in families {
         for f in &fam.files {
             let shown = fam.shown(&f.path);
-            match std::fs::read_to_string(root.join(&fam.dir).join(&f.path)) {
+            match std::fs::read(root.join(&fam.dir).join(&f.path)) {
                 Err(_) => problems.push(format!("{shown}: missing")),
-                Ok(old) if old != f.contents => {
-                    let line = old
-                        .lines()
-                        .zip(f.contents.lines())
-                        .position(|(a, b)| a != b)
-                        .map(|i| {
-                            format!(
-                                "line {}: committed {:?}, now {:?}",
-                                i + 1,
-                                old.lines().nth(i).unwrap_or_default(),
-                                f.contents.lines().nth(i).unwrap_or_default()
-                            )
-                        })
-                        .unwrap_or_else(|| {
-                            format!(
-                                "{} lines committed, {} now",
-                                old.lines().count(),
-                                f.contents.lines().count()
-                            )
-                        });
-                    problems.push(format!("{shown} differs ({}): {line}", fam.name));
+                Ok(old) if old != f.bytes => {
+                    problems.push(format!(
+                        "{shown} differs ({}): {}",
+                        fam.name,
+                        how(&old, &f.bytes)
+                    ));
                 }
                 Ok(_) => {}
             }
@@ -272,6 +339,27 @@ pub fn stale(root: &Path, families: &[Family]) -> Vec<String> {
         }
     }
     problems
+}
+
+/// Where a committed file first differs from what is written now: its first differing
+/// line for text, its sizes for a picture.
+fn how(old: &[u8], new: &[u8]) -> String {
+    let (Ok(o), Ok(n)) = (std::str::from_utf8(old), std::str::from_utf8(new)) else {
+        return format!("{} bytes committed, {} now", old.len(), new.len());
+    };
+    match o.lines().zip(n.lines()).position(|(a, b)| a != b) {
+        Some(i) => format!(
+            "line {}: committed {:?}, now {:?}",
+            i + 1,
+            o.lines().nth(i).unwrap_or_default(),
+            n.lines().nth(i).unwrap_or_default()
+        ),
+        None => format!(
+            "{} lines committed, {} now",
+            o.lines().count(),
+            n.lines().count()
+        ),
+    }
 }
 
 /// What [`write`] changed, by path relative to the root.
@@ -293,7 +381,7 @@ pub fn write(root: &Path, families: &[Family]) -> io::Result<Changes> {
         let dir = root.join(&fam.dir);
         for f in &fam.files {
             let p = dir.join(&f.path);
-            if std::fs::read_to_string(&p).ok().as_deref() == Some(f.contents.as_str()) {
+            if std::fs::read(&p).ok().as_deref() == Some(f.bytes.as_slice()) {
                 ch.unchanged += 1;
                 continue;
             }
@@ -301,7 +389,7 @@ pub fn write(root: &Path, families: &[Family]) -> io::Result<Changes> {
                 std::fs::create_dir_all(parent)
                     .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", parent.display())))?;
             }
-            std::fs::write(&p, &f.contents)
+            std::fs::write(&p, &f.bytes)
                 .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", p.display())))?;
             ch.written.push(fam.shown(&f.path));
         }

@@ -5,8 +5,10 @@
 //! in both models), the FPGA time at a clock, the unit's statuses and its agreement with
 //! the f64 reference: the share of well-posed neighbourhoods
 //! ([`crate::reference::is_well_posed`]) whose normal is within 1 degree, and the median
-//! angle there. A row is on the Pareto front when no other row has at most its median
-//! cycles and at least its accuracy, one of them strictly.
+//! angle there. A row is on the Pareto front when no other row has at most its cost
+//! ([`Objective`]: the FPGA time of the input by default, or the median or worst-case
+//! cycles per normal) and at least its accuracy, one of them strictly; equal accuracies
+//! are told apart by the median angle over the well-posed neighbourhoods.
 
 use rayon::prelude::*;
 use serde_json::{Value, json};
@@ -32,8 +34,73 @@ pub struct Row {
     /// The neighbourhoods run that are well posed by the f64 reference alone (with this
     /// configuration's d_THR), whether or not the unit gave them a normal.
     pub well_posed_input: usize,
-    /// Whether no other row is at least as fast and as accurate, one strictly.
+    /// Whether no other row is at least as cheap (by [`TableInfo::objective`]) and as
+    /// accurate, one strictly.
     pub pareto: bool,
+}
+
+/// The cost a Pareto front weighs against accuracy (`explore --objective`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Objective {
+    /// The FPGA time of the whole input at the clock: the cycles of every normal, what a
+    /// frame costs.
+    #[default]
+    FpgaTime,
+    /// The median cycles per normal: the typical latency of one normal.
+    MedianCycles,
+    /// The worst-case cycles per normal: the latency a real-time schedule must allow.
+    MaxCycles,
+}
+
+impl Objective {
+    /// Every objective, in `--objective`'s order.
+    pub const ALL: [Objective; 3] = [
+        Objective::FpgaTime,
+        Objective::MedianCycles,
+        Objective::MaxCycles,
+    ];
+
+    /// The value of `--objective` that selects it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Objective::FpgaTime => "fpga-time",
+            Objective::MedianCycles => "median-cycles",
+            Objective::MaxCycles => "max-cycles",
+        }
+    }
+
+    /// The column of the table that holds a row's cost.
+    pub fn column(self) -> &'static str {
+        match self {
+            Objective::FpgaTime => "fpga_seconds_input",
+            Objective::MedianCycles => "cycles_median",
+            Objective::MaxCycles => "cycles_max",
+        }
+    }
+
+    /// A row's cost: seconds of the whole input at the clock, or cycles per normal
+    /// (NaN when the unit ran on nothing).
+    pub fn cost(self, r: &Row, info: &TableInfo) -> f64 {
+        let Some(c) = r.summary.cycles else {
+            return f64::NAN;
+        };
+        match self {
+            Objective::FpgaTime => r.fpga_seconds_input(info).unwrap_or(f64::NAN),
+            Objective::MedianCycles => c.median as f64,
+            Objective::MaxCycles => c.max as f64,
+        }
+    }
+
+    /// What the cost is, in words (the picture's x axis and the table's legend).
+    pub fn describe(self, info: &TableInfo) -> String {
+        match self {
+            Objective::FpgaTime => {
+                format!("FPGA time of the input at {} MHz (s)", info.clock_mhz)
+            }
+            Objective::MedianCycles => "median cycles per normal".into(),
+            Objective::MaxCycles => "worst-case cycles per normal".into(),
+        }
+    }
 }
 
 impl Row {
@@ -56,15 +123,34 @@ impl Row {
     pub fn median_cycles(&self) -> f64 {
         self.summary.cycles.map_or(f64::NAN, |c| c.median as f64)
     }
+
+    /// The median angle to the reference over the well-posed neighbourhoods with a normal,
+    /// in degrees: the tie-break between equal accuracies (NaN when there is none).
+    pub fn median_deg(&self) -> f64 {
+        self.summary
+            .reference
+            .map_or(f64::NAN, |r| r.well_posed_median_deg)
+    }
+
+    /// The FPGA time of the whole input at the clock: the run's mean cycles per normal
+    /// times the input's neighbourhoods (`None` when the unit ran on nothing).
+    pub fn fpga_seconds_input(&self, info: &TableInfo) -> Option<f64> {
+        let s = &self.summary;
+        s.cycles.map(|c| {
+            c.total as f64 / s.processed.max(1) as f64 * info.input_neighbourhoods as f64
+                / (info.clock_mhz * 1e6)
+        })
+    }
 }
 
 /// Runs every configuration over the neighbourhoods with the untimed model, rows and
-/// neighbourhoods in parallel on the current rayon pool, and marks the Pareto front.
-/// `progress` is called with the number of neighbourhoods just finished (in all,
-/// `configs.len() * hoods.len()`).
+/// neighbourhoods in parallel on the current rayon pool, and marks the Pareto front of
+/// `info.objective` against accuracy. `progress` is called with the number of
+/// neighbourhoods just finished (in all, `configs.len() * hoods.len()`).
 pub fn explore(
     configs: &[(String, Hardware)],
     hoods: &[[[f32; 3]; 9]],
+    info: &TableInfo,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<Row>, CloudError> {
     let opts = CloudOptions::default();
@@ -100,30 +186,50 @@ pub fn explore(
             })
         })
         .collect::<Result<_, CloudError>>()?;
+    mark_pareto(&mut rows, info);
+    Ok(rows)
+}
+
+/// Sets each row's [`Row::pareto`] for the front of `info.objective` against accuracy.
+pub fn mark_pareto(rows: &mut [Row], info: &TableInfo) {
     let front = pareto_front(
         &rows
             .iter()
-            .map(|r| (r.median_cycles(), r.accuracy_pct()))
+            .map(|r| {
+                (
+                    info.objective.cost(r, info),
+                    r.accuracy_pct(),
+                    r.median_deg(),
+                )
+            })
             .collect::<Vec<_>>(),
     );
     for (r, p) in rows.iter_mut().zip(front) {
         r.pareto = p;
     }
-    Ok(rows)
 }
 
-/// For points (cost, quality), whether each is on the Pareto front: no other point has
-/// cost <= and quality >= with one of them strictly. A point with a NaN coordinate is
-/// never on it and dominates nothing; equal points are on it together.
-pub fn pareto_front(points: &[(f64, f64)]) -> Vec<bool> {
-    let valid = |p: &(f64, f64)| !p.0.is_nan() && !p.1.is_nan();
+/// For points (cost, accuracy, median angle), whether each is on the Pareto front: no
+/// other point has cost <= and quality >= with one of them strictly, where quality is the
+/// accuracy, and between equal accuracies the smaller median angle (a NaN angle, no
+/// normal to measure, is the worst). A point with a NaN cost or accuracy is never on it
+/// and dominates nothing; equal points are on it together.
+pub fn pareto_front(points: &[(f64, f64, f64)]) -> Vec<bool> {
+    let valid = |p: &(f64, f64, f64)| !p.0.is_nan() && !p.1.is_nan();
+    let angle = |p: &(f64, f64, f64)| if p.2.is_nan() { f64::INFINITY } else { p.2 };
+    // Accuracy first, the angle only between equal accuracies.
+    let better = |q: &(f64, f64, f64), p: &(f64, f64, f64)| {
+        q.1.total_cmp(&p.1)
+            .then_with(|| angle(p).total_cmp(&angle(q)))
+    };
     points
         .iter()
         .map(|p| {
             valid(p)
-                && !points
-                    .iter()
-                    .any(|q| valid(q) && q.0 <= p.0 && q.1 >= p.1 && (q.0 < p.0 || q.1 > p.1))
+                && !points.iter().any(|q| {
+                    let b = better(q, p);
+                    valid(q) && q.0 <= p.0 && b.is_ge() && (q.0 < p.0 || b.is_gt())
+                })
         })
         .collect()
 }
@@ -148,7 +254,7 @@ fn conditioning_name(c: Conditioning) -> &'static str {
 }
 
 /// The columns of [`to_csv`], and the keys of each object of [`to_json`], in order.
-pub const COLUMNS: [&str; 49] = [
+pub const COLUMNS: [&str; 50] = [
     "label",
     "format",
     "rounding",
@@ -197,11 +303,13 @@ pub const COLUMNS: [&str; 49] = [
     "well_posed_median_deg",
     "well_posed_input",
     "accuracy_pct",
+    "objective",
     "pareto",
 ];
 
-/// What a table of rows is about: the clock for the FPGA time and the number of
-/// neighbourhoods of the whole input (more than each row's when the input was sampled).
+/// What a table of rows is about: the clock for the FPGA time, the number of
+/// neighbourhoods of the whole input (more than each row's when the input was sampled)
+/// and the cost of the Pareto front.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TableInfo {
     /// Clock in MHz.
@@ -209,6 +317,8 @@ pub struct TableInfo {
     /// Neighbourhoods of the whole input; `fpga_seconds_input` scales the run's mean
     /// cycles to them.
     pub input_neighbourhoods: usize,
+    /// What the Pareto front weighs against accuracy.
+    pub objective: Objective,
 }
 
 fn num(v: f64) -> Value {
@@ -272,9 +382,7 @@ pub fn row_values(r: &Row, info: &TableInfo) -> Vec<Value> {
         num(info.clock_mhz),
         json!(cyc.map(|c| c.total as f64 * period)),
         json!(info.input_neighbourhoods),
-        json!(cyc.map(|c| {
-            c.total as f64 / s.processed.max(1) as f64 * info.input_neighbourhoods as f64 * period
-        })),
+        json!(r.fpga_seconds_input(info)),
         json!(count(Status::Ok)),
         json!(count(Status::TooFewPoints)),
         json!(count(Status::NonFinite)),
@@ -289,6 +397,7 @@ pub fn row_values(r: &Row, info: &TableInfo) -> Vec<Value> {
         re.map_or(Value::Null, |r| num(r.well_posed_median_deg)),
         json!(r.well_posed_input),
         num(r.accuracy_pct()),
+        json!(info.objective.name()),
         json!(r.pareto),
     ]
 }
@@ -360,6 +469,16 @@ fn tick_step(span: f64) -> f64 {
         .unwrap_or(10.0 * mag)
 }
 
+/// A tick's number: whole numbers as such, fractions of a second with the digits their
+/// step needs (through f32, which drops the f64 noise of `k * step`).
+fn tick_text(v: f64) -> String {
+    if v.abs() >= 10.0 || v == v.round() {
+        format!("{v:.0}")
+    } else {
+        format!("{}", v as f32)
+    }
+}
+
 fn line(img: &mut Image, a: (i64, i64), b: (i64, i64), c: [u8; 3]) {
     let (dx, dy) = ((b.0 - a.0).abs(), -(b.1 - a.1).abs());
     let (sx, sy) = ((b.0 - a.0).signum(), (b.1 - a.1).signum());
@@ -383,8 +502,8 @@ fn line(img: &mut Image, a: (i64, i64), b: (i64, i64), c: [u8; 3]) {
     }
 }
 
-/// The plotted ranges: median cycles on x, accuracy in percent on y (up to 100, down to
-/// a round value below the least accurate row).
+/// The plotted ranges: the objective's cost on x, accuracy in percent on y (up to 100,
+/// down to a round value below the least accurate row).
 #[derive(Clone, Copy, Debug)]
 struct Frame {
     x: (f64, f64),
@@ -395,10 +514,10 @@ struct Frame {
 }
 
 impl Frame {
-    fn of(rows: &[Row]) -> Self {
+    fn of(rows: &[Row], info: &TableInfo) -> Self {
         let drawn: Vec<(f64, f64)> = rows
             .iter()
-            .map(|r| (r.median_cycles(), r.accuracy_pct()))
+            .map(|r| (info.objective.cost(r, info), r.accuracy_pct()))
             .filter(|(x, y)| x.is_finite() && y.is_finite())
             .collect();
         let range = |f: fn(&(f64, f64)) -> f64| {
@@ -415,7 +534,13 @@ impl Frame {
             let pad = (hi / lo).powf(0.06);
             (lo / pad, hi * pad)
         } else if lo.is_finite() {
-            let pad = ((hi - lo) * 0.08).max(hi.abs() * 0.02).max(1.0);
+            // Cycles are whole; seconds may all lie below one.
+            let least = if info.objective == Objective::FpgaTime {
+                hi.abs() * 0.05
+            } else {
+                1.0
+            };
+            let pad = ((hi - lo) * 0.08).max(hi.abs() * 0.02).max(least);
             ((lo - pad).max(0.0), hi + pad)
         } else {
             (0.0, 1.0)
@@ -478,25 +603,26 @@ impl Frame {
 
 /// Where each row's marker sits: pixel column and row of its centre (`None` for rows
 /// with no accuracy or no cycles, which are not drawn).
-pub fn plot_positions(rows: &[Row]) -> Vec<Option<(usize, usize)>> {
-    let f = Frame::of(rows);
+pub fn plot_positions(rows: &[Row], info: &TableInfo) -> Vec<Option<(usize, usize)>> {
+    let f = Frame::of(rows, info);
     rows.iter()
         .map(|r| {
-            let (x, y) = (r.median_cycles(), r.accuracy_pct());
+            let (x, y) = (info.objective.cost(r, info), r.accuracy_pct());
             (x.is_finite() && y.is_finite())
                 .then(|| (f.px(x).round() as usize, f.py(y).round() as usize))
         })
         .collect()
 }
 
-/// Median cycles per normal (x) against [`Row::accuracy_pct`] (y): each row a square labelled with its label, the
-/// Pareto front filled red and joined by a line, the others hollow grey. Rows without an
-/// accuracy (no well-posed neighbourhood) or no cycles are left out and counted in the
+/// The objective's cost (x: [`Objective::describe`]) against [`Row::accuracy_pct`] (y):
+/// each row a square labelled with its label, the Pareto front filled red and joined by a
+/// line, the others hollow grey; the axis and the legend name the objective. Rows without
+/// an accuracy (no well-posed neighbourhood) or no cycles are left out and counted in the
 /// caption.
-pub fn plot(rows: &[Row], title: &str) -> Image {
+pub fn plot(rows: &[Row], title: &str, info: &TableInfo) -> Image {
     let (w, h) = PLOT_SIZE;
     let mut img = Image::new(w, h, WHITE);
-    let fr = Frame::of(rows);
+    let fr = Frame::of(rows, info);
     let (x0, x1, y0, y1) = (LEFT, w - RIGHT, TOP, h - BOTTOM);
 
     // Grid, ticks and their numbers.
@@ -522,7 +648,7 @@ pub fn plot(rows: &[Row], title: &str) -> Image {
     for v in fr.x_ticks() {
         let x = fr.px(v).round() as usize;
         img.fill(x, y0, 1, y1 - y0, GRID);
-        let t = format!("{v:.0}");
+        let t = tick_text(v);
         draw_text_scaled(
             &mut img,
             x - text_width_scaled(&t, 2) / 2,
@@ -534,16 +660,17 @@ pub fn plot(rows: &[Row], title: &str) -> Image {
     }
     img.fill(x0, y0, 2, y1 - y0 + 1, BLACK);
     img.fill(x0, y1, x1 - x0, 2, BLACK);
+    let cost = info.objective.describe(info).to_ascii_uppercase();
     let xt = if fr.log {
-        "MEDIAN CYCLES PER NORMAL (LOG SCALE)"
+        format!("{cost} (LOG SCALE)")
     } else {
-        "MEDIAN CYCLES PER NORMAL"
+        cost.clone()
     };
     draw_text_scaled(
         &mut img,
-        (x0 + x1 - text_width_scaled(xt, 2)) / 2,
+        (x0 + x1 - text_width_scaled(&xt, 2)) / 2,
         y1 + 40,
-        xt,
+        &xt,
         2,
         BLACK,
     );
@@ -561,9 +688,15 @@ pub fn plot(rows: &[Row], title: &str) -> Image {
         2,
         FRONT,
     );
+    // The objective, said where the front is read, not only in the docs.
+    let criterion = format!(
+        "PARETO FRONT OF THE X AXIS (--OBJECTIVE {}) AND ACCURACY: NO OTHER ROW HAS AT MOST ITS X AND AT LEAST ITS ACCURACY, ONE STRICTLY (EQUAL ACCURACIES: BY MEDIAN ANGLE)",
+        info.objective.name().to_ascii_uppercase(),
+    );
+    draw_text_scaled(&mut img, 10, 60, &criterion, 1, FRONT);
 
     // The front as a line, in cycle order.
-    let at = plot_positions(rows);
+    let at = plot_positions(rows, info);
     let mut front: Vec<(usize, usize)> = rows
         .iter()
         .zip(&at)
@@ -663,19 +796,42 @@ mod tests {
 
     #[test]
     fn a_dominated_point_is_off_the_front() {
-        // (cycles, accuracy): b is slower and no more accurate than a.
-        let pts = [(100.0, 90.0), (120.0, 90.0), (150.0, 99.0), (90.0, 10.0)];
+        // (cost, accuracy, median angle): b costs more and is no more accurate than a.
+        let pts = [
+            (100.0, 90.0, 0.1),
+            (120.0, 90.0, 0.1),
+            (150.0, 99.0, 0.1),
+            (90.0, 10.0, 0.1),
+        ];
         assert_eq!(pareto_front(&pts), [true, false, true, true]);
         // Equal points stay together; NaN is never on it and dominates nothing.
         let pts = [
-            (100.0, 90.0),
-            (100.0, 90.0),
-            (f64::NAN, 100.0),
-            (50.0, f64::NAN),
+            (100.0, 90.0, 0.1),
+            (100.0, 90.0, 0.1),
+            (f64::NAN, 100.0, 0.1),
+            (50.0, f64::NAN, 0.1),
         ];
         assert_eq!(pareto_front(&pts), [true, true, false, false]);
         // Strictly better in one coordinate, equal in the other, dominates.
-        assert_eq!(pareto_front(&[(1.0, 5.0), (1.0, 6.0)]), [false, true]);
+        assert_eq!(
+            pareto_front(&[(1.0, 5.0, 0.1), (1.0, 6.0, 0.1)]),
+            [false, true]
+        );
+        // Equal accuracy: the smaller median angle is the better quality, so a cheaper row
+        // with twice the angle does not push the other off the front.
+        assert_eq!(
+            pareto_front(&[(1.0, 100.0, 0.2), (2.0, 100.0, 0.1)]),
+            [true, true]
+        );
+        assert_eq!(
+            pareto_front(&[(1.0, 100.0, 0.1), (2.0, 100.0, 0.2)]),
+            [true, false]
+        );
+        // No angle at all is the worst angle.
+        assert_eq!(
+            pareto_front(&[(1.0, 0.0, f64::NAN), (1.0, 0.0, 50.0)]),
+            [false, true]
+        );
     }
 
     #[test]
@@ -702,6 +858,12 @@ mod tests {
         assert_eq!(csv_field(&json!(2.5)), "2.5");
     }
 
+    const INFO: TableInfo = TableInfo {
+        clock_mhz: 200.0,
+        input_neighbourhoods: 5,
+        objective: Objective::FpgaTime,
+    };
+
     fn rows_for(latencies: &[u32]) -> Vec<Row> {
         let configs: Vec<(String, Hardware)> = latencies
             .iter()
@@ -712,7 +874,7 @@ mod tests {
             })
             .collect();
         let hoods: Vec<_> = crate::thesis::regions().iter().map(|r| r.points).collect();
-        explore(&configs, &hoods, &|_| {}).unwrap()
+        explore(&configs, &hoods, &INFO, &|_| {}).unwrap()
     }
 
     #[test]
@@ -722,8 +884,8 @@ mod tests {
         assert_eq!(rows[0].accuracy_pct(), rows[1].accuracy_pct());
         assert!(rows[0].median_cycles() < rows[1].median_cycles());
         assert!(rows[0].pareto && !rows[1].pareto);
-        let img = plot(&rows, "TEST");
-        let at = plot_positions(&rows);
+        let img = plot(&rows, "TEST", &INFO);
+        let at = plot_positions(&rows, &INFO);
         let (fx, fy) = at[0].unwrap();
         let (ox, oy) = at[1].unwrap();
         assert_eq!(img.pixel(fx, fy), FRONT);
@@ -731,6 +893,33 @@ mod tests {
         assert_eq!(img.pixel(ox, oy), WHITE);
         assert_eq!(img.pixel(ox - 4, oy), OTHER);
         assert_ne!(fx, ox);
+    }
+
+    #[test]
+    fn the_front_is_the_objectives() {
+        let rows = rows_for(&[5, 9]);
+        for o in Objective::ALL {
+            let info = TableInfo {
+                objective: o,
+                ..INFO
+            };
+            let (a, b) = (o.cost(&rows[0], &info), o.cost(&rows[1], &info));
+            assert!(a < b, "{}: {a} {b}", o.name());
+            let v = row_values(&rows[0], &info);
+            let col = |name: &str| COLUMNS.iter().position(|c| *c == name).unwrap();
+            assert_eq!(v[col("objective")], json!(o.name()));
+            assert_eq!(v[col(o.column())].as_f64(), Some(a), "{}", o.name());
+        }
+        let c = rows[0].summary.cycles.unwrap();
+        let s = Objective::FpgaTime.cost(&rows[0], &INFO);
+        assert!((s - c.total as f64 * 5e-9).abs() < 1e-15, "{s}");
+    }
+
+    #[test]
+    fn ticks_say_fractions_of_a_second() {
+        assert_eq!(tick_text(2000.0), "2000");
+        assert_eq!(tick_text(3.0 * 0.2), "0.6");
+        assert_eq!(tick_text(0.05), "0.05");
     }
 
     #[test]

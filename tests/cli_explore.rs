@@ -137,47 +137,132 @@ fn each_rows_cycles_follow_its_latency_formula() {
     }
 }
 
-#[test]
-fn a_dominated_row_is_off_the_pareto_front() {
-    let d = scratch("pareto");
-    let r = rows(
-        &d,
-        &[
-            "thesis:surface",
-            "--format",
-            "binary32,bfloat16",
-            "--latency",
-            "mul=5",
-            "--latency",
-            "mul=9",
-        ],
-    );
+/// Whether `a` is dominated in the rows' table by the column `cost` against accuracy,
+/// equal accuracies told apart by the median angle.
+fn dominated(r: &[Value], a: &Value, cost: &str) -> bool {
+    let angle = |x: &Value| x["well_posed_median_deg"].as_f64().unwrap_or(f64::INFINITY);
     let point = |x: &Value| {
         (
-            x["cycles_median"].as_f64().unwrap(),
+            x[cost].as_f64().unwrap(),
             x["accuracy_pct"].as_f64().unwrap(),
         )
     };
-    for a in &r {
-        let dominated = r.iter().any(|b| {
-            let (pa, pb) = (point(a), point(b));
-            pb.0 <= pa.0 && pb.1 >= pa.1 && (pb.0 < pa.0 || pb.1 > pa.1)
-        });
-        assert_eq!(a["pareto"], !dominated, "{}", a["label"]);
+    r.iter().any(|b| {
+        let (pa, pb) = (point(a), point(b));
+        let ge = pb.1 > pa.1 || (pb.1 == pa.1 && angle(b) <= angle(a));
+        let gt = pb.1 > pa.1 || (pb.1 == pa.1 && angle(b) < angle(a));
+        pb.0 <= pa.0 && ge && (pb.0 < pa.0 || gt)
+    })
+}
+
+#[test]
+fn a_dominated_row_is_off_the_pareto_front() {
+    let d = scratch("pareto");
+    let grid = [
+        "thesis:surface",
+        "--format",
+        "binary32,bfloat16",
+        "--latency",
+        "mul=5",
+        "--latency",
+        "mul=9",
+    ];
+    for (objective, cost) in [
+        (None, "fpga_seconds_input"),
+        (Some("fpga-time"), "fpga_seconds_input"),
+        (Some("median-cycles"), "cycles_median"),
+        (Some("max-cycles"), "cycles_max"),
+    ] {
+        let mut args = grid.to_vec();
+        if let Some(o) = objective {
+            args.extend(["--objective", o]);
+        }
+        let r = rows(&d, &args);
+        for a in &r {
+            assert_eq!(a["pareto"], !dominated(&r, a, cost), "{}", a["label"]);
+            assert_eq!(a["objective"], objective.unwrap_or("fpga-time"));
+        }
+        // Slower multipliers change no bit, only cycles: each mul=9 row is dominated by
+        // its mul=5 row.
+        for f in ["binary32", "bfloat16"] {
+            let get = |m: u64| {
+                r.iter()
+                    .find(|x| x["format"] == f && u(&x["latency_mul"]) == m)
+                    .unwrap()
+            };
+            assert_eq!(get(5)["accuracy_pct"], get(9)["accuracy_pct"]);
+            assert!(get(5)[cost].as_f64() < get(9)[cost].as_f64());
+            assert_eq!(get(9)["pareto"], false);
+        }
+        assert!(r.iter().any(|x| x["pareto"] == true));
     }
-    // Slower multipliers change no bit, only cycles: each mul=9 row is dominated by its
-    // mul=5 row.
-    for f in ["binary32", "bfloat16"] {
-        let get = |m: u64| {
-            r.iter()
-                .find(|x| x["format"] == f && u(&x["latency_mul"]) == m)
-                .unwrap()
-        };
-        assert_eq!(get(5)["accuracy_pct"], get(9)["accuracy_pct"]);
-        assert!(u(&get(5)["cycles_median"]) < u(&get(9)["cycles_median"]));
-        assert_eq!(get(9)["pareto"], false);
+}
+
+#[test]
+fn the_front_weighs_fpga_time_by_default() {
+    let d = scratch("objective");
+    let row = |r: &[Value], f: &str, div: u64| {
+        r.iter()
+            .find(|x| x["format"] == f && u(&x["latency_div"]) == div)
+            .unwrap()
+            .clone()
+    };
+    // On the surface bfloat16 with div=16 has the fewest median cycles but about twice
+    // binary32's FPGA time: on the front by median cycles only.
+    let grid = [
+        "thesis:surface",
+        "--format",
+        "binary32,bfloat16",
+        "--latency",
+        "div=16",
+        "--latency",
+        "div=20",
+    ];
+    let r = rows(&d, &grid);
+    let (b32, bf) = (row(&r, "binary32", 16), row(&r, "bfloat16", 16));
+    assert!(bf["cycles_median"].as_f64() < b32["cycles_median"].as_f64());
+    assert!(
+        bf["fpga_seconds_input"].as_f64().unwrap()
+            > 1.5 * b32["fpga_seconds_input"].as_f64().unwrap()
+    );
+    assert_eq!(
+        (b32["pareto"].clone(), bf["pareto"].clone()),
+        (true.into(), false.into())
+    );
+    let r = rows(&d, &[&grid[..], &["--objective", "median-cycles"]].concat());
+    assert_eq!(row(&r, "bfloat16", 16)["pareto"], true);
+    // On the regions accuracy saturates: the median angle decides, so binary32, with half
+    // bfloat16's angle, stays on the front beside it.
+    let r = rows(&d, &["thesis:regions", "--format", "binary32,bfloat16"]);
+    assert_eq!(r[0]["accuracy_pct"], r[1]["accuracy_pct"]);
+    assert!(r[0]["well_posed_median_deg"].as_f64() < r[1]["well_posed_median_deg"].as_f64());
+    assert_eq!(r[0]["pareto"], true, "{}", r[0]["label"]);
+    // The printed table names the objective, and its status columns add up.
+    let o = run(&[
+        &grid[..],
+        &[
+            "--objective",
+            "max-cycles",
+            "--out",
+            d.join("t.csv").to_str().unwrap(),
+        ],
+    ]
+    .concat());
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(text.contains("pareto (--objective max-cycles)"), "{text}");
+    let header = text.lines().find(|l| l.starts_with("label")).unwrap();
+    for c in ["ok", "too_few", "non_finite", "not_conv", "singular"] {
+        assert!(header.split_whitespace().any(|h| h == c), "{header}");
     }
-    assert!(r.iter().any(|x| x["pareto"] == true));
+    let rows_printed: Vec<&str> = text.lines().filter(|l| l.starts_with("format=")).collect();
+    assert_eq!(rows_printed.len(), 4, "{text}");
+    for l in rows_printed {
+        // label (two words), cycles, FPGA s, then the five statuses.
+        let f: Vec<&str> = l.split_whitespace().collect();
+        let sum: u64 = f[4..9].iter().map(|v| v.parse::<u64>().unwrap()).sum();
+        assert_eq!(sum, 529, "{l}");
+    }
 }
 
 #[test]
@@ -253,6 +338,20 @@ fn bad_grids_are_refused_before_anything_is_written() {
         ),
         (vec!["thesis:regions", "--clock-mhz", "0"], "--clock-mhz"),
         (vec!["no/such/file.pcd"], "no/such/file.pcd"),
+        (vec!["thesis"], "thesis:surface and thesis:regions"),
+        (
+            vec!["thesis:regions", "--latency", "div=16,div=20"],
+            "repeat the flag: --latency div=16 --latency div=20",
+        ),
+        (
+            vec!["thesis:regions", "--latency", "DIV4_1=20,DIV4_1=30"],
+            "DIV4_1 twice",
+        ),
+        (
+            vec!["thesis:regions", "--format", "bfloat16,bfloat16"],
+            "twice",
+        ),
+        (vec!["thesis:regions", "--objective", "cycles"], "fpga-time"),
     ] {
         let r = run(&[&args[..], &["--out", o]].concat());
         let err = String::from_utf8_lossy(&r.stderr).to_string();

@@ -8,7 +8,9 @@ use super::CliError;
 use super::options::GridArgs;
 use super::progress::Progress;
 use normal_rtl::cloud::{Neighbourhoods, runnable};
-use normal_rtl::explore::{Row, TableInfo, explore, plot, sample_evenly, to_csv, to_json};
+use normal_rtl::explore::{
+    Objective, Row, TableInfo, explore, plot, sample_evenly, to_csv, to_json,
+};
 use normal_rtl::io::cloud::{Cloud, ReadOptions, read_cloud, write_atomically};
 use normal_rtl::unit::Hardware;
 
@@ -17,11 +19,34 @@ const SURFACE: &str = "thesis:surface";
 /// The INPUT that names the thesis's test neighbourhoods (5.2).
 const REGIONS: &str = "thesis:regions";
 
+/// What the Pareto front weighs against accuracy, on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ObjectiveArg {
+    /// The FPGA time of the whole input at --clock-mhz (every normal's cycles): what a
+    /// frame costs.
+    FpgaTime,
+    /// The median cycles per normal.
+    MedianCycles,
+    /// The worst-case cycles per normal.
+    MaxCycles,
+}
+
+impl From<ObjectiveArg> for Objective {
+    fn from(o: ObjectiveArg) -> Self {
+        match o {
+            ObjectiveArg::FpgaTime => Objective::FpgaTime,
+            ObjectiveArg::MedianCycles => Objective::MedianCycles,
+            ObjectiveArg::MaxCycles => Objective::MaxCycles,
+        }
+    }
+}
+
 /// Options of `explore`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// `thesis:surface` (its 529 inner points), `thesis:regions` (the five test
-    /// neighbourhoods of 5.2) or a cloud file (.pcd, .ply, .csv/.xyz/.txt, depth .png).
+    /// `thesis:surface` (its 529 inner points), `thesis:regions` (the four test regions
+    /// of 5.2, region 2 run two ways: five neighbourhoods) or a cloud file (.pcd, .ply,
+    /// .csv/.xyz/.txt, depth .png).
     pub input: String,
     /// The table: .csv (a header, one line per configuration) or .json (an array).
     #[arg(long)]
@@ -33,7 +58,12 @@ pub struct Args {
     /// The clock for the FPGA time, in MHz.
     #[arg(long, default_value_t = 200.0)]
     pub clock_mhz: f64,
-    /// Draw median cycles against accuracy, the Pareto front marked, to this PNG.
+    /// The cost the Pareto front weighs against accuracy (the share of well-posed
+    /// normals within 1 degree of the f64 reference, equal shares told apart by the
+    /// median angle).
+    #[arg(long, value_enum, default_value = "fpga-time")]
+    pub objective: ObjectiveArg,
+    /// Draw the objective against accuracy, the Pareto front marked, to this PNG.
     #[arg(long, value_name = "FILE")]
     pub png: Option<PathBuf>,
     /// Worker threads (default: all cores).
@@ -78,7 +108,12 @@ fn neighbourhoods(a: &Args) -> Result<Vec<[[f32; 3]; 9]>, CliError> {
             width: a.width,
             ..ReadOptions::default()
         };
-        read_cloud(Path::new(&a.input), &opts)?
+        // A misspelt built-in input reads as a file name: say what the built-ins are.
+        read_cloud(Path::new(&a.input), &opts).map_err(|e| {
+            CliError::input(format!(
+                "{e} (the built-in inputs are {SURFACE} and {REGIONS})"
+            ))
+        })?
     };
     let hoods = Neighbourhoods::new(&cloud);
     Ok(runnable(&cloud)
@@ -90,11 +125,13 @@ fn neighbourhoods(a: &Args) -> Result<Vec<[[f32; 3]; 9]>, CliError> {
 fn print_table(rows: &[Row], info: &TableInfo) {
     let w = rows.iter().map(|r| r.label.len()).max().unwrap_or(5).max(5);
     println!(
-        "{:<w$}  {:>20}  {:>9}  {:>7} {:>8} {:>8}  {:>9}  {:>9}  pareto",
+        "{:<w$}  {:>20}  {:>9}  {:>7} {:>8} {:>10} {:>8} {:>8}  {:>9}  {:>9}  pareto",
         "label",
         "cycles min/med/max",
         "FPGA s",
         "ok",
+        "too_few",
+        "non_finite",
         "not_conv",
         "singular",
         "accuracy",
@@ -121,11 +158,13 @@ fn print_table(rows: &[Row], info: &TableInfo) {
             None => "-".into(),
         };
         println!(
-            "{:<w$}  {:>20}  {:>9}  {:>7} {:>8} {:>8}  {:>8}%  {:>9}  {}",
+            "{:<w$}  {:>20}  {:>9}  {:>7} {:>8} {:>10} {:>8} {:>8}  {:>8}%  {:>9}  {}",
             r.label,
             cyc,
-            col("fpga_seconds_input", 3),
+            seconds(r.fpga_seconds_input(info)),
             col("ok", 0),
+            col("too_few_points", 0),
+            col("non_finite", 0),
             col("not_converged", 0),
             col("singular", 0),
             col("accuracy_pct", 2),
@@ -133,10 +172,55 @@ fn print_table(rows: &[Row], info: &TableInfo) {
             if r.pareto { "*" } else { "" }
         );
     }
+    let (column, what) = match info.objective {
+        Objective::FpgaTime => ("FPGA s", info.objective.describe(info)),
+        Objective::MedianCycles => ("med cycles", info.objective.describe(info)),
+        Objective::MaxCycles => ("max cycles", info.objective.describe(info)),
+    };
+    println!(
+        "pareto (--objective {}): no other row has at most its {column} and at least its \
+         accuracy, one strictly; equal accuracies are ranked by median °. {column}: the {what}; \
+         the other objectives: {}",
+        info.objective.name(),
+        Objective::ALL
+            .iter()
+            .filter(|o| **o != info.objective)
+            .map(|o| o.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     println!(
         "accuracy: well-posed neighbourhoods (lambda2 / lambda3 > 10) given a normal within \
          1 degree of the f64 reference; median °: over the well-posed ones with a normal"
     );
+}
+
+/// Seconds with four significant digits whatever the input's size.
+fn seconds(s: Option<f64>) -> String {
+    match s {
+        Some(v) if v >= 0.1 => format!("{v:.3}"),
+        Some(v) => format!("{v:.3e}"),
+        None => "-".into(),
+    }
+}
+
+/// The options every row shares that differ from the thesis's, as flags (`None` when a
+/// row has a configuration no flag gives).
+fn common_flags(configs: &[(String, Hardware)]) -> Option<Vec<String>> {
+    let pairs = |hw: &Hardware| -> Option<Vec<(String, String)>> {
+        let f = normal_rtl::vectors::config_flags(hw.config()).ok()?;
+        Some(
+            f.chunks(2)
+                .map(|p| (p[0].clone(), p.get(1).cloned().unwrap_or_default()))
+                .collect(),
+        )
+    };
+    let mut common = pairs(&configs.first()?.1)?;
+    for (_, hw) in &configs[1..] {
+        let p = pairs(hw)?;
+        common.retain(|c| p.contains(c));
+    }
+    Some(common.into_iter().flat_map(|(a, b)| [a, b]).collect())
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
@@ -154,7 +238,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         return Err(CliError::input("--sample must be at least 1"));
     }
     // Every configuration is resolved before anything runs, so a bad one costs nothing.
-    let points = a.grid.points();
+    let points = a.grid.points().map_err(CliError::input)?;
     let configs: Vec<(String, Hardware)> = points
         .into_iter()
         .map(|p| {
@@ -179,17 +263,18 @@ pub fn run(a: Args) -> Result<(), CliError> {
             .collect(),
         None => all,
     };
-    let pool = super::thread_pool(a.threads)?;
-    let progress = Progress::new(configs.len() * hoods.len(), "neighbourhoods");
-    let start = Instant::now();
-    let rows = pool.install(|| explore(&configs, &hoods, &|n| progress.inc(n)));
-    progress.finish();
-    let rows = rows.map_err(|e| CliError::run(e.to_string()))?;
-    let wall = start.elapsed().as_secs_f64();
     let info = TableInfo {
         clock_mhz: a.clock_mhz,
         input_neighbourhoods: total,
+        objective: a.objective.into(),
     };
+    let pool = super::thread_pool(a.threads)?;
+    let progress = Progress::new(configs.len() * hoods.len(), "neighbourhoods");
+    let start = Instant::now();
+    let rows = pool.install(|| explore(&configs, &hoods, &info, &|n| progress.inc(n)));
+    progress.finish();
+    let rows = rows.map_err(|e| CliError::run(e.to_string()))?;
+    let wall = start.elapsed().as_secs_f64();
     let table = if json {
         serde_json::to_string_pretty(&to_json(&rows, &info)).expect("JSON of plain values") + "\n"
     } else {
@@ -198,7 +283,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     write_atomically(&a.out, table.as_bytes()).map_err(|e| CliError::run(e.to_string()))?;
     if let Some(png) = &a.png {
         let title = format!("{} ({} NEIGHBOURHOODS)", a.input, hoods.len());
-        let bytes = plot(&rows, &title.to_ascii_uppercase())
+        let bytes = plot(&rows, &title.to_ascii_uppercase(), &info)
             .encode_png()
             .map_err(|e| CliError::run(format!("{}: {e}", png.display())))?;
         write_atomically(png, &bytes).map_err(|e| CliError::run(e.to_string()))?;
@@ -216,6 +301,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
         },
         a.clock_mhz
     );
+    match common_flags(&configs) {
+        Some(f) if f.is_empty() => println!("every row: the thesis's configuration otherwise"),
+        Some(f) => println!("every row: {} (the thesis's otherwise)", f.join(" ")),
+        None => {}
+    }
     print_table(&rows, &info);
     println!("wall time {wall:.3} s");
     for p in std::iter::once(&a.out).chain(a.png.iter()) {

@@ -134,9 +134,10 @@ impl std::fmt::Display for LatencySet {
     }
 }
 
-/// Parses `NAME=CYCLES[,NAME=CYCLES...]`.
+/// Parses `NAME=CYCLES[,NAME=CYCLES...]`. A name given twice is refused: the set is one
+/// configuration, and the second value would silently win (a grid repeats the flag).
 pub fn parse_latency(s: &str) -> Result<LatencySet, String> {
-    let mut set = Vec::new();
+    let mut set: Vec<(String, u32)> = Vec::new();
     for part in s.split(',') {
         let part = part.trim();
         let Some((name, cycles)) = part.split_once('=') else {
@@ -154,6 +155,13 @@ pub fn parse_latency(s: &str) -> Result<LatencySet, String> {
             .trim()
             .parse()
             .map_err(|_| format!("{part:?}: {:?} is not a whole number of cycles", cycles))?;
+        if let Some((_, first)) = set.iter().find(|(n, _)| n == name) {
+            return Err(format!(
+                "{s:?} names {name} twice ({name}={first} and {name}={cycles}): one --latency \
+                 set is one configuration; for a grid of explore, repeat the flag: \
+                 --latency {name}={first} --latency {name}={cycles}"
+            ));
+        }
         set.push((name.to_string(), cycles));
     }
     Ok(LatencySet(set))
@@ -425,8 +433,9 @@ fn num(v: &f64) -> String {
 impl GridArgs {
     /// Every combination of the values given, the first option varying slowest; an option
     /// given no value keeps its default. The number of points is the product of the
-    /// numbers of values.
-    pub fn points(&self) -> Vec<GridPoint> {
+    /// numbers of values. A value given twice to one option is an error naming it: it
+    /// would run the same rows twice.
+    pub fn points(&self) -> Result<Vec<GridPoint>, String> {
         let axes: Vec<Axis> = vec![
             axis("format", &self.format, enum_name, |a, v| a.format = Some(v)),
             axis("rounding", &self.rounding, enum_name, |a, v| {
@@ -484,6 +493,21 @@ impl GridArgs {
                 |a, v| a.latency = vec![v],
             ),
         ];
+        for (name, values) in &axes {
+            for (i, (text, _)) in values.iter().enumerate() {
+                if values[..i].iter().any(|(t, _)| t == text) {
+                    let how = if matches!(*name, "ev0" | "latency") {
+                        "each --{name} is one row of the grid"
+                    } else {
+                        "each comma-separated value is one row of the grid"
+                    };
+                    return Err(format!(
+                        "--{name} is given {text} twice: {}",
+                        how.replace("{name}", name)
+                    ));
+                }
+            }
+        }
         let mut points = vec![(UnitArgs::default(), Vec::<String>::new())];
         for (name, values) in &axes {
             if values.is_empty() {
@@ -506,7 +530,7 @@ impl GridArgs {
             }
             points = next;
         }
-        points
+        Ok(points
             .into_iter()
             .map(|(args, parts)| {
                 let varying: Vec<&str> = parts
@@ -527,7 +551,7 @@ impl GridArgs {
                 };
                 GridPoint { args, label }
             })
-            .collect()
+            .collect())
     }
 }
 
@@ -670,7 +694,7 @@ mod tests {
             "0.001",
         ])
         .unwrap();
-        let pts = g.grid.points();
+        let pts = g.grid.points().unwrap();
         assert_eq!(pts.len(), 6);
         let mut seen: Vec<(Format, u32)> = pts
             .iter()
@@ -686,11 +710,40 @@ mod tests {
         assert_eq!(pts[0].label, "format=binary32 latency=mul=5");
         assert_eq!(pts[5].label, "format=binary16 latency=mul=9");
         // No option: one point, the thesis.
-        let none = Grid::try_parse_from(["x"]).unwrap().grid.points();
+        let none = Grid::try_parse_from(["x"]).unwrap().grid.points().unwrap();
         assert_eq!(none.len(), 1);
         assert_eq!(none[0].label, "default");
         assert_eq!(none[0].args.config(None), Config::default());
         let one = Grid::try_parse_from(["x", "--format", "bfloat16"]).unwrap();
-        assert_eq!(one.grid.points()[0].label, "format=bfloat16");
+        assert_eq!(one.grid.points().unwrap()[0].label, "format=bfloat16");
+    }
+
+    #[test]
+    fn a_name_or_value_given_twice_is_refused() {
+        // One set naming a kind or an instance twice would run only the last value.
+        for set in ["div=16,div=20", "DIV4_1=3,mul=5,DIV4_1=4"] {
+            let e = parse_latency(set).unwrap_err();
+            assert!(e.contains("twice") && e.contains("repeat the flag"), "{e}");
+            let e = One::try_parse_from(["x", "--latency", set])
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("--latency"), "{e}");
+        }
+        let e = parse_latency("div=16,div=20").unwrap_err();
+        assert!(e.contains("--latency div=16 --latency div=20"), "{e}");
+        // A grid value given twice would run the same rows twice.
+        for args in [
+            &["x", "--format", "binary32,binary32"][..],
+            &["x", "--sigma", "0.001", "--sigma", "0.001"],
+            &["x", "--ev0", "1,1,1", "--ev0", "1,1,1"],
+            &["x", "--latency", "mul=5", "--latency", "mul=5"],
+        ] {
+            let g = Grid::try_parse_from(args).unwrap();
+            let e = g.grid.points().unwrap_err();
+            assert!(e.contains(args[1]) && e.contains("twice"), "{args:?}: {e}");
+        }
+        // Different values are a grid.
+        let g = Grid::try_parse_from(["x", "--latency", "div=16", "--latency", "div=20"]);
+        assert_eq!(g.unwrap().grid.points().unwrap().len(), 2);
     }
 }

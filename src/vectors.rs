@@ -28,8 +28,12 @@ use crate::arith::{Conditioning, Format};
 use crate::thesis;
 use crate::unit::engine::Phase;
 use crate::unit::{
-    Config, Hardware, Latencies, Output, RomCoordinates, SigmaMode, StartVector, StopRule,
+    Config, Hardware, Latencies, Output, RomCoordinates, SigmaMode, StartVector, Status, StopRule,
 };
+
+/// The bench of the recipe in the default set's README, shown there whole
+/// (`hdl/tb_recipe.vhd`; `.ci/run` runs it in GHDL).
+const RECIPE_BENCH: &str = include_str!("../hdl/tb_recipe.vhd");
 
 /// One test neighbourhood.
 #[derive(Clone, Debug, PartialEq)]
@@ -492,9 +496,9 @@ pub fn describe_config(c: &Config) -> Vec<(String, String)> {
             format!("({}, {}, {})", p.ev0[0], p.ev0[1], p.ev0[2]),
         ),
         ("stop rule".into(), p.stop_rule.name().to_string()),
-        ("format".into(), format!("{:?}", a.format)),
-        ("rounding".into(), format!("{:?}", a.rounding)),
-        ("backend".into(), format!("{:?}", a.backend)),
+        ("format".into(), a.format.name().to_string()),
+        ("rounding".into(), a.rounding.name().to_string()),
+        ("backend".into(), a.backend.name().to_string()),
         (
             "conditioning".into(),
             format!(
@@ -529,7 +533,12 @@ pub fn describe_config(c: &Config) -> Vec<(String, String)> {
                 if l.overrides.is_empty() {
                     String::new()
                 } else {
-                    format!(", overrides {:?}", l.overrides)
+                    let o: Vec<String> = l
+                        .overrides
+                        .iter()
+                        .map(|(n, v)| format!("{n} {v}"))
+                        .collect();
+                    format!(", overrides {}", o.join(", "))
                 }
             ),
         ),
@@ -720,6 +729,12 @@ const NAME_LEN: usize = 32;
 fn vhdl_package(rows: &[Row], width: u32, config: &[(String, String)], origin: &str) -> String {
     let n = rows.len();
     let top = width - 1;
+    // STATUS_NAME holds the longest status name.
+    let status_len = Status::ALL
+        .iter()
+        .map(|s| s.name().len())
+        .max()
+        .unwrap_or(2);
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -733,10 +748,11 @@ fn vhdl_package(rows: &[Row], width: u32, config: &[(String, String)], origin: &
     }
     s.push_str(
         "--\n\
-         -- X_ROM_<name>, Y_ROM_<name> and Z_ROM_<name> can replace the constants ROMx, ROMy\n\
-         -- and ROMz of the X_ROM, Y_ROM and Z_ROM components (thesis 4.3.1.5), e.g.\n\
-         --   constant ROMx : ROM_ARRAY := X_ROM_region_1;\n\
-         -- The tables at the end index every vector by its number (its line in index.txt).\n\n\
+         -- X_ROM_<name>, Y_ROM_<name> and Z_ROM_<name> are the ROM contents (thesis 4.3.1.5)\n\
+         -- as the generics ROMx, ROMy and ROMz of normal_estimation take them, e.g.\n\
+         --   generic map (ROMx => X_ROM_region_1, ROMy => Y_ROM_region_1, ROMz => Z_ROM_region_1)\n\
+         -- The tables at the end index every vector by its number (its line in index.txt):\n\
+         --   generic map (ROMx => X_ROMS(i), ROMy => Y_ROMS(i), ROMz => Z_ROMS(i))\n\n\
          library ieee;\nuse ieee.std_logic_1164.all;\n",
     );
     if width == 32 {
@@ -763,7 +779,14 @@ fn vhdl_package(rows: &[Row], width: u32, config: &[(String, String)], origin: &
          \x20 type NATURAL_TABLE is array (natural range <>) of natural;\n",
     );
     let _ = writeln!(s, "  subtype VECTOR_NAME is string(1 to {NAME_LEN});");
-    s.push_str("  type NAME_TABLE is array (natural range <>) of VECTOR_NAME;\n\n");
+    s.push_str("  type NAME_TABLE is array (natural range <>) of VECTOR_NAME;\n");
+    let _ = writeln!(
+        s,
+        "  -- A status name, padded with spaces: ok, too_few_points, not_converged, non_finite,\n\
+         \x20 -- singular (the unit has no status port; it says what the outputs mean).\n\
+         \x20 subtype STATUS_NAME is string(1 to {status_len});\n\
+         \x20 type STATUS_TABLE is array (natural range <>) of STATUS_NAME;\n"
+    );
     let _ = writeln!(s, "  constant VECTOR_COUNT : natural := {n};\n");
     for r in rows {
         let name = &r.v.name;
@@ -824,6 +847,9 @@ fn vhdl_package(rows: &[Row], width: u32, config: &[(String, String)], origin: &
             format!("{c}_{}", r.v.name)
         });
     }
+    table(&mut s, "EXPECTED_STATUS : STATUS_TABLE", &|r| {
+        format!("\"{:<status_len$}\"", r.out.status.name())
+    });
     for c in ["K", "ITERATIONS", "CYCLES"] {
         table(&mut s, &format!("EXPECTED_{c} : NATURAL_TABLE"), &|r| {
             format!("{c}_{}", r.v.name)
@@ -1025,6 +1051,37 @@ fn json_file(rows: &[Row], config: &[(String, String)], origin: &str) -> String 
     s
 }
 
+/// The default set's bench recipe: the analysis order, the top's generics and ports as
+/// a complete bench, the commands that run it.
+fn recipe(s: &mut String) {
+    s.push_str(
+        "## A bench in VHDL\n\n\
+         The generated unit is `../hdl/gen/` with the core models of `../hdl/cores/`. \
+         Analyse (VHDL-2008) in the order `bash hdl/sources.sh` prints, from the \
+         repository root: the order of `../hdl/gen/compile_order.txt` (types, basic blocks, \
+         then the cores: `fp_pkg.vhd` and `fp_pipe.vhd` before `fp_add.vhd` ... \
+         `fp_le.vhd`, then NORM_COMPUTATION and the unit); then this `rom_vectors.vhd`, \
+         which uses `normal_rtl_types`; then the bench. The top entity \
+         `normal_estimation` takes the ROM contents as generics `ROMx`, `ROMy`, `ROMz` \
+         (`ROM_ARRAY`) and has the ports `CLOCK`, `RESET` (asynchronous, active high), \
+         `DONE`, `NX`, `NY`, `NZ` (32 bits), `K` (4 bits) and `N_ITER` (9 bits). With GHDL \
+         (the LLVM or GCC back end writes the executable `tb_recipe` into the current \
+         directory; with mcode, run `ghdl -r --std=08 tb_recipe -gV=9`):\n\n\
+         \x20   ghdl -a --std=08 $(bash hdl/sources.sh) vectors/rom_vectors.vhd hdl/tb_recipe.vhd\n\
+         \x20   ghdl -e --std=08 tb_recipe\n\
+         \x20   ./tb_recipe -gV=9\n\n\
+         `V` is the vector's number (the `#` of the table below, 0 by default: `region_1`); \
+         the bench reports `tb_recipe: plane_steep (too_few_points) ok, DONE after edge 634` \
+         and stops with a failure on any difference. The unit has no status port: \
+         `EXPECTED_STATUS` says what the outputs mean (a `too_few_points` vector gives \
+         K <= 6 and (0, 0, 0)). `bash hdl/run_recipe.sh` (in `.ci/run`) runs these commands \
+         on vectors 0 and 9 and fails on a difference or any GHDL warning. The whole bench, \
+         `../hdl/tb_recipe.vhd`:\n\n```vhdl\n",
+    );
+    s.push_str(RECIPE_BENCH);
+    s.push_str("```\n\n");
+}
+
 fn readme(
     rows: &[Row],
     width: u32,
@@ -1099,7 +1156,9 @@ fn readme(
          downto 0; {types}), per vector `X_ROM_<name>`, `Y_ROM_<name>`, \
          `Z_ROM_<name>`, `NX_<name>`, `NY_<name>`, `NZ_<name>`, `K_<name>`, \
          `ITERATIONS_<name>`, `CYCLES_<name>`, `STATUS_<name>`, and tables indexed by vector \
-         number (`X_ROMS`, `EXPECTED_NX`, `EXPECTED_CYCLES`, `VECTOR_NAMES`, ...) |\n",
+         number (`X_ROMS`, `Y_ROMS`, `Z_ROMS`, `EXPECTED_NX`, `EXPECTED_NY`, `EXPECTED_NZ`, \
+         `EXPECTED_K`, `EXPECTED_ITERATIONS`, `EXPECTED_CYCLES`, `EXPECTED_STATUS` (names \
+         padded to `STATUS_NAME`), `VECTOR_NAMES`) |\n",
         width - 1
     );
     if width == 32 {
@@ -1163,9 +1222,12 @@ fn readme(
     s.push_str("## Using them in a test bench\n\n");
     let _ = write!(
         s,
-        "- VHDL, package: compile `rom_vectors.vhd` and set the ROM constants from it, e.g. \
-         `constant ROMx : ROM_ARRAY := X_ROM_region_1;` in X_ROM; after DONE compare NX with \
-         `NX_region_1`, and the cycles since reset with `CYCLES_region_1`.\n\
+        "- VHDL, package: analyse `rom_vectors.vhd` after the unit's files and give its \
+         constants to the generics of the top entity, `generic map (ROMx => X_ROM_region_1, \
+         ROMy => Y_ROM_region_1, ROMz => Z_ROM_region_1)` (or `X_ROMS(i)` ... for vector i; \
+         the top passes them on to X_ROM, Y_ROM and Z_ROM); after DONE compare NX with \
+         `NX_region_1` (`EXPECTED_NX(i)`), and the rising edges since reset with \
+         `CYCLES_region_1` (`EXPECTED_CYCLES(i)`), as the bench below does.\n\
          - VHDL, files: read `hex/<name>_ROMx.hex` with `std.textio` (`readline`) and \
          `ieee.std_logic_textio` (`hread`) into a `ROM_ARRAY` signal{}.\n\
          - Verilog/SystemVerilog: `reg [{}:0] romx [0:8]; initial $readmemh(\"{dir}/hex/\
@@ -1203,6 +1265,9 @@ fn readme(
         );
     }
     s.push('\n');
+    if set.default {
+        recipe(&mut s);
+    }
     if set.data_start {
         s.push_str(
             "With the data start vector, EV0 is the column of the inverse whose diagonal entry \

@@ -703,3 +703,60 @@ fn names_are_vhdl_identifiers() {
         );
     }
 }
+
+/// The bench recipe of vectors/README.md: the bench shown is hdl/tb_recipe.vhd whole, it
+/// instantiates the generated top with the generics and ports hdl/gen declares, the
+/// package has the EXPECTED_STATUS table it reads, and CI runs the README's commands
+/// (hdl/run_recipe.sh, which fails on a difference or a GHDL warning).
+#[test]
+fn the_readme_bench_recipe_is_the_bench_ci_runs() {
+    let readme = read("README.md");
+    let bench = std::fs::read_to_string(root().join("hdl/tb_recipe.vhd")).unwrap();
+    assert!(
+        readme.contains(&format!("```vhdl\n{bench}```")),
+        "vectors/README.md does not show hdl/tb_recipe.vhd whole"
+    );
+    assert!(
+        !readme.contains("in X_ROM;"),
+        "the old X_ROM wording is back"
+    );
+    for cmd in [
+        "    ghdl -a --std=08 $(bash hdl/sources.sh) vectors/rom_vectors.vhd hdl/tb_recipe.vhd\n",
+        "    ghdl -e --std=08 tb_recipe\n",
+    ] {
+        assert!(readme.contains(cmd), "{cmd}");
+    }
+    let top = std::fs::read_to_string(root().join("hdl/gen/normal_estimation.vhd")).unwrap();
+    for name in [
+        "ROMx", "ROMy", "ROMz", "CLOCK", "RESET", "DONE", "NX", "NY", "NZ", "K", "N_ITER",
+    ] {
+        assert!(top.contains(&format!("{name} ")), "the top has no {name}");
+        let mapped = bench.lines().any(|l| {
+            let t = l.trim_start().trim_start_matches("generic map (");
+            t.starts_with(&format!("{name} ")) && t.contains("=>")
+        }) || bench.contains(&format!("{name} => "));
+        assert!(mapped, "the bench does not map {name}");
+    }
+    // The package's status table lists every vector's status in order, padded.
+    let pkg = read("rom_vectors.vhd");
+    let at = pkg
+        .find("constant EXPECTED_STATUS : STATUS_TABLE(0 to ")
+        .expect("EXPECTED_STATUS");
+    let table: Vec<String> = pkg[at..]
+        .lines()
+        .skip(1)
+        .take_while(|l| !l.trim_start().starts_with(')'))
+        .map(|l| l.split('"').nth(1).unwrap().trim_end().to_string())
+        .collect();
+    let csv = csv();
+    let by_name = names();
+    assert_eq!(table.len(), by_name.len());
+    for (name, status) in by_name.iter().zip(&table) {
+        assert_eq!(&csv[name]["status"], status, "{name}");
+    }
+    let ci = std::fs::read_to_string(root().join(".ci/run")).unwrap();
+    assert!(
+        ci.contains("\nbash hdl/run_recipe.sh\n"),
+        ".ci/run does not run the recipe"
+    );
+}

@@ -9,16 +9,17 @@
 --   CONSTANT_1 = 0.1111111111111111
 --   EV0 = (1, 1, 1)
 --   stop rule = relative
---   format = Binary32
---   rounding = NearestEven
---   backend = Native
+--   format = binary32
+--   rounding = nearest-even
+--   backend = native
 --   conditioning = subnormal inputs flushed, subnormal outputs flushed, NaN 0x7FC00000
 --   latencies = add 7, sub 10, mul 9, div 16, cmp 2, sqrt 9, abs 1
 --
--- X_ROM_<name>, Y_ROM_<name> and Z_ROM_<name> can replace the constants ROMx, ROMy
--- and ROMz of the X_ROM, Y_ROM and Z_ROM components (thesis 4.3.1.5), e.g.
---   constant ROMx : ROM_ARRAY := X_ROM_region_1;
--- The tables at the end index every vector by its number (its line in index.txt).
+-- X_ROM_<name>, Y_ROM_<name> and Z_ROM_<name> are the ROM contents (thesis 4.3.1.5)
+-- as the generics ROMx, ROMy and ROMz of normal_estimation take them, e.g.
+--   generic map (ROMx => X_ROM_region_1, ROMy => Y_ROM_region_1, ROMz => Z_ROM_region_1)
+-- The tables at the end index every vector by its number (its line in index.txt):
+--   generic map (ROMx => X_ROMS(i), ROMy => Y_ROMS(i), ROMz => Z_ROMS(i))
 
 library ieee;
 use ieee.std_logic_1164.all;
@@ -33,6 +34,10 @@ package rom_vectors is
   type NATURAL_TABLE is array (natural range <>) of natural;
   subtype VECTOR_NAME is string(1 to 32);
   type NAME_TABLE is array (natural range <>) of VECTOR_NAME;
+  -- A status name, padded with spaces: ok, too_few_points, not_converged, non_finite,
+  -- singular (the unit has no status port; it says what the outputs mean).
+  subtype STATUS_NAME is string(1 to 14);
+  type STATUS_TABLE is array (natural range <>) of STATUS_NAME;
 
   constant VECTOR_COUNT : natural := 21;
 
@@ -637,6 +642,29 @@ package rom_vectors is
     18 => NZ_coincident,
     19 => NZ_nonfinite_nan,
     20 => NZ_nonfinite_inf
+  );
+  constant EXPECTED_STATUS : STATUS_TABLE(0 to 20) := (
+    0 => "ok            ",
+    1 => "ok            ",
+    2 => "ok            ",
+    3 => "ok            ",
+    4 => "ok            ",
+    5 => "ok            ",
+    6 => "ok            ",
+    7 => "ok            ",
+    8 => "ok            ",
+    9 => "too_few_points",
+    10 => "ok            ",
+    11 => "ok            ",
+    12 => "ok            ",
+    13 => "too_few_points",
+    14 => "too_few_points",
+    15 => "not_converged ",
+    16 => "non_finite    ",
+    17 => "ok            ",
+    18 => "ok            ",
+    19 => "non_finite    ",
+    20 => "non_finite    "
   );
   constant EXPECTED_K : NATURAL_TABLE(0 to 20) := (
     0 => K_region_1,

@@ -20,7 +20,7 @@ entity fp_add is
         en     : in  std_logic;
         a      : in  std_logic_vector(31 downto 0);
         b      : in  std_logic_vector(31 downto 0);
-        q      : out std_logic_vector(31 downto 0)
+        q      : out std_logic_vector(31 downto 0) := (others => '0')
     );
 end entity;
 

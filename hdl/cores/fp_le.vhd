@@ -21,7 +21,7 @@ entity fp_le is
         a      : in  std_logic_vector(31 downto 0);
         b      : in  std_logic_vector(31 downto 0);
         -- Named as Intel's compare function names its one-bit result.
-        q      : out std_logic_vector(0 downto 0)
+        q      : out std_logic_vector(0 downto 0) := (others => '0')
     );
 end entity;
 

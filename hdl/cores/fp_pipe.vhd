@@ -17,7 +17,7 @@ entity fp_pipe is
         areset : in  std_logic;
         en     : in  std_logic;
         d      : in  std_logic_vector(WIDTH - 1 downto 0);
-        q      : out std_logic_vector(WIDTH - 1 downto 0)
+        q      : out std_logic_vector(WIDTH - 1 downto 0) := (others => '0')
     );
 end entity;
 

@@ -19,7 +19,7 @@ entity fp_sqrt is
         areset : in  std_logic;
         en     : in  std_logic;
         a      : in  std_logic_vector(31 downto 0);
-        q      : out std_logic_vector(31 downto 0)
+        q      : out std_logic_vector(31 downto 0) := (others => '0')
     );
 end entity;
 

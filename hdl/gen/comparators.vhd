@@ -12,7 +12,7 @@ entity CMP_EQ is
   generic (N : positive := 8; K : natural := 0);
   port (
     D     : in  std_logic_vector(N - 1 downto 0);
-    D_EQS : out std_logic);
+    D_EQS : out std_logic := '0');
 end entity CMP_EQ;
 
 architecture rtl of CMP_EQ is
@@ -28,7 +28,7 @@ entity CMP_0 is
   generic (N : positive := 8);
   port (
     D       : in  std_logic_vector(N - 1 downto 0);
-    D_EQS_0 : out std_logic);
+    D_EQS_0 : out std_logic := '0');
 end entity CMP_0;
 
 architecture rtl of CMP_0 is
@@ -44,7 +44,7 @@ entity CMP_1 is
   generic (N : positive := 8);
   port (
     D       : in  std_logic_vector(N - 1 downto 0);
-    D_EQS_1 : out std_logic);
+    D_EQS_1 : out std_logic := '0');
 end entity CMP_1;
 
 architecture rtl of CMP_1 is
@@ -60,7 +60,7 @@ entity CMP_2 is
   generic (N : positive := 8);
   port (
     D       : in  std_logic_vector(N - 1 downto 0);
-    D_EQS_2 : out std_logic);
+    D_EQS_2 : out std_logic := '0');
 end entity CMP_2;
 
 architecture rtl of CMP_2 is
@@ -76,7 +76,7 @@ entity CMP_7 is
   generic (N : positive := 8);
   port (
     D       : in  std_logic_vector(N - 1 downto 0);
-    D_EQS_7 : out std_logic);
+    D_EQS_7 : out std_logic := '0');
 end entity CMP_7;
 
 architecture rtl of CMP_7 is
@@ -92,7 +92,7 @@ entity CMP_8 is
   generic (N : positive := 8);
   port (
     D       : in  std_logic_vector(N - 1 downto 0);
-    D_EQS_8 : out std_logic);
+    D_EQS_8 : out std_logic := '0');
 end entity CMP_8;
 
 architecture rtl of CMP_8 is
@@ -108,7 +108,7 @@ entity CMP_9 is
   generic (N : positive := 8);
   port (
     D       : in  std_logic_vector(N - 1 downto 0);
-    D_EQS_9 : out std_logic);
+    D_EQS_9 : out std_logic := '0');
 end entity CMP_9;
 
 architecture rtl of CMP_9 is
@@ -124,7 +124,7 @@ entity CMP_10 is
   generic (N : positive := 8);
   port (
     D       : in  std_logic_vector(N - 1 downto 0);
-    D_EQS_10 : out std_logic);
+    D_EQS_10 : out std_logic := '0');
 end entity CMP_10;
 
 architecture rtl of CMP_10 is
@@ -140,7 +140,7 @@ entity CMP_16 is
   generic (N : positive := 8);
   port (
     D       : in  std_logic_vector(N - 1 downto 0);
-    D_EQS_16 : out std_logic);
+    D_EQS_16 : out std_logic := '0');
 end entity CMP_16;
 
 architecture rtl of CMP_16 is
@@ -156,7 +156,7 @@ entity CMP_255 is
   generic (N : positive := 8);
   port (
     D       : in  std_logic_vector(N - 1 downto 0);
-    D_EQS_255 : out std_logic);
+    D_EQS_255 : out std_logic := '0');
 end entity CMP_255;
 
 architecture rtl of CMP_255 is
@@ -171,7 +171,7 @@ use ieee.numeric_std.all;
 entity CMP_GT_6 is
   port (
     D      : in  std_logic_vector(3 downto 0);
-    D_GT_6 : out std_logic);
+    D_GT_6 : out std_logic := '0');
 end entity CMP_GT_6;
 
 architecture rtl of CMP_GT_6 is

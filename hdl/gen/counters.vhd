@@ -16,7 +16,7 @@ entity CounterN is
     Clk : in  std_logic;
     Rst : in  std_logic;
     Ld  : in  std_logic;
-    I   : out std_logic_vector(N - 1 downto 0));
+    I   : out std_logic_vector(N - 1 downto 0) := (others => '0'));
 end entity CounterN;
 
 architecture rtl of CounterN is
@@ -36,7 +36,7 @@ entity Counter3 is
     Clk : in  std_logic;
     Rst : in  std_logic;
     Ld  : in  std_logic;
-    I   : out std_logic_vector(2 downto 0));
+    I   : out std_logic_vector(2 downto 0) := (others => '0'));
 end entity Counter3;
 
 architecture rtl of Counter3 is
@@ -52,7 +52,7 @@ entity Counter4 is
     Clk : in  std_logic;
     Rst : in  std_logic;
     Ld  : in  std_logic;
-    I   : out std_logic_vector(3 downto 0));
+    I   : out std_logic_vector(3 downto 0) := (others => '0'));
 end entity Counter4;
 
 architecture rtl of Counter4 is
@@ -68,7 +68,7 @@ entity Counter5 is
     Clk : in  std_logic;
     Rst : in  std_logic;
     Ld  : in  std_logic;
-    I   : out std_logic_vector(4 downto 0));
+    I   : out std_logic_vector(4 downto 0) := (others => '0'));
 end entity Counter5;
 
 architecture rtl of Counter5 is
@@ -84,7 +84,7 @@ entity Counter8 is
     Clk : in  std_logic;
     Rst : in  std_logic;
     Ld  : in  std_logic;
-    I   : out std_logic_vector(7 downto 0));
+    I   : out std_logic_vector(7 downto 0) := (others => '0'));
 end entity Counter8;
 
 architecture rtl of Counter8 is

@@ -9,9 +9,9 @@
 --   CONSTANT_1 = 0.1111111111111111
 --   EV0 = (1, 1, 1)
 --   stop rule = relative
---   format = Binary32
---   rounding = NearestEven
---   backend = Native
+--   format = binary32
+--   rounding = nearest-even
+--   backend = native
 --   conditioning = subnormal inputs flushed, subnormal outputs flushed, NaN 0x7FC00000
 --   latencies = add 7, sub 10, mul 9, div 16, cmp 2, sqrt 9, abs 1
 

@@ -1,6 +1,8 @@
 -- RegN (thesis 4.3.1.1): an N-bit register. On a rising edge of Clk, Rst (synchronous,
 -- priority) clears it and otherwise Ld stores D. It powers up cleared, as the model's
--- registers do, so that a waveform holds no undefined words before S0 has run.
+-- registers do, so that a waveform holds no undefined words before S0 has run. The other
+-- blocks' outputs start at zero too: a port without a default drives 'U' until its first
+-- assignment, and numeric_std warns of the metavalue at 0 ms where it is read.
 
 library ieee;
 use ieee.std_logic_1164.all;

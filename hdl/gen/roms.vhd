@@ -15,7 +15,7 @@ entity ROM9 is
   generic (WORDS : ROM_ARRAY);
   port (
     Address : in  std_logic_vector(3 downto 0);
-    Q       : out ROM_WORD);
+    Q       : out ROM_WORD := (others => '0'));
 end entity ROM9;
 
 architecture rtl of ROM9 is
@@ -32,7 +32,7 @@ entity X_ROM is
   generic (ROMx : ROM_ARRAY);
   port (
     Address : in  std_logic_vector(3 downto 0);
-    Q       : out ROM_WORD);
+    Q       : out ROM_WORD := (others => '0'));
 end entity X_ROM;
 
 architecture rtl of X_ROM is
@@ -48,7 +48,7 @@ entity Y_ROM is
   generic (ROMy : ROM_ARRAY);
   port (
     Address : in  std_logic_vector(3 downto 0);
-    Q       : out ROM_WORD);
+    Q       : out ROM_WORD := (others => '0'));
 end entity Y_ROM;
 
 architecture rtl of Y_ROM is
@@ -64,7 +64,7 @@ entity Z_ROM is
   generic (ROMz : ROM_ARRAY);
   port (
     Address : in  std_logic_vector(3 downto 0);
-    Q       : out ROM_WORD);
+    Q       : out ROM_WORD := (others => '0'));
 end entity Z_ROM;
 
 architecture rtl of Z_ROM is

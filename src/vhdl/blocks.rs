@@ -39,7 +39,7 @@ fn wrappers(file: &str) -> String {
             for bits in CounterN::THESIS_WIDTHS {
                 let ports = format!(
                     "    Clk : in  std_logic;\n    Rst : in  std_logic;\n    Ld  : in  std_logic;\n\
-                     \x20   I   : out std_logic_vector({} downto 0));\n",
+                     \x20   I   : out std_logic_vector({} downto 0) := (others => '0'));\n",
                     bits - 1
                 );
                 let body = format!(
@@ -50,7 +50,7 @@ fn wrappers(file: &str) -> String {
         }
         "roms.vhd" => {
             for (generic, entity, _) in ROMS {
-                let ports = "    Address : in  std_logic_vector(3 downto 0);\n    Q       : out ROM_WORD);\n";
+                let ports = "    Address : in  std_logic_vector(3 downto 0);\n    Q       : out ROM_WORD := (others => '0'));\n";
                 let body = format!(
                     "  ROM : entity work.ROM9 generic map (WORDS => {generic}) port map (Address, Q);\n"
                 );

@@ -129,7 +129,7 @@ fn model_text(c: &CoreModel) -> String {
     }
     let _ = writeln!(
         s,
-        "        q      : out std_logic_vector({} downto 0)\n    );\nend entity;\n",
+        "        q      : out std_logic_vector({} downto 0) := (others => '0')\n    );\nend entity;\n",
         w - 1
     );
     let _ = writeln!(s, "architecture behavioural of {e} is");

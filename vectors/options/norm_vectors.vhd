@@ -14,9 +14,9 @@
 --   ROM coordinates = relative: REL_COORD writes each point minus the centre point (ROM address 4), subtracted in binary32, times the ROM scale, rounded to the format
 --   ROM scale = 2^5 = 32 (chosen so that d_THR 2^s lies in [8, 16)); CONSTANT_2 = (d_THR 2^s)^2, CONSTANT_6 = sigma 4^s
 --   start vector = data: the column of the inverse with the largest |diagonal| entry (ABSdiag1..3, CMPdiag12/13/23, MUX_SV_1..3), not EV0
---   format = Binary32
---   rounding = NearestEven
---   backend = Native
+--   format = binary32
+--   rounding = nearest-even
+--   backend = native
 --   conditioning = subnormal inputs flushed, subnormal outputs flushed, NaN 0x7FC00000
 --   latencies = add 7, sub 10, mul 9, div 16, cmp 2, sqrt 9, abs 1
 

@@ -8,7 +8,7 @@ use ieee.std_logic_1164.all;
 entity CHANGE_K is
   port (
     D_4  : in  std_logic_vector(3 downto 0);
-    D_16 : out std_logic_vector(31 downto 0));
+    D_16 : out std_logic_vector(31 downto 0) := (others => '0'));
 end entity CHANGE_K;
 
 architecture rtl of CHANGE_K is

@@ -16,7 +16,7 @@ entity CounterN is
     Clk : in  std_logic;
     Rst : in  std_logic;
     Ld  : in  std_logic;
-    I   : out std_logic_vector(N - 1 downto 0));
+    I   : out std_logic_vector(N - 1 downto 0) := (others => '0'));
 end entity CounterN;
 
 architecture rtl of CounterN is

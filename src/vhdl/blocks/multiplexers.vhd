@@ -11,7 +11,7 @@ entity MUX_2TO1 is
     SEL : in  std_logic;
     D1  : in  std_logic_vector(N - 1 downto 0);
     D2  : in  std_logic_vector(N - 1 downto 0);
-    Q   : out std_logic_vector(N - 1 downto 0));
+    Q   : out std_logic_vector(N - 1 downto 0) := (others => '0'));
 end entity MUX_2TO1;
 
 architecture rtl of MUX_2TO1 is
@@ -30,7 +30,7 @@ entity MUX_4TO1 is
     D2  : in  std_logic_vector(N - 1 downto 0);
     D3  : in  std_logic_vector(N - 1 downto 0);
     D4  : in  std_logic_vector(N - 1 downto 0);
-    Q   : out std_logic_vector(N - 1 downto 0));
+    Q   : out std_logic_vector(N - 1 downto 0) := (others => '0'));
 end entity MUX_4TO1;
 
 architecture rtl of MUX_4TO1 is

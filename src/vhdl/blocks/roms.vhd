@@ -15,7 +15,7 @@ entity ROM9 is
   generic (WORDS : ROM_ARRAY);
   port (
     Address : in  std_logic_vector(3 downto 0);
-    Q       : out ROM_WORD);
+    Q       : out ROM_WORD := (others => '0'));
 end entity ROM9;
 
 architecture rtl of ROM9 is

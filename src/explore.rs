@@ -15,7 +15,10 @@ use serde_json::{Value, json};
 
 use crate::arith::Conditioning;
 use crate::cloud::{CloudError, CloudOptions, PointStatus, Summary, run_neighbourhoods};
-use crate::picture::{Image, draw_text_scaled, text_width_scaled};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::picture::Image;
 use crate::reference::reference_of;
 use crate::unit::{Config, Hardware, LatencyFormula, Status};
 
@@ -444,19 +447,19 @@ pub fn to_json(rows: &[Row], info: &TableInfo) -> Value {
     )
 }
 
-const WHITE: [u8; 3] = [255, 255, 255];
-const BLACK: [u8; 3] = [0, 0, 0];
-const GRID: [u8; 3] = [225, 225, 225];
-const GRID_DARK: [u8; 3] = [160, 160, 160];
-const FRONT: [u8; 3] = [200, 30, 30];
-const OTHER: [u8; 3] = [90, 90, 90];
+const FRONT: RGBColor = RGBColor(200, 30, 30);
+const OTHER: RGBColor = RGBColor(90, 90, 90);
+const GRID: RGBColor = RGBColor(225, 225, 225);
+const LEADER: RGBColor = RGBColor(160, 160, 160);
 
-/// Plot width and height in pixels.
-pub const PLOT_SIZE: (usize, usize) = (1100, 760);
-const LEFT: usize = 110;
-const RIGHT: usize = 40;
-const TOP: usize = 80;
-const BOTTOM: usize = 80;
+/// The plotting area's width and height in pixels; the key table stands beside it.
+pub const PLOT_SIZE: (usize, usize) = (900, 640);
+/// Text sizes in pixels: title, axes and table, keys.
+const TITLE_PX: u32 = 18;
+const TEXT_PX: u32 = 14;
+const KEY_PX: u32 = 13;
+/// Line height of the key table.
+const ROW_PX: usize = 19;
 
 /// A round step for about five ticks over `span`.
 fn tick_step(span: f64) -> f64 {
@@ -476,29 +479,6 @@ fn tick_text(v: f64) -> String {
         format!("{v:.0}")
     } else {
         format!("{}", v as f32)
-    }
-}
-
-fn line(img: &mut Image, a: (i64, i64), b: (i64, i64), c: [u8; 3]) {
-    let (dx, dy) = ((b.0 - a.0).abs(), -(b.1 - a.1).abs());
-    let (sx, sy) = ((b.0 - a.0).signum(), (b.1 - a.1).signum());
-    let (mut x, mut y, mut err) = (a.0, a.1, dx + dy);
-    loop {
-        if x >= 0 && y >= 0 {
-            img.set(x as usize, y as usize, c);
-        }
-        if x == b.0 && y == b.1 {
-            break;
-        }
-        let e2 = 2 * err;
-        if e2 >= dy {
-            err += dy;
-            x += sx;
-        }
-        if e2 <= dx {
-            err += dx;
-            y += sy;
-        }
     }
 }
 
@@ -558,236 +538,394 @@ impl Frame {
             y_step,
         }
     }
+}
 
-    fn px(&self, x: f64) -> f64 {
-        let (w, _) = PLOT_SIZE;
-        let t = if self.log {
-            (x / self.x.0).ln() / (self.x.1 / self.x.0).ln()
-        } else {
-            (x - self.x.0) / (self.x.1 - self.x.0)
-        };
-        LEFT as f64 + t * (w - LEFT - RIGHT) as f64
-    }
+/// The formats `explore` draws its picture in, chosen by the file's extension: SVG (the
+/// viewer draws the text) or PNG (drawn with the embedded font).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlotFormat {
+    /// `.png`.
+    Png,
+    /// `.svg`.
+    Svg,
+}
 
-    /// The x ticks: round values, 1, 2, 5 times a power of ten on a logarithmic axis.
-    fn x_ticks(&self) -> Vec<f64> {
-        let (lo, hi) = self.x;
-        if self.log {
-            let mut t = Vec::new();
-            let mut mag = 10f64.powf(lo.log10().floor());
-            while mag <= hi {
-                for m in [1.0, 2.0, 5.0] {
-                    let v = m * mag;
-                    if v >= lo && v <= hi {
-                        t.push(v);
-                    }
-                }
-                mag *= 10.0;
-            }
-            t
-        } else {
-            let step = tick_step(hi - lo);
-            let first = (lo / step).ceil() as i64;
-            (first..)
-                .map(|k| k as f64 * step)
-                .take_while(|v| *v <= hi)
-                .collect()
+impl PlotFormat {
+    /// The format a path's extension names, if any.
+    pub fn of_path(path: &std::path::Path) -> Option<Self> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "png" => Some(Self::Png),
+            "svg" => Some(Self::Svg),
+            _ => None,
         }
     }
-
-    fn py(&self, y: f64) -> f64 {
-        let (_, h) = PLOT_SIZE;
-        TOP as f64 + (self.y.1 - y) / (self.y.1 - self.y.0) * (h - TOP - BOTTOM) as f64
-    }
 }
 
-/// Where each row's marker sits: pixel column and row of its centre (`None` for rows
-/// with no accuracy or no cycles, which are not drawn).
-pub fn plot_positions(rows: &[Row], info: &TableInfo) -> Vec<Option<(usize, usize)>> {
-    let f = Frame::of(rows, info);
-    rows.iter()
+/// A committed picture of the docs that `normal-rtl explore` draws: its path in the
+/// repository and the arguments that draw it (with `--out TABLE --plot PATH` after them).
+/// `cargo xtask regen` runs each; `tests/cli_explore.rs` checks that the committed file is
+/// what the command draws now.
+#[derive(Clone, Copy, Debug)]
+pub struct DocPicture {
+    /// Path from the repository's root.
+    pub path: &'static str,
+    /// The arguments of `normal-rtl`, the subcommand first.
+    pub args: &'static [&'static str],
+}
+
+/// The explore pictures of README.md, docs/design-space.md and docs/explore.md.
+pub const DOC_PICTURES: [DocPicture; 2] = [
+    DocPicture {
+        path: "docs/design-space.svg",
+        args: &[
+            "explore",
+            "data/capture0001.pcd",
+            "--sample",
+            "2000",
+            "--sigma-mode",
+            "trace",
+            "--sigma",
+            "-0.017",
+            "--d-thr",
+            "0.05",
+            "--format",
+            "binary32,bfloat16,binary16",
+            "--rom-coordinates",
+            "absolute,relative",
+            "--start-vector",
+            "fixed,data",
+            "--objective",
+            "median-cycles",
+        ],
+    },
+    DocPicture {
+        path: "docs/explore.svg",
+        args: &[
+            "explore",
+            "data/capture0001.pcd",
+            "--sample",
+            "2000",
+            "--sigma-mode",
+            "trace",
+            "--sigma",
+            "-0.017",
+            "--d-thr",
+            "0.05",
+            "--format",
+            "binary32,bfloat16,binary16",
+            "--stop-rule",
+            "relative,absolute",
+        ],
+    },
+];
+
+/// A row's text in the key table: its label, its cost and its accuracy.
+fn table_line(r: &Row, info: &TableInfo) -> (String, String) {
+    let cost = info.objective.cost(r, info);
+    let unit = match info.objective {
+        Objective::FpgaTime => " s",
+        _ => " cycles",
+    };
+    let cost = if cost.is_finite() {
+        format!("{}{unit}", tick_text(cost))
+    } else {
+        "-".into()
+    };
+    let acc = r.accuracy_pct();
+    let acc = if acc.is_finite() {
+        format!("{acc:.2} %")
+    } else {
+        "no well-posed neighbourhood".into()
+    };
+    (r.label.clone(), format!("{cost}, {acc}"))
+}
+
+/// The picture's size: the plotting area, and beside it the key table as wide as its
+/// longest line.
+fn picture_size(rows: &[Row], info: &TableInfo) -> (u32, u32) {
+    let font = crate::picture::font_family();
+    let width = |s: &str| {
+        (font, TEXT_PX)
+            .into_font()
+            .box_size(s)
+            .map_or(8 * s.len() as u32, |b| b.0)
+    };
+    let table_w = rows
+        .iter()
         .map(|r| {
-            let (x, y) = (info.objective.cost(r, info), r.accuracy_pct());
-            (x.is_finite() && y.is_finite())
-                .then(|| (f.px(x).round() as usize, f.py(y).round() as usize))
+            let (l, v) = table_line(r, info);
+            width(&format!("00  {l}")).max(width(&format!("00  {v}")))
         })
-        .collect()
+        .max()
+        .unwrap_or(0)
+        .max(width("key  configuration"));
+    let (w, h) = PLOT_SIZE;
+    let table_h = 80 + 2 * ROW_PX * rows.len();
+    (w as u32 + 24 + table_w, h.max(table_h) as u32)
 }
 
-/// The objective's cost (x: [`Objective::describe`]) against [`Row::accuracy_pct`] (y):
-/// each row a square labelled with its label, the Pareto front filled red and joined by a
-/// line, the others hollow grey; the axis and the legend name the objective. Rows without
-/// an accuracy (no well-posed neighbourhood) or no cycles are left out and counted in the
-/// caption.
-pub fn plot(rows: &[Row], title: &str, info: &TableInfo) -> Image {
-    let (w, h) = PLOT_SIZE;
-    let mut img = Image::new(w, h, WHITE);
+/// Draws the picture onto `root` and returns each row's marker centre in pixels.
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    rows: &[Row],
+    title: &str,
+    info: &TableInfo,
+) -> Result<Vec<Option<(i32, i32)>>, String> {
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let font = crate::picture::font_family();
+    let text = TextStyle::from((font, TEXT_PX).into_font()).color(&BLACK);
     let fr = Frame::of(rows, info);
-    let (x0, x1, y0, y1) = (LEFT, w - RIGHT, TOP, h - BOTTOM);
-
-    // Grid, ticks and their numbers.
-    let mut v = fr.y.0;
-    while v <= 100.0 + 1e-9 {
-        let y = fr.py(v).round() as usize;
-        img.fill(x0, y, x1 - x0, 1, GRID);
-        let t = if fr.y_step < 1.0 {
+    let (pw, ph) = PLOT_SIZE;
+    let (plot_area, table_area) = root.split_horizontally(pw as u32);
+    let cost = info.objective.describe(info);
+    let x_desc = if fr.log {
+        format!("{cost}, log scale")
+    } else {
+        cost
+    };
+    let y_desc = "well-posed neighbourhoods within 1\u{b0} of the f64 reference (%)";
+    let subtitle = format!(
+        "Pareto front (red) of --objective {} and accuracy: no other configuration has at \
+         most its cost and at least its accuracy",
+        info.objective.name()
+    );
+    let plot_area = plot_area.margin(8, 8, 8, 16);
+    plot_area
+        .draw_text(
+            title,
+            &TextStyle::from((font, TITLE_PX).into_font()).color(&BLACK),
+            (0, 0),
+        )
+        .map_err(e)?;
+    plot_area
+        .draw_text(
+            &subtitle,
+            &TextStyle::from((font, KEY_PX).into_font()).color(&FRONT),
+            (0, 24),
+        )
+        .map_err(e)?;
+    let (_, plot_area) = plot_area.split_vertically(48);
+    let points: Vec<Option<(f64, f64)>> = rows
+        .iter()
+        .map(|r| {
+            let p = (info.objective.cost(r, info), r.accuracy_pct());
+            (p.0.is_finite() && p.1.is_finite()).then_some(p)
+        })
+        .collect();
+    let ticks = |v: &f64| tick_text(*v);
+    let y_ticks = |v: &f64| {
+        if fr.y_step < 1.0 {
             format!("{v:.1}")
         } else {
             format!("{v:.0}")
-        };
-        draw_text_scaled(
-            &mut img,
-            x0 - 10 - text_width_scaled(&t, 2),
-            y - 7,
-            &t,
-            2,
-            BLACK,
-        );
-        v += fr.y_step;
-    }
-    for v in fr.x_ticks() {
-        let x = fr.px(v).round() as usize;
-        img.fill(x, y0, 1, y1 - y0, GRID);
-        let t = tick_text(v);
-        draw_text_scaled(
-            &mut img,
-            x - text_width_scaled(&t, 2) / 2,
-            y1 + 10,
-            &t,
-            2,
-            BLACK,
-        );
-    }
-    img.fill(x0, y0, 2, y1 - y0 + 1, BLACK);
-    img.fill(x0, y1, x1 - x0, 2, BLACK);
-    let cost = info.objective.describe(info).to_ascii_uppercase();
-    let xt = if fr.log {
-        format!("{cost} (LOG SCALE)")
-    } else {
-        cost.clone()
-    };
-    draw_text_scaled(
-        &mut img,
-        (x0 + x1 - text_width_scaled(&xt, 2)) / 2,
-        y1 + 40,
-        &xt,
-        2,
-        BLACK,
-    );
-    // The title, then the y axis's title above the axis (the font has no rotation) with
-    // the legend on its right.
-    draw_text_scaled(&mut img, 10, 10, title, 2, BLACK);
-    let yt = "% OF WELL-POSED NEIGHBOURHOODS WITHIN 1 DEG";
-    draw_text_scaled(&mut img, 10, 36, yt, 2, BLACK);
-    let legend = "RED: PARETO FRONT";
-    draw_text_scaled(
-        &mut img,
-        x1 - text_width_scaled(legend, 2),
-        36,
-        legend,
-        2,
-        FRONT,
-    );
-    // The objective, said where the front is read, not only in the docs.
-    let criterion = format!(
-        "PARETO FRONT OF THE X AXIS (--OBJECTIVE {}) AND ACCURACY: NO OTHER ROW HAS AT MOST ITS X AND AT LEAST ITS ACCURACY, ONE STRICTLY (EQUAL ACCURACIES: BY MEDIAN ANGLE)",
-        info.objective.name().to_ascii_uppercase(),
-    );
-    draw_text_scaled(&mut img, 10, 60, &criterion, 1, FRONT);
-
-    // The front as a line, in cycle order.
-    let at = plot_positions(rows, info);
-    let mut front: Vec<(usize, usize)> = rows
-        .iter()
-        .zip(&at)
-        .filter_map(|(r, p)| if r.pareto { *p } else { None })
-        .collect();
-    front.sort();
-    for pair in front.windows(2) {
-        let (a, b) = (pair[0], pair[1]);
-        line(
-            &mut img,
-            (a.0 as i64, a.1 as i64),
-            (b.0 as i64, b.1 as i64),
-            FRONT,
-        );
-    }
-
-    // Markers, then labels placed where they overlap no earlier label.
-    let mut boxes: Vec<(usize, usize, usize, usize)> = Vec::new();
-    let mut left_out = 0;
-    for (r, p) in rows.iter().zip(&at) {
-        let Some((cx, cy)) = *p else {
-            left_out += 1;
-            continue;
-        };
-        let c = if r.pareto { FRONT } else { OTHER };
-        img.fill(cx.saturating_sub(4), cy.saturating_sub(4), 9, 9, c);
-        if !r.pareto {
-            img.fill(cx.saturating_sub(2), cy.saturating_sub(2), 5, 5, WHITE);
         }
-        boxes.push((cx.saturating_sub(4), cy.saturating_sub(4), 9, 9));
+    };
+    let y_labels = ((fr.y.1 - fr.y.0) / fr.y_step).round() as usize + 1;
+    // The same drawing on a linear or a logarithmic x axis.
+    macro_rules! chart {
+        ($x:expr) => {{
+            let mut chart = ChartBuilder::on(&plot_area)
+                .x_label_area_size(48)
+                .y_label_area_size(64)
+                .build_cartesian_2d($x, fr.y.0..fr.y.1)
+                .map_err(e)?;
+            chart
+                .configure_mesh()
+                .light_line_style(WHITE)
+                .bold_line_style(GRID)
+                .x_desc(x_desc.as_str())
+                .y_desc(y_desc)
+                .label_style(text.clone())
+                .axis_desc_style(text.clone())
+                .x_label_formatter(&ticks)
+                .y_label_formatter(&y_ticks)
+                .y_labels(y_labels)
+                .draw()
+                .map_err(e)?;
+            let mut front: Vec<(f64, f64)> = rows
+                .iter()
+                .zip(&points)
+                .filter_map(|(r, p)| if r.pareto { *p } else { None })
+                .collect();
+            front.sort_by(|a, b| a.0.total_cmp(&b.0));
+            chart
+                .draw_series(LineSeries::new(front, FRONT.stroke_width(2)))
+                .map_err(e)?;
+            points
+                .iter()
+                .map(|p| p.map(|p| chart.backend_coord(&p)))
+                .collect::<Vec<_>>()
+        }};
     }
+    let at = if fr.log {
+        // Round values, 1, 2 and 5 times a power of ten.
+        let (lo, hi) = fr.x;
+        let mut keys = Vec::new();
+        let mut mag = 10f64.powf(lo.log10().floor());
+        while mag <= hi {
+            keys.extend(
+                [mag, 2.0 * mag, 5.0 * mag]
+                    .into_iter()
+                    .filter(|v| (lo..=hi).contains(v)),
+            );
+            mag *= 10.0;
+        }
+        chart!((lo..hi).log_scale().with_key_points(keys))
+    } else {
+        chart!(fr.x.0..fr.x.1)
+    };
+    // Markers on top of the line: the front filled red, the others hollow grey.
+    let mut taken: Vec<(i32, i32, i32, i32)> = Vec::new();
     for (r, p) in rows.iter().zip(&at) {
-        let Some((cx, cy)) = *p else {
-            continue;
-        };
-        let lw = text_width_scaled(&r.label, 1);
-        let lh = 7;
-        let overlaps = |b: &(usize, usize, usize, usize), x: usize, y: usize| {
-            x < b.0 + b.2 && b.0 < x + lw && y < b.1 + b.3 && b.1 < y + lh
+        let Some((x, y)) = *p else { continue };
+        let c = if r.pareto { FRONT } else { OTHER };
+        root.draw(&Rectangle::new(
+            [(x - 4, y - 4), (x + 4, y + 4)],
+            c.filled(),
+        ))
+        .map_err(e)?;
+        if !r.pareto {
+            root.draw(&Rectangle::new(
+                [(x - 2, y - 2), (x + 2, y + 2)],
+                WHITE.filled(),
+            ))
+            .map_err(e)?;
+        }
+        taken.push((x - 5, y - 5, 11, 11));
+    }
+    // Each marker's key where it overlaps no marker and no other key, inside the axes.
+    let key_style = TextStyle::from((font, KEY_PX).into_font());
+    let ((ax0, ax1), (ay0, ay1)) = {
+        let (xr, yr) = plot_area.get_pixel_range();
+        ((xr.start + 64, xr.end), (yr.start, yr.end - 48))
+    };
+    for (i, p) in at.iter().enumerate() {
+        let Some((x, y)) = *p else { continue };
+        let key = (i + 1).to_string();
+        let (kw, kh) = root.estimate_text_size(&key, &key_style).map_err(e)?;
+        let (kw, kh) = (kw as i32, kh as i32);
+        let clear = |kx: i32, ky: i32, taken: &[(i32, i32, i32, i32)]| {
+            kx >= ax0
+                && kx + kw <= ax1
+                && ky >= ay0
+                && ky + kh <= ay1
+                && taken
+                    .iter()
+                    .all(|b| kx + kw <= b.0 || b.0 + b.2 <= kx || ky + kh <= b.1 || b.1 + b.3 <= ky)
         };
         let mut place = None;
-        'search: for k in 0..12usize {
-            let dy = (k / 2 * 10) as i64 * if k % 2 == 0 { 1 } else { -1 };
-            for right in [true, false] {
-                let lx = if right {
-                    cx as i64 + 8
-                } else {
-                    cx as i64 - 8 - lw as i64
-                };
-                let ly = cy as i64 - 3 + dy;
-                // Inside the axes, clear of the tick numbers.
-                if lx < x0 as i64 + 4
-                    || ly < y0 as i64 - 6
-                    || lx as usize + lw > w - 4
-                    || ly as usize + lh > y1 - 2
-                {
-                    continue;
-                }
-                let (lx, ly) = (lx as usize, ly as usize);
-                if boxes.iter().all(|b| !overlaps(b, lx, ly)) {
-                    place = Some((lx, ly));
+        'search: for ring in 0..12 {
+            let d = 7 + 9 * ring;
+            for (dx, dy) in [
+                (d, -kh / 2),
+                (-d - kw, -kh / 2),
+                (-kw / 2, -d - kh),
+                (-kw / 2, d),
+                (d, -d - kh),
+                (-d - kw, d),
+            ] {
+                if clear(x + dx, y + dy, &taken) {
+                    place = Some((x + dx, y + dy));
                     break 'search;
                 }
             }
         }
-        let (lx, ly) = place.unwrap_or((cx + 8, cy.saturating_sub(3)));
-        // A label moved off its marker's row gets a leader line back to it.
-        if ly + 3 != cy {
-            let end = if lx > cx { lx - 1 } else { lx + lw + 1 };
-            line(
-                &mut img,
-                (cx as i64, cy as i64),
-                (end as i64, ly as i64 + 3),
-                GRID_DARK,
-            );
+        let (kx, ky) = place.unwrap_or((x + 7, y - kh / 2));
+        let colour = if rows[i].pareto { FRONT } else { BLACK };
+        if (kx - x).abs() > 7 + kw || (ky + kh / 2 - y).abs() > kh {
+            let end = (kx.clamp(x - 1, x + 1).max(kx.min(kx + kw)), ky + kh / 2);
+            root.draw(&PathElement::new(vec![(x, y), end], LEADER))
+                .map_err(e)?;
         }
-        draw_text_scaled(
-            &mut img,
-            lx,
-            ly,
-            &r.label,
-            1,
-            if r.pareto { FRONT } else { BLACK },
-        );
-        boxes.push((lx, ly, lw, lh));
+        root.draw_text(&key, &key_style.color(&colour), (kx, ky))
+            .map_err(e)?;
+        taken.push((kx - 1, ky - 1, kw + 2, kh + 2));
     }
-    if left_out > 0 {
-        let t = format!("{left_out} ROW(S) WITHOUT A WELL-POSED NEIGHBOURHOOD NOT DRAWN");
-        draw_text_scaled(&mut img, x0, h - 14, &t, 1, BLACK);
+    // The key table beside the plot.
+    let table = table_area.margin(16, 8, 8, 8);
+    table
+        .draw_text("key  configuration", &text, (0, 0))
+        .map_err(e)?;
+    table
+        .draw_text(
+            &format!("     {}, accuracy", info.objective.name()),
+            &TextStyle::from((font, KEY_PX).into_font()).color(&OTHER),
+            (0, ROW_PX as i32),
+        )
+        .map_err(e)?;
+    for (i, r) in rows.iter().enumerate() {
+        let y = (2 * ROW_PX * (i + 1) + 8) as i32;
+        let (label, value) = table_line(r, info);
+        let colour = if r.pareto { FRONT } else { BLACK };
+        let key = if at[i].is_some() {
+            format!("{:>2}", i + 1)
+        } else {
+            "  ".into()
+        };
+        table
+            .draw_text(&format!("{key}  {label}"), &text.color(&colour), (0, y))
+            .map_err(e)?;
+        table
+            .draw_text(
+                &format!("     {value}"),
+                &TextStyle::from((font, KEY_PX).into_font()).color(&OTHER),
+                (0, y + ROW_PX as i32 - 2),
+            )
+            .map_err(e)?;
     }
-    img
+    let _ = ph;
+    root.present().map_err(e)?;
+    Ok(at)
+}
+
+/// The picture in `format`: the objective's cost (x: [`Objective::describe`]) against
+/// [`Row::accuracy_pct`] (y), each configuration a square with a short key, the Pareto
+/// front filled red and joined by a line, the others hollow grey; beside the plot the
+/// table of keys with each configuration's label, cost and accuracy. A key sits where it
+/// overlaps no marker and no other key. Rows without an accuracy (no well-posed
+/// neighbourhood) or no cycles have no marker and no key; the table still lists them.
+pub fn plot_file(rows: &[Row], title: &str, info: &TableInfo, format: PlotFormat) -> Vec<u8> {
+    let size = picture_size(rows, info);
+    match format {
+        PlotFormat::Png => plot(rows, title, info)
+            .encode_png()
+            .unwrap_or_else(|e| panic!("encoding a picture of its own size: {e}")),
+        PlotFormat::Svg => {
+            let mut svg = String::new();
+            {
+                let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+                draw(&root, rows, title, info)
+                    .unwrap_or_else(|e| panic!("drawing into an SVG string: {e}"));
+            }
+            svg.into_bytes()
+        }
+    }
+}
+
+/// [`plot_file`] as a raster image.
+pub fn plot(rows: &[Row], title: &str, info: &TableInfo) -> Image {
+    plot_raster(rows, title, info).0
+}
+
+fn plot_raster(rows: &[Row], title: &str, info: &TableInfo) -> (Image, Vec<Option<(i32, i32)>>) {
+    let (w, h) = picture_size(rows, info);
+    let mut img = Image::new(w as usize, h as usize, [255, 255, 255]);
+    let at = {
+        let root = BitMapBackend::with_buffer(&mut img.rgb, (w, h)).into_drawing_area();
+        draw(&root, rows, title, info).unwrap_or_else(|e| panic!("drawing into a bitmap: {e}"))
+    };
+    (img, at)
+}
+
+/// Where each row's marker sits in [`plot`]'s picture: pixel column and row of its centre
+/// (`None` for rows with no accuracy or no cycles, which are not drawn).
+pub fn plot_positions(rows: &[Row], info: &TableInfo) -> Vec<Option<(usize, usize)>> {
+    plot_raster(rows, "", info)
+        .1
+        .into_iter()
+        .map(|p| p.map(|(x, y)| (x as usize, y as usize)))
+        .collect()
 }
 
 #[cfg(test)]
@@ -884,15 +1022,21 @@ mod tests {
         assert_eq!(rows[0].accuracy_pct(), rows[1].accuracy_pct());
         assert!(rows[0].median_cycles() < rows[1].median_cycles());
         assert!(rows[0].pareto && !rows[1].pareto);
-        let img = plot(&rows, "TEST", &INFO);
+        let img = plot(&rows, "Test", &INFO);
         let at = plot_positions(&rows, &INFO);
         let (fx, fy) = at[0].unwrap();
         let (ox, oy) = at[1].unwrap();
-        assert_eq!(img.pixel(fx, fy), FRONT);
+        let rgb = |c: RGBColor| [c.0, c.1, c.2];
+        assert_eq!(img.pixel(fx, fy), rgb(FRONT));
         // A dominated row is a hollow grey square: white inside, grey at its edge.
-        assert_eq!(img.pixel(ox, oy), WHITE);
-        assert_eq!(img.pixel(ox - 4, oy), OTHER);
+        assert_eq!(img.pixel(ox, oy), [255, 255, 255]);
+        assert_eq!(img.pixel(ox - 4, oy), rgb(OTHER));
         assert_ne!(fx, ox);
+        // The SVG names the front in text and draws the same squares.
+        let svg = String::from_utf8(plot_file(&rows, "Test", &INFO, PlotFormat::Svg)).unwrap();
+        assert!(svg.starts_with("<svg"), "{}", &svg[..40]);
+        assert!(svg.contains("Pareto front (red)"));
+        assert!(svg.contains(&rows[0].label) && svg.contains(&rows[1].label));
     }
 
     #[test]

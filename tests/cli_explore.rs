@@ -380,3 +380,38 @@ fn bad_grids_are_refused_before_anything_is_written() {
     assert_eq!(r.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&r.stderr).contains(".csv or .json"));
 }
+
+/// The docs' explore pictures are what their commands draw now (SVG: the same bytes on
+/// every machine, the viewer draws the text); `cargo xtask regen` redraws them.
+#[test]
+fn the_docs_explore_pictures_are_current() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = std::env::temp_dir().join(format!("docs_pictures_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for p in normal_rtl::explore::DOC_PICTURES {
+        let svg = dir.join("now.svg");
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
+            .current_dir(root)
+            .args(p.args)
+            .arg("--out")
+            .arg(dir.join("table.csv"))
+            .arg("--plot")
+            .arg(&svg)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let now = std::fs::read(&svg).unwrap();
+        let committed = std::fs::read(root.join(p.path)).unwrap_or_default();
+        assert!(
+            now == committed,
+            "{} is stale: redraw it with `cargo xtask regen`",
+            p.path
+        );
+        assert!(now.starts_with(b"<svg"));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

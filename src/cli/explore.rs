@@ -9,7 +9,7 @@ use super::options::GridArgs;
 use super::progress::Progress;
 use normal_rtl::cloud::{Neighbourhoods, runnable};
 use normal_rtl::explore::{
-    Objective, Row, TableInfo, explore, plot, sample_evenly, to_csv, to_json,
+    Objective, PlotFormat, Row, TableInfo, explore, plot_file, sample_evenly, to_csv, to_json,
 };
 use normal_rtl::io::cloud::{Cloud, ReadOptions, read_cloud, write_atomically};
 use normal_rtl::unit::Hardware;
@@ -63,9 +63,10 @@ pub struct Args {
     /// median angle).
     #[arg(long, value_enum, default_value = "fpga-time")]
     pub objective: ObjectiveArg,
-    /// Draw the objective against accuracy, the Pareto front marked, to this PNG.
-    #[arg(long, value_name = "FILE")]
-    pub png: Option<PathBuf>,
+    /// Draw the objective against accuracy, the Pareto front marked, to this picture:
+    /// SVG or PNG, chosen by the file's extension (`--png` is the same option).
+    #[arg(long = "plot", visible_alias = "png", value_name = "FILE.svg|FILE.png")]
+    pub plot: Option<PathBuf>,
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
@@ -225,6 +226,15 @@ fn common_flags(configs: &[(String, Hardware)]) -> Option<Vec<String>> {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let json = table_kind(&a.out)?;
+    let plot_format = match &a.plot {
+        Some(p) => Some(PlotFormat::of_path(p).ok_or_else(|| {
+            CliError::input(format!(
+                "--plot {}: the picture's format is chosen by its extension, .svg or .png",
+                p.display()
+            ))
+        })?),
+        None => None,
+    };
     if !a.clock_mhz.is_finite() || a.clock_mhz <= 0.0 {
         return Err(CliError::input(format!(
             "--clock-mhz must be a positive number, not {}",
@@ -281,12 +291,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
         to_csv(&rows, &info)
     };
     write_atomically(&a.out, table.as_bytes()).map_err(|e| CliError::run(e.to_string()))?;
-    if let Some(png) = &a.png {
-        let title = format!("{} ({} NEIGHBOURHOODS)", a.input, hoods.len());
-        let bytes = plot(&rows, &title.to_ascii_uppercase(), &info)
-            .encode_png()
-            .map_err(|e| CliError::run(format!("{}: {e}", png.display())))?;
-        write_atomically(png, &bytes).map_err(|e| CliError::run(e.to_string()))?;
+    if let (Some(path), Some(format)) = (&a.plot, plot_format) {
+        let title = format!("{} ({} neighbourhoods)", a.input, hoods.len());
+        let bytes = plot_file(&rows, &title, &info, format);
+        write_atomically(path, &bytes).map_err(|e| CliError::run(e.to_string()))?;
     }
     println!(
         "{}: {} configuration{} x {} neighbourhoods{}, untimed model, {} MHz",
@@ -308,7 +316,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     }
     print_table(&rows, &info);
     println!("wall time {wall:.3} s");
-    for p in std::iter::once(&a.out).chain(a.png.iter()) {
+    for p in std::iter::once(&a.out).chain(a.plot.iter()) {
         println!("wrote {}", p.display());
     }
     Ok(())

@@ -5,6 +5,7 @@
 //!   `hdl/gen/`, the IP core models, `docs/states.md`, the test vectors) and removes the
 //!   files a family no longer writes. Run it once after a change to the design table,
 //!   then the tests.
+//!   It draws the docs' explore pictures with the binary (`cargo run --bin normal-rtl`).
 //!   Where Graphviz's `dot` is installed, it also draws each state diagram
 //!   (`docs/states_*.dot`) as the SVG beside it; without it, it says so and leaves them.
 //! - `regen --check`: writes nothing; lists the stale files and fails if there are any.
@@ -65,7 +66,10 @@ fn main() -> ExitCode {
                 ch.removed.len(),
                 ch.unchanged
             );
-            render_state_diagrams(root, &families)
+            match draw_doc_pictures(root) {
+                ExitCode::SUCCESS => render_state_diagrams(root, &families),
+                failed => failed,
+            }
         }
         Err(e) => {
             eprintln!("error: {e}");
@@ -108,5 +112,31 @@ fn render_state_diagrams(root: &Path, families: &[normal_rtl::regen::Family]) ->
             }
         }
     }
+    ExitCode::SUCCESS
+}
+
+/// Draws the docs' explore pictures (`normal_rtl::explore::DOC_PICTURES`) with the
+/// binary, as their pages say.
+fn draw_doc_pictures(root: &Path) -> ExitCode {
+    let table = std::env::temp_dir().join(format!("xtask_regen_{}.csv", std::process::id()));
+    for p in normal_rtl::explore::DOC_PICTURES {
+        let status = Command::new(env!("CARGO"))
+            .current_dir(root)
+            .args(["run", "--release", "--quiet", "--bin", "normal-rtl", "--"])
+            .args(p.args)
+            .arg("--out")
+            .arg(&table)
+            .args(["--plot", p.path])
+            .stdout(std::process::Stdio::null())
+            .status();
+        match status {
+            Ok(s) if s.success() => println!("drew    {}", p.path),
+            _ => {
+                eprintln!("error: normal-rtl {} failed", p.args.join(" "));
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    let _ = std::fs::remove_file(&table);
     ExitCode::SUCCESS
 }

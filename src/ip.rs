@@ -45,6 +45,14 @@ pub const THESIS_LATENCIES: [u32; 7] = {
     [ADD, SUB, MUL, DIV, CMP, SQRT, ABS]
 };
 
+/// The name of each core type as `--latency` takes it, indexed like [`CORE_KINDS`].
+pub const LATENCY_NAMES: [&str; 7] = ["add", "sub", "mul", "div", "cmp", "sqrt", "abs"];
+
+/// The `--latency` name of the core type that performs `kind` (`cmp` for Lt and Le).
+pub fn latency_name(kind: OpKind) -> &'static str {
+    LATENCY_NAMES[core_type(kind)]
+}
+
 /// The core type that performs `kind` (its index into [`CORE_KINDS`]): the one place
 /// where Lt and Le share the comparator and its latency.
 pub fn core_type(kind: OpKind) -> usize {

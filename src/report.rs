@@ -39,6 +39,18 @@ pub fn output_json(o: &Output) -> Map<String, Value> {
     m
 }
 
+/// lambda2 / lambda3 in JSON: a number, `"inf"` when unbounded (the text's spelling; a
+/// null would read as "no value"), null for NaN.
+fn ratio_json(v: f64) -> Value {
+    if v == f64::INFINITY {
+        json!("inf")
+    } else if v.is_finite() {
+        json!(v)
+    } else {
+        Value::Null
+    }
+}
+
 /// JSON has no NaN or infinity; those components are `null` (their bits are in
 /// `normal_bits`).
 fn finite_or_null(v: f32) -> Value {
@@ -48,7 +60,9 @@ fn finite_or_null(v: f32) -> Value {
 /// `{"reference": {"normal", "eigenvalues", "k", "eigen_ratio", "well_posed"} or null,
 /// "angle_deg": degrees or null, "warning": text or null}`: a [`Check`] for
 /// [`output_json`]'s object. The reference's normal is on the unit's side (see
-/// [`Check::reference_normal`]); eigenvalues ascend (lambda3, lambda2, lambda1).
+/// [`Check::reference_normal`]); eigenvalues ascend (lambda3, lambda2, lambda1);
+/// `eigen_ratio` is lambda2 / lambda3, or the string `"inf"` when lambda3 is zero (an
+/// exactly planar neighbourhood), as the text output prints it: JSON has no infinity.
 pub fn check_json(c: &Check) -> Map<String, Value> {
     let num = |v: f64| if v.is_finite() { json!(v) } else { Value::Null };
     let mut m = Map::new();
@@ -59,8 +73,7 @@ pub fn check_json(c: &Check) -> Map<String, Value> {
                 "normal": n,
                 "eigenvalues": r.eigenvalues,
                 "k": r.k,
-                // Infinite for an exactly planar neighbourhood: JSON says null.
-                "eigen_ratio": num(r.eigen_ratio()),
+                "eigen_ratio": ratio_json(r.eigen_ratio()),
                 "well_posed": c.well_posed,
             }),
             _ => Value::Null,

@@ -57,6 +57,10 @@ fn a_small_plane_under_the_thesis_sigma_warns_and_names_sigma() {
     let angle = angle_deg([unit[0], unit[1], unit[2]], [0.0, 0.0, 1.0]);
     assert!(angle > 80.0, "{angle}");
     assert!((o["angle_deg"].as_f64().unwrap() - angle).abs() < 1e-6);
+    // An exactly level plane: lambda3 is zero, and the JSON spells the unbounded ratio as
+    // the text does.
+    assert_eq!(o["reference"]["eigen_ratio"], "inf");
+    assert_eq!(o["reference"]["well_posed"], true);
     let rn: Vec<f64> = (0..3)
         .map(|i| o["reference"]["normal"][i].as_f64().unwrap())
         .collect();

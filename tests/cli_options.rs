@@ -283,3 +283,114 @@ fn rom_scale_sets_the_power_of_two() {
         }
     }
 }
+
+const SUBCOMMANDS: [&str; 9] = [
+    "thesis",
+    "neighbourhood",
+    "trace",
+    "vectors",
+    "cloud",
+    "bench",
+    "explore",
+    "vhdl",
+    "vcd-diff",
+];
+
+#[test]
+fn help_texts_define_rom_order_and_count_the_thesis_alike() {
+    let mut saw_rom_order = 0;
+    for sub in std::iter::once(None).chain(SUBCOMMANDS.map(Some)) {
+        let mut cmd = bin();
+        cmd.args(sub).arg("--help");
+        let help = ok(&mut cmd).replace('\n', " ");
+        let help = help.split_whitespace().collect::<Vec<_>>().join(" ");
+        // "ROM order" is defined wherever it is used.
+        for (at, _) in help.match_indices("ROM order") {
+            saw_rom_order += 1;
+            let near = &help[at..(at + 60).min(help.len())];
+            assert!(
+                near.contains("3 x row + column, centre at 4"),
+                "{sub:?}: {near}"
+            );
+        }
+        // One count of the thesis's neighbourhoods: four regions, region 2 two ways.
+        assert!(
+            !help.contains("five test neighbourhoods"),
+            "{sub:?}: {help}"
+        );
+        if help.contains("test regions") {
+            assert!(help.contains("four test regions"), "{sub:?}: {help}");
+            assert!(help.contains("region 2"), "{sub:?}: {help}");
+        }
+    }
+    assert!(saw_rom_order >= 3, "{saw_rom_order}");
+    for sub in ["thesis", "explore"] {
+        let help = ok(bin().args([sub, "--help"])).replace('\n', " ");
+        let help = help.split_whitespace().collect::<Vec<_>>().join(" ");
+        assert!(help.contains("four test regions"), "{sub}: {help}");
+    }
+    let main = ok(bin().arg("--help"));
+    assert!(main.contains("four test regions"), "{main}");
+    // --objective is described with its default.
+    let help = ok(bin().args(["explore", "--help"]));
+    assert!(
+        help.contains("fpga-time") && help.contains("max-cycles"),
+        "{help}"
+    );
+}
+
+#[test]
+fn headers_echo_the_options_that_differ() {
+    let f = regions_file("headers");
+    let d = scratch("headers_vcd");
+    let vcd = d.join("r.vcd");
+    let vcd = vcd.to_str().unwrap();
+    for (args, says) in [
+        (vec!["thesis"], "configuration: the thesis's"),
+        (
+            vec!["thesis", "--latency", "div=20"],
+            "configuration: --latency div=20 (the thesis's otherwise)",
+        ),
+        (
+            vec![
+                "neighbourhood",
+                &f,
+                "--n-max",
+                "40",
+                "--latency",
+                "DIV4_1=20",
+            ],
+            "configuration: --n-max 40 --latency DIV4_1=20",
+        ),
+        (
+            vec![
+                "trace", "--region", "1", "--vcd", vcd, "--format", "bfloat16",
+            ],
+            "configuration: --format bfloat16",
+        ),
+    ] {
+        let out = ok(bin().args(&args));
+        assert!(
+            out.lines().take(3).any(|l| l.starts_with(says)),
+            "{args:?}: {out}"
+        );
+    }
+}
+
+#[test]
+fn errors_spell_values_as_the_options_do() {
+    let f = regions_file("spellings");
+    let e = refused(bin().args(["neighbourhood", &f, "--latency", "div=0"]));
+    assert!(e.contains("latency of div "), "{e}");
+    let e = refused(bin().args(["neighbourhood", &f, "--rounding", "toward-zero"]));
+    assert!(e.contains("not toward-zero"), "{e}");
+    for bad in ["Div", "NearestEven", "TowardZero", "Binary32"] {
+        assert!(!e.contains(bad), "{e}");
+    }
+    // The generated files spell the configuration as the options do.
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/vectors/README.md")).unwrap();
+    assert!(readme.contains("- format = binary32\n"), "{readme}");
+    assert!(readme.contains("- rounding = nearest-even\n"), "{readme}");
+    assert!(!readme.contains("NearestEven") && !readme.contains("Binary32"));
+}

@@ -324,8 +324,9 @@ impl Arith {
     pub fn new(cfg: ArithConfig) -> Result<Self, ArithError> {
         if cfg.backend == Backend::Native && cfg.rounding != Rounding::NearestEven {
             return Err(ArithError(format!(
-                "the native backend rounds to nearest even only, not {:?}",
-                cfg.rounding
+                "the native backend rounds to nearest even only, not {} (--backend \
+                 softfloat has every rounding)",
+                cfg.rounding.name()
             )));
         }
         #[cfg(not(feature = "softfloat"))]

@@ -243,6 +243,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 " (unorganized)"
             }
         );
+        println!("{}", super::configuration_line(hw.config()));
         println!("{summary}");
         println!(
             "wall time {wall:.3} s ({model} model, {threads} thread{})",

@@ -54,6 +54,17 @@ impl From<normal_rtl::unit::ConfigError> for CliError {
     }
 }
 
+/// The options that differ from the thesis's configuration, for a command's header:
+/// `configuration: the thesis's` or `configuration: --latency div=20 (the thesis's
+/// otherwise)`, so that a printout says what it was run with.
+fn configuration_line(c: &normal_rtl::unit::Config) -> String {
+    match normal_rtl::vectors::config_flags(c) {
+        Ok(f) if f.is_empty() => "configuration: the thesis's".into(),
+        Ok(f) => format!("configuration: {} (the thesis's otherwise)", f.join(" ")),
+        Err(e) => format!("configuration: {e}"),
+    }
+}
+
 /// Prints `v` as indented JSON on standard output: what `--json` asks for.
 fn print_json(v: &impl serde::Serialize) {
     println!(
@@ -82,10 +93,12 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Runs the thesis's four test neighbourhoods (5.2) and compares with the published
-    /// normals and the f64 reference.
+    /// Runs the thesis's four test regions (5.2; region 2 two ways, as printed and as the
+    /// text says: five neighbourhoods) and compares with the published normals and the f64
+    /// reference.
     Thesis(thesis::Args),
-    /// Runs the neighbourhoods of a text file (nine "x y z" lines each, ROM order).
+    /// Runs the neighbourhoods of a text file (nine "x y z" lines each, ROM order: 3 x row
+    /// + column, centre at 4).
     Neighbourhood(neighbourhood::Args),
     /// Writes a VCD waveform of one neighbourhood's run.
     Trace(trace::Args),

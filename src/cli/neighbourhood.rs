@@ -11,7 +11,7 @@ use normal_rtl::unit::Hardware;
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Text file: one "x y z" per line (spaces, tabs or commas; # comments); every nine
-    /// points are one neighbourhood in ROM order (3 * row + column, centre at 4).
+    /// points are one neighbourhood in ROM order (3 x row + column, centre at 4).
     pub file: PathBuf,
     /// Which model runs the unit.
     #[arg(long, value_enum, default_value = "untimed")]
@@ -57,6 +57,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             .collect();
         super::print_json(&arr);
     } else {
+        println!("{}", super::configuration_line(hw.config()));
         println!(
             "{:>4} {:>13} {:>13} {:>13} {:>2} {:>4} {:>15} {:>7}   {:>10} {:>10} {:>10} {:>9}",
             "#",

@@ -100,7 +100,7 @@ pub enum StartVectorArg {
 }
 
 /// The names of the latency kinds, as `--latency` takes them.
-pub const LATENCY_KINDS: [&str; 7] = ["add", "sub", "mul", "div", "cmp", "sqrt", "abs"];
+pub const LATENCY_KINDS: [&str; 7] = normal_rtl::ip::LATENCY_NAMES;
 
 /// One `--latency` value: kind or instance names with their cycles, in order.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]

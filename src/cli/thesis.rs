@@ -1,5 +1,5 @@
-//! `normal-rtl thesis`: the four test neighbourhoods of thesis 5.2, the model under both
-//! stop rules, and the f64 reference, side by side.
+//! `normal-rtl thesis`: the four test regions of thesis 5.2 (region 2 two ways: five
+//! neighbourhoods), the model under both stop rules, and the f64 reference, side by side.
 
 use serde_json::{Value, json};
 
@@ -69,10 +69,13 @@ pub fn run(a: Args) -> Result<(), CliError> {
         return Ok(());
     }
     println!(
-        "Thesis 5.2 test neighbourhoods (binary32 unit, d_THR = {d_thr}, sigma = {}, delta = {})",
+        "Thesis 5.2 test neighbourhoods ({} unit, d_THR = {d_thr}, sigma = {}, delta = {})",
+        hws[0].config().arith.format.name(),
         hws[0].config().params.sigma,
         hws[0].config().params.delta
     );
+    // Both stop rules run unless one is given: the line names the options besides.
+    println!("{}", super::configuration_line(&a.unit.config(None)));
     println!();
     for (r, outs) in regions.iter().zip(&results) {
         print_region(r, &rules, outs, d_thr);

@@ -50,7 +50,8 @@ pub struct Args {
     /// says), 3 or 4.
     #[arg(long, value_enum)]
     pub region: Option<RegionArg>,
-    /// A neighbourhood text file (nine "x y z" lines per neighbourhood, ROM order).
+    /// A neighbourhood text file (nine "x y z" lines per neighbourhood, ROM order:
+    /// 3 x row + column, centre at 4).
     #[arg(long)]
     pub input: Option<PathBuf>,
     /// Which neighbourhood of the file, from 0.
@@ -107,6 +108,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         super::print_json(&m);
     } else {
         let n = out.normal();
+        println!("{}", super::configuration_line(hw.config()));
         println!(
             "{label}: {} cycles ({} ns), k = {}, N = {}, status {}, normal ({:e}, {:e}, {:e})",
             out.cycles.total,

@@ -125,7 +125,8 @@ impl Hardware {
         for op in crate::ip::CORE_KINDS {
             if lat.of(op) == 0 || lat.of(op) > 1000 {
                 return Err(ConfigError(format!(
-                    "latency of {op:?} must be 1..=1000, not {}",
+                    "latency of {} must be 1..=1000, not {}",
+                    crate::ip::latency_name(op),
                     lat.of(op)
                 )));
             }

@@ -1100,8 +1100,9 @@ fn readme(
         }
     }
     s.push_str(
-        "`cargo test --release --test vectors` fails when these files differ from what the \
-         model produces.\n\n",
+        "`cargo xtask regen` rewrites this set with every other generated file of the \
+         repository, and `cargo test --release --lib every_generated_file_is_current` fails \
+         when these files differ from what the model produces.\n\n",
     );
     s.push_str(
         "Each vector is one neighbourhood: nine points in ROM order (index `3 * row + \

@@ -83,9 +83,9 @@ fn malformed_neighbourhood_file_exits_2_naming_file_and_line() {
     assert!(out.stdout.is_empty());
 }
 
-/// `thesis --states --format dot` prints the two controllers' diagrams as the library
-/// draws them for the configuration given, the options' states included when they are on;
-/// `--format` alone is refused.
+/// `thesis --states dot` prints the two controllers' diagrams as the library draws them
+/// for the configuration given, the options' states included when they are on; a form
+/// it does not know is refused.
 #[test]
 fn thesis_states_as_dot_follows_the_options() {
     let run = |args: &[&str]| {
@@ -97,22 +97,20 @@ fn thesis_states_as_dot_follows_the_options() {
         );
         String::from_utf8(out.stdout).unwrap()
     };
-    let thesis = run(&["thesis", "--states", "--format", "dot"]);
+    let thesis = run(&["thesis", "--states", "dot"]);
     let dots = normal_rtl::unit::state_diagrams_dot(
         &normal_rtl::unit::Hardware::new(&normal_rtl::unit::Config::default()).unwrap(),
     );
     assert_eq!(thesis, format!("{}{}", dots[0].1, dots[1].1));
     assert!(!thesis.contains("SV_CLR ["));
-    let options = run(&[
-        "thesis",
-        "--states",
-        "--format",
-        "dot",
-        "--start-vector",
-        "data",
-    ]);
+    let options = run(&["thesis", "--states", "dot", "--start-vector", "data"]);
     assert!(options.contains("SV_CLR ["));
-    let out = bin().args(["thesis", "--format", "dot"]).output().unwrap();
+    // The Markdown table is the default form.
+    assert_eq!(
+        run(&["thesis", "--states"]),
+        run(&["thesis", "--states", "markdown"])
+    );
+    let out = bin().args(["thesis", "--states", "svg"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--states"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("dot"));
 }

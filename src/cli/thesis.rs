@@ -19,13 +19,12 @@ pub struct Args {
     /// neighbourhoods give a normal.
     #[arg(long)]
     pub surface: bool,
-    /// Print the controller's state table (Markdown, with each state's cost) and exit.
-    #[arg(long)]
-    pub states: bool,
-    /// The form of `--states`: a Markdown table, or Graphviz DOT state diagrams of NE1 and
-    /// NORM_COMPUTATION (render with `dot -Tsvg`), as this configuration builds them.
-    #[arg(long, value_enum, default_value_t = StatesFormat::Markdown, requires = "states")]
-    pub format: StatesFormat,
+    /// Print the controller's state table and exit: `--states` or `--states markdown` the
+    /// Markdown table with each state's cost, `--states dot` the state diagrams of NE1 and
+    /// NORM_COMPUTATION as Graphviz DOT (render with `dot -Tsvg`), as this configuration
+    /// builds them.
+    #[arg(long, value_enum, num_args = 0..=1, default_missing_value = "markdown", value_name = "FORM")]
+    pub states: Option<StatesFormat>,
     #[command(flatten)]
     pub unit: UnitArgs,
 }
@@ -44,9 +43,9 @@ fn to64(p: &[[f32; 3]; 9]) -> Vec<[f64; 3]> {
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
-    if a.states {
+    if let Some(form) = a.states {
         let hw = Hardware::new(&a.unit.config(None))?;
-        match a.format {
+        match form {
             StatesFormat::Markdown => print!("{}", normal_rtl::unit::state_table_markdown(&hw)),
             StatesFormat::Dot => {
                 for (_, dot) in normal_rtl::unit::state_diagrams_dot(&hw) {

@@ -97,7 +97,14 @@ impl CounterN {
     /// Rising edge: `Rst` clears, otherwise `Ld` adds one modulo 2^bits.
     #[inline]
     pub fn clock(&mut self, rst: bool, ld: bool) {
-        self.reg.clock(rst, ld, self.reg.q() + 1);
+        self.reg
+            .clock(rst, ld, Self::next(self.reg.q(), self.reg.mask));
+    }
+    /// The count after one increment of a counter holding `q` whose width's mask is
+    /// `mask`: the one definition every model and every emitted kernel uses.
+    #[inline(always)]
+    pub fn next(q: u32, mask: u32) -> u32 {
+        q.wrapping_add(1) & mask
     }
     /// Sets the count directly (the untimed model skips the cycles of a wait).
     #[inline]
@@ -210,8 +217,22 @@ impl Rom9 {
     /// The word at `address` (low 4 bits); 0 for 9..=15.
     #[inline]
     pub fn q(&self, address: u32) -> u32 {
+        Self::read(&self.words, address)
+    }
+    /// The word `address` selects: its index into the nine words, `None` for 9..=15
+    /// (the one decoding of the address every model and every emitter uses).
+    #[inline(always)]
+    pub fn index(address: u32) -> Option<usize> {
         let a = (address & 0xF) as usize;
-        if a < 9 { self.words[a] } else { 0 }
+        (a < 9).then_some(a)
+    }
+    /// The word at `address` of the ROM whose nine words start `words` (0 for 9..=15).
+    #[inline(always)]
+    pub fn read(words: &[u32], address: u32) -> u32 {
+        match Self::index(address) {
+            Some(a) => words[a],
+            None => 0,
+        }
     }
 }
 

@@ -59,6 +59,15 @@ pub fn core_type(kind: OpKind) -> usize {
     }
 }
 
+/// How many operands a core of `kind` reads: one for the square root and the absolute
+/// value (their `b` is not wired), two for the others.
+pub fn operands(kind: OpKind) -> usize {
+    match kind {
+        OpKind::Sqrt | OpKind::Abs => 1,
+        OpKind::Add | OpKind::Sub | OpKind::Mul | OpKind::Div | OpKind::Lt | OpKind::Le => 2,
+    }
+}
+
 /// The index of `kind` into every per-kind array (latencies, operation counts, figures):
 /// its place in [`OpKind::ALL`].
 pub fn kind_index(kind: OpKind) -> usize {

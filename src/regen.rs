@@ -330,7 +330,10 @@ mod tests {
             ch.written,
             ["hdl/gen/regn.vhd", "vectors/options/expected.csv"]
         );
-        assert_eq!(ch.removed, ["hdl/gen/old_block.vhd", "hdl/cores/fp_old.vhd"]);
+        assert_eq!(
+            ch.removed,
+            ["hdl/gen/old_block.vhd", "hdl/cores/fp_old.vhd"]
+        );
         assert!(stale(&dir, &fams).is_empty());
         assert!(dir.join("hdl/cores/fp_pkg.vhd").exists());
         assert!(dir.join("docs/design.md").exists());

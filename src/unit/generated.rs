@@ -1,25 +1,17 @@
 //! The thesis design's untimed model as straight-line Rust, for the native
 //! Intel-conditioned arithmetics (binary32, binary16, bfloat16; see `kernel_gen.rs`).
 //!
-//! Generated from the design tables: do not edit. Regenerate with
-//! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.
+//! Generated from the design tables: do not edit. Regenerate with `cargo xtask regen`.
 #![cfg_attr(rustfmt, rustfmt::skip)]
 #![allow(clippy::all)]
 
 use crate::arith::OpKind;
-use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6};
+use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6, CounterN, Rom9};
 use super::engine::{Alu, SLOTS};
 use super::periodic::Periodic;
 
 /// The structure of each kernel.
 pub(crate) const SHAPES: [u64; 8] = [k0::SHAPE, k1::SHAPE, k2::SHAPE, k3::SHAPE, k4::SHAPE, k5::SHAPE, k6::SHAPE, k7::SHAPE];
-
-/// ROM word at the address a counter holds (0 past the nine words).
-#[inline(always)]
-fn rom(v: &[u32; SLOTS], base: usize, c: u32) -> u32 {
-    let a = c & 0xF;
-    if a < 9 { v[(base + a as usize) & (SLOTS - 1)] } else { 0 }
-}
 
 /// Runs kernel `kernel` from S0 to DONE, adding its cycles per phase to `c`; false
 /// (and nothing run) when `p` is not that kernel's parameter table.
@@ -67,7 +59,7 @@ pub(crate) mod k0 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x9601540cbd76597b;
+    pub(crate) const SHAPE: u64 = 0xb23ccf5c177273cd;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -554,26 +546,26 @@ pub(crate) mod k0 {
                     v[24] = k.op(OpKind::Add, v[24], v[18]);
                     v[25] = k.op(OpKind::Add, v[25], v[19]);
                     v[26] = k.op(OpKind::Add, v[26], v[20]);
-                    v[118] = v[118].wrapping_add(1) & p[241];
-                    v[119] = v[119].wrapping_add(1) & p[242];
+                    v[118] = CounterN::next(v[118], p[241]);
+                    v[119] = CounterN::next(v[119], p[242]);
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
                     b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[247];
                 }
                 2 => {
                     c[1] += u64::from(p[248]);
-                    v[118] = v[118].wrapping_add(1) & p[249];
+                    v[118] = CounterN::next(v[118], p[249]);
                     v[199] = p[250];
                     v[241] = p[251];
                     b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[253];
                 }
                 3 => {
@@ -744,7 +736,7 @@ pub(crate) mod k0 {
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[308];
+                    v[120] = CounterN::next(v[120], p[308]);
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
@@ -810,7 +802,7 @@ pub(crate) mod k1 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0xc1d477093b24dc1b;
+    pub(crate) const SHAPE: u64 = 0x2d7369c6db8e9c3d;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -1297,26 +1289,26 @@ pub(crate) mod k1 {
                     v[24] = k.op(OpKind::Add, v[24], v[18]);
                     v[25] = k.op(OpKind::Add, v[25], v[19]);
                     v[26] = k.op(OpKind::Add, v[26], v[20]);
-                    v[118] = v[118].wrapping_add(1) & p[241];
-                    v[119] = v[119].wrapping_add(1) & p[242];
+                    v[118] = CounterN::next(v[118], p[241]);
+                    v[119] = CounterN::next(v[119], p[242]);
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
                     b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[247];
                 }
                 2 => {
                     c[1] += u64::from(p[248]);
-                    v[118] = v[118].wrapping_add(1) & p[249];
+                    v[118] = CounterN::next(v[118], p[249]);
                     v[199] = p[250];
                     v[241] = p[251];
                     b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[253];
                 }
                 3 => {
@@ -1487,7 +1479,7 @@ pub(crate) mod k1 {
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[308];
+                    v[120] = CounterN::next(v[120], p[308]);
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
@@ -1553,7 +1545,7 @@ pub(crate) mod k2 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x2b39f9ab830a1579;
+    pub(crate) const SHAPE: u64 = 0x506cd9ced253b0d7;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -2040,26 +2032,26 @@ pub(crate) mod k2 {
                     v[24] = k.op(OpKind::Add, v[24], v[18]);
                     v[25] = k.op(OpKind::Add, v[25], v[19]);
                     v[26] = k.op(OpKind::Add, v[26], v[20]);
-                    v[118] = v[118].wrapping_add(1) & p[241];
-                    v[119] = v[119].wrapping_add(1) & p[242];
+                    v[118] = CounterN::next(v[118], p[241]);
+                    v[119] = CounterN::next(v[119], p[242]);
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
                     b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[247];
                 }
                 2 => {
                     c[1] += u64::from(p[248]);
-                    v[118] = v[118].wrapping_add(1) & p[249];
+                    v[118] = CounterN::next(v[118], p[249]);
                     v[199] = p[250];
                     v[241] = p[251];
                     b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[253];
                 }
                 3 => {
@@ -2233,7 +2225,7 @@ pub(crate) mod k2 {
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[308];
+                    v[120] = CounterN::next(v[120], p[308]);
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
@@ -2299,7 +2291,7 @@ pub(crate) mod k3 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x789989b08bcd2a99;
+    pub(crate) const SHAPE: u64 = 0x6ce195da952880a7;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -2786,26 +2778,26 @@ pub(crate) mod k3 {
                     v[24] = k.op(OpKind::Add, v[24], v[18]);
                     v[25] = k.op(OpKind::Add, v[25], v[19]);
                     v[26] = k.op(OpKind::Add, v[26], v[20]);
-                    v[118] = v[118].wrapping_add(1) & p[241];
-                    v[119] = v[119].wrapping_add(1) & p[242];
+                    v[118] = CounterN::next(v[118], p[241]);
+                    v[119] = CounterN::next(v[119], p[242]);
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
                     b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[247];
                 }
                 2 => {
                     c[1] += u64::from(p[248]);
-                    v[118] = v[118].wrapping_add(1) & p[249];
+                    v[118] = CounterN::next(v[118], p[249]);
                     v[199] = p[250];
                     v[241] = p[251];
                     b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[253];
                 }
                 3 => {
@@ -2979,7 +2971,7 @@ pub(crate) mod k3 {
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[308];
+                    v[120] = CounterN::next(v[120], p[308]);
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
@@ -3045,7 +3037,7 @@ pub(crate) mod k4 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x4eeda3e63cbaa7a2;
+    pub(crate) const SHAPE: u64 = 0x04be674d0599b98c;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;
@@ -3532,26 +3524,26 @@ pub(crate) mod k4 {
                     v[24] = k.op(OpKind::Add, v[24], v[18]);
                     v[25] = k.op(OpKind::Add, v[25], v[19]);
                     v[26] = k.op(OpKind::Add, v[26], v[20]);
-                    v[118] = v[118].wrapping_add(1) & p[241];
-                    v[119] = v[119].wrapping_add(1) & p[242];
+                    v[118] = CounterN::next(v[118], p[241]);
+                    v[119] = CounterN::next(v[119], p[242]);
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
                     b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[247];
                 }
                 2 => {
                     c[1] += u64::from(p[248]);
-                    v[118] = v[118].wrapping_add(1) & p[249];
+                    v[118] = CounterN::next(v[118], p[249]);
                     v[199] = p[250];
                     v[241] = p[251];
                     b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[253];
                 }
                 3 => {
@@ -3802,7 +3794,7 @@ pub(crate) mod k4 {
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[323];
+                    v[120] = CounterN::next(v[120], p[323]);
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
@@ -3927,7 +3919,7 @@ pub(crate) mod k5 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x35f559c9099d12f2;
+    pub(crate) const SHAPE: u64 = 0x5768e2b4d908e7dc;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;
@@ -4414,26 +4406,26 @@ pub(crate) mod k5 {
                     v[24] = k.op(OpKind::Add, v[24], v[18]);
                     v[25] = k.op(OpKind::Add, v[25], v[19]);
                     v[26] = k.op(OpKind::Add, v[26], v[20]);
-                    v[118] = v[118].wrapping_add(1) & p[241];
-                    v[119] = v[119].wrapping_add(1) & p[242];
+                    v[118] = CounterN::next(v[118], p[241]);
+                    v[119] = CounterN::next(v[119], p[242]);
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
                     b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[247];
                 }
                 2 => {
                     c[1] += u64::from(p[248]);
-                    v[118] = v[118].wrapping_add(1) & p[249];
+                    v[118] = CounterN::next(v[118], p[249]);
                     v[199] = p[250];
                     v[241] = p[251];
                     b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[253];
                 }
                 3 => {
@@ -4684,7 +4676,7 @@ pub(crate) mod k5 {
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[323];
+                    v[120] = CounterN::next(v[120], p[323]);
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
@@ -4809,7 +4801,7 @@ pub(crate) mod k6 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x2babf21e193304ce;
+    pub(crate) const SHAPE: u64 = 0x68779be701e3c024;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;
@@ -5296,26 +5288,26 @@ pub(crate) mod k6 {
                     v[24] = k.op(OpKind::Add, v[24], v[18]);
                     v[25] = k.op(OpKind::Add, v[25], v[19]);
                     v[26] = k.op(OpKind::Add, v[26], v[20]);
-                    v[118] = v[118].wrapping_add(1) & p[241];
-                    v[119] = v[119].wrapping_add(1) & p[242];
+                    v[118] = CounterN::next(v[118], p[241]);
+                    v[119] = CounterN::next(v[119], p[242]);
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
                     b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[247];
                 }
                 2 => {
                     c[1] += u64::from(p[248]);
-                    v[118] = v[118].wrapping_add(1) & p[249];
+                    v[118] = CounterN::next(v[118], p[249]);
                     v[199] = p[250];
                     v[241] = p[251];
                     b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[253];
                 }
                 3 => {
@@ -5569,7 +5561,7 @@ pub(crate) mod k6 {
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[323];
+                    v[120] = CounterN::next(v[120], p[323]);
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];
@@ -5694,7 +5686,7 @@ pub(crate) mod k7 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0xc243c59f0986131e;
+    pub(crate) const SHAPE: u64 = 0xbae3d74cc1ff1854;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;
@@ -6181,26 +6173,26 @@ pub(crate) mod k7 {
                     v[24] = k.op(OpKind::Add, v[24], v[18]);
                     v[25] = k.op(OpKind::Add, v[25], v[19]);
                     v[26] = k.op(OpKind::Add, v[26], v[20]);
-                    v[118] = v[118].wrapping_add(1) & p[241];
-                    v[119] = v[119].wrapping_add(1) & p[242];
+                    v[118] = CounterN::next(v[118], p[241]);
+                    v[119] = CounterN::next(v[119], p[242]);
                     v[199] = p[243];
                     v[241] = p[244];
                     v[115] = p[245];
                     b = if CMP_EQ::eqs(v[118], p[246]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[247];
                 }
                 2 => {
                     c[1] += u64::from(p[248]);
-                    v[118] = v[118].wrapping_add(1) & p[249];
+                    v[118] = CounterN::next(v[118], p[249]);
                     v[199] = p[250];
                     v[241] = p[251];
                     b = if CMP_EQ::eqs(v[118], p[252]) { 3 } else { 4 };
-                    v[0] = rom(v, 130, v[118]);
-                    v[1] = rom(v, 139, v[118]);
-                    v[2] = rom(v, 148, v[118]);
+                    v[0] = Rom9::read(&v[130..], v[118]);
+                    v[1] = Rom9::read(&v[139..], v[118]);
+                    v[2] = Rom9::read(&v[148..], v[118]);
                     v[116] = p[253];
                 }
                 3 => {
@@ -6454,7 +6446,7 @@ pub(crate) mod k7 {
                     v[73] = v[92];
                     v[74] = v[93];
                     v[75] = v[94];
-                    v[120] = v[120].wrapping_add(1) & p[323];
+                    v[120] = CounterN::next(v[120], p[323]);
                     v[196] = v[73];
                     v[197] = v[74];
                     v[198] = v[75];

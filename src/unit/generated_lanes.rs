@@ -1,8 +1,7 @@
 //! The thesis design's untimed model, several neighbourhoods at a time, for the
 //! binary32 Intel-conditioned arithmetic (see `lanes.rs` and `lanes_gen.rs`).
 //!
-//! Generated from the design tables: do not edit. Regenerate with
-//! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_lanes_are_current`.
+//! Generated from the design tables: do not edit. Regenerate with `cargo xtask regen`.
 #![cfg_attr(rustfmt, rustfmt::skip)]
 #![allow(clippy::all)]
 // Merged words a later block overwrites before reading are left to the compiler.
@@ -15,7 +14,7 @@ use super::Output;
 /// How each program that has a lane kernel finds it (see `recipe.rs`).
 pub(crate) const RECIPES: &[Recipe] = &[
     Recipe {
-        shape: 0x35b185f297824478,
+        shape: 0x27edc528de3f5cf6,
         kernel: 0,
         tape: &[T::Const(0), T::Leaf(0), T::Leaf(1), T::Leaf(2), T::Leaf(3), T::Leaf(4),
         T::Leaf(5), T::Leaf(6), T::Leaf(7), T::Leaf(8), T::Leaf(9), T::Leaf(10),
@@ -174,7 +173,7 @@ pub(crate) const RECIPES: &[Recipe] = &[
         exit: [467, 467, 467, 467, 467, 467, 467, 527],
     },
     Recipe {
-        shape: 0x04730d440a0e9398,
+        shape: 0x86409a2102f228f6,
         kernel: 1,
         tape: &[T::Const(0), T::Leaf(0), T::Leaf(1), T::Leaf(2), T::Leaf(3), T::Leaf(4),
         T::Leaf(5), T::Leaf(6), T::Leaf(7), T::Leaf(8), T::Leaf(9), T::Leaf(10),
@@ -333,7 +332,7 @@ pub(crate) const RECIPES: &[Recipe] = &[
         exit: [467, 467, 467, 467, 467, 467, 467, 527],
     },
     Recipe {
-        shape: 0x24c238cb605b8972,
+        shape: 0xc96b2616ff170c1c,
         kernel: 2,
         tape: &[T::Const(0), T::Leaf(0), T::Leaf(1), T::Leaf(2), T::Leaf(3), T::Leaf(4),
         T::Leaf(5), T::Leaf(6), T::Leaf(7), T::Leaf(8), T::Leaf(9), T::Leaf(10),
@@ -492,7 +491,7 @@ pub(crate) const RECIPES: &[Recipe] = &[
         exit: [467, 467, 467, 467, 467, 467, 467, 527],
     },
     Recipe {
-        shape: 0xc79b1d3a39b7cad2,
+        shape: 0xebc6c0ac01831e7c,
         kernel: 3,
         tape: &[T::Const(0), T::Leaf(0), T::Leaf(1), T::Leaf(2), T::Leaf(3), T::Leaf(4),
         T::Leaf(5), T::Leaf(6), T::Leaf(7), T::Leaf(8), T::Leaf(9), T::Leaf(10),
@@ -651,7 +650,7 @@ pub(crate) const RECIPES: &[Recipe] = &[
         exit: [467, 467, 467, 467, 467, 467, 467, 527],
     },
     Recipe {
-        shape: 0xccbd53e6d2a19568,
+        shape: 0xd440bc236da18b12,
         kernel: 4,
         tape: &[T::Const(0), T::Leaf(0), T::Leaf(1), T::Leaf(2), T::Leaf(3), T::Leaf(4),
         T::Leaf(5), T::Leaf(6), T::Leaf(7), T::Leaf(8), T::Leaf(9), T::Leaf(10),
@@ -814,7 +813,7 @@ pub(crate) const RECIPES: &[Recipe] = &[
         exit: [491, 491, 491, 491, 491, 491, 491, 540],
     },
     Recipe {
-        shape: 0x537e2462726c04c8,
+        shape: 0x13ba874f75bd7ff2,
         kernel: 5,
         tape: &[T::Const(0), T::Leaf(0), T::Leaf(1), T::Leaf(2), T::Leaf(3), T::Leaf(4),
         T::Leaf(5), T::Leaf(6), T::Leaf(7), T::Leaf(8), T::Leaf(9), T::Leaf(10),
@@ -977,7 +976,7 @@ pub(crate) const RECIPES: &[Recipe] = &[
         exit: [491, 491, 491, 491, 491, 491, 491, 540],
     },
     Recipe {
-        shape: 0x45dcfe6da7795ec8,
+        shape: 0x597d3b99cf097736,
         kernel: 6,
         tape: &[T::Const(0), T::Leaf(0), T::Leaf(1), T::Leaf(2), T::Leaf(3), T::Leaf(4),
         T::Leaf(5), T::Leaf(6), T::Leaf(7), T::Leaf(8), T::Leaf(9), T::Leaf(10),
@@ -1140,7 +1139,7 @@ pub(crate) const RECIPES: &[Recipe] = &[
         exit: [491, 491, 491, 491, 491, 491, 491, 540],
     },
     Recipe {
-        shape: 0xd887aea7da434028,
+        shape: 0x11228f193f00d896,
         kernel: 7,
         tape: &[T::Const(0), T::Leaf(0), T::Leaf(1), T::Leaf(2), T::Leaf(3), T::Leaf(4),
         T::Leaf(5), T::Leaf(6), T::Leaf(7), T::Leaf(8), T::Leaf(9), T::Leaf(10),

@@ -1,9 +1,12 @@
 //! Straight-line Rust derived from a compiled untimed [`Program`].
 //!
-//! The interpreter of [`Program`] dispatches on every slot operation; for the thesis's
-//! arithmetic (binary32, native, Intel conditioning) the same blocks are emitted as Rust
-//! (one `match` arm per block, constant slot indices, the comparator exits as `if`s) into
-//! `src/unit/generated.rs`, which the crate compiles. Only the structure is fixed there:
+//! The interpreter of [`Program`] dispatches on every slot operation; for the native
+//! Intel-conditioned arithmetics (binary32, binary16, bfloat16: the kernel is generic over
+//! the [`Alu`](super::engine::Alu) that runs it) the same blocks are emitted as Rust (one
+//! `match` arm per block, constant slot indices, the comparator exits as `if`s) into
+//! `src/unit/generated.rs`, which the crate compiles. The emitted lines call the blocks'
+//! own definitions (`Alu::op`, `CounterN::next`, `Rom9::read`, `CHANGE_K::q`, `CMP_EQ`,
+//! `CMP_GT_6`), as the interpreter does. Only the structure is fixed there:
 //! every number the configuration chooses (stored words, counter masks, wait targets, the
 //! cycles a block costs per phase) is read from a parameter table extracted at run time
 //! from the program being run, so any latencies and parameters whose compiled program has
@@ -11,8 +14,7 @@
 //! written into each kernel as `SHAPE`) identifies it without emitting any code; a program
 //! with another structure (or another arithmetic) keeps the interpreter.
 //!
-//! Regenerate after changing the design tables or the compiler:
-//! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.
+//! Regenerate after changing the design tables or the compiler: `cargo xtask regen`.
 
 #[cfg(any(test, feature = "regen"))]
 use std::fmt::Write;
@@ -21,8 +23,6 @@ use std::hash::{Hash, Hasher};
 use super::engine::{Block, BlockExit, Op, Program, SlotTest};
 #[cfg(any(test, feature = "regen"))]
 use super::engine::{SLOTS, Slot};
-#[cfg(any(test, feature = "regen"))]
-use crate::arith::OpKind;
 
 /// FNV-1a with every integer written little-endian and every length as a `u64`, so that
 /// a shape's hash is the same on every platform.
@@ -170,20 +170,6 @@ fn slot(s: Slot) -> usize {
 }
 
 #[cfg(any(test, feature = "regen"))]
-fn kind_name(k: OpKind) -> &'static str {
-    match k {
-        OpKind::Add => "Add",
-        OpKind::Sub => "Sub",
-        OpKind::Mul => "Mul",
-        OpKind::Div => "Div",
-        OpKind::Sqrt => "Sqrt",
-        OpKind::Abs => "Abs",
-        OpKind::Lt => "Lt",
-        OpKind::Le => "Le",
-    }
-}
-
-#[cfg(any(test, feature = "regen"))]
 struct Emitter {
     out: String,
     params: Vec<u32>,
@@ -207,8 +193,7 @@ impl Emitter {
             SlotTest::Gt6(s) => format!("CMP_GT_6::gt(v[{}])", slot(s)),
             SlotTest::Bit0(s) => format!("CMP_EQ::eqs(v[{}] & 1, 1)", slot(s)),
             SlotTest::Core(kind, a, b) => format!(
-                "k.op(OpKind::{}, v[{}], v[{}]) & 1 == 1",
-                kind_name(kind),
+                "k.op(OpKind::{kind:?}, v[{}], v[{}]) & 1 == 1",
                 slot(a),
                 slot(b)
             ),
@@ -216,24 +201,13 @@ impl Emitter {
     }
 
     fn op(&mut self, o: Op, name: &str) {
-        let bin = |k: OpKind, d: Slot, a: Slot, b: Slot| {
-            format!(
-                "v[{}] = k.op(OpKind::{}, v[{}], v[{}]);",
+        let line = match o {
+            Op::Arith(kind, d, a, b) => format!(
+                "v[{}] = k.op(OpKind::{kind:?}, v[{}], v[{}]);",
                 slot(d),
-                kind_name(k),
                 slot(a),
                 slot(b)
-            )
-        };
-        let line = match o {
-            Op::Add(d, a, b) => bin(OpKind::Add, d, a, b),
-            Op::Sub(d, a, b) => bin(OpKind::Sub, d, a, b),
-            Op::Mul(d, a, b) => bin(OpKind::Mul, d, a, b),
-            Op::Div(d, a, b) => bin(OpKind::Div, d, a, b),
-            Op::Lt(d, a, b) => bin(OpKind::Lt, d, a, b),
-            Op::Le(d, a, b) => bin(OpKind::Le, d, a, b),
-            Op::Sqrt(d, a) => bin(OpKind::Sqrt, d, a, a),
-            Op::Abs(d, a) => bin(OpKind::Abs, d, a, a),
+            ),
             Op::Copy(d, a) => format!("v[{}] = v[{}];", slot(d), slot(a)),
             Op::Set(d, k) => {
                 let k = self.param(k);
@@ -246,12 +220,12 @@ impl Emitter {
             Op::Inc(d, m) => {
                 let m = self.param(m);
                 let d = slot(d);
-                format!("v[{d}] = v[{d}].wrapping_add(1) & {m};")
+                format!("v[{d}] = CounterN::next(v[{d}], {m});")
             }
             Op::Rom(d, base, c) => format!(
-                "v[{}] = rom(v, {}, v[{}]);",
+                "v[{}] = Rom9::read(&v[{}..], v[{}]);",
                 slot(d),
-                base as usize,
+                slot(base),
                 slot(c)
             ),
             Op::ChangeK(d, c) => {
@@ -452,22 +426,15 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
         "//! The thesis design's untimed model as straight-line Rust, for the native\n\
          //! Intel-conditioned arithmetics (binary32, binary16, bfloat16; see `kernel_gen.rs`).\n\
          //!\n\
-         //! Generated from the design tables: do not edit. Regenerate with\n\
-         //! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.\n\
+         //! Generated from the design tables: do not edit. Regenerate with `cargo xtask regen`.\n\
          #![cfg_attr(rustfmt, rustfmt::skip)]\n\
          #![allow(clippy::all)]\n\n\
          use crate::arith::OpKind;\n\
-         use crate::blocks::{{CHANGE_K, CMP_EQ, CMP_GT_6}};\n\
+         use crate::blocks::{{CHANGE_K, CMP_EQ, CMP_GT_6, CounterN, Rom9}};\n\
          use super::engine::{{Alu, SLOTS}};\n\
          use super::periodic::Periodic;\n\n\
          /// The structure of each kernel.\n\
          pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
-         /// ROM word at the address a counter holds (0 past the nine words).\n\
-         #[inline(always)]\n\
-         fn rom(v: &[u32; SLOTS], base: usize, c: u32) -> u32 {{\n    \
-         let a = c & 0xF;\n    \
-         if a < 9 {{ v[(base + a as usize) & (SLOTS - 1)] }} else {{ 0 }}\n\
-         }}\n\n\
          /// Runs kernel `kernel` from S0 to DONE, adding its cycles per phase to `c`; false\n\
          /// (and nothing run) when `p` is not that kernel's parameter table.\n\
          #[inline(never)]\n\

@@ -276,7 +276,8 @@ impl<const K: usize> W<K> {
         self.umap(|x| x & u(k))
     }
 
-    /// A counter counting: `(v + 1) & m`.
+    /// A counter counting: [`CounterN::next`](crate::blocks::CounterN::next) in every lane
+    /// (`lane_words_count_as_the_counter_does` checks it).
     #[inline(always)]
     pub(crate) fn inc(self, m: Param) -> Self {
         self.umap(|x| (x + u32x4::splat(1)) & u(m))
@@ -670,6 +671,24 @@ mod tests {
     use super::*;
     use crate::generate::SplitMix64;
     use crate::unit::{Config, Hardware, StopRule};
+
+    /// The lanes' counter increment is the counter's own, wrapping included.
+    #[test]
+    fn lane_words_count_as_the_counter_does() {
+        let words = [0, 1, 6, 7, 8, 15, 254, 255, 0x7FFF_FFFF, u32::MAX];
+        for mask in [0x7, 0xF, 0x1F, 0xFF, 0x7FFF_FFFF] {
+            for w in words.chunks(4) {
+                let mut l = W::<1>::zero();
+                for (i, &x) in w.iter().enumerate() {
+                    l.set_word(i, x);
+                }
+                let n = l.inc(param(mask));
+                for (i, &x) in w.iter().enumerate() {
+                    assert_eq!(n.word(i), crate::blocks::CounterN::next(x, mask));
+                }
+            }
+        }
+    }
 
     /// A flushed binary32 word of random sign and mantissa whose magnitude lies between
     /// 2^lo and 2^hi, or (one time in `zeros`) zero.

@@ -30,8 +30,7 @@
 //! kernel it writes a recipe (`recipe.rs`) that tells, from a walk over a program, whether
 //! emitting it would give this kernel, and with which parameters and cycles, so that
 //! `Hardware::new` chooses a kernel without emitting. Regenerate after changing the
-//! design tables, the compiler or this emitter:
-//! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_lanes_are_current`.
+//! design tables, the compiler or this emitter: `cargo xtask regen`.
 
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -305,13 +304,9 @@ fn stripped(ops: &[Op]) -> Vec<&Op> {
 
 /// Slots `ops` may read (a child's whole program for a child run), and slots they write.
 fn reads_writes(prog: &Program, ops: &[&Op], r: &mut Vec<Slot>, w: &mut Vec<Slot>) {
-    let (mut ri, mut wi) = (Vec::new(), Vec::new());
     for &&o in ops {
-        super::periodic::op_slots(o, prog, &mut ri, &mut wi);
+        o.slots(&prog.children, r, w);
     }
-    // Slot indices are slots (below SLOTS).
-    r.extend(ri.into_iter().map(|i| i as Slot));
-    w.extend(wi.into_iter().map(|i| i as Slot));
 }
 
 fn find_loop(prog: &Program) -> R<Loop> {
@@ -859,14 +854,7 @@ impl<'a> Gen<'a> {
         for &op in ops {
             let num = |g: &Self, j: u8| g.leaf(place_of(op, j));
             match *op {
-                Op::Add(d, a, b) => self.arith(st, OpKind::Add, d, a, b)?,
-                Op::Sub(d, a, b) => self.arith(st, OpKind::Sub, d, a, b)?,
-                Op::Mul(d, a, b) => self.arith(st, OpKind::Mul, d, a, b)?,
-                Op::Div(d, a, b) => self.arith(st, OpKind::Div, d, a, b)?,
-                Op::Lt(d, a, b) => self.arith(st, OpKind::Lt, d, a, b)?,
-                Op::Le(d, a, b) => self.arith(st, OpKind::Le, d, a, b)?,
-                Op::Sqrt(d, a) => self.arith(st, OpKind::Sqrt, d, a, a)?,
-                Op::Abs(d, a) => self.arith(st, OpKind::Abs, d, a, a)?,
+                Op::Arith(kind, d, a, b) => self.arith(st, kind, d, a, b)?,
                 Op::Copy(d, a) => {
                     let v = self.get(st, a)?;
                     Self::set(st, d, v);
@@ -911,13 +899,15 @@ impl<'a> Gen<'a> {
                     let Val::Word(a, _) = self.get(st, c)? else {
                         return Err("a ROM address from lane data".into());
                     };
+                    // The address as `Rom9::index` decodes it: its low four bits.
                     let m = self.konst_fx(0xF);
-                    let a = self.fact(Term::And(a.t, m.t));
-                    let v = if a < 9 {
-                        self.get(st, base + a as Slot)?
-                    } else {
-                        let z = self.konst_fx(0);
-                        self.word(z)
+                    let a = self.fact(Term::And(a.t, m.t)) as u32;
+                    let v = match crate::blocks::Rom9::index(a) {
+                        Some(a) => self.get(st, base + a as Slot)?,
+                        None => {
+                            let z = self.konst_fx(0);
+                            self.word(z)
+                        }
                     };
                     Self::set(st, d, v);
                 }
@@ -1939,8 +1929,7 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
         "//! The thesis design's untimed model, several neighbourhoods at a time, for the\n\
          //! binary32 Intel-conditioned arithmetic (see `lanes.rs` and `lanes_gen.rs`).\n\
          //!\n\
-         //! Generated from the design tables: do not edit. Regenerate with\n\
-         //! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_lanes_are_current`.\n\
+         //! Generated from the design tables: do not edit. Regenerate with `cargo xtask regen`.\n\
          #![cfg_attr(rustfmt, rustfmt::skip)]\n\
          #![allow(clippy::all)]\n\
          // Merged words a later block overwrites before reading are left to the compiler.\n\

@@ -37,67 +37,20 @@ fn ix(s: Slot) -> usize {
     s as usize & (SLOTS - 1)
 }
 
-/// The slots `t` reads.
+/// The slots `o` of `prog` reads and writes (a child's: all it may read and write), as
+/// slot indices.
+fn op_slots(o: Op, prog: &Program, r: &mut Vec<usize>, w: &mut Vec<usize>) {
+    let (mut rs, mut ws) = (Vec::new(), Vec::new());
+    o.slots(&prog.children, &mut rs, &mut ws);
+    r.extend(rs.into_iter().map(ix));
+    w.extend(ws.into_iter().map(ix));
+}
+
+/// The slots `t` reads, as slot indices.
 fn test_reads(t: SlotTest, r: &mut Vec<usize>) {
-    match t {
-        SlotTest::Eq(s, _) | SlotTest::Gt6(s) | SlotTest::Bit0(s) => r.push(ix(s)),
-        SlotTest::Core(_, a, b) => r.extend([ix(a), ix(b)]),
-    }
-}
-
-/// Every slot any block of `prog` (and of its children) may read or write.
-fn program_slots(prog: &Program, reads: &mut Vec<usize>, writes: &mut Vec<usize>) {
-    writes.push(ix(prog.layout.state));
-    reads.push(ix(prog.layout.state));
-    for b in &prog.blocks {
-        for &o in &b.ops {
-            op_slots(o, prog, reads, writes);
-        }
-        if let BlockExit::Cond(tests, _) = &b.exit {
-            for &(t, _) in tests {
-                test_reads(t, reads);
-            }
-        }
-    }
-}
-
-/// The slots `o` of `prog` reads and writes (a child's: all it may read and write).
-pub(crate) fn op_slots(o: Op, prog: &Program, r: &mut Vec<usize>, w: &mut Vec<usize>) {
-    match o {
-        Op::Add(d, a, b)
-        | Op::Sub(d, a, b)
-        | Op::Mul(d, a, b)
-        | Op::Div(d, a, b)
-        | Op::Lt(d, a, b)
-        | Op::Le(d, a, b) => {
-            r.extend([ix(a), ix(b)]);
-            w.push(ix(d));
-        }
-        Op::Sqrt(d, a) | Op::Abs(d, a) | Op::Copy(d, a) | Op::ChangeK(d, a) => {
-            r.push(ix(a));
-            w.push(ix(d));
-        }
-        Op::Set(d, _) => w.push(ix(d)),
-        Op::Mask(d, _) | Op::Inc(d, _) => {
-            r.push(ix(d));
-            w.push(ix(d));
-        }
-        Op::Rom(d, base, c) => {
-            r.push(ix(c));
-            r.extend((0..9).map(|i| ix(base + i)));
-            w.push(ix(d));
-        }
-        Op::Wait(counter, ..) => {
-            r.push(ix(counter));
-            w.push(ix(counter));
-        }
-        Op::Cycles(..) => {}
-        Op::RunChild(ch, _) => program_slots(&prog.children[ch as usize], r, w),
-        Op::Probe(d, t) => {
-            test_reads(t, r);
-            w.push(ix(d));
-        }
-    }
+    let mut rs = Vec::new();
+    t.reads(&mut rs);
+    r.extend(rs.into_iter().map(ix));
 }
 
 /// The skip of block `bi` of `prog`, or `None` when it does not loop to itself or its

@@ -27,7 +27,7 @@ pub(crate) enum Term {
     Const(u64),
     /// `a & b` (words).
     And(u32, u32),
-    /// `(a + 1) & m`: a counter's increment.
+    /// A counter's increment (`CounterN::next`) of `a` under the mask `m`.
     Inc(u32, u32),
     /// CHANGE_K's binary32 word of the count `a`.
     // The thesis programs convert only lane counts, so no written recipe holds it.
@@ -98,7 +98,7 @@ pub(crate) fn value(t: Term, vals: &[u64], leaves: &[u64]) -> u64 {
         Term::Leaf(i) => leaves[i as usize],
         Term::Const(k) => k,
         Term::And(a, b) => u64::from(w(a) & w(b)),
-        Term::Inc(a, m) => u64::from(w(a).wrapping_add(1) & w(m)),
+        Term::Inc(a, m) => u64::from(crate::blocks::CounterN::next(w(a), w(m))),
         Term::ChangeK(a) => u64::from(crate::blocks::CHANGE_K::q(
             crate::arith::Format::Binary32,
             w(a),

@@ -5,39 +5,14 @@
 use super::machine::{PlanStatus, Static, counter_mask};
 use super::program::{Block, BlockExit, Inst, Layout, Op, Program, SLOTS, Slot, SlotTest};
 use super::table::{Next, Operand, Src};
-use crate::arith::{Binary32Intel, OpKind};
-use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6};
-
-/// The slot an operation writes, for the arithmetic and copy operations.
-fn op_dst(o: &Op) -> Option<Slot> {
-    match *o {
-        Op::Add(d, ..)
-        | Op::Sub(d, ..)
-        | Op::Mul(d, ..)
-        | Op::Div(d, ..)
-        | Op::Lt(d, ..)
-        | Op::Le(d, ..)
-        | Op::Sqrt(d, _)
-        | Op::Abs(d, _)
-        | Op::Copy(d, _)
-        | Op::Rom(d, ..)
-        | Op::ChangeK(d, _) => Some(d),
-        _ => None,
-    }
-}
+use crate::arith::Binary32Intel;
+use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6, CounterN, Rom9};
 
 /// Sort key grouping independent operations by kind.
 fn op_rank(o: &Op) -> u8 {
     match o {
         Op::Copy(..) => 0,
-        Op::Add(..) => 1,
-        Op::Sub(..) => 2,
-        Op::Mul(..) => 3,
-        Op::Div(..) => 4,
-        Op::Sqrt(..) => 5,
-        Op::Abs(..) => 6,
-        Op::Lt(..) => 7,
-        Op::Le(..) => 8,
+        Op::Arith(kind, ..) => 1 + crate::ip::kind_index(*kind) as u8,
         _ => 9,
     }
 }
@@ -47,14 +22,7 @@ fn lower(ops: &[Op], args: &mut Vec<[Slot; 3]>, sets: &mut Vec<(Slot, u32)>) -> 
     let mut out: Vec<Inst> = Vec::new();
     for &o in ops {
         let bin = match o {
-            Op::Add(d, a, b) => Some((OpKind::Add, [d, a, b])),
-            Op::Sub(d, a, b) => Some((OpKind::Sub, [d, a, b])),
-            Op::Mul(d, a, b) => Some((OpKind::Mul, [d, a, b])),
-            Op::Div(d, a, b) => Some((OpKind::Div, [d, a, b])),
-            Op::Lt(d, a, b) => Some((OpKind::Lt, [d, a, b])),
-            Op::Le(d, a, b) => Some((OpKind::Le, [d, a, b])),
-            Op::Sqrt(d, a) => Some((OpKind::Sqrt, [d, a, a])),
-            Op::Abs(d, a) => Some((OpKind::Abs, [d, a, a])),
+            Op::Arith(kind, d, a, b) => Some((kind, [d, a, b])),
             _ => None,
         };
         let end = args.len() as u32;
@@ -94,6 +62,8 @@ const MAX_BLOCK_STATES: usize = 2048;
 
 struct Compiler<'a> {
     st: &'a Static,
+    /// The compiled children (what a child run reads and writes).
+    children: &'a [Program],
     lay: &'a Layout,
     /// Whether START is held high (a child run by its parent).
     started: bool,
@@ -235,13 +205,10 @@ impl<'a> Compiler<'a> {
                 let c = lay.counters + cnt;
                 let base = lay.roms + 9 * axis as Slot;
                 match self.value(c) {
-                    Some(a) => {
-                        let a = a & 0xF;
-                        if a < 9 {
-                            return self.src_copy(ops, d, base + a as Slot);
-                        }
-                        self.set_known(d, 0);
-                    }
+                    Some(a) => match Rom9::index(a) {
+                        Some(a) => return self.src_copy(ops, d, base + a as Slot),
+                        None => self.set_known(d, 0),
+                    },
                     None => {
                         ops.push(Op::Rom(d, base, c));
                         self.forget(d);
@@ -266,16 +233,7 @@ impl<'a> Compiler<'a> {
                     self.set_known(d, st.arith.op(spec.kind, x, y));
                 } else {
                     let (a, b) = (self.need(ops, a.slot), self.need(ops, b.slot));
-                    ops.push(match spec.kind {
-                        OpKind::Add => Op::Add(d, a, b),
-                        OpKind::Sub => Op::Sub(d, a, b),
-                        OpKind::Mul => Op::Mul(d, a, b),
-                        OpKind::Div => Op::Div(d, a, b),
-                        OpKind::Sqrt => Op::Sqrt(d, a),
-                        OpKind::Abs => Op::Abs(d, a),
-                        OpKind::Lt => Op::Lt(d, a, b),
-                        OpKind::Le => Op::Le(d, a, b),
-                    });
+                    ops.push(Op::arith(spec.kind, d, a, b));
                     self.forget(d);
                 }
             }
@@ -395,8 +353,14 @@ impl<'a> Compiler<'a> {
             // value (read by the loads) goes first.
             let temp_base = self.temp_base as Slot;
             let mut tail = ops.split_off(mark);
-            let is_prep =
-                |o: &Op| matches!(o, Op::Set(..)) || op_dst(o).is_some_and(|d| d >= temp_base);
+            let (mut r, mut w) = (Vec::new(), Vec::new());
+            let children = self.children;
+            let is_prep = |o: &Op| {
+                r.clear();
+                w.clear();
+                o.slots(children, &mut r, &mut w);
+                matches!(o, Op::Set(..)) || w.iter().any(|&d| d >= temp_base)
+            };
             let (mut prep, mut fin): (Vec<Op>, Vec<Op>) = tail.drain(..).partition(is_prep);
             fin.sort_by_key(op_rank);
             ops.append(&mut prep);
@@ -434,7 +398,7 @@ impl<'a> Compiler<'a> {
                 let slot = lay.counters + c;
                 let mask = counter_mask(st.counter_bits[c as usize]);
                 match self.value(slot) {
-                    Some(v) => self.set_known(slot, (v + 1) & mask),
+                    Some(v) => self.set_known(slot, CounterN::next(v, mask)),
                     None => ops.push(Op::Inc(slot, mask)),
                 }
             }
@@ -626,6 +590,7 @@ impl Program {
         let n = st.design.states.len();
         let mut c = Compiler {
             st,
+            children: &children,
             lay,
             started,
             known: vec![None; SLOTS],

@@ -2,8 +2,9 @@
 //! operations ([`Op`], lowered to [`Inst`]s) with their exits, the arithmetic it calls
 //! ([`Alu`]) and the interpreter that runs it ([`Program::run`]). `compile.rs` builds it.
 //!
-//! `Machine::step_untimed` interprets the design tables state by state, resolving every
-//! `Src` on every visit. `Program` resolves them once: every register, counter, constant,
+//! The untimed model could interpret the design tables state by state, resolving every
+//! `Src` on every visit, as the test-only reference `Machine::step_untimed` does (the tests
+//! compare the two). `Program` resolves them once: every register, counter, constant,
 //! ROM word, input port and controller state of the machine and of its children gets a
 //! slot in one flat word array, and each chain of states that the controller walks without
 //! a data-dependent decision becomes one block of slot operations. Values the tables fix
@@ -15,7 +16,7 @@
 
 use super::machine::Static;
 use crate::arith::{Arith, Binary32Intel, Format, Narrow16Intel, OpKind};
-use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6};
+use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6, CounterN, Rom9};
 use crate::ip::kind_index;
 
 /// Number of word slots of a compiled program (registers, counters, constants, ROMs,
@@ -88,23 +89,21 @@ pub(crate) enum SlotTest {
     Core(OpKind, Slot, Slot),
 }
 
-/// One slot operation of a compiled block.
+/// One slot operation of a compiled block. Each block's meaning is defined once, in
+/// `crate::blocks` and the [`Alu`]: the interpreter calls those definitions and the
+/// emitters print calls to them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub(crate) enum Op {
-    Add(Slot, Slot, Slot),
-    Sub(Slot, Slot, Slot),
-    Mul(Slot, Slot, Slot),
-    Div(Slot, Slot, Slot),
-    Sqrt(Slot, Slot),
-    Abs(Slot, Slot),
-    Lt(Slot, Slot, Slot),
-    Le(Slot, Slot, Slot),
+    /// An IP core's operation: `v[d] = kind(v[a], v[b])` (the one-operand kinds, Sqrt and
+    /// Abs, read `a` only and carry it as `b` too).
+    Arith(OpKind, Slot, Slot, Slot),
     Copy(Slot, Slot),
     Set(Slot, u32),
     Mask(Slot, u32),
-    /// A counter of unknown value increments: `v = (v + 1) & mask`.
+    /// A counter of unknown value increments ([`CounterN::next`]).
     Inc(Slot, u32),
-    /// ROM word at the address a counter holds: (dst, first ROM slot, counter).
+    /// ROM word at the address a counter holds ([`Rom9::read`]): (dst, first ROM slot,
+    /// counter).
     Rom(Slot, Slot, Slot),
     /// CHANGE_K of a counter.
     ChangeK(Slot, Slot),
@@ -118,6 +117,64 @@ pub(crate) enum Op {
     RunChild(u8, u8),
     /// Records a status (as 0 or 1) in a slot.
     Probe(Slot, SlotTest),
+}
+
+impl Op {
+    /// An IP core's operation on `a` and `b` (`b` unread by the one-operand kinds).
+    pub(crate) fn arith(kind: OpKind, d: Slot, a: Slot, b: Slot) -> Self {
+        let b = if crate::ip::operands(kind) == 1 { a } else { b };
+        Op::Arith(kind, d, a, b)
+    }
+
+    /// The slots the operation reads and those it writes, in the program whose children
+    /// are `children` (a child run: every slot the child's program may read or write).
+    /// The one account of an operation's slots that the compiler, the periodic-tail
+    /// analysis and the lane emitter read.
+    pub(crate) fn slots(self, children: &[Program], r: &mut Vec<Slot>, w: &mut Vec<Slot>) {
+        match self {
+            Op::Arith(kind, d, a, b) => {
+                r.push(a);
+                if crate::ip::operands(kind) == 2 {
+                    r.push(b);
+                }
+                w.push(d);
+            }
+            Op::Copy(d, a) | Op::ChangeK(d, a) => {
+                r.push(a);
+                w.push(d);
+            }
+            Op::Set(d, _) => w.push(d),
+            Op::Mask(d, _) | Op::Inc(d, _) => {
+                r.push(d);
+                w.push(d);
+            }
+            Op::Rom(d, base, c) => {
+                r.push(c);
+                r.extend((0..9).map(|i| base + i));
+                w.push(d);
+            }
+            Op::Wait(counter, ..) => {
+                r.push(counter);
+                w.push(counter);
+            }
+            Op::Cycles(..) => {}
+            Op::RunChild(ch, _) => children[ch as usize].slots(r, w),
+            Op::Probe(d, t) => {
+                t.reads(r);
+                w.push(d);
+            }
+        }
+    }
+}
+
+impl SlotTest {
+    /// The slots the test reads.
+    pub(crate) fn reads(self, r: &mut Vec<Slot>) {
+        match self {
+            SlotTest::Eq(s, _) | SlotTest::Gt6(s) | SlotTest::Bit0(s) => r.push(s),
+            SlotTest::Core(_, a, b) => r.extend([a, b]),
+        }
+    }
 }
 
 /// A lowered operation: runs of one arithmetic kind, of copies or of stores become one
@@ -135,9 +192,10 @@ pub(crate) enum Inst {
 }
 
 /// The IP arithmetic as the compiled model calls it: [`Arith::op`] itself, or, for the
-/// thesis's configuration (binary32, native backend, Intel conditioning), the same
-/// operation with the configuration fixed at compile time so that it inlines into the
-/// model's loop (the unit tests check it against [`Arith::op`] bit for bit).
+/// native backend with Intel conditioning (binary32: [`Binary32Intel`]; binary16 and
+/// bfloat16: [`Narrow16Intel`]), the same operation with the configuration fixed at
+/// compile time so that it inlines into the model's loop (the unit tests check them
+/// against [`Arith::op`] bit for bit).
 pub(crate) trait Alu: Copy {
     /// One IP operation on raw bits.
     fn op(&self, kind: OpKind, a: u32, b: u32) -> u32;
@@ -222,8 +280,9 @@ pub(crate) struct Block {
 }
 
 /// The untimed model of a design compiled to blocks of slot operations (see the module
-/// source for how): the same results, the same counters and the same cycle counts as
-/// [`Machine::step_untimed`] run from S0 to DONE, with the bookkeeping done once.
+/// source for how): the same results, the same counters and the same cycle counts as the
+/// state table walked from S0 to DONE one state at a time (the tests' reference stepper,
+/// `Machine::step_untimed`), with the bookkeeping done once.
 #[derive(Debug)]
 pub struct Program {
     pub(crate) arith: Arith,
@@ -318,15 +377,33 @@ impl Program {
         self.layout.roms
     }
 
+    /// Every slot any block of the program (and of its children) may read, and every one
+    /// it may write.
+    pub(crate) fn slots(&self, r: &mut Vec<Slot>, w: &mut Vec<Slot>) {
+        w.push(self.layout.state);
+        r.push(self.layout.state);
+        for b in &self.blocks {
+            for &o in &b.ops {
+                o.slots(&self.children, r, w);
+            }
+            if let BlockExit::Cond(tests, _) = &b.exit {
+                for &(t, _) in tests {
+                    t.reads(r);
+                }
+            }
+        }
+    }
+
     /// The slot values of a fresh machine (its and its children's constants).
     pub(crate) fn init_words(&self) -> &[(Slot, u32)] {
         &self.init
     }
 
     /// Runs from S0 to DONE; returns the cycles the cycle-accurate model spends, per
-    /// phase (indexed like [`Phase::ALL`](super::Phase::ALL)). Uses the generated straight-line kernel when
-    /// it applies (the program has its structure and the binary32 native Intel-conditioned
-    /// arithmetic), the interpreter otherwise.
+    /// phase (indexed like [`Phase::ALL`](super::Phase::ALL)). Uses the generated
+    /// straight-line kernel when it applies (the program has its structure and a native
+    /// Intel-conditioned arithmetic: binary32, binary16 or bfloat16), the interpreter
+    /// otherwise.
     pub fn run(&self, s: &mut UntimedState) -> [u64; 8] {
         let mut cycles = [0u64; 8];
         if self.run_kernel(&mut s.v, &mut cycles) {
@@ -466,22 +543,12 @@ impl Program {
     fn one<A: Alu>(&self, alu: A, v: &mut [u32; SLOTS], op: Op, cycles: &mut [u64; 8]) {
         let ar = &self.arith;
         match op {
-            Op::Add(d, a, b) => v[ix(d)] = alu.op(OpKind::Add, v[ix(a)], v[ix(b)]),
-            Op::Sub(d, a, b) => v[ix(d)] = alu.op(OpKind::Sub, v[ix(a)], v[ix(b)]),
-            Op::Mul(d, a, b) => v[ix(d)] = alu.op(OpKind::Mul, v[ix(a)], v[ix(b)]),
-            Op::Div(d, a, b) => v[ix(d)] = alu.op(OpKind::Div, v[ix(a)], v[ix(b)]),
-            Op::Sqrt(d, a) => v[ix(d)] = alu.op(OpKind::Sqrt, v[ix(a)], v[ix(a)]),
-            Op::Abs(d, a) => v[ix(d)] = alu.op(OpKind::Abs, v[ix(a)], v[ix(a)]),
-            Op::Lt(d, a, b) => v[ix(d)] = alu.op(OpKind::Lt, v[ix(a)], v[ix(b)]),
-            Op::Le(d, a, b) => v[ix(d)] = alu.op(OpKind::Le, v[ix(a)], v[ix(b)]),
+            Op::Arith(kind, d, a, b) => v[ix(d)] = alu.op(kind, v[ix(a)], v[ix(b)]),
             Op::Copy(d, a) => v[ix(d)] = v[ix(a)],
             Op::Set(d, k) => v[ix(d)] = k,
             Op::Mask(d, m) => v[ix(d)] &= m,
-            Op::Inc(d, m) => v[ix(d)] = v[ix(d)].wrapping_add(1) & m,
-            Op::Rom(d, base, c) => {
-                let a = v[ix(c)] & 0xF;
-                v[ix(d)] = if a < 9 { v[ix(base + a as Slot)] } else { 0 };
-            }
+            Op::Inc(d, m) => v[ix(d)] = CounterN::next(v[ix(d)], m),
+            Op::Rom(d, base, c) => v[ix(d)] = Rom9::read(&v[ix(base)..], v[ix(c)]),
             Op::ChangeK(d, c) => v[ix(d)] = CHANGE_K::q(ar.config().format, v[ix(c)]),
             Op::Wait(counter, target, forced, phase) => {
                 cycles[phase as usize & 7] += target.wrapping_sub(v[ix(counter)]) as u64 + 1;

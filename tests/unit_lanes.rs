@@ -106,6 +106,20 @@ fn batches_match_with_other_parameters_and_latencies() {
     }
 }
 
+/// N_MAX = 1 (the stop test decides at its first visit that the iteration ends) runs in
+/// lanes too, on every structure and both start vectors.
+#[test]
+fn one_iteration_runs_in_lanes() {
+    for mut c in structures() {
+        for start_vector in [StartVector::Fixed, StartVector::Data] {
+            c.params.n_max = 1;
+            c.params.start_vector = start_vector;
+            let hw = Hardware::new(&c).unwrap();
+            assert_batch_matches(&hw, &mixed(600, 7), &format!("{c:?}"));
+        }
+    }
+}
+
 /// Short and odd-length batches fill the idle lanes with a copy; their outputs are
 /// still only those of the given neighbourhoods.
 #[test]

@@ -59,7 +59,7 @@ pub(crate) mod k0 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0xb23ccf5c177273cd;
+    pub(crate) const SHAPE: u64 = 0x8a17e9a0b3c31d81;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -802,7 +802,7 @@ pub(crate) mod k1 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x2d7369c6db8e9c3d;
+    pub(crate) const SHAPE: u64 = 0x2926d2b0f5a3d851;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -1545,7 +1545,7 @@ pub(crate) mod k2 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x506cd9ced253b0d7;
+    pub(crate) const SHAPE: u64 = 0x4f96657044af47cf;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -2291,7 +2291,7 @@ pub(crate) mod k3 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x6ce195da952880a7;
+    pub(crate) const SHAPE: u64 = 0x644c3419be405e7f;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 320;
@@ -3037,7 +3037,7 @@ pub(crate) mod k4 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x04be674d0599b98c;
+    pub(crate) const SHAPE: u64 = 0xe408b8a4a7c170ac;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;
@@ -3919,7 +3919,7 @@ pub(crate) mod k5 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x5768e2b4d908e7dc;
+    pub(crate) const SHAPE: u64 = 0xc7837e50c8b6625c;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;
@@ -4801,7 +4801,7 @@ pub(crate) mod k6 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0x68779be701e3c024;
+    pub(crate) const SHAPE: u64 = 0xa8f3c75d66bab76c;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;
@@ -5686,7 +5686,7 @@ pub(crate) mod k7 {
     use super::*;
 
     /// The hash of this kernel's structure (see `kernel_gen::shape`).
-    pub(crate) const SHAPE: u64 = 0xbae3d74cc1ff1854;
+    pub(crate) const SHAPE: u64 = 0x8832b31a79f5c51c;
 
     /// Parameter words the kernel reads.
     pub(crate) const PARAMS: usize = 347;

@@ -12,7 +12,10 @@
 //! from the program being run, so any latencies and parameters whose compiled program has
 //! the generated structure use it. A hash of the compiled program's structure ([`shape`],
 //! written into each kernel as `SHAPE`) identifies it without emitting any code; a program
-//! with another structure (or another arithmetic) keeps the interpreter.
+//! with another structure (or another arithmetic) keeps the interpreter. The structure
+//! includes the compiler's annotation of every number ([`Num`]) and the values of the
+//! numbers the design fixes, so that the same key also chooses the lane kernels
+//! (`lanes_gen.rs`), whose text depends on those.
 //!
 //! Regenerate after changing the design tables or the compiler: `cargo xtask regen`.
 
@@ -20,7 +23,7 @@
 use std::fmt::Write;
 use std::hash::{Hash, Hasher};
 
-use super::engine::{Block, BlockExit, Op, Program, SlotTest};
+use super::engine::{Block, BlockExit, Num, Op, Program, SlotTest, subnormal};
 #[cfg(any(test, feature = "regen"))]
 use super::engine::{SLOTS, Slot};
 
@@ -74,13 +77,17 @@ fn phase_sums(blk: &Block) -> [Option<u64>; 8] {
     sums
 }
 
+/// A number moved to the parameters: what the hash keeps of it (its value when the design
+/// fixes it, see [`Num`]).
+fn lifted(v: u32, n: Num, params: &mut Vec<u32>) -> u32 {
+    params.push(v);
+    if n == Num::Design { v } else { 0 }
+}
+
 /// `t` with its parameter word moved to `params`.
 pub(super) fn lift_test(t: SlotTest, params: &mut Vec<u32>) -> SlotTest {
     match t {
-        SlotTest::Eq(s, k) => {
-            params.push(k);
-            SlotTest::Eq(s, 0)
-        }
+        SlotTest::Eq(s, k, n) => SlotTest::Eq(s, lifted(k, n, params), n),
         t => t,
     }
 }
@@ -88,56 +95,137 @@ pub(super) fn lift_test(t: SlotTest, params: &mut Vec<u32>) -> SlotTest {
 /// `o` with its parameter words moved to `params`; `None` for the cycles a block's
 /// per-phase sums hold.
 pub(super) fn lift_op(o: Op, params: &mut Vec<u32>) -> Option<Op> {
-    let mut p = |v: u32| {
-        params.push(v);
-        0
-    };
     Some(match o {
-        Op::Set(d, k) => Op::Set(d, p(k)),
-        Op::Mask(d, m) => Op::Mask(d, p(m)),
-        Op::Inc(d, m) => Op::Inc(d, p(m)),
-        Op::Wait(counter, target, forced, phase) => Op::Wait(counter, p(target), p(forced), phase),
+        Op::Set(d, k, n) => Op::Set(d, lifted(k, n, params), n),
+        Op::Mask(d, m) => Op::Mask(d, lifted(m, Num::Design, params)),
+        Op::Inc(d, m, n) => Op::Inc(d, lifted(m, n, params), n),
+        Op::Wait(counter, target, forced, phase, state) => {
+            let count = Num::Count(None);
+            let (t, f) = (lifted(target, count, params), lifted(forced, count, params));
+            Op::Wait(counter, t, f, phase, state)
+        }
         Op::Cycles(..) => return None,
         Op::Probe(d, t) => Op::Probe(d, lift_test(t, params)),
         o => o,
     })
 }
 
-fn walk(prog: &Program, h: &mut Fnv, params: &mut Vec<u32>, top: bool) -> Option<()> {
+/// Where each lifted number stands in the program, for the lane emitter: the address of
+/// the operation, test, block or stored word that holds it and which of its numbers it is
+/// (a block's cycles of phase `p`: field [`PHASE_FIELD`] + `p`), and the index of the
+/// number among the lifted ones.
+pub(crate) type Places = std::collections::HashMap<(usize, u8), u32>;
+
+/// The field of a block's cycles of phase `p` in [`Places`].
+pub(crate) const PHASE_FIELD: u8 = 16;
+
+/// The annotations of the numbers [`lift_op`] lifts from `o`, in its order.
+fn op_nums(o: Op) -> Vec<Num> {
+    match o {
+        Op::Set(_, _, n) | Op::Inc(_, _, n) => vec![n],
+        Op::Mask(..) => vec![Num::Design],
+        Op::Wait(..) => vec![Num::Count(None); 2],
+        Op::Probe(_, t) => test_nums(t),
+        _ => vec![],
+    }
+}
+
+/// The annotations of the numbers [`lift_test`] lifts from `t`.
+fn test_nums(t: SlotTest) -> Vec<Num> {
+    match t {
+        SlotTest::Eq(_, _, n) => vec![n],
+        _ => vec![],
+    }
+}
+
+/// Where the walk records the places and annotations of the numbers it lifts, when asked
+/// to.
+struct Recorder<'a> {
+    places: Option<(&'a mut Places, &'a mut Vec<Num>)>,
+    /// The lifted numbers before the parameters (the stored words).
+    base: usize,
+}
+
+impl Recorder<'_> {
+    /// The numbers `from..` of the parameters stand in `x`, as its fields `field`, ...,
+    /// annotated `nums`.
+    #[inline(always)]
+    fn at<T>(&mut self, x: &T, field: u8, from: usize, nums: impl FnOnce() -> Vec<Num>) {
+        if let Some((p, n)) = self.places.as_mut() {
+            let nums = nums();
+            for j in 0..nums.len() {
+                let place = (std::ptr::from_ref(x) as usize, field + j as u8);
+                p.insert(place, (self.base + from + j) as u32);
+            }
+            n.extend(nums);
+        }
+    }
+
+    /// `n` numbers from `from` on that the lane emitter does not read (configured counts).
+    fn unplaced(&mut self, from: usize, n: usize) {
+        if let Some((_, nums)) = self.places.as_mut() {
+            debug_assert_eq!(self.base + from, nums.len());
+            nums.extend(std::iter::repeat_n(Num::Count(None), n));
+        }
+    }
+}
+
+fn walk(
+    prog: &Program,
+    h: &mut Fnv,
+    params: &mut Vec<u32>,
+    top: bool,
+    rec: &mut Recorder,
+) -> Option<()> {
     for ch in &prog.children {
-        walk(ch, h, params, false)?;
+        walk(ch, h, params, false, rec)?;
     }
     prog.state_block.hash(h);
-    prog.layout.state.hash(h);
+    prog.layout.hash(h);
+    // The stored words' classes (the program's constants, of every machine).
+    let format = prog.arith.config().format;
+    for &(s, w) in prog.init_words() {
+        (s, subnormal(format, w)).hash(h);
+    }
     prog.blocks.len().hash(h);
     for (bi, blk) in prog.blocks.iter().enumerate() {
         // The periodic-tail skip the emitter writes at the top level's loop blocks.
         if let Some(l) = top.then(|| super::periodic::carried(prog, bi)).flatten() {
             (&l.carried, l.counter).hash(h);
+            let at = params.len();
             params.extend([l.target, l.mask]);
+            rec.unplaced(at, 2);
         }
         for (ph, s) in phase_sums(blk).iter().enumerate() {
             if let Some(s) = *s {
                 ph.hash(h);
+                let at = params.len();
                 params.push(u32::try_from(s).ok()?);
+                rec.at(blk, PHASE_FIELD + ph as u8, at, || vec![Num::Count(None)]);
             }
         }
         blk.split.hash(h);
-        for &o in &blk.ops[..blk.split] {
-            lift_op(o, params).hash(h);
+        for o in &blk.ops[..blk.split] {
+            let at = params.len();
+            lift_op(*o, params).hash(h);
+            rec.at(o, 0, at, || op_nums(*o));
         }
         match &blk.exit {
             BlockExit::Cond(tests, d) => {
-                let tests: Vec<_> = tests
-                    .iter()
-                    .map(|&(t, n)| (lift_test(t, params), n))
-                    .collect();
-                BlockExit::Cond(tests, *d).hash(h);
+                tests.len().hash(h);
+                for tn in tests {
+                    let at = params.len();
+                    (lift_test(tn.0, params), tn.1).hash(h);
+                    rec.at(tn, 0, at, || test_nums(tn.0));
+                }
+                d.hash(h);
             }
             e => e.hash(h),
         }
-        for &o in &blk.ops[blk.split..] {
-            lift_op(o, params).hash(h);
+        for o in &blk.ops[blk.split..] {
+            let at = params.len();
+            lift_op(*o, params).hash(h);
+            rec.at(o, 0, at, || op_nums(*o));
         }
     }
     Some(())
@@ -146,13 +234,43 @@ fn walk(prog: &Program, h: &mut Fnv, params: &mut Vec<u32>, top: bool) -> Option
 /// The kernel structure of `prog` and its parameters, read from the program without
 /// emitting code; `None` when a per-block cycle sum does not fit a parameter word.
 pub(crate) fn shape(prog: &Program) -> Option<Shape> {
+    let mut rec = Recorder {
+        places: None,
+        base: 0,
+    };
+    shape_with(prog, &mut rec)
+}
+
+fn shape_with(prog: &Program, rec: &mut Recorder) -> Option<Shape> {
     let mut h = Fnv(0xcbf2_9ce4_8422_2325);
     let mut params = Vec::new();
-    walk(prog, &mut h, &mut params, true)?;
+    walk(prog, &mut h, &mut params, true, rec)?;
     Some(Shape {
         hash: h.finish(),
         params,
     })
+}
+
+/// [`shape`], where each of the program's lifted numbers (`Program::lifted`) stands
+/// (first its stored words, field 0 of each, then the parameters), and their annotations.
+#[cfg(any(test, feature = "regen"))]
+pub(crate) fn shape_and_places(prog: &Program) -> Option<(Shape, Places, Vec<Num>)> {
+    let mut places = Places::new();
+    let mut nums = Vec::new();
+    for (i, iw) in prog.init_words().iter().enumerate() {
+        places.insert((std::ptr::from_ref(iw) as usize, 0), i as u32);
+        // The stored words are the constants (see `compile.rs`).
+        nums.push(Num::Word {
+            subnormal: subnormal(prog.arith.config().format, iw.1),
+            of: Some(iw.0),
+        });
+    }
+    let mut rec = Recorder {
+        places: Some((&mut places, &mut nums)),
+        base: prog.init_words().len(),
+    };
+    let sh = shape_with(prog, &mut rec)?;
+    Some((sh, places, nums))
 }
 
 /// The emitted body of a kernel and the parameters it reads, in order.
@@ -186,7 +304,7 @@ impl Emitter {
 
     fn test(&mut self, t: SlotTest) -> String {
         match t {
-            SlotTest::Eq(s, k) => {
+            SlotTest::Eq(s, k, _) => {
                 let k = self.param(k);
                 format!("CMP_EQ::eqs(v[{}], {k})", slot(s))
             }
@@ -209,7 +327,7 @@ impl Emitter {
                 slot(b)
             ),
             Op::Copy(d, a) => format!("v[{}] = v[{}];", slot(d), slot(a)),
-            Op::Set(d, k) => {
+            Op::Set(d, k, _) => {
                 let k = self.param(k);
                 format!("v[{}] = {k};", slot(d))
             }
@@ -217,7 +335,7 @@ impl Emitter {
                 let m = self.param(m);
                 format!("v[{}] &= {m};", slot(d))
             }
-            Op::Inc(d, m) => {
+            Op::Inc(d, m, _) => {
                 let m = self.param(m);
                 let d = slot(d);
                 format!("v[{d}] = CounterN::next(v[{d}], {m});")
@@ -231,7 +349,7 @@ impl Emitter {
             Op::ChangeK(d, c) => {
                 format!("v[{}] = CHANGE_K::q(k.format(), v[{}]);", slot(d), slot(c))
             }
-            Op::Wait(counter, target, forced, phase) => {
+            Op::Wait(counter, target, forced, phase, _) => {
                 let t = self.param(target);
                 let f = self.param(forced);
                 let c = slot(counter);
@@ -457,17 +575,13 @@ pub(crate) fn generated_text() -> String {
     file_text(&progs).expect("the thesis programs have kernels")
 }
 
-/// The generated kernel that runs `prog` exactly and its parameter table, or `None`
-/// when `prog` has another structure or another arithmetic.
-pub(crate) fn kernel_params(prog: &Program) -> Option<(usize, Box<[u32]>)> {
+/// The generated kernel that runs `prog` exactly (`None` when `prog` has another
+/// structure or another arithmetic), with `prog`'s shape (see [`shape`]).
+pub(crate) fn kernel_of(prog: &Program, sh: &Shape) -> Option<usize> {
     if prog.fast.is_none() && prog.arith.intel16().is_none() {
         return None;
     }
-    let sh = shape(prog)?;
-    let i = super::generated::SHAPES
-        .iter()
-        .position(|&s| s == sh.hash)?;
-    Some((i, sh.params.into_boxed_slice()))
+    super::generated::SHAPES.iter().position(|&s| s == sh.hash)
 }
 
 /// Fails unless the committed file `path` (from the crate's root) holds `now`; rewrites it

@@ -26,6 +26,7 @@
 //! processor makes. The iteration runs without flushing at all wherever a guard proves
 //! that nothing could have been flushed (see [`PLAIN_FLOOR`]).
 
+use super::engine::Program;
 use super::{Cycles, Output};
 use crate::arith::Format;
 use wide::bytemuck::{cast, cast_slice, cast_slice_mut};
@@ -456,6 +457,37 @@ pub(crate) fn step_words<K: Shape>(flush: bool, p: &[Param], s: &[Iter]) -> Step
         ok: r.ok,
         e: r.e.as_ref().to_vec(),
     }
+}
+
+/// What a lane kernel's `lift` computes from a program's lifted numbers: its parameter
+/// words and its iteration's cycles (see [`LaneKernel`]).
+pub(crate) struct Lifted {
+    pub(crate) params: Vec<u32>,
+    pub(crate) first: [u64; 8],
+    pub(crate) trip: [u64; 8],
+    pub(crate) exit: [u64; 8],
+}
+
+/// The lane kernel that runs `prog` exactly, chosen as the straight-line kernel is: by the
+/// key of the program's structure, its parameters and cycles computed from the program's
+/// lifted numbers by the kernel's own `lift`; `None` for another structure or another
+/// arithmetic than binary32's native Intel-conditioned one. `nan` is the output
+/// registers' NaN.
+pub(crate) fn lane_kernel(prog: &Program, nan: u32) -> Option<LaneKernel> {
+    prog.fast?;
+    let key = prog.key?;
+    let kernel = super::generated_lanes::SHAPES
+        .iter()
+        .position(|&s| s == key)?;
+    let l = super::generated_lanes::lift(kernel, prog.lifted.as_deref()?)?;
+    Some(LaneKernel {
+        kernel,
+        params: l.params.into_iter().map(param).collect(),
+        first: l.first,
+        trip: l.trip,
+        exit: l.exit,
+        nan,
+    })
 }
 
 /// A lane kernel with its configuration's words.

@@ -24,26 +24,120 @@
 //! fixed words at the head are the same on every trip), so a lane's cycles are its
 //! setup's, the first trip's, the later trips' and the exit's.
 //!
-//! As with `generated.rs`, only the structure is fixed in the emitted text: every number
-//! the configuration chooses (stored words, counter masks, wait targets, cycles) is read
-//! from a parameter table. The emitter runs only here, in the crate's tests: with each
-//! kernel it writes a recipe (`recipe.rs`) that tells, from a walk over a program, whether
-//! emitting it would give this kernel, and with which parameters and cycles, so that
-//! `Hardware::new` chooses a kernel without emitting. Regenerate after changing the
-//! design tables, the compiler or this emitter: `cargo xtask regen`.
+//! As with `generated.rs`, only the structure is fixed in the emitted text, and a kernel
+//! is chosen as the straight-line kernel is: by the key of the program's structure
+//! (`kernel_gen::shape`), which hashes the compiler's annotations of its numbers (see
+//! [`Num`]) and the values of the numbers the design fixes. The emitter decides only on
+//! what that key holds: on a design number's value, on a configured word's class (not
+//! subnormal), and on two configured numbers being one (copies of one constant, the counts
+//! of one wait state); a test of a fixed word against a configured constant becomes a
+//! mask. Every number the configuration chooses (stored words, counter masks, wait
+//! targets, cycles) is read from a parameter table, which each kernel's `lift` function
+//! computes at run time from the program's lifted numbers (`Program::lifted`), with its
+//! iteration's cycles. The emitter runs only under the `regen` feature and in the tests.
+//! Regenerate after changing the design tables, the compiler or this emitter:
+//! `cargo xtask regen`.
 
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::fmt::Write;
 
-use super::engine::{Block, BlockExit, Op, Program, SLOTS, Slot, SlotTest};
+use super::engine::{Block, BlockExit, Num, Op, Origin, Program, SLOTS, Slot, SlotTest, subnormal};
+use super::kernel_gen::{PHASE_FIELD, Places};
 use super::lanes::{MAX_CARRIED, READOUT};
-use super::recipe::{PHASE_FIELD, Places, Term};
 use crate::arith::{Format, OpKind};
 
 type R<T> = Result<T, String>;
 
-/// A number fixed while emitting, and its term on the recipe's tape (see `recipe.rs`).
+/// One number the emitter computes from the program's lifted numbers (`Program::lifted`)
+/// or from earlier terms (by their index): what the kernel's `lift` function computes at
+/// run time. Words are 32 bits, cycles 64.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Term {
+    /// The lifted number `i`.
+    Leaf(u32),
+    /// A number the emitter fixes.
+    Const(u64),
+    /// `a & b` (words).
+    And(u32, u32),
+    /// A counter's increment ([`CounterN::next`](crate::blocks::CounterN::next)) of `a`
+    /// under the mask `m`.
+    Inc(u32, u32),
+    /// CHANGE_K's binary32 word of the count `a`.
+    ChangeK(u32),
+    /// `a + b` (cycles).
+    Add(u32, u32),
+    /// The cycles of a wait for target `t` from the counter word `v`: `(t - v) mod 2^32 + 1`.
+    Wait(u32, u32),
+    /// `(a + 1) mod 2^32`.
+    Succ(u32),
+}
+
+impl Term {
+    /// The same term reading `f(i)` for each earlier term `i` it reads.
+    fn map(self, mut f: impl FnMut(u32) -> u32) -> Term {
+        match self {
+            t @ (Term::Leaf(_) | Term::Const(_)) => t,
+            Term::ChangeK(a) => Term::ChangeK(f(a)),
+            Term::Succ(a) => Term::Succ(f(a)),
+            Term::And(a, b) => Term::And(f(a), f(b)),
+            Term::Inc(a, b) => Term::Inc(f(a), f(b)),
+            Term::Add(a, b) => Term::Add(f(a), f(b)),
+            Term::Wait(a, b) => Term::Wait(f(a), f(b)),
+        }
+    }
+
+    /// The earlier terms this one reads.
+    fn operands(self) -> Vec<u32> {
+        let mut v = Vec::new();
+        self.map(|i| {
+            v.push(i);
+            i
+        });
+        v
+    }
+
+    /// The value, with the earlier terms' `vals` and the lifted numbers `leaves`.
+    fn value(self, vals: &[u64], leaves: &[u64]) -> u64 {
+        let v = |i: u32| vals[i as usize];
+        let w = |i: u32| vals[i as usize] as u32;
+        match self {
+            Term::Leaf(i) => leaves[i as usize],
+            Term::Const(k) => k,
+            Term::And(a, b) => u64::from(w(a) & w(b)),
+            Term::Inc(a, m) => u64::from(crate::blocks::CounterN::next(w(a), w(m))),
+            Term::ChangeK(a) => u64::from(crate::blocks::CHANGE_K::q(Format::Binary32, w(a))),
+            Term::Add(a, b) => v(a).wrapping_add(v(b)),
+            Term::Wait(t, c) => u64::from(w(t).wrapping_sub(w(c))) + 1,
+            Term::Succ(a) => u64::from(w(a).wrapping_add(1)),
+        }
+    }
+
+    /// The value as Rust reading the lifted numbers `l` and the earlier terms `t{i}` (all
+    /// `u64`): the text of the kernel's `lift`.
+    fn text(self) -> String {
+        let w = |i: u32| format!("t{i} as u32");
+        match self {
+            Term::Leaf(i) => format!("u64::from(l[{i}])"),
+            Term::Const(k) => format!("{k}"),
+            Term::And(a, b) => format!("t{a} & t{b}"),
+            Term::Inc(a, m) => format!(
+                "u64::from(crate::blocks::CounterN::next({}, {}))",
+                w(a),
+                w(m)
+            ),
+            Term::ChangeK(a) => format!(
+                "u64::from(crate::blocks::CHANGE_K::q(crate::arith::Format::Binary32, {}))",
+                w(a)
+            ),
+            Term::Add(a, b) => format!("t{a} + t{b}"),
+            Term::Wait(t, c) => format!("u64::from(({}).wrapping_sub({})) + 1", w(t), w(c)),
+            Term::Succ(a) => format!("u64::from(({}).wrapping_add(1))", w(a)),
+        }
+    }
+}
+
+/// A number fixed while emitting, and its term.
 #[derive(Clone, Copy, Debug)]
 struct Fx {
     v: u64,
@@ -66,17 +160,35 @@ enum Val {
     Var(u32),
 }
 
-/// The recipe's tape while emitting: each number fixed while emitting is computed here
-/// from the program's numbers, and each fact about them the emitter decides on is kept.
+/// Configured numbers that are one in every configuration: the lifted number that stands
+/// for all of them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Same {
+    /// A copy of the constant in this slot.
+    Const(Slot),
+    /// A count of this origin (see [`Origin`]).
+    Count(Origin),
+    /// The count the wait state (of the machine with this state slot) waits for.
+    Target(Slot, u16),
+}
+
+/// The terms while emitting: each number fixed while emitting is computed here from the
+/// program's lifted numbers. The emitter decides only on numbers the design fixes (whose
+/// terms read no configured number) and on the annotations of the configured ones.
 struct Tape {
     leaves: Vec<u64>,
+    /// Each lifted number's annotation (see [`Num`]).
+    nums: Vec<Num>,
     places: Places,
+    /// The lifted number that stands for each set of configured numbers that are one.
+    same: HashMap<Same, u32>,
     terms: Vec<Term>,
     vals: Vec<u64>,
-    /// The terms that read no program number (their facts hold for every program).
-    fixed: Vec<bool>,
+    /// The terms that read no configured number.
+    design: Vec<bool>,
     memo: HashMap<Term, u32>,
-    facts: Vec<(u32, u64)>,
+    /// A decision the emitter took on a configured number (none may be).
+    undecidable: Option<String>,
 }
 
 impl Tape {
@@ -87,36 +199,35 @@ impl Tape {
                 t: i,
             };
         }
-        let v = super::recipe::value(t, &self.vals, &self.leaves);
-        let fixed =
-            !matches!(t, Term::Leaf(_)) && t.operands().iter().all(|&a| self.fixed[a as usize]);
+        let v = t.value(&self.vals, &self.leaves);
+        let design = match t {
+            Term::Leaf(i) => self.nums[i as usize] == Num::Design,
+            t => t.operands().iter().all(|&a| self.design[a as usize]),
+        };
         let i = self.terms.len() as u32;
         self.terms.push(t);
         self.vals.push(v);
-        self.fixed.push(fixed);
+        self.design.push(design);
         self.memo.insert(t, i);
         Fx { v, t: i }
     }
 
-    /// `t`'s value, kept as a fact of the recipe.
-    fn fact(&mut self, t: Term) -> u64 {
-        let x = self.push(t);
-        self.pin(x);
-        x.v
-    }
-
-    fn pin(&mut self, x: Fx) {
-        if !self.fixed[x.t as usize] && !self.facts.contains(&(x.t, x.v)) {
-            self.facts.push((x.t, x.v));
-        }
-    }
-
-    /// The program's number at `place`.
-    fn leaf(&mut self, place: (usize, u8)) -> Fx {
+    /// The lifted number at `place`, or the one that stands for it (see [`Same`]);
+    /// `same` tells which set it belongs to, for the numbers whose annotation does not.
+    fn leaf(&mut self, place: (usize, u8), same: Option<Same>) -> Fx {
         let i = *self
             .places
             .get(&place)
-            .expect("every number the emitter reads is a program number");
+            .expect("every number the emitter reads is a lifted number");
+        let same = same.or(match self.nums[i as usize] {
+            Num::Word { of: Some(s), .. } => Some(Same::Const(s)),
+            Num::Count(Some(o)) => Some(Same::Count(o)),
+            _ => None,
+        });
+        let i = match same {
+            Some(k) => *self.same.entry(k).or_insert(i),
+            None => i,
+        };
         self.push(Term::Leaf(i))
     }
 }
@@ -132,9 +243,6 @@ struct Info {
     flushed: bool,
     /// Not negative (or a NaN).
     nonneg: bool,
-    /// The fixed words' terms `nonneg` follows from (an index into `Gen::deps`): the
-    /// recipe keeps their values as facts only where a decision reads `nonneg`.
-    nonneg_from: u32,
     /// Zero, a multiple of 2^-125, or not a number (see `lanes::PLAIN_FLOOR`).
     m125: bool,
     /// 1 where the lane mask `v{n}` is set, 0 elsewhere (a comparator's or a probe's
@@ -251,8 +359,6 @@ struct Gen<'a> {
     /// not depend on the latencies.
     wait_counter: Vec<bool>,
     track: Option<Track>,
-    /// A cycle count overflowed a parameter word.
-    overflow: bool,
     /// The most cycles any setup path can count (the sum of all it might).
     bound: Fx,
     /// The parameter words: their values and terms.
@@ -267,17 +373,13 @@ struct Gen<'a> {
     /// Where the setup's one all-lanes path stood, block by block (see `reroll.rs`).
     snaps: Vec<super::reroll::Snapshot>,
     tape: RefCell<Tape>,
-    /// Lists of terms (see `Info::nonneg_from`); the first is empty.
-    deps: RefCell<Vec<Vec<u32>>>,
 }
 
 /// What a fixed binary32 word's value proves.
 fn word_info(w: u32) -> Info {
-    let (flushed, nonneg) = super::recipe::class(w);
     Info {
-        flushed,
-        nonneg,
-        nonneg_from: 0,
+        flushed: !subnormal(Format::Binary32, w),
+        nonneg: !subnormal(Format::Binary32, w) && w >> 31 == 0,
         m125: false,
         bit_of: None,
         invariant: false,
@@ -379,78 +481,68 @@ impl<'a> Gen<'a> {
         self.fx(Term::Const(k))
     }
 
-    /// The value of `t`, which the emitter decides on.
-    fn fact(&self, t: Term) -> u64 {
-        self.tape.borrow_mut().fact(t)
+    /// Whether `x` is fixed by the design (its value is the program's structure).
+    fn design(&self, x: Fx) -> bool {
+        self.tape.borrow().design[x.t as usize]
+    }
+
+    /// `x`'s value, which the emitter decides on: a number the design fixes.
+    fn decide(&self, x: Fx, what: &str) -> u64 {
+        if !self.design(x) {
+            let mut tape = self.tape.borrow_mut();
+            tape.undecidable
+                .get_or_insert_with(|| format!("{what} on a configured number"));
+        }
+        x.v
     }
 
     fn leaf(&self, place: (usize, u8)) -> Fx {
-        self.tape.borrow_mut().leaf(place)
+        self.tape.borrow_mut().leaf(place, None)
     }
 
-    /// Whether `x` is 1, which the emitter decides on.
+    /// Whether `x` is 1 in every configuration.
     fn is_one(&self, x: Fx) -> bool {
-        let one = self.konst_fx(1);
-        self.fact(Term::Eq(x.t, one.t)) == 1
+        self.design(x) && x.v == 1
     }
 
-    /// Whether `x`'s bit 0 is set, which the emitter decides on.
+    /// Whether `x`'s bit 0 is set in every configuration.
     fn odd(&self, x: Fx) -> bool {
-        let one = self.konst_fx(1);
-        self.is_one(self.fx(Term::And(x.t, one.t)))
-    }
-
-    /// `x`'s value, which the emitter decides on.
-    fn pin(&self, x: Fx) -> u64 {
-        self.tape.borrow_mut().pin(x);
-        x.v
+        self.design(x) && x.v & 1 == 1
     }
 
     fn add(&self, a: Fx, b: Fx) -> Fx {
         self.fx(Term::Add(a.t, b.t))
     }
 
-    /// A fixed word's class: whether it is subnormal, which the emitter decides on, and
-    /// whether it is negative, which a later decision may read (see [`Self::nonneg`]).
+    /// What a fixed word's class proves in every configuration: a design word's, by its
+    /// value; a configured word's, by its annotation (not subnormal, or nothing).
     fn word_class(&self, w: Fx) -> Info {
-        self.fact(Term::Normal(w.t));
-        let n = self.fx(Term::NonNeg(w.t));
-        let mut deps = self.deps.borrow_mut();
-        deps.push(vec![n.t]);
+        if self.design(w) {
+            return word_info(w.w());
+        }
+        let tape = self.tape.borrow();
+        let flushed = match tape.terms[w.t as usize] {
+            Term::Leaf(i) => matches!(
+                tape.nums[i as usize],
+                Num::Word {
+                    subnormal: false,
+                    ..
+                }
+            ),
+            _ => false,
+        };
         Info {
-            nonneg_from: deps.len() as u32 - 1,
-            ..word_info(w.w())
+            flushed,
+            ..Info::default()
         }
     }
 
-    /// `i.nonneg`, which the emitter decides on.
-    fn nonneg(&self, i: Info) -> bool {
-        let mut tape = self.tape.borrow_mut();
-        for &t in &self.deps.borrow()[i.nonneg_from as usize] {
-            let v = tape.vals[t as usize];
-            tape.pin(Fx { v, t });
-        }
-        i.nonneg
-    }
-
-    fn deps_union(&self, a: u32, b: u32) -> u32 {
-        let mut deps = self.deps.borrow_mut();
-        if deps[b as usize].is_empty() {
-            return a;
-        }
-        if deps[a as usize].is_empty() {
-            return b;
-        }
-        let mut u = deps[a as usize].clone();
-        u.extend_from_slice(&deps[b as usize]);
-        deps.push(u);
-        deps.len() as u32 - 1
-    }
-
-    /// The same value (fixed words by value, variables by name).
+    /// The same value in every configuration (design words by value, configured ones
+    /// when they are one number, variables by name).
     fn same(&self, a: Val, b: Val) -> bool {
         match (a, b) {
-            (Val::Word(a, _), Val::Word(b, _)) => self.fact(Term::Eq(a.t, b.t)) == 1,
+            (Val::Word(a, _), Val::Word(b, _)) if self.design(a) && self.design(b) => a.v == b.v,
+            (Val::Word(a, _), Val::Word(b, _)) => a.t == b.t,
             (Val::Var(a), Val::Var(b)) => a == b,
             _ => false,
         }
@@ -460,21 +552,16 @@ impl<'a> Gen<'a> {
         a.zip(b).is_some_and(|(a, b)| self.same(a, b))
     }
 
-    /// Each phase's cycles block `blk` counts, as the program states them.
-    fn static_cycles(&self, blk: &Block) -> [Fx; 8] {
+    /// Each phase's cycles block `blk` counts, as the program states them (a block counts
+    /// a phase's cycles only where they are more than none).
+    fn static_cycles(&self, blk: &Block) -> [Option<Fx>; 8] {
         let mut has = [false; 8];
         for o in &blk.ops {
             if let Op::Cycles(p, _) = *o {
                 has[p as usize & 7] = true;
             }
         }
-        std::array::from_fn(|p| {
-            if has[p] {
-                self.leaf(place_of(blk, PHASE_FIELD + p as u8))
-            } else {
-                self.konst_fx(0)
-            }
-        })
+        std::array::from_fn(|p| has[p].then(|| self.leaf(place_of(blk, PHASE_FIELD + p as u8))))
     }
 
     fn zeros(&self) -> [Fx; 8] {
@@ -587,23 +674,16 @@ impl<'a> Gen<'a> {
         n
     }
 
+    /// A cycle count as a lane variable (its parameter word must hold it: `lift` checks
+    /// that every parameter fits its word).
     fn cyc_opnd(&mut self, c: Cyc) -> R<u32> {
         match c {
             Cyc::Var(x) => Ok(x),
             Cyc::Known(k, _) => {
-                if !self.fits(k) {
-                    return Err("a cycle count overflows".into());
-                }
                 let p = self.param(k);
                 Ok(self.cyc_var(format!("L::of({p})")))
             }
         }
-    }
-
-    /// Whether a number of cycles fits a 32-bit word, which the emitter decides on.
-    fn fits(&self, k: Fx) -> bool {
-        let top = self.konst_fx(1 << 32);
-        self.fact(Term::Lt(k.t, top.t)) == 1
     }
 
     fn add_cycles(&mut self, sink: &mut Sink, phase: usize, n: Fx) {
@@ -615,13 +695,7 @@ impl<'a> Gen<'a> {
                 c[phase] = match c[phase] {
                     Cyc::Known(k, _) => Cyc::Known(self.add(k, n), self.version),
                     Cyc::Var(x) => {
-                        let w = if self.fits(n) {
-                            n
-                        } else {
-                            self.overflow = true;
-                            self.konst_fx(0)
-                        };
-                        let p = self.param(w);
+                        let p = self.param(n);
                         Cyc::Var(self.cyc_var(format!("c{x}.addk({p})")))
                     }
                 };
@@ -633,10 +707,15 @@ impl<'a> Gen<'a> {
     fn test(&mut self, st: &State, t: SlotTest, place: (usize, u8)) -> R<Tv> {
         let mask = |g: &mut Self, e: String| Tv::Mask(g.var(e, Info::default()));
         Ok(match t {
-            SlotTest::Eq(s, _) => {
+            SlotTest::Eq(s, ..) => {
                 let k = self.leaf(place);
                 match self.get(st, s)? {
-                    Val::Word(w, _) => Tv::Fold(self.fact(Term::Eq(w.t, k.t)) == 1),
+                    Val::Word(w, _) if self.design(w) && self.design(k) => Tv::Fold(w.v == k.v),
+                    // A configured number: the same mask in every lane, from the words.
+                    w @ Val::Word(..) => {
+                        let (x, k) = (self.wopnd(w), self.param(k));
+                        mask(self, format!("v{x}.eq_k({k})"))
+                    }
                     Val::Var(x) if self.f.info[x as usize].bit_of.is_some() && self.is_one(k) => {
                         Tv::Mask(self.f.info[x as usize].bit_of.expect("a bit"))
                     }
@@ -647,11 +726,19 @@ impl<'a> Gen<'a> {
                 }
             }
             SlotTest::Gt6(s) => match self.get(st, s)? {
-                Val::Word(w, _) => Tv::Fold(self.fact(Term::Gt6(w.t)) == 1),
+                Val::Word(w, _) if self.design(w) => Tv::Fold(crate::blocks::CMP_GT_6::gt(w.w())),
+                w @ Val::Word(..) => {
+                    let x = self.wopnd(w);
+                    mask(self, format!("v{x}.gt6()"))
+                }
                 Val::Var(x) => mask(self, format!("v{x}.gt6()")),
             },
             SlotTest::Bit0(s) => match self.get(st, s)? {
-                Val::Word(w, _) => Tv::Fold(self.odd(w)),
+                Val::Word(w, _) if self.design(w) => Tv::Fold(self.odd(w)),
+                w @ Val::Word(..) => {
+                    let x = self.wopnd(w);
+                    mask(self, format!("v{x}.odd()"))
+                }
                 Val::Var(x) => match self.f.info[x as usize].bit_of {
                     Some(m) => Tv::Mask(m),
                     None => mask(self, format!("v{x}.odd()")),
@@ -681,7 +768,6 @@ impl<'a> Gen<'a> {
                 let info = Info {
                     flushed: true,
                     nonneg: true,
-                    nonneg_from: 0,
                     m125: true,
                     bit_of: None,
                     invariant: false,
@@ -695,7 +781,6 @@ impl<'a> Gen<'a> {
                 let info = Info {
                     flushed: true,
                     nonneg: true,
-                    nonneg_from: 0,
                     m125,
                     bit_of: None,
                     invariant: false,
@@ -724,7 +809,6 @@ impl<'a> Gen<'a> {
                         let info = Info {
                             flushed: true,
                             nonneg: false,
-                            nonneg_from: 0,
                             m125: true,
                             bit_of: None,
                             invariant: false,
@@ -764,11 +848,10 @@ impl<'a> Gen<'a> {
                     Mode::Flush => {
                         // A sum of two words that are zero or normal and not negative is
                         // zero or at least the larger: nothing to flush.
-                        let sum_nonneg = kind == OpKind::Add && self.nonneg(ix) && self.nonneg(iy);
+                        let sum_nonneg = kind == OpKind::Add && ix.nonneg && iy.nonneg;
                         let info = Info {
                             flushed: true,
                             nonneg: sum_nonneg || (kind == OpKind::Mul && x == y),
-                            nonneg_from: 0,
                             m125: false,
                             bit_of: None,
                             invariant: false,
@@ -859,7 +942,7 @@ impl<'a> Gen<'a> {
                     let v = self.get(st, a)?;
                     Self::set(st, d, v);
                 }
-                Op::Set(d, _) => {
+                Op::Set(d, ..) => {
                     let v = self.word(num(self, 0));
                     Self::set(st, d, v);
                 }
@@ -881,7 +964,7 @@ impl<'a> Gen<'a> {
                     };
                     Self::set(st, d, v);
                 }
-                Op::Inc(d, _) => {
+                Op::Inc(d, ..) => {
                     let m = num(self, 0);
                     let v = match self.get(st, d)? {
                         Val::Word(w, _) => {
@@ -901,7 +984,8 @@ impl<'a> Gen<'a> {
                     };
                     // The address as `Rom9::index` decodes it: its low four bits.
                     let m = self.konst_fx(0xF);
-                    let a = self.fact(Term::And(a.t, m.t)) as u32;
+                    let a = self.fx(Term::And(a.t, m.t));
+                    let a = self.decide(a, "a ROM address") as u32;
                     let v = match crate::blocks::Rom9::index(a) {
                         Some(a) => self.get(st, base + a as Slot)?,
                         None => {
@@ -924,7 +1008,6 @@ impl<'a> Gen<'a> {
                                 .fold(word_info(0), |a, b| Info {
                                     flushed: a.flushed && b.flushed,
                                     nonneg: a.nonneg && b.nonneg,
-                                    nonneg_from: 0,
                                     m125: false,
                                     bit_of: None,
                                     invariant: false,
@@ -950,9 +1033,15 @@ impl<'a> Gen<'a> {
                     };
                     Self::set(st, d, v);
                 }
-                Op::Wait(counter, _, _, phase) => {
+                Op::Wait(counter, _, _, phase, state) => {
                     let phase = phase as usize & 7;
-                    let (target, forced) = (num(self, 0), num(self, 1));
+                    // Two waits of one state wait alike: one number each for all of them.
+                    let m = prog.layout.state;
+                    let mut tape = self.tape.borrow_mut();
+                    let target = tape.leaf(place_of(op, 0), Some(Same::Target(m, state)));
+                    let forced = Same::Count(Origin::Forced(m, state));
+                    let forced = tape.leaf(place_of(op, 1), Some(forced));
+                    drop(tape);
                     match self.get(st, counter)? {
                         Val::Word(v, _) => {
                             let n = self.fx(Term::Wait(target.t, v.t));
@@ -1002,7 +1091,7 @@ impl<'a> Gen<'a> {
         let Val::Word(at, _) = self.get(st, child.layout.state)? else {
             return Err("a child entered in a lane-dependent state".into());
         };
-        let at = self.pin(at);
+        let at = self.decide(at, "a child's state");
         let mut b = *child
             .state_block
             .get(at as usize)
@@ -1035,7 +1124,9 @@ impl<'a> Gen<'a> {
             };
             self.ops(child, st, &ops[split..], &mut Sink::Fixed(&mut c))?;
             for (s, k) in c.iter_mut().zip(self.static_cycles(blk)) {
-                *s = self.add(*s, k);
+                if let Some(k) = k {
+                    *s = self.add(*s, k);
+                }
             }
             match next {
                 Some(n) => b = n,
@@ -1073,9 +1164,8 @@ impl<'a> Gen<'a> {
         let ops = stripped(&blk.ops);
         let stat = self.static_cycles(blk);
         let add_static = |g: &mut Self, path: &mut Path| {
-            let zero = g.konst_fx(0);
             for (q, &k) in stat.iter().enumerate() {
-                if g.fact(Term::Lt(zero.t, k.t)) == 1 {
+                if let Some(k) = k {
                     g.add_cycles(&mut Sink::Path(&mut path.cyc), q, k);
                 }
             }
@@ -1193,7 +1283,6 @@ impl<'a> Gen<'a> {
                     let info = Info {
                         flushed: ix.flushed && iy.flushed,
                         nonneg: ix.nonneg && iy.nonneg,
-                        nonneg_from: self.deps_union(ix.nonneg_from, iy.nonneg_from),
                         m125: false,
                         bit_of: None,
                         invariant: false,
@@ -1307,12 +1396,13 @@ impl<'a> Gen<'a> {
     }
 }
 
-/// The emitted body of a lane kernel, its parameters, its iteration's cycles and the
-/// recipe that rebuilds them (see `recipe.rs`).
+/// The emitted body of a lane kernel, its parameters and its iteration's cycles.
 pub(crate) struct Emitted {
-    /// The kernel's text (empty unless asked for).
+    /// The kernel's text (empty unless asked for), its `lift` function included.
     pub(crate) body: String,
-    // What a kernel's recipe must give again (read by the tests that check recipes).
+    /// The structure's key (`kernel_gen::shape`).
+    pub(crate) shape: u64,
+    // What the kernel's `lift` must give again (read by the tests that check it).
     #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) params: Vec<u32>,
     #[cfg_attr(not(test), allow(dead_code))]
@@ -1321,59 +1411,52 @@ pub(crate) struct Emitted {
     pub(crate) trip: [u64; 8],
     #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) exit: [u64; 8],
-    pub(crate) recipe: Written,
 }
 
-/// A recipe as the generated file writes it: the program's structure, the tape with only
-/// the terms the rest reads (renumbered), the facts, and the terms of the parameters and
-/// of the cycles.
-pub(crate) struct Written {
-    pub(crate) shape: u64,
-    pub(crate) tape: Vec<Term>,
-    pub(crate) facts: Vec<(u32, u64)>,
-    pub(crate) params: Vec<u32>,
-    pub(crate) first: [u32; 8],
-    pub(crate) trip: [u32; 8],
-    pub(crate) exit: [u32; 8],
-}
-
-impl Written {
-    /// `tape`'s terms that `roots` read, in order, and the roots renumbered.
-    fn of(shape: u64, tape: &Tape, params: &[Fx], cycles: [[Fx; 8]; 3]) -> Self {
-        let n = tape.terms.len();
-        let mut keep = vec![false; n];
-        let mut stack: Vec<u32> = params.iter().map(|x| x.t).collect();
-        stack.extend(tape.facts.iter().map(|f| f.0));
-        stack.extend(cycles.iter().flatten().map(|x| x.t));
-        while let Some(i) = stack.pop() {
-            if std::mem::replace(&mut keep[i as usize], true) {
-                continue;
-            }
-            stack.extend(tape.terms[i as usize].operands());
+/// The kernel's `lift` function: its parameter words and iteration cycles computed from
+/// the lifted numbers `l` of a program of its structure, `None` when a parameter (or the
+/// most cycles a setup path counts, `bound`) does not fit its 32-bit word.
+fn lift_text(tape: &Tape, lifted: usize, params: &[Fx], cycles: [[Fx; 8]; 3], bound: Fx) -> String {
+    let n = tape.terms.len();
+    let mut keep = vec![false; n];
+    let mut stack: Vec<u32> = params.iter().map(|x| x.t).collect();
+    stack.extend(cycles.iter().flatten().map(|x| x.t));
+    stack.push(bound.t);
+    while let Some(i) = stack.pop() {
+        if std::mem::replace(&mut keep[i as usize], true) {
+            continue;
         }
-        let mut new = vec![u32::MAX; n];
-        let mut out = Vec::new();
-        for i in 0..n {
-            if keep[i] {
-                new[i] = out.len() as u32;
-                out.push(tape.terms[i].map(|a| new[a as usize]));
-            }
-        }
-        let r = |x: &Fx| new[x.t as usize];
-        Written {
-            shape,
-            tape: out,
-            facts: tape
-                .facts
-                .iter()
-                .map(|&(t, v)| (new[t as usize], v))
-                .collect(),
-            params: params.iter().map(r).collect(),
-            first: cycles[0].each_ref().map(r),
-            trip: cycles[1].each_ref().map(r),
-            exit: cycles[2].each_ref().map(r),
-        }
+        stack.extend(tape.terms[i as usize].operands());
     }
+    let mut out = String::new();
+    for i in (0..n).filter(|&i| keep[i]) {
+        let _ = writeln!(out, "        let t{i}: u64 = {};", tape.terms[i].text());
+    }
+    let list = |xs: &mut dyn Iterator<Item = &Fx>| {
+        xs.map(|x| format!("t{}", x.t))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let _ = write!(
+        out,
+        "        if t{} >= u64::from(u32::MAX) {{\n            return None;\n        }}\n        \
+         let params = [{}];\n        \
+         Some(Lifted {{\n            \
+         params: params.iter().map(|&w| u32::try_from(w).ok()).collect::<Option<_>>()?,\n            \
+         first: [{}],\n            trip: [{}],\n            exit: [{}],\n        }})\n",
+        bound.t,
+        list(&mut params.iter()),
+        list(&mut cycles[0].iter()),
+        list(&mut cycles[1].iter()),
+        list(&mut cycles[2].iter()),
+    );
+    format!(
+        "    /// This kernel's parameter words and iteration cycles from the lifted numbers of a\n    \
+         /// program of its structure (`None`: one does not fit its word).\n    \
+         #[allow(clippy::identity_op)]\n    \
+         pub(crate) fn lift(l: &[u32]) -> Option<Lifted> {{\n        \
+         let l: &[u32; {lifted}] = l.try_into().ok()?;\n{out}    }}\n"
+    )
 }
 
 /// What one trip through the iteration leaves.
@@ -1481,23 +1564,25 @@ pub(crate) fn emit(
     for &w in waits {
         wait_counter[w as usize & (SLOTS - 1)] = true;
     }
-    let mut places = Places::new();
-    let (shape, leaves) = super::recipe::numbers(prog, readout, waits, Some(&mut places));
+    let (shape, places, nums) =
+        super::kernel_gen::shape_and_places(prog).ok_or("a cycle count overflows")?;
+    let lifted = prog.lifted.as_deref().ok_or("no lifted numbers")?;
     let mut tape = Tape {
-        leaves,
+        leaves: lifted.iter().map(|&w| u64::from(w)).collect(),
+        nums,
         places,
+        same: HashMap::new(),
         terms: Vec::new(),
         vals: Vec::new(),
-        fixed: Vec::new(),
+        design: Vec::new(),
         memo: HashMap::new(),
-        facts: Vec::new(),
+        undecidable: None,
     };
     let zero = tape.push(Term::Const(0));
     let mut g = Gen {
         prog,
         wait_counter,
         track: None,
-        overflow: false,
         bound: zero,
         params: Vec::new(),
         splits: Vec::new(),
@@ -1507,7 +1592,6 @@ pub(crate) fn emit(
         origin: 0,
         snaps: Vec::new(),
         tape: RefCell::new(tape),
-        deps: RefCell::new(vec![Vec::new()]),
     };
     let (fin, ent) = g.setup(&lp)?;
     let setup_info = std::mem::take(&mut g.f.info);
@@ -1632,7 +1716,7 @@ pub(crate) fn emit(
     let mut reps: Vec<(Slot, bool)> = Vec::new();
     for &(s, fl) in &carried {
         let rep = reps.iter().position(|&(r, rfl)| {
-            // The variables first: a fixed word's value is a fact only where it decides.
+            // Only words a trip replaces by one lane variable.
             rfl == fl
                 && matches!(trip.after_p[ix(s)], Some(Val::Var(_)))
                 && g.same_opt(trip.after_p[ix(r)], trip.after_p[ix(s)])
@@ -1648,8 +1732,9 @@ pub(crate) fn emit(
     if carried.len() + 1 > MAX_CARRIED {
         return Err(format!("{} carried words", carried.len()));
     }
-    let head_stat = g.static_cycles(head_blk);
-    let exit_stat = g.static_cycles(&prog.blocks[lp.exit as usize]);
+    let none = |k: [Option<Fx>; 8]| k.map(|k| k.unwrap_or(zero));
+    let head_stat = none(g.static_cycles(head_blk));
+    let exit_stat = none(g.static_cycles(&prog.blocks[lp.exit as usize]));
 
     // The exit reads the words after `I`.
     let mut exit_in: Vec<Slot> = Vec::new();
@@ -1853,9 +1938,20 @@ pub(crate) fn emit(
     } else {
         "None".to_string()
     };
+    let add = |a: [Fx; 8], b: [Fx; 8]| std::array::from_fn(|q| g.add(a[q], b[q]));
+    let cycles = [
+        i_dyn,
+        add(add(head_stat, p_dyn), i_dyn),
+        add(exit_stat, d_dyn),
+    ];
+    if let Some(why) = g.tape.borrow_mut().undecidable.take() {
+        return Err(why);
+    }
+    let lift = lift_text(&g.tape.borrow(), lifted.len(), &g.params, cycles, g.bound);
     let body = |setup: String| {
         format!(
             "/// Parameter words the kernel reads.\npub(crate) const PARAMS: usize = {};\n\n\
+             {lift}\n\
              /// The kernel.\npub(crate) struct K;\n\n\
              impl Shape for K {{\n    \
              const FROM_LOOP: [bool; READOUT] = {from_loop:?};\n    \
@@ -1876,37 +1972,31 @@ pub(crate) fn emit(
     } else {
         String::new()
     };
-    // The setup counts cycles in 32-bit lanes.
-    let most = g.konst_fx(u64::from(u32::MAX));
-    if g.overflow || g.fact(Term::Lt(g.bound.t, most.t)) == 0 {
+    // The setup counts cycles in 32-bit lanes: `lift` declines the kernel when they do not
+    // fit, as emitting it would.
+    if g.bound.v >= u64::from(u32::MAX) || g.params.iter().any(|x| x.v > u64::from(u32::MAX)) {
         return Err("a cycle count overflows".into());
     }
-    let add = |a: [Fx; 8], b: [Fx; 8]| std::array::from_fn(|q| g.add(a[q], b[q]));
-    let cycles = [
-        i_dyn,
-        add(add(head_stat, p_dyn), i_dyn),
-        add(exit_stat, d_dyn),
-    ];
-    let recipe = Written::of(shape, &g.tape.borrow(), &g.params, cycles);
     let v = |c: [Fx; 8]| c.map(|x| x.v);
     Ok(Emitted {
         body,
+        shape: shape.hash,
         params: g.params.iter().map(|x| x.w()).collect(),
         first: v(cycles[0]),
         trip: v(cycles[1]),
         exit: v(cycles[2]),
-        recipe,
     })
 }
 
 /// The whole text of `src/unit/generated_lanes.rs`: one lane kernel per program.
 pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<String> {
     let mut mods = String::new();
-    let mut recipes = String::new();
-    let (mut arms, mut step_arms) = (String::new(), String::new());
+    let mut shapes = Vec::new();
+    let (mut arms, mut step_arms, mut lift_arms) = (String::new(), String::new(), String::new());
     for (i, (prog, readout, waits)) in progs.iter().enumerate() {
         let e = emit(prog, *readout, waits, true)?;
-        let _ = writeln!(recipes, "{},", recipe_text(&e.recipe, i));
+        shapes.push(format!("{:#018x}", e.shape));
+        let _ = writeln!(lift_arms, "        {i} => lk{i}::lift(l),");
         let _ = writeln!(
             arms,
             "        {i} => drive::<lk{i}::K>(lk, hoods, out, recs),"
@@ -1935,10 +2025,15 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
          // Merged words a later block overwrites before reading are left to the compiler.\n\
          #![allow(unused_variables)]\n\n\
          use super::lanes::{{drive, Iter, LaneKernel, Param, Records, Setup, Shape, Step, READOUT}};\n\
-         use super::recipe::{{Recipe, Term as T}};\n\
+         use super::lanes::Lifted;\n\
          use super::Output;\n\n\
-         /// How each program that has a lane kernel finds it (see `recipe.rs`).\n\
-         pub(crate) const RECIPES: &[Recipe] = &[\n{recipes}];\n\n\
+         /// The key of each lane kernel's structure (`kernel_gen::shape`).\n\
+         pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
+         /// Lane kernel `kernel`'s parameter words and iteration cycles from the lifted numbers\n\
+         /// of a program of its structure (`Program::lifted`).\n\
+         pub(crate) fn lift(kernel: usize, l: &[u32]) -> Option<Lifted> {{\n    \
+         match kernel {{\n{lift_arms}        _ => None,\n    }}\n\
+         }}\n\n\
          /// Runs `lk`'s kernel on every neighbourhood of `hoods`.\n\
          pub(crate) fn run(lk: &LaneKernel, hoods: &[[[f32; 3]; 9]], out: &mut [Output], recs: &mut Vec<Records>) {{\n    \
          match lk.kernel {{\n{arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
@@ -1948,6 +2043,8 @@ pub(crate) fn file_text(progs: &[(&Program, [Slot; READOUT], Vec<Slot>)]) -> R<S
          pub(crate) fn steps(kernel: usize) -> (fn(bool, &[Param], &[Iter]) -> super::lanes::StepWords, Option<(usize, &'static [usize])>) {{\n    \
          match kernel {{\n{step_arms}        k => unreachable!(\"no lane kernel {{k}}\"),\n    }}\n\
          }}\n\n{mods}",
+        n = progs.len(),
+        shapes = shapes.join(", "),
     )
     .trim_end()
     .to_string()
@@ -1966,40 +2063,6 @@ pub(crate) fn generated_text() -> String {
         .map(|h| (&*h.prog, h.readout_slots(), h.wait_slots()))
         .collect();
     file_text(&progs).expect("the thesis programs have lane kernels")
-}
-
-/// A recipe as Rust: a `Recipe` value for kernel `kernel`, its lists wrapped.
-fn recipe_text(r: &Written, kernel: usize) -> String {
-    let list = |items: Vec<String>| {
-        let mut out = String::from("&[");
-        let mut line = 0;
-        for (j, it) in items.iter().enumerate() {
-            if j > 0 {
-                out.push(',');
-                if line + it.len() > 80 {
-                    out.push_str("\n        ");
-                    line = 0;
-                } else {
-                    out.push(' ');
-                }
-            }
-            line += it.len() + 2;
-            out.push_str(it);
-        }
-        out + "]"
-    };
-    format!(
-        "    Recipe {{\n        shape: {:#018x},\n        kernel: {kernel},\n        \
-         tape: {},\n        facts: {},\n        params: {},\n        \
-         first: {:?},\n        trip: {:?},\n        exit: {:?},\n    }}",
-        r.shape,
-        list(r.tape.iter().map(|t| format!("T::{t:?}")).collect()),
-        list(r.facts.iter().map(|f| format!("{f:?}")).collect()),
-        list(r.params.iter().map(|p| p.to_string()).collect()),
-        r.first,
-        r.trip,
-        r.exit,
-    )
 }
 
 #[cfg(test)]
@@ -2027,14 +2090,15 @@ mod tests {
         }
     }
 
-    /// A recipe (see `recipe.rs`) chooses a kernel only where emitting the program gives
-    /// that kernel's text, with the emitter's parameters and cycles, and nearly wherever
-    /// it does: on every
-    /// structure with other latencies (each kind, one instance, the largest a wait
-    /// counter holds), stop thresholds, shifts of either sign, start vectors with zero
-    /// and negative components, iteration limits and distance thresholds.
+    /// The key of a program's structure (`kernel_gen::shape`) chooses a lane kernel only
+    /// where emitting the program gives that kernel's text, and the kernel's `lift` gives
+    /// the emitter's parameters and cycles; and it chooses one wherever emitting gives a
+    /// kernel's text: on every structure with other latencies (each kind, one instance,
+    /// the largest a wait counter holds), stop thresholds, shifts of either sign, start
+    /// vectors with zero and negative components, iteration limits (N_MAX = 1 among them)
+    /// and distance thresholds.
     #[test]
-    fn recipes_give_what_emitting_gives() {
+    fn the_key_gives_what_emitting_gives() {
         use crate::generate::SplitMix64;
         use crate::unit::Latencies;
         let texts: Vec<String> = variants()
@@ -2069,6 +2133,9 @@ mod tests {
                 c.latencies.div = 255;
             }
             c.params.n_max = 1 + (rng.next_u64() % 40) as u32;
+            if t % 6 == 1 {
+                c.params.n_max = 1;
+            }
             c.params.d_thr = rng.range(0.0, 2.0);
             c.params.delta = rng.range(-0.1, 0.1);
             c.params.sigma = rng.range(-0.05, 0.05);
@@ -2084,6 +2151,7 @@ mod tests {
                     chosen += 1;
                     let e = e.as_ref().expect("a chosen kernel is emitted");
                     assert_eq!(same_text, Some(k.kernel), "{c:?}");
+                    assert_eq!(Some(e.shape), hw.prog.key, "{c:?}");
                     let params: Vec<_> = e
                         .params
                         .iter()
@@ -2103,13 +2171,7 @@ mod tests {
                 }
             }
         }
-        // A recipe keeps every decision the emitter made; with N_MAX = 1 the first stop
-        // test is decided another way while emitting, which can leave the text as it was:
-        // such a program runs one neighbourhood at a time.
-        assert!(
-            lost.iter().all(|c| c.params.n_max == 1),
-            "kernels lost: {lost:?}"
-        );
+        assert!(lost.is_empty(), "kernels lost: {lost:?}");
         assert!(chosen >= 90, "{chosen} of 96 have a kernel");
     }
 

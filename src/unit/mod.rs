@@ -35,7 +35,6 @@ mod lanes_gen;
 mod machine_tests;
 pub(crate) mod names;
 mod periodic;
-mod recipe;
 #[cfg(any(test, feature = "regen"))]
 mod reroll;
 
@@ -579,12 +578,7 @@ impl Hardware {
         // The lanes, where the emitter finds the program's shape (binary32, native, Intel
         // conditioning); relative coordinates reach them as points already made relative.
         let nan = crate::arith::Binary32Intel::of(&arith).map_or(0, |k| k.nan());
-        let lanes = recipe::lane_kernel(
-            &prog,
-            readout_slots(&prog, &ids),
-            &wait_slots(&st, &prog),
-            nan,
-        );
+        let lanes = lanes::lane_kernel(&prog, nan);
         Ok(Self {
             st,
             prog,
@@ -728,6 +722,7 @@ fn readout_status(
 
 /// The slots of the counters the wait states of `st` (and of its children) count on, in
 /// the program compiled from it.
+#[cfg(any(test, feature = "regen"))]
 fn wait_slots(st: &Static, prog: &engine::Program) -> Vec<engine::Slot> {
     let mut out: Vec<engine::Slot> = st
         .design
@@ -745,6 +740,7 @@ fn wait_slots(st: &Static, prog: &engine::Program) -> Vec<engine::Slot> {
 }
 
 /// The slots [`readout_status`] reads in a compiled program, in the lanes' order.
+#[cfg(any(test, feature = "regen"))]
 fn readout_slots(prog: &engine::Program, ids: &Ids) -> [engine::Slot; lanes::READOUT] {
     [
         prog.counter_slot(ids.k_cnt as u16),

@@ -66,7 +66,7 @@ pub(crate) fn carried(prog: &Program, bi: usize) -> Option<LoopShape> {
     }
     // The counter: the one equality test that leaves the loop.
     let mut counters = tests.iter().filter_map(|&(t, n)| match t {
-        SlotTest::Eq(s, k) if n != me => Some((ix(s), k)),
+        SlotTest::Eq(s, k, _) if n != me => Some((ix(s), k)),
         _ => None,
     });
     let (counter, target) = counters.next()?;
@@ -83,7 +83,7 @@ pub(crate) fn carried(prog: &Program, bi: usize) -> Option<LoopShape> {
     let mut visit = |o: Option<Op>, t: Option<SlotTest>, written: &mut Vec<bool>| -> bool {
         let (mut r, mut w) = (Vec::new(), Vec::new());
         if let Some(o) = o {
-            if let Op::Inc(d, m) = o
+            if let Op::Inc(d, m, _) = o
                 && ix(d) == counter
             {
                 if mask.replace(m).is_some() {
@@ -95,7 +95,7 @@ pub(crate) fn carried(prog: &Program, bi: usize) -> Option<LoopShape> {
             op_slots(o, prog, &mut r, &mut w);
         }
         if let Some(t) = t {
-            if let SlotTest::Eq(s, _) = t
+            if let SlotTest::Eq(s, ..) = t
                 && ix(s) == counter
             {
                 counter_uses += 1;

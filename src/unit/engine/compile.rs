@@ -3,8 +3,10 @@
 //! states without a data-dependent decision as one [`Block`] of slot operations.
 
 use super::machine::{PlanStatus, Static, counter_mask};
-use super::program::{Block, BlockExit, Inst, Layout, Op, Program, SLOTS, Slot, SlotTest};
-use super::table::{Next, Operand, Src};
+use super::program::{
+    Block, BlockExit, Inst, Layout, Num, Op, Origin, Program, SLOTS, Slot, SlotTest, subnormal,
+};
+use super::table::{Next, Operand, Src, StatusExpr};
 use crate::arith::Binary32Intel;
 use crate::blocks::{CHANGE_K, CMP_EQ, CMP_GT_6, CounterN, Rom9};
 
@@ -43,7 +45,7 @@ fn lower(ops: &[Op], args: &mut Vec<[Slot; 3]>, sets: &mut Vec<(Slot, u32)>) -> 
                 args.push([d, a, a]);
                 out.push(Inst::Copy(end, end + 1));
             }
-            (None, Op::Set(d, k), last) => {
+            (None, Op::Set(d, k, _), last) => {
                 let se = sets.len() as u32;
                 sets.push((d, k));
                 match last {
@@ -70,6 +72,10 @@ struct Compiler<'a> {
     /// The value of each slot where compile-time knowledge fixes it, and whether the
     /// slot still has to be written.
     known: Vec<Option<(u32, bool)>>,
+    /// What each known value is (see [`Num`]), where `known` holds one.
+    nums: Vec<Num>,
+    /// The counters of wait states, whose widths grow with the latencies.
+    wait_counters: Vec<bool>,
     dirty: Vec<Slot>,
     temp_base: usize,
     temp_next: usize,
@@ -99,7 +105,12 @@ impl<'a> Compiler<'a> {
 
     fn mark_consts(&mut self, lay: Layout, st: &Static) {
         for (i, &c) in st.cfg.constants.iter().enumerate() {
-            self.known[lay.consts as usize + i] = Some((c, false));
+            let slot = lay.consts + i as Slot;
+            self.known[slot as usize] = Some((c, false));
+            self.nums[slot as usize] = Num::Word {
+                subnormal: subnormal(st.arith.config().format, c),
+                of: Some(slot),
+            };
         }
         for (cl, cs) in lay.children.iter().zip(&st.children) {
             self.mark_consts(cl.clone(), cs);
@@ -132,6 +143,14 @@ impl<'a> Compiler<'a> {
         s as Slot
     }
 
+    fn format(&self) -> crate::arith::Format {
+        self.st.arith.config().format
+    }
+
+    fn num(&self, s: Slot) -> Num {
+        self.nums[s as usize]
+    }
+
     fn value(&self, s: Slot) -> Option<u32> {
         self.known[s as usize].map(|(v, _)| v)
     }
@@ -144,10 +163,11 @@ impl<'a> Compiler<'a> {
     }
 
     /// Records that `dst` holds `v` from here on, written at the block's end.
-    fn set_known(&mut self, dst: Slot, v: u32) {
+    fn set_known(&mut self, dst: Slot, v: u32, num: Num) {
         if self.known[dst as usize] == Some((v, false)) {
             return;
         }
+        self.nums[dst as usize] = num;
         if !matches!(self.known[dst as usize], Some((_, true))) {
             self.dirty.push(dst);
         }
@@ -157,10 +177,19 @@ impl<'a> Compiler<'a> {
     /// A slot an operation reads from memory: a pending write of it goes first.
     fn need(&mut self, ops: &mut Vec<Op>, s: Slot) -> Slot {
         if let Some((v, true)) = self.known[s as usize] {
-            ops.push(Op::Set(s, v));
+            ops.push(Op::Set(s, v, self.nums[s as usize]));
             self.known[s as usize] = Some((v, false));
         }
         s
+    }
+
+    /// The annotation of the width mask of the counter in `slot`.
+    fn width(&self, slot: Slot) -> Num {
+        if self.wait_counters[slot as usize] {
+            Num::Count(Some(Origin::Width(slot)))
+        } else {
+            Num::Design
+        }
     }
 
     fn forget(&mut self, dst: Slot) {
@@ -170,7 +199,7 @@ impl<'a> Compiler<'a> {
     fn flush(&mut self, ops: &mut Vec<Op>) {
         for s in std::mem::take(&mut self.dirty) {
             if let Some((v, true)) = self.known[s as usize] {
-                ops.push(Op::Set(s, v));
+                ops.push(Op::Set(s, v, self.nums[s as usize]));
                 self.known[s as usize] = Some((v, false));
             }
         }
@@ -207,7 +236,7 @@ impl<'a> Compiler<'a> {
                 match self.value(c) {
                     Some(a) => match Rom9::index(a) {
                         Some(a) => return self.src_copy(ops, d, base + a as Slot),
-                        None => self.set_known(d, 0),
+                        None => self.set_known(d, 0, Num::Design),
                     },
                     None => {
                         ops.push(Op::Rom(d, base, c));
@@ -218,7 +247,11 @@ impl<'a> Compiler<'a> {
             Operand::ChangeK(cnt) => {
                 let c = lay.counters + cnt;
                 match self.value(c) {
-                    Some(k) => self.set_known(d, CHANGE_K::q(st.arith.config().format, k)),
+                    Some(k) => {
+                        let w = CHANGE_K::q(st.arith.config().format, k);
+                        let num = self.num(c).with(Num::Design, self.format(), w);
+                        self.set_known(d, w, num);
+                    }
                     None => {
                         ops.push(Op::ChangeK(d, c));
                         self.forget(d);
@@ -230,7 +263,9 @@ impl<'a> Compiler<'a> {
                 let a = self.src(ops, state, spec.a, None);
                 let b = self.src(ops, state, spec.b, None);
                 if let (Some(x), Some(y)) = (a.known, b.known) {
-                    self.set_known(d, st.arith.op(spec.kind, x, y));
+                    let w = st.arith.op(spec.kind, x, y);
+                    let num = self.num(a.slot).with(self.num(b.slot), self.format(), w);
+                    self.set_known(d, w, num);
                 } else {
                     let (a, b) = (self.need(ops, a.slot), self.need(ops, b.slot));
                     ops.push(Op::arith(spec.kind, d, a, b));
@@ -244,7 +279,7 @@ impl<'a> Compiler<'a> {
 
     fn src_copy(&mut self, ops: &mut Vec<Op>, d: Slot, p: Slot) -> SlotVal {
         match self.value(p) {
-            Some(v) => self.set_known(d, v),
+            Some(v) => self.set_known(d, v, self.num(p)),
             None => {
                 ops.push(Op::Copy(d, p));
                 self.forget(d);
@@ -283,10 +318,19 @@ impl<'a> Compiler<'a> {
         let known = |this: &Self, s: Slot, t: SlotTest, holds: fn(u32, u32) -> bool, k: u32| {
             this.value(s).map_or(Ok(t), |v| Err(holds(v, k)))
         };
-        match st.design.statuses[i as usize].expr.resolve(&st.cfg) {
+        let expr = st.design.statuses[i as usize].expr;
+        // Whether the comparator's constant is the design's or the configuration's.
+        let num = match expr {
+            StatusExpr::CounterEqNLast(_) => Num::Count(Some(Origin::NLast)),
+            StatusExpr::CounterEqLatency(_, kind) => {
+                Num::Count(Some(Origin::Latency(crate::ip::kind_index(kind) as u8)))
+            }
+            _ => Num::Design,
+        };
+        match expr.resolve(&st.cfg) {
             PlanStatus::CounterEq(c, k) => {
                 let s = lay.counters + c;
-                known(self, s, SlotTest::Eq(s, k), CMP_EQ::eqs, k)
+                known(self, s, SlotTest::Eq(s, k, num), CMP_EQ::eqs, k)
             }
             PlanStatus::CounterGt6(c) => {
                 let s = lay.counters + c;
@@ -311,7 +355,13 @@ impl<'a> Compiler<'a> {
             PlanStatus::ChildDone(ch) => {
                 let s = lay.children[ch as usize].state;
                 let done = st.children[ch as usize].design.done_state as u32;
-                known(self, s, SlotTest::Eq(s, done), CMP_EQ::eqs, done)
+                known(
+                    self,
+                    s,
+                    SlotTest::Eq(s, done, Num::Design),
+                    CMP_EQ::eqs,
+                    done,
+                )
             }
             PlanStatus::Start => Err(self.started),
             PlanStatus::Fixed(b) => Err(b),
@@ -375,7 +425,13 @@ impl<'a> Compiler<'a> {
                 (1 << mask) - 1
             };
             match v.known {
-                Some(x) => self.set_known(dst, x & mask),
+                Some(x) => {
+                    let num = match self.num(v.slot) {
+                        n if x & mask == x => n,
+                        n => n.with(Num::Design, self.format(), x & mask),
+                    };
+                    self.set_known(dst, x & mask, num)
+                }
                 None => {
                     if v.slot != dst {
                         ops.push(Op::Copy(dst, v.slot));
@@ -388,24 +444,28 @@ impl<'a> Compiler<'a> {
             }
         }
         for &r in &plan.clears {
-            self.set_known(lay.regs + r, 0);
+            self.set_known(lay.regs + r, 0, Num::Design);
         }
         for &c in &plan.counter_clears {
-            self.set_known(lay.counters + c, 0);
+            self.set_known(lay.counters + c, 0, Num::Design);
         }
         if !is_wait {
             for &c in &plan.incs {
                 let slot = lay.counters + c;
                 let mask = counter_mask(st.counter_bits[c as usize]);
                 match self.value(slot) {
-                    Some(v) => self.set_known(slot, CounterN::next(v, mask)),
-                    None => ops.push(Op::Inc(slot, mask)),
+                    Some(v) => {
+                        let w = CounterN::next(v, mask);
+                        let num = self.num(slot).with(self.width(slot), self.format(), w);
+                        self.set_known(slot, w, num);
+                    }
+                    None => ops.push(Op::Inc(slot, mask, self.width(slot))),
                 }
             }
         }
         for (i, cl) in lay.children.iter().enumerate() {
             if !plan.starts.contains(&(i as u8)) {
-                self.set_known(cl.state, 0);
+                self.set_known(cl.state, 0, Num::Design);
             }
         }
         self.temp_next = 0;
@@ -421,7 +481,7 @@ impl<'a> Compiler<'a> {
         let mut count = 0;
         let (split, exit) = loop {
             if cur == st.design.done_state {
-                self.set_known(lay.state, cur as u32);
+                self.set_known(lay.state, cur as u32, Num::Design);
                 break (usize::MAX, BlockExit::Done);
             }
             if count == MAX_BLOCK_STATES {
@@ -438,7 +498,8 @@ impl<'a> Compiler<'a> {
                             ops.push(Op::Probe(slot, t));
                             self.forget(slot);
                         }
-                        Err(v) => self.set_known(slot, v as u32),
+                        // The compiler's own decision: structure.
+                        Err(v) => self.set_known(slot, v as u32, Num::Design),
                     }
                 }
             }
@@ -452,14 +513,16 @@ impl<'a> Compiler<'a> {
                     let slot = lay.counters + counter;
                     let target = st.plans[cur as usize].wait_target;
                     let forced = target & counter_mask(st.counter_bits[*counter as usize]);
+                    let forced_num = Num::Count(Some(Origin::Forced(lay.state, cur)));
                     match self.value(slot) {
                         Some(v) => self.cycles[phase] += target.wrapping_sub(v) as u64 + 1,
                         None => {
-                            ops.push(Op::Wait(slot, target, forced, phase as u8));
+                            ops.push(Op::Wait(slot, target, forced, phase as u8, cur));
                             self.known[slot as usize] = Some((forced, false));
+                            self.nums[slot as usize] = forced_num;
                         }
                     }
-                    self.set_known(slot, forced);
+                    self.set_known(slot, forced, forced_num);
                     self.state_ops(&mut ops, cur, true);
                     cur = *then;
                 }
@@ -478,6 +541,7 @@ impl<'a> Compiler<'a> {
                     self.mark_consts(cl.clone(), &st.children[ch]);
                     let done = st.children[ch].design.done_state as u32;
                     self.known[cl.state as usize] = Some((done, false));
+                    self.nums[cl.state as usize] = Num::Design;
                     self.state_ops(&mut ops, cur, false);
                     cur = *then;
                 }
@@ -564,7 +628,15 @@ impl Program {
         }
         consts(st, &layout, &mut init);
         let mut prog = Self { init, ..prog };
-        prog.kernel = crate::unit::kernel_gen::kernel_params(&prog);
+        // One key chooses both generated kernels: the structure's hash and the lifted
+        // numbers (`kernel_gen::shape`).
+        if let Some(sh) = crate::unit::kernel_gen::shape(&prog) {
+            prog.key = Some(sh.hash);
+            let words = prog.init.iter().map(|w| w.1);
+            prog.lifted = Some(words.chain(sh.params.iter().copied()).collect());
+            prog.kernel = crate::unit::kernel_gen::kernel_of(&prog, &sh)
+                .map(|i| (i, sh.params.into_boxed_slice()));
+        }
         prog
     }
 
@@ -588,12 +660,20 @@ impl Program {
             .map(|(&(s, t), &slot)| (s, t, slot))
             .collect();
         let n = st.design.states.len();
+        let mut wait_counters = vec![false; SLOTS];
+        for spec in &st.design.states {
+            if let Next::Wait { counter, .. } = spec.next {
+                wait_counters[(lay.counters + counter) as usize] = true;
+            }
+        }
         let mut c = Compiler {
             st,
             children: &children,
             lay,
             started,
             known: vec![None; SLOTS],
+            nums: vec![Num::Design; SLOTS],
+            wait_counters,
             dirty: Vec::new(),
             temp_base: *temp_base,
             temp_next: 0,
@@ -635,6 +715,8 @@ impl Program {
             init: Vec::new(),
             probes: probe_slots.to_vec(),
             kernel: None,
+            key: None,
+            lifted: None,
         }
     }
 }

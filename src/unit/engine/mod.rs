@@ -39,7 +39,9 @@ pub use machine::{Machine, MachineConfig, Static};
 pub use program::{Program, UntimedState};
 // The compiled program's whole shape, for the emitters that read it (`kernel_gen.rs`).
 #[allow(unused_imports)]
-pub(crate) use program::{Alu, Block, BlockExit, Inst, Layout, Op, SLOTS, Slot, SlotTest};
+pub(crate) use program::{
+    Alu, Block, BlockExit, Inst, Layout, Num, Op, Origin, SLOTS, Slot, SlotTest, subnormal,
+};
 pub use table::{
     ChildSpec, CoreSpec, CounterSpec, Design, MuxIn, MuxSpec, Next, Phase, RegSpec, SigId, Src,
     StateSpec, StatusExpr, StatusSpec,

@@ -76,11 +76,64 @@ impl Layout {
     }
 }
 
+/// What the compiled program knows of one of its numbers: an annotation the compiler writes
+/// beside each stored word, counter mask and comparator constant. It is part of the
+/// program's structure (`kernel_gen::shape` hashes it), so that a kernel chosen by the
+/// structure may depend on it: on a design number's value, on a configured word's class,
+/// and on two configured numbers being one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) enum Num {
+    /// Fixed by the design whatever the configuration (a clear, a counter's count from a
+    /// clear, a register's width, a comparator's own constant): its value is structure.
+    Design,
+    /// A word the configuration chooses (an algorithm constant, or a word computed from
+    /// one): whether it is a binary32 subnormal, and the constant's slot when it is a copy
+    /// of one.
+    Word { subnormal: bool, of: Option<Slot> },
+    /// A count the configuration chooses (from the latencies or N_MAX), and what it is when
+    /// every number with that origin is the same.
+    Count(Option<Origin>),
+}
+
+/// What a configured count is (see [`Num::Count`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) enum Origin {
+    /// N_MAX - 1, the iteration counter's comparator constant.
+    NLast,
+    /// A kind's latency as a comparator constant (indexed like `OpKind::ALL`).
+    Latency(u8),
+    /// What a wait state (of the machine whose state slot is given) leaves in its
+    /// counter.
+    Forced(Slot, u16),
+    /// The width mask of a wait counter (its slot), which grows with the latencies.
+    Width(Slot),
+}
+
+impl Num {
+    /// The annotation of a number computed from numbers annotated `self` and `o` (a word
+    /// `w` of `format`): fixed by the design when both are.
+    pub(crate) fn with(self, o: Num, format: Format, w: u32) -> Self {
+        match (self, o) {
+            (Num::Design, Num::Design) => Num::Design,
+            (Num::Count(_), _) | (_, Num::Count(_)) => Num::Count(None),
+            _ => Num::Word {
+                subnormal: subnormal(format, w),
+                of: None,
+            },
+        }
+    }
+}
+
+/// Whether the word `w` of `format` is subnormal.
+pub(crate) fn subnormal(format: Format, w: u32) -> bool {
+    crate::arith::flush(format, w) != w
+}
+
 /// A status as a compiled block tests it: on slots of the word array.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub(crate) enum SlotTest {
     /// `v[slot] == k`.
-    Eq(Slot, u32),
+    Eq(Slot, u32, Num),
     /// CMP_GT_6 of `v[slot]`.
     Gt6(Slot),
     /// Bit 0 of `v[slot]`.
@@ -98,18 +151,20 @@ pub(crate) enum Op {
     /// Abs, read `a` only and carry it as `b` too).
     Arith(OpKind, Slot, Slot, Slot),
     Copy(Slot, Slot),
-    Set(Slot, u32),
+    Set(Slot, u32, Num),
+    /// A register's width: `v &= mask` (fixed by the design).
     Mask(Slot, u32),
-    /// A counter of unknown value increments ([`CounterN::next`]).
-    Inc(Slot, u32),
+    /// A counter of unknown value increments ([`CounterN::next`]) under its width's mask.
+    Inc(Slot, u32, Num),
     /// ROM word at the address a counter holds ([`Rom9::read`]): (dst, first ROM slot,
     /// counter).
     Rom(Slot, Slot, Slot),
     /// CHANGE_K of a counter.
     ChangeK(Slot, Slot),
     /// A wait state entered with its counter unknown: (counter, the count it waits for,
-    /// the word it leaves in the counter, phase). Its cycles are target - counter + 1.
-    Wait(Slot, u32, u32, u8),
+    /// the word it leaves in the counter, phase, the state). Its cycles are target -
+    /// counter + 1; two waits of one state wait alike in every configuration.
+    Wait(Slot, u32, u32, u8, u16),
     /// Cycles known at compile time.
     Cycles(u8, u32),
     /// Runs a child from its current state to DONE (START held high); its cycles and one
@@ -143,8 +198,8 @@ impl Op {
                 r.push(a);
                 w.push(d);
             }
-            Op::Set(d, _) => w.push(d),
-            Op::Mask(d, _) | Op::Inc(d, _) => {
+            Op::Set(d, ..) => w.push(d),
+            Op::Mask(d, _) | Op::Inc(d, ..) => {
                 r.push(d);
                 w.push(d);
             }
@@ -171,7 +226,7 @@ impl SlotTest {
     /// The slots the test reads.
     pub(crate) fn reads(self, r: &mut Vec<Slot>) {
         match self {
-            SlotTest::Eq(s, _) | SlotTest::Gt6(s) | SlotTest::Bit0(s) => r.push(s),
+            SlotTest::Eq(s, ..) | SlotTest::Gt6(s) | SlotTest::Bit0(s) => r.push(s),
             SlotTest::Core(_, a, b) => r.extend([a, b]),
         }
     }
@@ -300,6 +355,12 @@ pub struct Program {
     pub(super) probes: Vec<Slot>,
     /// The generated kernel's parameters, when this program has its structure.
     pub(crate) kernel: Option<(usize, Box<[u32]>)>,
+    /// The hash of the program's structure, annotations included (`kernel_gen::shape`):
+    /// the key of both generated kernels.
+    pub(crate) key: Option<u64>,
+    /// The numbers the key leaves out, as the lane kernels read them: the stored words,
+    /// then the straight-line kernel's parameters (when it has one).
+    pub(crate) lifted: Option<Box<[u32]>>,
 }
 
 /// The words of one compiled untimed machine (see [`Program`]).
@@ -357,16 +418,19 @@ impl Program {
     }
 
     /// The slot of register `r` (for the lane emitter).
+    #[cfg(any(test, feature = "regen"))]
     pub(crate) fn reg_slot(&self, r: u16) -> Slot {
         self.layout.regs + r
     }
 
     /// The slot of counter `c`.
+    #[cfg(any(test, feature = "regen"))]
     pub(crate) fn counter_slot(&self, c: u16) -> Slot {
         self.layout.counters + c
     }
 
     /// The slot of probe `i`.
+    #[cfg(any(test, feature = "regen"))]
     pub(crate) fn probe_slot(&self, i: usize) -> Slot {
         self.probes[i]
     }
@@ -545,12 +609,12 @@ impl Program {
         match op {
             Op::Arith(kind, d, a, b) => v[ix(d)] = alu.op(kind, v[ix(a)], v[ix(b)]),
             Op::Copy(d, a) => v[ix(d)] = v[ix(a)],
-            Op::Set(d, k) => v[ix(d)] = k,
+            Op::Set(d, k, _) => v[ix(d)] = k,
             Op::Mask(d, m) => v[ix(d)] &= m,
-            Op::Inc(d, m) => v[ix(d)] = CounterN::next(v[ix(d)], m),
+            Op::Inc(d, m, _) => v[ix(d)] = CounterN::next(v[ix(d)], m),
             Op::Rom(d, base, c) => v[ix(d)] = Rom9::read(&v[ix(base)..], v[ix(c)]),
             Op::ChangeK(d, c) => v[ix(d)] = CHANGE_K::q(ar.config().format, v[ix(c)]),
-            Op::Wait(counter, target, forced, phase) => {
+            Op::Wait(counter, target, forced, phase, _) => {
                 cycles[phase as usize & 7] += target.wrapping_sub(v[ix(counter)]) as u64 + 1;
                 v[ix(counter)] = forced;
             }
@@ -570,7 +634,7 @@ impl Program {
 #[inline(always)]
 fn eval_test<A: Alu>(alu: A, v: &[u32; SLOTS], t: SlotTest) -> bool {
     match t {
-        SlotTest::Eq(s, k) => CMP_EQ::eqs(v[ix(s)], k),
+        SlotTest::Eq(s, k, _) => CMP_EQ::eqs(v[ix(s)], k),
         SlotTest::Gt6(s) => CMP_GT_6::gt(v[ix(s)]),
         SlotTest::Bit0(s) => CMP_EQ::eqs(v[ix(s)] & 1, 1),
         SlotTest::Core(kind, a, b) => alu.op(kind, v[ix(a)], v[ix(b)]) & 1 == 1,

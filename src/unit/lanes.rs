@@ -490,6 +490,23 @@ pub(crate) fn lane_kernel(prog: &Program, nan: u32) -> Option<LaneKernel> {
     })
 }
 
+/// The lane words' method that performs a core of `kind` (before the cores' flush, see
+/// [`W::fl`]): the one name the lane emitter writes for each kind.
+#[cfg(any(test, feature = "regen"))]
+pub(crate) fn method(kind: crate::arith::OpKind) -> &'static str {
+    use crate::arith::OpKind;
+    match kind {
+        OpKind::Add => "fadd",
+        OpKind::Sub => "fsub",
+        OpKind::Mul => "fmul",
+        OpKind::Div => "fdiv",
+        OpKind::Sqrt => "sqrt",
+        OpKind::Abs => "abs",
+        OpKind::Lt => "lt",
+        OpKind::Le => "le",
+    }
+}
+
 /// A lane kernel with its configuration's words.
 #[derive(Clone, Debug)]
 pub(crate) struct LaneKernel {

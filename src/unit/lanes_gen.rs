@@ -44,7 +44,7 @@ use std::fmt::Write;
 
 use super::engine::{Block, BlockExit, Num, Op, Origin, Program, SLOTS, Slot, SlotTest, subnormal};
 use super::kernel_gen::{PHASE_FIELD, Places};
-use super::lanes::{MAX_CARRIED, READOUT};
+use super::lanes::{MAX_CARRIED, READOUT, method};
 use crate::arith::{Format, OpKind};
 
 type R<T> = Result<T, String>;
@@ -747,8 +747,7 @@ impl<'a> Gen<'a> {
             SlotTest::Core(kind @ (OpKind::Lt | OpKind::Le), a, b) => {
                 let (a, b) = (self.get(st, a)?, self.get(st, b)?);
                 let (a, b) = (self.fopnd(a), self.fopnd(b));
-                let op = if kind == OpKind::Lt { "lt" } else { "le" };
-                mask(self, format!("v{a}.{op}(v{b})"))
+                mask(self, format!("v{a}.{}(v{b})", method(kind)))
             }
             SlotTest::Core(kind, ..) => return Err(format!("a {kind:?} core as a test")),
         })
@@ -759,8 +758,7 @@ impl<'a> Gen<'a> {
         let r = match kind {
             OpKind::Lt | OpKind::Le => {
                 let (x, y) = (self.fopnd(va), self.fopnd(vb));
-                let op = if kind == OpKind::Lt { "lt" } else { "le" };
-                let m = self.var(format!("v{x}.{op}(v{y})"), Info::default());
+                let m = self.var(format!("v{x}.{}(v{y})", method(kind)), Info::default());
                 self.bit(m)
             }
             OpKind::Sqrt => {
@@ -773,7 +771,7 @@ impl<'a> Gen<'a> {
                     invariant: false,
                     product: false,
                 };
-                self.var(format!("v{x}.sqrt()"), info)
+                self.var(format!("v{x}.{}()", method(kind)), info)
             }
             OpKind::Abs => {
                 let x = self.fopnd(va);
@@ -786,7 +784,7 @@ impl<'a> Gen<'a> {
                     invariant: false,
                     product: false,
                 };
-                let r = self.var(format!("v{x}.abs()"), info);
+                let r = self.var(format!("v{x}.{}()", method(kind)), info);
                 if self.mode == Mode::Plain && !m125 {
                     self.check(r, Check::NotNegative);
                 }
@@ -795,13 +793,7 @@ impl<'a> Gen<'a> {
             OpKind::Add | OpKind::Sub | OpKind::Mul | OpKind::Div => {
                 let (x, y) = (self.fopnd(va), self.fopnd(vb));
                 let (ix, iy) = (self.f.info[x as usize], self.f.info[y as usize]);
-                let op = match kind {
-                    OpKind::Add => "fadd",
-                    OpKind::Sub => "fsub",
-                    OpKind::Mul => "fmul",
-                    _ => "fdiv",
-                };
-                let e = format!("v{x}.{op}(v{y})");
+                let e = format!("v{x}.{}(v{y})", method(kind));
                 match self.mode {
                     Mode::Plain => {
                         let checked =

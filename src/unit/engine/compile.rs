@@ -76,6 +76,8 @@ struct Compiler<'a> {
     nums: Vec<Num>,
     /// The counters of wait states, whose widths grow with the latencies.
     wait_counters: Vec<bool>,
+    /// Slot lists reused from state to state (what an operation reads and writes).
+    scratch: (Vec<Slot>, Vec<Slot>),
     dirty: Vec<Slot>,
     temp_base: usize,
     temp_next: usize,
@@ -378,8 +380,9 @@ impl<'a> Compiler<'a> {
         // reads, all go through temporaries.
         let dsts: Vec<Slot> = plan.loads.iter().map(|&(r, _)| lay.regs + r).collect();
         let mut hazard = false;
+        let (mut r, mut w) = std::mem::take(&mut self.scratch);
         for (j, &(_, src)) in plan.loads.iter().enumerate() {
-            let mut r = Vec::new();
+            r.clear();
             self.reads(s, src, &mut r);
             if dsts
                 .iter()
@@ -403,7 +406,6 @@ impl<'a> Compiler<'a> {
             // value (read by the loads) goes first.
             let temp_base = self.temp_base as Slot;
             let mut tail = ops.split_off(mark);
-            let (mut r, mut w) = (Vec::new(), Vec::new());
             let children = self.children;
             let is_prep = |o: &Op| {
                 r.clear();
@@ -416,6 +418,7 @@ impl<'a> Compiler<'a> {
             ops.append(&mut prep);
             ops.append(&mut fin);
         }
+        self.scratch = (r, w);
         for (i, &(dst, v)) in staged.iter().enumerate() {
             let r = plan.loads[i].0 as usize;
             let mask = st.design.regs[r].bits;
@@ -674,6 +677,7 @@ impl Program {
             known: vec![None; SLOTS],
             nums: vec![Num::Design; SLOTS],
             wait_counters,
+            scratch: (Vec::new(), Vec::new()),
             dirty: Vec::new(),
             temp_base: *temp_base,
             temp_next: 0,

@@ -1,7 +1,7 @@
 //! NORM_COMPUTATION (thesis 4.3.3.5) as a standalone block: its result bits against Rust's
 //! binary32 arithmetic, and its cycle-exact handshake (START, DONE).
 
-use normal_rtl::arith::{Arith, ArithConfig, Backend, Format};
+use normal_rtl::arith::{Arith, ArithConfig, Format};
 use normal_rtl::generate::SplitMix64;
 use normal_rtl::norm::NORM_COMPUTATION;
 use normal_rtl::unit::{Latencies, NameError};
@@ -140,7 +140,7 @@ fn random_vectors_match_binary32_rounding_at_each_step() {
 #[test]
 fn softfloat_backend_gives_the_same_bits() {
     let arith = Arith::new(ArithConfig {
-        backend: Backend::SoftFloat,
+        backend: normal_rtl::arith::Backend::SoftFloat,
         ..ArithConfig::default()
     })
     .unwrap();

@@ -200,12 +200,7 @@ impl Hardware {
         // The lanes, where the emitter finds the program's shape (binary32, native, Intel
         // conditioning); relative coordinates reach them as points already made relative.
         let nan = crate::arith::Binary32Intel::of(&arith).map_or(0, |k| k.nan());
-        let lanes = recipe::lane_kernel(
-            &prog,
-            readout_slots(&prog, &ids),
-            &wait_slots(&st, &prog),
-            nan,
-        );
+        let lanes = lanes::lane_kernel(&prog, nan);
         Ok(Self {
             st,
             prog,
@@ -306,6 +301,7 @@ impl Hardware {
 
 /// The slots of the counters the wait states of `st` (and of its children) count on, in
 /// the program compiled from it.
+#[cfg(any(test, feature = "regen"))]
 pub(super) fn wait_slots(st: &Static, prog: &engine::Program) -> Vec<engine::Slot> {
     let mut out: Vec<engine::Slot> = st
         .design
@@ -323,6 +319,7 @@ pub(super) fn wait_slots(st: &Static, prog: &engine::Program) -> Vec<engine::Slo
 }
 
 /// The slots [`readout_status`] reads in a compiled program, in the lanes' order.
+#[cfg(any(test, feature = "regen"))]
 pub(super) fn readout_slots(prog: &engine::Program, ids: &Ids) -> [engine::Slot; lanes::READOUT] {
     [
         prog.counter_slot(ids.k_cnt as u16),

@@ -1,28 +1,31 @@
 //! Straight-line Rust derived from a compiled untimed [`Program`].
 //!
-//! The interpreter of [`Program`] dispatches on every slot operation; for the thesis's
-//! arithmetic (binary32, native, Intel conditioning) the same blocks are emitted as Rust
-//! (one `match` arm per block, constant slot indices, the comparator exits as `if`s) into
-//! `src/unit/generated.rs`, which the crate compiles. Only the structure is fixed there:
+//! The interpreter of [`Program`] dispatches on every slot operation; for the native
+//! Intel-conditioned arithmetics (binary32, binary16, bfloat16: the kernel is generic over
+//! the [`Alu`](super::engine::Alu) that runs it) the same blocks are emitted as Rust (one
+//! `match` arm per block, constant slot indices, the comparator exits as `if`s) into
+//! `src/unit/generated.rs`, which the crate compiles. The emitted lines call the blocks'
+//! own definitions (`Alu::op`, `CounterN::next`, `Rom9::read`, `CHANGE_K::q`, `CMP_EQ`,
+//! `CMP_GT_6`), as the interpreter does. Only the structure is fixed there:
 //! every number the configuration chooses (stored words, counter masks, wait targets, the
 //! cycles a block costs per phase) is read from a parameter table extracted at run time
 //! from the program being run, so any latencies and parameters whose compiled program has
 //! the generated structure use it. A hash of the compiled program's structure ([`shape`],
 //! written into each kernel as `SHAPE`) identifies it without emitting any code; a program
-//! with another structure (or another arithmetic) keeps the interpreter.
+//! with another structure (or another arithmetic) keeps the interpreter. The structure
+//! includes the compiler's annotation of every number ([`Num`]) and the values of the
+//! numbers the design fixes, so that the same key also chooses the lane kernels
+//! (`lanes_gen.rs`), whose text depends on those.
 //!
-//! Regenerate after changing the design tables or the compiler:
-//! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.
+//! Regenerate after changing the design tables or the compiler: `cargo xtask regen`.
 
 #[cfg(any(test, feature = "regen"))]
 use std::fmt::Write;
 use std::hash::{Hash, Hasher};
 
-use super::engine::{Block, BlockExit, Op, Program, SlotTest};
+use super::engine::{Block, BlockExit, Num, Op, Program, SlotTest, subnormal};
 #[cfg(any(test, feature = "regen"))]
 use super::engine::{SLOTS, Slot};
-#[cfg(any(test, feature = "regen"))]
-use crate::arith::OpKind;
 
 /// FNV-1a with every integer written little-endian and every length as a `u64`, so that
 /// a shape's hash is the same on every platform.
@@ -74,13 +77,17 @@ fn phase_sums(blk: &Block) -> [Option<u64>; 8] {
     sums
 }
 
+/// A number moved to the parameters: what the hash keeps of it (its value when the design
+/// fixes it, see [`Num`]).
+fn lifted(v: u32, n: Num, params: &mut Vec<u32>) -> u32 {
+    params.push(v);
+    if n == Num::Design { v } else { 0 }
+}
+
 /// `t` with its parameter word moved to `params`.
 pub(super) fn lift_test(t: SlotTest, params: &mut Vec<u32>) -> SlotTest {
     match t {
-        SlotTest::Eq(s, k) => {
-            params.push(k);
-            SlotTest::Eq(s, 0)
-        }
+        SlotTest::Eq(s, k, n) => SlotTest::Eq(s, lifted(k, n, params), n),
         t => t,
     }
 }
@@ -88,56 +95,137 @@ pub(super) fn lift_test(t: SlotTest, params: &mut Vec<u32>) -> SlotTest {
 /// `o` with its parameter words moved to `params`; `None` for the cycles a block's
 /// per-phase sums hold.
 pub(super) fn lift_op(o: Op, params: &mut Vec<u32>) -> Option<Op> {
-    let mut p = |v: u32| {
-        params.push(v);
-        0
-    };
     Some(match o {
-        Op::Set(d, k) => Op::Set(d, p(k)),
-        Op::Mask(d, m) => Op::Mask(d, p(m)),
-        Op::Inc(d, m) => Op::Inc(d, p(m)),
-        Op::Wait(counter, target, forced, phase) => Op::Wait(counter, p(target), p(forced), phase),
+        Op::Set(d, k, n) => Op::Set(d, lifted(k, n, params), n),
+        Op::Mask(d, m) => Op::Mask(d, lifted(m, Num::Design, params)),
+        Op::Inc(d, m, n) => Op::Inc(d, lifted(m, n, params), n),
+        Op::Wait(counter, target, forced, phase, state) => {
+            let count = Num::Count(None);
+            let (t, f) = (lifted(target, count, params), lifted(forced, count, params));
+            Op::Wait(counter, t, f, phase, state)
+        }
         Op::Cycles(..) => return None,
         Op::Probe(d, t) => Op::Probe(d, lift_test(t, params)),
         o => o,
     })
 }
 
-fn walk(prog: &Program, h: &mut Fnv, params: &mut Vec<u32>, top: bool) -> Option<()> {
+/// Where each lifted number stands in the program, for the lane emitter: the address of
+/// the operation, test, block or stored word that holds it and which of its numbers it is
+/// (a block's cycles of phase `p`: field [`PHASE_FIELD`] + `p`), and the index of the
+/// number among the lifted ones.
+pub(crate) type Places = std::collections::HashMap<(usize, u8), u32>;
+
+/// The field of a block's cycles of phase `p` in [`Places`].
+pub(crate) const PHASE_FIELD: u8 = 16;
+
+/// The annotations of the numbers [`lift_op`] lifts from `o`, in its order.
+fn op_nums(o: Op) -> Vec<Num> {
+    match o {
+        Op::Set(_, _, n) | Op::Inc(_, _, n) => vec![n],
+        Op::Mask(..) => vec![Num::Design],
+        Op::Wait(..) => vec![Num::Count(None); 2],
+        Op::Probe(_, t) => test_nums(t),
+        _ => vec![],
+    }
+}
+
+/// The annotations of the numbers [`lift_test`] lifts from `t`.
+fn test_nums(t: SlotTest) -> Vec<Num> {
+    match t {
+        SlotTest::Eq(_, _, n) => vec![n],
+        _ => vec![],
+    }
+}
+
+/// Where the walk records the places and annotations of the numbers it lifts, when asked
+/// to.
+struct Recorder<'a> {
+    places: Option<(&'a mut Places, &'a mut Vec<Num>)>,
+    /// The lifted numbers before the parameters (the stored words).
+    base: usize,
+}
+
+impl Recorder<'_> {
+    /// The numbers `from..` of the parameters stand in `x`, as its fields `field`, ...,
+    /// annotated `nums`.
+    #[inline(always)]
+    fn at<T>(&mut self, x: &T, field: u8, from: usize, nums: impl FnOnce() -> Vec<Num>) {
+        if let Some((p, n)) = self.places.as_mut() {
+            let nums = nums();
+            for j in 0..nums.len() {
+                let place = (std::ptr::from_ref(x) as usize, field + j as u8);
+                p.insert(place, (self.base + from + j) as u32);
+            }
+            n.extend(nums);
+        }
+    }
+
+    /// `n` numbers from `from` on that the lane emitter does not read (configured counts).
+    fn unplaced(&mut self, from: usize, n: usize) {
+        if let Some((_, nums)) = self.places.as_mut() {
+            debug_assert_eq!(self.base + from, nums.len());
+            nums.extend(std::iter::repeat_n(Num::Count(None), n));
+        }
+    }
+}
+
+fn walk(
+    prog: &Program,
+    h: &mut Fnv,
+    params: &mut Vec<u32>,
+    top: bool,
+    rec: &mut Recorder,
+) -> Option<()> {
     for ch in &prog.children {
-        walk(ch, h, params, false)?;
+        walk(ch, h, params, false, rec)?;
     }
     prog.state_block.hash(h);
-    prog.layout.state.hash(h);
+    prog.layout.hash(h);
+    // The stored words' classes (the program's constants, of every machine).
+    let format = prog.arith.config().format;
+    for &(s, w) in prog.init_words() {
+        (s, subnormal(format, w)).hash(h);
+    }
     prog.blocks.len().hash(h);
     for (bi, blk) in prog.blocks.iter().enumerate() {
         // The periodic-tail skip the emitter writes at the top level's loop blocks.
         if let Some(l) = top.then(|| super::periodic::carried(prog, bi)).flatten() {
             (&l.carried, l.counter).hash(h);
+            let at = params.len();
             params.extend([l.target, l.mask]);
+            rec.unplaced(at, 2);
         }
         for (ph, s) in phase_sums(blk).iter().enumerate() {
             if let Some(s) = *s {
                 ph.hash(h);
+                let at = params.len();
                 params.push(u32::try_from(s).ok()?);
+                rec.at(blk, PHASE_FIELD + ph as u8, at, || vec![Num::Count(None)]);
             }
         }
         blk.split.hash(h);
-        for &o in &blk.ops[..blk.split] {
-            lift_op(o, params).hash(h);
+        for o in &blk.ops[..blk.split] {
+            let at = params.len();
+            lift_op(*o, params).hash(h);
+            rec.at(o, 0, at, || op_nums(*o));
         }
         match &blk.exit {
             BlockExit::Cond(tests, d) => {
-                let tests: Vec<_> = tests
-                    .iter()
-                    .map(|&(t, n)| (lift_test(t, params), n))
-                    .collect();
-                BlockExit::Cond(tests, *d).hash(h);
+                tests.len().hash(h);
+                for tn in tests {
+                    let at = params.len();
+                    (lift_test(tn.0, params), tn.1).hash(h);
+                    rec.at(tn, 0, at, || test_nums(tn.0));
+                }
+                d.hash(h);
             }
             e => e.hash(h),
         }
-        for &o in &blk.ops[blk.split..] {
-            lift_op(o, params).hash(h);
+        for o in &blk.ops[blk.split..] {
+            let at = params.len();
+            lift_op(*o, params).hash(h);
+            rec.at(o, 0, at, || op_nums(*o));
         }
     }
     Some(())
@@ -146,13 +234,43 @@ fn walk(prog: &Program, h: &mut Fnv, params: &mut Vec<u32>, top: bool) -> Option
 /// The kernel structure of `prog` and its parameters, read from the program without
 /// emitting code; `None` when a per-block cycle sum does not fit a parameter word.
 pub(crate) fn shape(prog: &Program) -> Option<Shape> {
+    let mut rec = Recorder {
+        places: None,
+        base: 0,
+    };
+    shape_with(prog, &mut rec)
+}
+
+fn shape_with(prog: &Program, rec: &mut Recorder) -> Option<Shape> {
     let mut h = Fnv(0xcbf2_9ce4_8422_2325);
     let mut params = Vec::new();
-    walk(prog, &mut h, &mut params, true)?;
+    walk(prog, &mut h, &mut params, true, rec)?;
     Some(Shape {
         hash: h.finish(),
         params,
     })
+}
+
+/// [`shape`], where each of the program's lifted numbers (`Program::lifted`) stands
+/// (first its stored words, field 0 of each, then the parameters), and their annotations.
+#[cfg(any(test, feature = "regen"))]
+pub(crate) fn shape_and_places(prog: &Program) -> Option<(Shape, Places, Vec<Num>)> {
+    let mut places = Places::new();
+    let mut nums = Vec::new();
+    for (i, iw) in prog.init_words().iter().enumerate() {
+        places.insert((std::ptr::from_ref(iw) as usize, 0), i as u32);
+        // The stored words are the constants (see `compile.rs`).
+        nums.push(Num::Word {
+            subnormal: subnormal(prog.arith.config().format, iw.1),
+            of: Some(iw.0),
+        });
+    }
+    let mut rec = Recorder {
+        places: Some((&mut places, &mut nums)),
+        base: prog.init_words().len(),
+    };
+    let sh = shape_with(prog, &mut rec)?;
+    Some((sh, places, nums))
 }
 
 /// The emitted body of a kernel and the parameters it reads, in order.
@@ -167,20 +285,6 @@ pub(crate) struct Emitted {
 #[cfg(any(test, feature = "regen"))]
 fn slot(s: Slot) -> usize {
     s as usize & (SLOTS - 1)
-}
-
-#[cfg(any(test, feature = "regen"))]
-fn kind_name(k: OpKind) -> &'static str {
-    match k {
-        OpKind::Add => "Add",
-        OpKind::Sub => "Sub",
-        OpKind::Mul => "Mul",
-        OpKind::Div => "Div",
-        OpKind::Sqrt => "Sqrt",
-        OpKind::Abs => "Abs",
-        OpKind::Lt => "Lt",
-        OpKind::Le => "Le",
-    }
 }
 
 #[cfg(any(test, feature = "regen"))]
@@ -200,15 +304,14 @@ impl Emitter {
 
     fn test(&mut self, t: SlotTest) -> String {
         match t {
-            SlotTest::Eq(s, k) => {
+            SlotTest::Eq(s, k, _) => {
                 let k = self.param(k);
                 format!("CMP_EQ::eqs(v[{}], {k})", slot(s))
             }
             SlotTest::Gt6(s) => format!("CMP_GT_6::gt(v[{}])", slot(s)),
             SlotTest::Bit0(s) => format!("CMP_EQ::eqs(v[{}] & 1, 1)", slot(s)),
             SlotTest::Core(kind, a, b) => format!(
-                "k.op(OpKind::{}, v[{}], v[{}]) & 1 == 1",
-                kind_name(kind),
+                "k.op(OpKind::{kind:?}, v[{}], v[{}]) & 1 == 1",
                 slot(a),
                 slot(b)
             ),
@@ -216,26 +319,15 @@ impl Emitter {
     }
 
     fn op(&mut self, o: Op, name: &str) {
-        let bin = |k: OpKind, d: Slot, a: Slot, b: Slot| {
-            format!(
-                "v[{}] = k.op(OpKind::{}, v[{}], v[{}]);",
+        let line = match o {
+            Op::Arith(kind, d, a, b) => format!(
+                "v[{}] = k.op(OpKind::{kind:?}, v[{}], v[{}]);",
                 slot(d),
-                kind_name(k),
                 slot(a),
                 slot(b)
-            )
-        };
-        let line = match o {
-            Op::Add(d, a, b) => bin(OpKind::Add, d, a, b),
-            Op::Sub(d, a, b) => bin(OpKind::Sub, d, a, b),
-            Op::Mul(d, a, b) => bin(OpKind::Mul, d, a, b),
-            Op::Div(d, a, b) => bin(OpKind::Div, d, a, b),
-            Op::Lt(d, a, b) => bin(OpKind::Lt, d, a, b),
-            Op::Le(d, a, b) => bin(OpKind::Le, d, a, b),
-            Op::Sqrt(d, a) => bin(OpKind::Sqrt, d, a, a),
-            Op::Abs(d, a) => bin(OpKind::Abs, d, a, a),
+            ),
             Op::Copy(d, a) => format!("v[{}] = v[{}];", slot(d), slot(a)),
-            Op::Set(d, k) => {
+            Op::Set(d, k, _) => {
                 let k = self.param(k);
                 format!("v[{}] = {k};", slot(d))
             }
@@ -243,21 +335,21 @@ impl Emitter {
                 let m = self.param(m);
                 format!("v[{}] &= {m};", slot(d))
             }
-            Op::Inc(d, m) => {
+            Op::Inc(d, m, _) => {
                 let m = self.param(m);
                 let d = slot(d);
-                format!("v[{d}] = v[{d}].wrapping_add(1) & {m};")
+                format!("v[{d}] = CounterN::next(v[{d}], {m});")
             }
             Op::Rom(d, base, c) => format!(
-                "v[{}] = rom(v, {}, v[{}]);",
+                "v[{}] = Rom9::read(&v[{}..], v[{}]);",
                 slot(d),
-                base as usize,
+                slot(base),
                 slot(c)
             ),
             Op::ChangeK(d, c) => {
                 format!("v[{}] = CHANGE_K::q(k.format(), v[{}]);", slot(d), slot(c))
             }
-            Op::Wait(counter, target, forced, phase) => {
+            Op::Wait(counter, target, forced, phase, _) => {
                 let t = self.param(target);
                 let f = self.param(forced);
                 let c = slot(counter);
@@ -452,22 +544,15 @@ pub(crate) fn file_text(progs: &[&Program]) -> Option<String> {
         "//! The thesis design's untimed model as straight-line Rust, for the native\n\
          //! Intel-conditioned arithmetics (binary32, binary16, bfloat16; see `kernel_gen.rs`).\n\
          //!\n\
-         //! Generated from the design tables: do not edit. Regenerate with\n\
-         //! `NORMAL_RTL_REGENERATE=1 cargo test --release --lib generated_kernel_is_current`.\n\
+         //! Generated from the design tables: do not edit. Regenerate with `cargo xtask regen`.\n\
          #![cfg_attr(rustfmt, rustfmt::skip)]\n\
          #![allow(clippy::all)]\n\n\
          use crate::arith::OpKind;\n\
-         use crate::blocks::{{CHANGE_K, CMP_EQ, CMP_GT_6}};\n\
+         use crate::blocks::{{CHANGE_K, CMP_EQ, CMP_GT_6, CounterN, Rom9}};\n\
          use super::engine::{{Alu, SLOTS}};\n\
          use super::periodic::Periodic;\n\n\
          /// The structure of each kernel.\n\
          pub(crate) const SHAPES: [u64; {n}] = [{shapes}];\n\n\
-         /// ROM word at the address a counter holds (0 past the nine words).\n\
-         #[inline(always)]\n\
-         fn rom(v: &[u32; SLOTS], base: usize, c: u32) -> u32 {{\n    \
-         let a = c & 0xF;\n    \
-         if a < 9 {{ v[(base + a as usize) & (SLOTS - 1)] }} else {{ 0 }}\n\
-         }}\n\n\
          /// Runs kernel `kernel` from S0 to DONE, adding its cycles per phase to `c`; false\n\
          /// (and nothing run) when `p` is not that kernel's parameter table.\n\
          #[inline(never)]\n\
@@ -490,32 +575,13 @@ pub(crate) fn generated_text() -> String {
     file_text(&progs).expect("the thesis programs have kernels")
 }
 
-/// The generated kernel that runs `prog` exactly and its parameter table, or `None`
-/// when `prog` has another structure or another arithmetic.
-pub(crate) fn kernel_params(prog: &Program) -> Option<(usize, Box<[u32]>)> {
+/// The generated kernel that runs `prog` exactly (`None` when `prog` has another
+/// structure or another arithmetic), with `prog`'s shape (see [`shape`]).
+pub(crate) fn kernel_of(prog: &Program, sh: &Shape) -> Option<usize> {
     if prog.fast.is_none() && prog.arith.intel16().is_none() {
         return None;
     }
-    let sh = shape(prog)?;
-    let i = super::generated::SHAPES
-        .iter()
-        .position(|&s| s == sh.hash)?;
-    Some((i, sh.params.into_boxed_slice()))
-}
-
-/// Fails unless the committed file `path` (from the crate's root) holds `now`; rewrites it
-/// first under `NORMAL_RTL_REGENERATE` (`test` names the test that does).
-#[cfg(test)]
-pub(crate) fn check_generated(path: &str, test: &str, now: &str) {
-    let full = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
-    if std::env::var_os("NORMAL_RTL_REGENERATE").is_some() {
-        std::fs::write(&full, now).unwrap();
-    }
-    let file = std::fs::read_to_string(&full).unwrap();
-    assert!(
-        file == now,
-        "{path} is stale: regenerate with `NORMAL_RTL_REGENERATE=1 cargo test --release --lib {test}`"
-    );
+    super::generated::SHAPES.iter().position(|&s| s == sh.hash)
 }
 
 /// The configurations whose structures have a generated kernel, kernel `i` for
@@ -551,17 +617,12 @@ mod tests {
     use crate::generate::{Kind, SplitMix64, neighbourhood};
     use crate::unit::{Config, Hardware, Latencies, SigmaMode, StartVector, StopRule};
 
+    /// Each structure selects its own kernel, by the key of the program alone (that the
+    /// committed kernels are current is `regen::tests::every_generated_file_is_current`'s).
     #[test]
-    fn generated_kernel_is_current() {
-        let hws: Vec<Hardware> = variants()
-            .iter()
-            .map(|c| Hardware::new(c).unwrap())
-            .collect();
-        let progs: Vec<&Program> = hws.iter().map(|h| &*h.prog).collect();
-        let now = file_text(&progs).expect("the thesis programs have kernels");
-        check_generated("src/unit/generated.rs", "generated_kernel_is_current", &now);
-        // Each structure selects its own kernel, by the hash of the program alone.
-        for (i, hw) in hws.iter().enumerate() {
+    fn each_variant_selects_its_own_kernel() {
+        for (i, c) in variants().iter().enumerate() {
+            let hw = Hardware::new(c).unwrap();
             let chosen = hw.prog.kernel.as_ref().map(|k| k.0);
             assert_eq!(chosen, Some(i), "variant {i} selects kernel {chosen:?}");
         }

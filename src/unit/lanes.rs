@@ -26,6 +26,7 @@
 //! processor makes. The iteration runs without flushing at all wherever a guard proves
 //! that nothing could have been flushed (see [`PLAIN_FLOOR`]).
 
+use super::engine::Program;
 use super::{Cycles, Output};
 use crate::arith::Format;
 use wide::bytemuck::{cast, cast_slice, cast_slice_mut};
@@ -276,7 +277,8 @@ impl<const K: usize> W<K> {
         self.umap(|x| x & u(k))
     }
 
-    /// A counter counting: `(v + 1) & m`.
+    /// A counter counting: [`CounterN::next`](crate::blocks::CounterN::next) in every lane
+    /// (`lane_words_count_as_the_counter_does` checks it).
     #[inline(always)]
     pub(crate) fn inc(self, m: Param) -> Self {
         self.umap(|x| (x + u32x4::splat(1)) & u(m))
@@ -454,6 +456,54 @@ pub(crate) fn step_words<K: Shape>(flush: bool, p: &[Param], s: &[Iter]) -> Step
         done: r.done,
         ok: r.ok,
         e: r.e.as_ref().to_vec(),
+    }
+}
+
+/// What a lane kernel's `lift` computes from a program's lifted numbers: its parameter
+/// words and its iteration's cycles (see [`LaneKernel`]).
+pub(crate) struct Lifted {
+    pub(crate) params: Vec<u32>,
+    pub(crate) first: [u64; 8],
+    pub(crate) trip: [u64; 8],
+    pub(crate) exit: [u64; 8],
+}
+
+/// The lane kernel that runs `prog` exactly, chosen as the straight-line kernel is: by the
+/// key of the program's structure, its parameters and cycles computed from the program's
+/// lifted numbers by the kernel's own `lift`; `None` for another structure or another
+/// arithmetic than binary32's native Intel-conditioned one. `nan` is the output
+/// registers' NaN.
+pub(crate) fn lane_kernel(prog: &Program, nan: u32) -> Option<LaneKernel> {
+    prog.fast?;
+    let key = prog.key?;
+    let kernel = super::generated_lanes::SHAPES
+        .iter()
+        .position(|&s| s == key)?;
+    let l = super::generated_lanes::lift(kernel, prog.lifted.as_deref()?)?;
+    Some(LaneKernel {
+        kernel,
+        params: l.params.into_iter().map(param).collect(),
+        first: l.first,
+        trip: l.trip,
+        exit: l.exit,
+        nan,
+    })
+}
+
+/// The lane words' method that performs a core of `kind` (before the cores' flush, see
+/// [`W::fl`]): the one name the lane emitter writes for each kind.
+#[cfg(any(test, feature = "regen"))]
+pub(crate) fn method(kind: crate::arith::OpKind) -> &'static str {
+    use crate::arith::OpKind;
+    match kind {
+        OpKind::Add => "fadd",
+        OpKind::Sub => "fsub",
+        OpKind::Mul => "fmul",
+        OpKind::Div => "fdiv",
+        OpKind::Sqrt => "sqrt",
+        OpKind::Abs => "abs",
+        OpKind::Lt => "lt",
+        OpKind::Le => "le",
     }
 }
 
@@ -670,6 +720,24 @@ mod tests {
     use super::*;
     use crate::generate::SplitMix64;
     use crate::unit::{Config, Hardware, StopRule};
+
+    /// The lanes' counter increment is the counter's own, wrapping included.
+    #[test]
+    fn lane_words_count_as_the_counter_does() {
+        let words = [0, 1, 6, 7, 8, 15, 254, 255, 0x7FFF_FFFF, u32::MAX];
+        for mask in [0x7, 0xF, 0x1F, 0xFF, 0x7FFF_FFFF] {
+            for w in words.chunks(4) {
+                let mut l = W::<1>::zero();
+                for (i, &x) in w.iter().enumerate() {
+                    l.set_word(i, x);
+                }
+                let n = l.inc(param(mask));
+                for (i, &x) in w.iter().enumerate() {
+                    assert_eq!(n.word(i), crate::blocks::CounterN::next(x, mask));
+                }
+            }
+        }
+    }
 
     /// A flushed binary32 word of random sign and mantissa whose magnitude lies between
     /// 2^lo and 2^hi, or (one time in `zeros`) zero.

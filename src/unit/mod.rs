@@ -19,7 +19,7 @@
 //! | `states` | [`state_table_markdown`] |
 //! | `names` | every thesis name a unit answers to, and the errors of a lookup |
 //! | `kernel_gen`, `generated` | the straight-line kernels emitted from the compiled program, and the emitter |
-//! | `lanes`, `lanes_gen`, `reroll`, `generated_lanes`, `recipe` | the lanes: the lane driver, the emitter of the lane kernels, the point loop written back as a loop, the kernels, and how one is chosen |
+//! | `lanes`, `lanes_gen`, `reroll`, `generated_lanes` | the lanes: the lane driver and the choice of its kernel by the program's key, the emitter of the lane kernels, the point loop written back as a loop, the kernels |
 //! | `periodic` | the periodic tail the kernels skip |
 //! | `machine_tests` | the kernels against the interpreter and the clocked machine (tests only) |
 //!
@@ -57,7 +57,6 @@ mod machine_tests;
 pub(crate) mod names;
 mod output;
 mod periodic;
-mod recipe;
 #[cfg(any(test, feature = "regen"))]
 mod reroll;
 mod states;

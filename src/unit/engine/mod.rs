@@ -38,10 +38,12 @@ pub(crate) use machine::PlanStatus;
 pub use machine::{Machine, MachineConfig, Static};
 pub use program::{Program, UntimedState};
 // The compiled program's whole shape, for what reads it outside the engine: the kernel
-// emitters and their choice (`kernel_gen.rs`, `lanes_gen.rs`, `recipe.rs`), the periodic
+// emitters and the key that chooses their kernels (`kernel_gen.rs`, `lanes_gen.rs`, `lanes.rs`), the periodic
 // tail (`periodic.rs`), the generated kernels, and the slots `hardware.rs` reads.
 #[allow(unused_imports)]
-pub(crate) use program::{Alu, Block, BlockExit, Inst, Layout, Op, SLOTS, Slot, SlotTest};
+pub(crate) use program::{
+    Alu, Block, BlockExit, Inst, Layout, Num, Op, Origin, SLOTS, Slot, SlotTest, subnormal,
+};
 pub use table::{
     ChildSpec, CoreSpec, CounterSpec, Design, MuxIn, MuxSpec, Next, Phase, RegSpec, SigId, Src,
     StateSpec, StatusExpr, StatusSpec,

@@ -562,60 +562,42 @@ impl PlotFormat {
 }
 
 /// A committed picture of the docs that `normal-rtl explore` draws: its path in the
-/// repository and the arguments that draw it (with `--out TABLE --plot PATH` after them).
-/// `cargo xtask regen` runs each; `tests/cli_explore.rs` checks that the committed file is
-/// what the command draws now.
+/// repository and the options that draw it on a sample of the real frame (with
+/// `--out TABLE --plot PATH` after them). `cargo xtask regen` runs each;
+/// `tests/cli_explore.rs` checks that the committed file is what the command draws now.
 #[derive(Clone, Copy, Debug)]
 pub struct DocPicture {
     /// Path from the repository's root.
     pub path: &'static str,
+    /// The options after [`DocPicture::FRAME`]'s.
+    pub options: &'static str,
+}
+
+impl DocPicture {
+    /// What every docs' explore picture runs: the three formats on 2,000 neighbourhoods of
+    /// the Kinect frame with the trace-following shift.
+    pub const FRAME: &'static str = "explore data/capture0001.pcd --sample 2000 \
+        --sigma-mode trace --sigma -0.017 --d-thr 0.05 --format binary32,bfloat16,binary16";
+
     /// The arguments of `normal-rtl`, the subcommand first.
-    pub args: &'static [&'static str],
+    pub fn args(&self) -> Vec<&'static str> {
+        Self::FRAME
+            .split_whitespace()
+            .chain(self.options.split_whitespace())
+            .collect()
+    }
 }
 
 /// The explore pictures of README.md, docs/design-space.md and docs/explore.md.
 pub const DOC_PICTURES: [DocPicture; 2] = [
     DocPicture {
         path: "docs/design-space.svg",
-        args: &[
-            "explore",
-            "data/capture0001.pcd",
-            "--sample",
-            "2000",
-            "--sigma-mode",
-            "trace",
-            "--sigma",
-            "-0.017",
-            "--d-thr",
-            "0.05",
-            "--format",
-            "binary32,bfloat16,binary16",
-            "--rom-coordinates",
-            "absolute,relative",
-            "--start-vector",
-            "fixed,data",
-            "--objective",
-            "median-cycles",
-        ],
+        options: "--rom-coordinates absolute,relative --start-vector fixed,data \
+                  --objective median-cycles",
     },
     DocPicture {
         path: "docs/explore.svg",
-        args: &[
-            "explore",
-            "data/capture0001.pcd",
-            "--sample",
-            "2000",
-            "--sigma-mode",
-            "trace",
-            "--sigma",
-            "-0.017",
-            "--d-thr",
-            "0.05",
-            "--format",
-            "binary32,bfloat16,binary16",
-            "--stop-rule",
-            "relative,absolute",
-        ],
+        options: "--stop-rule relative,absolute",
     },
 ];
 

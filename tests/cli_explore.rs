@@ -392,7 +392,7 @@ fn the_docs_explore_pictures_are_current() {
         let svg = dir.join("now.svg");
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_normal-rtl"))
             .current_dir(root)
-            .args(p.args)
+            .args(p.args())
             .arg("--out")
             .arg(dir.join("table.csv"))
             .arg("--plot")

@@ -395,6 +395,12 @@ fn cli_writes_nothing_for_bad_input() {
     assert_eq!(r.status.code(), Some(2));
     let names: Vec<_> = std::fs::read_dir(&d).unwrap().collect();
     assert_eq!(names.len(), 1, "only the input is there");
+    // The maps are raster images: a picture named otherwise is refused first.
+    let svg = d.join("maps.svg");
+    let r = cli(&["cloud", "thesis:surface", "--png", svg.to_str().unwrap()]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("name a .png file"));
+    assert!(!svg.exists());
 }
 
 #[test]

@@ -235,7 +235,8 @@ impl Figures {
             .zip(self.softfloat_ns)
             .map(|(n, t)| n * t)
             .sum();
-        if ns > 0.0 { 1e9 / ns } else { 0.0 }
+        // NaN (null in JSON) when SoftFloat was not measured (no `softfloat` feature).
+        if ns > 0.0 { 1e9 / ns } else { f64::NAN }
     }
 
     /// The figures as JSON (the keys scripts read).

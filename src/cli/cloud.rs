@@ -71,8 +71,9 @@ pub struct Args {
     /// unit's work alone.
     #[arg(long)]
     pub no_reference: bool,
-    /// Write a normal map and a slope map side by side to this PNG (organized clouds).
-    #[arg(long, value_name = "FILE")]
+    /// Write a normal map and a slope map side by side to this PNG (organized clouds; the
+    /// maps are raster images, so the file must be a .png).
+    #[arg(long, value_name = "FILE.png")]
     pub png: Option<PathBuf>,
     /// The vertical axis the slope map measures from (the thesis surface: z; a camera
     /// frame with y down: 0,-1,0).
@@ -128,6 +129,16 @@ fn check_output(path: &Path) -> Result<(), CliError> {
 pub fn run(a: Args) -> Result<(), CliError> {
     if let Some(out) = &a.out {
         check_output(out)?;
+    }
+    if let Some(png) = &a.png
+        && !png
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("png"))
+    {
+        return Err(CliError::input(format!(
+            "--png {}: the normal and slope maps are raster images; name a .png file",
+            png.display()
+        )));
     }
     let input = a
         .input

@@ -123,7 +123,7 @@ fn draw_doc_pictures(root: &Path) -> ExitCode {
         let status = Command::new(env!("CARGO"))
             .current_dir(root)
             .args(["run", "--release", "--quiet", "--bin", "normal-rtl", "--"])
-            .args(p.args)
+            .args(p.args())
             .arg("--out")
             .arg(&table)
             .args(["--plot", p.path])
@@ -132,7 +132,7 @@ fn draw_doc_pictures(root: &Path) -> ExitCode {
         match status {
             Ok(s) if s.success() => println!("drew    {}", p.path),
             _ => {
-                eprintln!("error: normal-rtl {} failed", p.args.join(" "));
+                eprintln!("error: normal-rtl {} failed", p.args().join(" "));
                 return ExitCode::FAILURE;
             }
         }

@@ -264,10 +264,9 @@ fn state_diagrams(thesis: &Hardware, options: &Config) -> Result<Vec<File>, Stri
 fn maps() -> Result<Vec<File>, String> {
     use crate::cloud::{CloudOptions, Model, estimate_normals};
     use crate::io::cloud::{Cloud, ReadOptions, read_cloud};
-    let frame = || {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/capture0001.pcd");
-        read_cloud(&path, &ReadOptions::default()).map_err(|e| e.to_string())
-    };
+    // The frame is read once and drawn under both shifts.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/capture0001.pcd");
+    let frame = read_cloud(&path, &ReadOptions::default()).map_err(|e| e.to_string())?;
     let mut surface = Cloud::thesis_surface();
     surface.viewpoint = None;
     let mut trace = Config::default();
@@ -283,10 +282,10 @@ fn maps() -> Result<Vec<File>, String> {
             false,
             [0.0, 0.0, 1.0],
         ),
-        ("capture0001_trace.png", frame()?, trace, true, down),
+        ("capture0001_trace.png", frame.clone(), trace, true, down),
         (
             "capture0001_thesis.png",
-            frame()?,
+            frame,
             Config::default(),
             true,
             down,

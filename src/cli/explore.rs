@@ -226,15 +226,19 @@ fn common_flags(configs: &[(String, Hardware)]) -> Option<Vec<String>> {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let json = table_kind(&a.out)?;
-    let plot_format = match &a.plot {
-        Some(p) => Some(PlotFormat::of_path(p).ok_or_else(|| {
-            CliError::input(format!(
-                "--plot {}: the picture's format is chosen by its extension, .svg or .png",
-                p.display()
-            ))
-        })?),
-        None => None,
-    };
+    // The picture's format, from its extension, before anything runs.
+    let plot = a
+        .plot
+        .as_ref()
+        .map(|p| {
+            PlotFormat::of_path(p).map(|f| (p, f)).ok_or_else(|| {
+                CliError::input(format!(
+                    "--plot {}: the picture's format is chosen by its extension, .svg or .png",
+                    p.display()
+                ))
+            })
+        })
+        .transpose()?;
     if !a.clock_mhz.is_finite() || a.clock_mhz <= 0.0 {
         return Err(CliError::input(format!(
             "--clock-mhz must be a positive number, not {}",
@@ -291,7 +295,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         to_csv(&rows, &info)
     };
     write_atomically(&a.out, table.as_bytes()).map_err(|e| CliError::run(e.to_string()))?;
-    if let (Some(path), Some(format)) = (&a.plot, plot_format) {
+    if let Some((path, format)) = plot {
         let title = format!("{} ({} neighbourhoods)", a.input, hoods.len());
         let bytes = plot_file(&rows, &title, &info, format);
         write_atomically(path, &bytes).map_err(|e| CliError::run(e.to_string()))?;

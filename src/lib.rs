@@ -96,6 +96,7 @@ pub mod reference;
 #[cfg(any(test, feature = "regen"))]
 pub mod regen;
 pub mod report;
+pub mod stream;
 pub mod thesis;
 pub mod trace;
 pub mod unit;

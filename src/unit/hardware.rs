@@ -51,7 +51,7 @@ pub(crate) fn norm_config(latencies: &Latencies) -> MachineConfig {
 pub struct Hardware {
     pub(super) st: Arc<Static>,
     /// The untimed model compiled from the same tables.
-    pub(super) prog: Arc<engine::Program>,
+    pub(crate) prog: Arc<engine::Program>,
     /// The same, sixteen neighbourhoods at a time, where the generated kernel applies.
     pub(super) lanes: Option<lanes::LaneKernel>,
     pub(super) config: Config,
@@ -281,8 +281,8 @@ impl Hardware {
         rom_words_of(&self.arith, self.rel_scale, points)
     }
 
-    /// The slots the status is read from in the compiled program (for the lane emitter).
-    #[cfg(any(test, feature = "regen"))]
+    /// The slots the status is read from in the compiled program (for the lane emitter
+    /// and the streaming unit's derivation).
     pub(crate) fn readout_slots(&self) -> [engine::Slot; lanes::READOUT] {
         readout_slots(&self.prog, &self.ids)
     }
@@ -291,6 +291,23 @@ impl Hardware {
     #[cfg(any(test, feature = "regen"))]
     pub(crate) fn wait_slots(&self) -> Vec<engine::Slot> {
         wait_slots(&self.st, &self.prog)
+    }
+
+    /// The output a run ends with, from the words of its readout slots
+    /// ([`Self::readout_slots`]'s order) on a neighbourhood whose coordinates are finite.
+    pub(crate) fn output_of_readout(&self, w: [u32; lanes::READOUT]) -> Output {
+        let format = self.arith.config().format;
+        let nxyz = [w[3], w[4], w[5]];
+        let (status, k, iterations) =
+            readout_status(format, false, w[0], w[1], w[2], nxyz, w[6] & 1 == 1);
+        Output {
+            normal_bits: nxyz,
+            k,
+            iterations,
+            status,
+            cycles: Cycles::default(),
+            format,
+        }
     }
 
     /// The latency formula of this configuration, from the state table.
@@ -319,7 +336,6 @@ pub(super) fn wait_slots(st: &Static, prog: &engine::Program) -> Vec<engine::Slo
 }
 
 /// The slots [`readout_status`] reads in a compiled program, in the lanes' order.
-#[cfg(any(test, feature = "regen"))]
 pub(super) fn readout_slots(prog: &engine::Program, ids: &Ids) -> [engine::Slot; lanes::READOUT] {
     [
         prog.counter_slot(ids.k_cnt as u16),

@@ -418,19 +418,16 @@ impl Program {
     }
 
     /// The slot of register `r` (for the lane emitter).
-    #[cfg(any(test, feature = "regen"))]
     pub(crate) fn reg_slot(&self, r: u16) -> Slot {
         self.layout.regs + r
     }
 
     /// The slot of counter `c`.
-    #[cfg(any(test, feature = "regen"))]
     pub(crate) fn counter_slot(&self, c: u16) -> Slot {
         self.layout.counters + c
     }
 
     /// The slot of probe `i`.
-    #[cfg(any(test, feature = "regen"))]
     pub(crate) fn probe_slot(&self, i: usize) -> Slot {
         self.probes[i]
     }

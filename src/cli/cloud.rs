@@ -39,9 +39,9 @@ pub enum PlyFormatArg {
     Binary,
 }
 
-/// Options of `cloud`.
+/// The input of `cloud` and `stream`: a cloud file or the thesis's surface.
 #[derive(clap::Args, Debug)]
-pub struct Args {
+pub struct Input {
     /// The cloud: a .pcd, .ply, .csv/.xyz/.txt or 16-bit depth .png file, or
     /// `thesis:surface` for the thesis's 25 x 25 surface (3.4).
     #[arg(required_unless_present = "thesis_surface")]
@@ -49,6 +49,67 @@ pub struct Args {
     /// Use the thesis's 25 x 25 surface (3.4) as the input.
     #[arg(long, conflicts_with = "input")]
     pub thesis_surface: bool,
+    /// Columns of an organized cloud for CSV, XYZ and PLY input.
+    #[arg(long)]
+    pub width: Option<usize>,
+    /// Depth PNG: focal length in pixels along u (default 525).
+    #[arg(long)]
+    pub fx: Option<f64>,
+    /// Depth PNG: focal length in pixels along v (default 525).
+    #[arg(long)]
+    pub fy: Option<f64>,
+    /// Depth PNG: principal point u (default (width - 1) / 2).
+    #[arg(long, allow_negative_numbers = true)]
+    pub cx: Option<f64>,
+    /// Depth PNG: principal point v (default (height - 1) / 2).
+    #[arg(long, allow_negative_numbers = true)]
+    pub cy: Option<f64>,
+    /// Depth PNG: metres per depth unit, z = d * scale (default 0.001).
+    #[arg(long)]
+    pub depth_scale: Option<f64>,
+}
+
+impl Input {
+    /// The input's name and its cloud.
+    pub fn read(&self) -> Result<(PathBuf, Cloud), CliError> {
+        let input = self
+            .input
+            .clone()
+            .unwrap_or_else(|| PathBuf::from(THESIS_SURFACE));
+        let cloud = if self.thesis_surface || input.as_os_str() == THESIS_SURFACE {
+            let mut c = Cloud::thesis_surface();
+            if let Some(w) = self.width
+                && w != c.width
+            {
+                return Err(CliError::input(format!(
+                    "the thesis surface is {} wide, not --width {w}",
+                    c.width
+                )));
+            }
+            c.viewpoint = None;
+            c
+        } else {
+            let opts = ReadOptions {
+                width: self.width,
+                camera: Intrinsics {
+                    fx: self.fx,
+                    fy: self.fy,
+                    cx: self.cx,
+                    cy: self.cy,
+                    depth_scale: self.depth_scale,
+                },
+            };
+            read_cloud(&input, &opts)?
+        };
+        Ok((input, cloud))
+    }
+}
+
+/// Options of `cloud`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(flatten)]
+    pub source: Input,
     /// Output file: .pcd or .ply (x y z normal_x normal_y normal_z curvature) or .csv (the
     /// same and a status word per point).
     #[arg(long)]
@@ -83,24 +144,6 @@ pub struct Args {
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json_summary: bool,
-    /// Columns of an organized cloud for CSV, XYZ and PLY input.
-    #[arg(long)]
-    pub width: Option<usize>,
-    /// Depth PNG: focal length in pixels along u (default 525).
-    #[arg(long)]
-    pub fx: Option<f64>,
-    /// Depth PNG: focal length in pixels along v (default 525).
-    #[arg(long)]
-    pub fy: Option<f64>,
-    /// Depth PNG: principal point u (default (width - 1) / 2).
-    #[arg(long, allow_negative_numbers = true)]
-    pub cx: Option<f64>,
-    /// Depth PNG: principal point v (default (height - 1) / 2).
-    #[arg(long, allow_negative_numbers = true)]
-    pub cy: Option<f64>,
-    /// Depth PNG: metres per depth unit, z = d * scale (default 0.001).
-    #[arg(long)]
-    pub depth_scale: Option<f64>,
     /// Encoding of .pcd output.
     #[arg(long, value_enum, default_value = "binary")]
     pub pcd_data: PcdDataArg,
@@ -111,7 +154,7 @@ pub struct Args {
     pub unit: UnitArgs,
 }
 
-fn check_output(path: &Path) -> Result<(), CliError> {
+pub(super) fn check_output(path: &Path) -> Result<(), CliError> {
     let csv = path
         .extension()
         .and_then(|e| e.to_str())
@@ -140,35 +183,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             png.display()
         )));
     }
-    let input = a
-        .input
-        .clone()
-        .unwrap_or_else(|| PathBuf::from(THESIS_SURFACE));
-    let cloud = if a.thesis_surface || input.as_os_str() == THESIS_SURFACE {
-        let mut c = Cloud::thesis_surface();
-        if let Some(w) = a.width
-            && w != c.width
-        {
-            return Err(CliError::input(format!(
-                "the thesis surface is {} wide, not --width {w}",
-                c.width
-            )));
-        }
-        c.viewpoint = None;
-        c
-    } else {
-        let opts = ReadOptions {
-            width: a.width,
-            camera: Intrinsics {
-                fx: a.fx,
-                fy: a.fy,
-                cx: a.cx,
-                cy: a.cy,
-                depth_scale: a.depth_scale,
-            },
-        };
-        read_cloud(&input, &opts)?
-    };
+    let (input, cloud) = a.source.read()?;
     if a.png.is_some() && cloud.is_empty() {
         return Err(CliError::input(format!(
             "{}: no points to draw",

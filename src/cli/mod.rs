@@ -6,6 +6,7 @@ mod explore;
 mod neighbourhood;
 mod options;
 mod progress;
+mod stream;
 mod thesis;
 mod trace;
 mod vcd_diff;
@@ -106,6 +107,9 @@ enum Command {
     Vectors(vectors::Args),
     /// Computes a normal for every point of a point cloud file.
     Cloud(cloud::Args),
+    /// Streams an organized cloud through the streaming unit (docs/stream.md): one result
+    /// per pixel, the frame's cycles, cores, utilisation and buffers.
+    Stream(stream::Args),
     /// Measures the models' speed side by side.
     Bench(bench::Args),
     /// Sweeps a grid of configurations over an input: cycles, accuracy, Pareto front.
@@ -132,6 +136,7 @@ pub fn main() -> ExitCode {
         Command::Trace(a) => trace::run(a),
         Command::Vectors(a) => vectors::run(a),
         Command::Cloud(a) => cloud::run(a),
+        Command::Stream(a) => stream::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Explore(a) => explore::run(a),
         Command::Vhdl(a) => vhdl::run(a),

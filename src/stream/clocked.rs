@@ -543,6 +543,17 @@ impl StreamUnit {
 
     /// Runs a whole frame, driven by `drive`: the results and the report.
     pub fn run_frame(s: &Stream, frame: &super::Frame, drive: &mut Drive) -> StreamRun {
+        Self::run_traced(s, frame, drive, &mut |_| Ok(()))
+            .expect("an untraced run cannot fail to write")
+    }
+
+    /// [`Self::run_frame`], calling `sample` after every edge (a [`Tracer`]).
+    pub fn run_traced(
+        s: &Stream,
+        frame: &super::Frame,
+        drive: &mut Drive,
+        sample: &mut dyn FnMut(&StreamUnit) -> std::io::Result<()>,
+    ) -> std::io::Result<StreamRun> {
         let mut u = StreamUnit::new(s);
         let n = frame.points.len();
         let mut results = vec![PixelResult::empty(StreamStatus::Border); n];
@@ -564,17 +575,103 @@ impl StreamUnit {
             if let Some(i) = u.last_edge.input {
                 accepted[i] = u.t;
             }
+            sample(&u)?;
         }
         let report = s.report(&u.flow.stats, u.d.issued);
-        StreamRun {
+        Ok(StreamRun {
             results,
             accepted,
             report,
-        }
+        })
     }
 
     /// The report so far.
     pub fn report(&self) -> Report {
         self.d.stream.report(&self.flow.stats, self.d.issued)
+    }
+}
+
+/// A VCD waveform of a [`StreamUnit`]: every name of [`StreamUnit::names`] in scope
+/// `STREAM`, on the thesis unit's clock convention (`crate::trace`: a 5 ns clock on a
+/// 100 ps timescale, the values at `5 * c` ns the state after `c` edges), for at most
+/// `limit` edges.
+pub struct Tracer<W: std::io::Write> {
+    w: vcd::Writer<W>,
+    clock: vcd::IdCode,
+    vars: Vec<(vcd::IdCode, String, u32, u128)>,
+    cycle: u64,
+    limit: u64,
+}
+
+impl<W: std::io::Write> Tracer<W> {
+    /// Declares the unit's names and writes the state after reset.
+    pub fn new(out: W, unit: &StreamUnit, limit: u64) -> std::io::Result<Self> {
+        let mut w = vcd::Writer::new(out);
+        w.timescale(100, vcd::TimescaleUnit::PS)?;
+        w.add_module("STREAM")?;
+        let clock = w.add_wire(1, "CLOCK")?;
+        let mut vars = Vec::new();
+        for n in unit.names() {
+            let ty = if n.kind == NameKind::Control {
+                vcd::VarType::Wire
+            } else {
+                vcd::VarType::Reg
+            };
+            let id = w.add_var(ty, n.width, &n.name, None)?;
+            vars.push((id, n.name, n.width, u128::MAX));
+        }
+        w.upscope()?;
+        w.enddefinitions()?;
+        w.timestamp(0)?;
+        w.change_scalar(clock, vcd::Value::V0)?;
+        let mut t = Self {
+            w,
+            clock,
+            vars,
+            cycle: 0,
+            limit,
+        };
+        t.values(unit)?;
+        Ok(t)
+    }
+
+    fn values(&mut self, unit: &StreamUnit) -> std::io::Result<()> {
+        for (id, name, width, last) in &mut self.vars {
+            let v = unit.value(name).unwrap_or(0);
+            if v == *last {
+                continue;
+            }
+            *last = v;
+            if *width == 1 {
+                let b = if v & 1 == 1 { vcd::Value::V1 } else { vcd::Value::V0 };
+                self.w.change_scalar(*id, b)?;
+            } else {
+                let bits: Vec<vcd::Value> = (0..*width)
+                    .rev()
+                    .map(|i| if v >> i & 1 == 1 { vcd::Value::V1 } else { vcd::Value::V0 })
+                    .collect();
+                self.w.change_vector(*id, bits)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Records the state after the edge just ticked (nothing past the limit).
+    pub fn sample(&mut self, unit: &StreamUnit) -> std::io::Result<()> {
+        if self.cycle >= self.limit {
+            return Ok(());
+        }
+        let steps = crate::trace::CLOCK_PERIOD_STEPS;
+        self.w.timestamp(self.cycle * steps + steps / 2)?;
+        self.w.change_scalar(self.clock, vcd::Value::V0)?;
+        self.cycle += 1;
+        self.w.timestamp(self.cycle * steps)?;
+        self.w.change_scalar(self.clock, vcd::Value::V1)?;
+        self.values(unit)
+    }
+
+    /// Flushes the dump and returns the writer.
+    pub fn finish(mut self) -> std::io::Result<()> {
+        self.w.flush()
     }
 }

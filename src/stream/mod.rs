@@ -33,7 +33,7 @@ mod fast;
 pub mod flow;
 pub mod schedule;
 
-pub use clocked::StreamUnit;
+pub use clocked::{StreamUnit, Tracer};
 pub use fast::run_fast;
 
 use crate::unit::{Hardware, Output, Status};

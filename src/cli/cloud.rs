@@ -67,6 +67,19 @@ pub struct Input {
     /// Depth PNG: metres per depth unit, z = d * scale (default 0.001).
     #[arg(long)]
     pub depth_scale: Option<f64>,
+    /// Only the window of an organized cloud whose top-left point is (ROW, COL), HEIGHT
+    /// rows by WIDTH columns.
+    #[arg(long, value_name = "ROW,COL,HEIGHT,WIDTH", value_parser = parse_crop)]
+    pub crop: Option<[usize; 4]>,
+}
+
+fn parse_crop(s: &str) -> Result<[usize; 4], String> {
+    let v: Vec<usize> = s
+        .split(',')
+        .map(|x| x.trim().parse::<usize>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("{s:?}: four whole numbers ROW,COL,HEIGHT,WIDTH"))?;
+    <[usize; 4]>::try_from(v).map_err(|_| format!("{s:?}: four numbers ROW,COL,HEIGHT,WIDTH"))
 }
 
 impl Input {
@@ -100,6 +113,12 @@ impl Input {
                 },
             };
             read_cloud(&input, &opts)?
+        };
+        let cloud = match self.crop {
+            Some([r, c, h, w]) => cloud.crop(r, c, h, w).map_err(|e| {
+                CliError::input(format!("{}: --crop {r},{c},{h},{w}: {e}", input.display()))
+            })?,
+            None => cloud,
         };
         Ok((input, cloud))
     }

@@ -49,7 +49,7 @@ pub struct Args {
     /// Cores per kind, KIND=N,... (add, sub, mul, div, sqrt, abs, lt, le); the kinds not
     /// given get the fewest the intervals allow.
     #[arg(long, value_name = "KIND=N,...", value_parser = parse_cores)]
-    pub cores: Option<Vec<(usize, u32)>>,
+    pub cores: Option<Cores>,
     /// The unit's line width; the input must have it (default: the input's).
     #[arg(long)]
     pub line_width: Option<usize>,
@@ -93,7 +93,11 @@ pub struct Args {
     pub unit: UnitArgs,
 }
 
-fn parse_cores(s: &str) -> Result<Vec<(usize, u32)>, String> {
+/// `--cores`: (kind index, count) pairs.
+#[derive(Clone, Debug)]
+pub struct Cores(Vec<(usize, u32)>);
+
+fn parse_cores(s: &str) -> Result<Cores, String> {
     s.split(',')
         .map(|kv| {
             let (k, v) = kv
@@ -109,7 +113,8 @@ fn parse_cores(s: &str) -> Result<Vec<(usize, u32)>, String> {
                 .map_err(|_| format!("{v:?}: a number of cores"))?;
             Ok((i, n))
         })
-        .collect()
+        .collect::<Result<_, _>>()
+        .map(Cores)
 }
 
 /// The row a pixel's result gives the cloud writers: `cloud`'s statuses (a NaN point is
@@ -192,7 +197,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             Ok(s) => s.schedule.cores_per_kind(),
             Err(_) => [0; 8],
         };
-        for &(k, n) in c {
+        for &(k, n) in &c.0 {
             per[k] = n;
         }
         params.cores = Some(per);

@@ -50,6 +50,47 @@ pub struct Cloud {
 }
 
 impl Cloud {
+    /// The window of an organized cloud `height` rows by `width` columns whose top-left
+    /// point is (`row`, `col`), with what the file stored for those points; an error that
+    /// says why when the cloud is not organized or the window leaves it.
+    ///
+    /// ```
+    /// use normal_rtl::io::cloud::Cloud;
+    /// let c = Cloud::thesis_surface().crop(2, 3, 4, 5).unwrap();
+    /// assert_eq!((c.width, c.height), (5, 4));
+    /// assert_eq!(c.points[0], Cloud::thesis_surface().points[2 * 25 + 3]);
+    /// assert!(Cloud::thesis_surface().crop(20, 0, 6, 1).is_err());
+    /// ```
+    pub fn crop(&self, row: usize, col: usize, height: usize, width: usize) -> Result<Self, String> {
+        if !self.organized {
+            return Err("only an organized cloud has rows and columns to crop".into());
+        }
+        if height == 0 || width == 0 || row + height > self.height || col + width > self.width {
+            return Err(format!(
+                "rows {row}..{} and columns {col}..{} do not lie within its {} x {}",
+                row + height,
+                col + width,
+                self.width,
+                self.height
+            ));
+        }
+        let pick = |i: usize| (row + i / width) * self.width + col + i % width;
+        fn take<T: Copy>(v: &Option<Vec<T>>, n: usize, pick: impl Fn(usize) -> usize) -> Option<Vec<T>> {
+            v.as_ref().map(|v| (0..n).map(|i| v[pick(i)]).collect())
+        }
+        let n = width * height;
+        Ok(Self {
+            points: (0..n).map(|i| self.points[pick(i)]).collect(),
+            width,
+            height,
+            organized: true,
+            viewpoint: self.viewpoint,
+            normals: take(&self.normals, n, pick),
+            curvature: take(&self.curvature, n, pick),
+            status: take(&self.status, n, pick),
+        })
+    }
+
     /// An unorganized cloud of points.
     pub fn unorganized(points: Vec<[f32; 3]>) -> Self {
         Self {

@@ -143,6 +143,51 @@ fn speed(c: &mut Criterion) {
         }
     }
     g.finish();
+    stream(c, &cloud);
+}
+
+/// The streaming unit on the whole real frame (`--sigma-mode trace --sigma -0.017
+/// --d-thr 0.05`), its fast and clocked models beside the untimed model's
+/// `cloud --model untimed --no-reference`, on 2 threads (the target: the fast model within
+/// twice the untimed model's time, the clocked model within 10 s).
+fn stream(c: &mut Criterion, cloud: &normal_rtl::io::cloud::Cloud) {
+    use normal_rtl::stream::{Drive, Frame, Stream, StreamParams, StreamUnit, run_fast};
+    let mut config = normal_rtl::unit::Config::default();
+    config.params.sigma_mode = normal_rtl::unit::SigmaMode::Trace;
+    config.params.sigma = -0.017;
+    config.params.d_thr = 0.05;
+    let hw = normal_rtl::unit::Hardware::new(&config).unwrap();
+    let s = Stream::new(&hw, &StreamParams::for_frame(cloud.width, cloud.height)).unwrap();
+    let frame = Frame {
+        width: cloud.width,
+        height: cloud.height,
+        points: cloud.points.clone(),
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let mut g = c.benchmark_group("speed/stream frame, 2 threads");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(8));
+    g.throughput(Throughput::Elements(cloud.points.len() as u64));
+    let opts = CloudOptions {
+        model: Model::Untimed,
+        orient: None,
+        no_reference: true,
+    };
+    g.bench_function("untimed model (cloud --no-reference)", |b| {
+        b.iter(|| pool.install(|| estimate_normals(&hw, cloud, &opts, &|_| {}).unwrap()))
+    });
+    g.bench_function("stream, fast model", |b| {
+        b.iter(|| pool.install(|| run_fast(&s, &frame, &mut Drive::full())))
+    });
+    g.measurement_time(Duration::from_secs(30));
+    g.bench_function("stream, clocked model", |b| {
+        b.iter(|| StreamUnit::run_frame(&s, &frame, &mut Drive::full()))
+    });
+    g.finish();
 }
 
 criterion_group!(benches, speed);

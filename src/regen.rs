@@ -199,6 +199,12 @@ pub fn families() -> Result<Vec<Family>, String> {
             },
         },
     ];
+    out.push(Family {
+        name: "the streaming unit's pictures".into(),
+        dir: "docs".into(),
+        files: stream_pictures()?,
+        owns: Owns::Written,
+    });
     #[cfg(feature = "cloud")]
     out.push(Family {
         name: "the normal and slope maps".into(),
@@ -228,6 +234,36 @@ pub fn families() -> Result<Vec<Family>, String> {
         });
     }
     Ok(out)
+}
+
+/// The streaming unit of docs/stream.md: VGA frames, the real frame's configuration
+/// (`--sigma-mode trace --sigma -0.017 --d-thr 0.05`), the default intervals.
+pub fn stream_docs_unit() -> Result<crate::stream::Stream, String> {
+    let mut c = Config::default();
+    c.params.sigma_mode = crate::unit::SigmaMode::Trace;
+    c.params.sigma = -0.017;
+    c.params.d_thr = 0.05;
+    let hw = Hardware::new(&c).map_err(|e| e.to_string())?;
+    crate::stream::Stream::new(&hw, &crate::stream::StreamParams::for_frame(640, 480))
+        .map_err(|e| e.to_string())
+}
+
+fn stream_pictures() -> Result<Vec<File>, String> {
+    let s = stream_docs_unit()?;
+    #[allow(unused_mut)]
+    let mut v = vec![text(
+        "stream.dot",
+        crate::stream::picture::architecture_dot(&s),
+    )];
+    #[cfg(feature = "cloud")]
+    v.push(text(
+        "stream_schedule.svg",
+        crate::stream::picture::schedule_svg(
+            &s,
+            "The cores' reservation table: VGA, the real frame's configuration",
+        )?,
+    ));
+    Ok(v)
 }
 
 /// The thesis's unit with both options that add states: the trace-following shift and the

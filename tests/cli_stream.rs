@@ -33,7 +33,11 @@ fn the_stream_writes_clouds_normals_as_text() {
             vec!["data/capture0001.pcd", "--crop", "200,300,30,40"],
         ),
     ] {
-        let extra: Vec<&str> = if name == "crop" { FRAME.to_vec() } else { vec![] };
+        let extra: Vec<&str> = if name == "crop" {
+            FRAME.to_vec()
+        } else {
+            vec![]
+        };
         let c = d.join(format!("{name}_cloud.csv"));
         ok(bin()
             .arg("cloud")
@@ -64,7 +68,10 @@ fn the_stream_writes_clouds_normals_as_text() {
             .skip(1)
             .map(|l| l.rsplit(',').next().unwrap().parse().unwrap())
             .collect();
-        assert!(cycles.windows(2).all(|w| w[0] < w[1]), "{name}: edges increase");
+        assert!(
+            cycles.windows(2).all(|w| w[0] < w[1]),
+            "{name}: edges increase"
+        );
     }
 }
 
@@ -109,7 +116,14 @@ fn the_vcd_shows_the_ports_and_cores() {
         .arg(&v)
         .args(["--vcd-cycles", "300"]));
     let text = std::fs::read_to_string(&v).unwrap();
-    for n in ["S_TVALID", "S_TREADY", "M_TDATA", "EN_ADD1", "ADD1_q", "SLOTS_BUSY"] {
+    for n in [
+        "S_TVALID",
+        "S_TREADY",
+        "M_TDATA",
+        "EN_ADD1",
+        "ADD1_q",
+        "SLOTS_BUSY",
+    ] {
         assert!(text.contains(&format!(" {n} $end")), "{n}");
     }
     assert!(text.contains("\n#15000\n"), "edge 300 at 1500 ns");

@@ -5,11 +5,10 @@
 use normal_rtl::arith::Format;
 use normal_rtl::generate::{Kind, SplitMix64, neighbourhood, other_latencies};
 use normal_rtl::stream::{
-    Drive, Frame, PixelResult, Stream, StreamParams, StreamRun, StreamStatus, StreamUnit,
-    run_fast,
+    Drive, Frame, PixelResult, Stream, StreamParams, StreamRun, StreamStatus, StreamUnit, run_fast,
 };
 use normal_rtl::unit::{
-    Config, Hardware, Output, RomCoordinates, SigmaMode, StartVector, Status, StopRule,
+    Config, Hardware, Output, RomCoordinates, SigmaMode, StartVector, StopRule,
 };
 
 /// Configurations that change the program's structure or its numbers: every unit option.
@@ -87,13 +86,17 @@ fn frame(w: usize, h: usize, seed: u64) -> Frame {
     let mut rng = SplitMix64(seed);
     let mut f = Frame::from_fn(w, h, |r, c| {
         let (x, y) = (c as f32 * 0.1, r as f32 * 0.1);
-        let z = if c > w / 2 { 1.0 + 0.2 * x } else { 1.0 + 0.05 * y };
+        let z = if c > w / 2 {
+            1.0 + 0.2 * x
+        } else {
+            1.0 + 0.05 * y
+        };
         [x, y, z]
     });
     for p in f.points.iter_mut() {
         let n = (rng.next_u32() % 1000) as f32 * 1e-6;
         p[2] += n;
-        if rng.next_u32() % 23 == 0 {
+        if rng.next_u32().is_multiple_of(23) {
             p[2] += 0.8; // an outlier
         }
     }
@@ -132,7 +135,10 @@ fn check_against_unit(hw: &Hardware, f: &Frame, run: &StreamRun) {
     assert!(computed > 0);
     // Each result once, in raster order, on increasing edges.
     for p in run.results.windows(2) {
-        assert!(p[0].cycle < p[1].cycle, "results leave one per edge, in order");
+        assert!(
+            p[0].cycle < p[1].cycle,
+            "results leave one per edge, in order"
+        );
     }
     for p in run.accepted.windows(2) {
         assert!(p[0] < p[1], "pixels enter one per edge, in order");
@@ -227,7 +233,10 @@ fn the_schedule_never_overbooks_a_core_nor_reads_early() {
             let mut used = vec![vec![false; fi as usize]; sc.cores.len()];
             let mut mark = |core: u16, r: u32, what: &str| {
                 let u = &mut used[core as usize][r as usize];
-                assert!(!*u, "{name}, {fi}/{ti}: core {core} twice at residue {r} ({what})");
+                assert!(
+                    !*u,
+                    "{name}, {fi}/{ti}: core {core} twice at residue {r} ({what})"
+                );
                 *u = true;
             };
             if let Some(t) = &sc.trip {
@@ -256,7 +265,6 @@ fn the_schedule_never_overbooks_a_core_nor_reads_early() {
                     );
                 }
             }
-            let _ = Status::Ok;
         }
     }
 }
@@ -283,7 +291,14 @@ fn the_clocked_model_reads_by_name() {
     let s = Stream::new(&hw, &StreamParams::for_frame(5, 4)).unwrap();
     let mut u = StreamUnit::new(&s);
     let names = u.names();
-    for n in ["S_TVALID", "M_TDATA", "EN_ADD1", "ADD1_q", "LE1_q", "SLOTS_BUSY"] {
+    for n in [
+        "S_TVALID",
+        "M_TDATA",
+        "EN_ADD1",
+        "ADD1_q",
+        "LE1_q",
+        "SLOTS_BUSY",
+    ] {
         assert!(names.iter().any(|x| x.name == n), "{n}");
         u.value(n).unwrap();
     }

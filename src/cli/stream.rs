@@ -60,7 +60,7 @@ pub struct Args {
     #[arg(long, default_value_t = 64)]
     pub queue: usize,
     /// Places in the reorder buffer.
-    #[arg(long, default_value_t = 4096)]
+    #[arg(long, default_value_t = 2048)]
     pub rob: usize,
     /// The clock for the frame rate, in MHz.
     #[arg(long, default_value_t = 200.0)]
@@ -294,7 +294,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     } else {
         println!("{}: {} x {}", input.display(), cloud.width, cloud.height);
         println!("{}", super::configuration_line(hw.config()));
-        print!("{}", summary(&s, &run, a.clock_mhz));
+        print!("{}", summary(&run, a.clock_mhz));
         println!(
             "wall time {wall:.3} s ({} model)",
             match model {
@@ -310,7 +310,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
 }
 
 /// The report as text.
-fn summary(s: &Stream, run: &StreamRun, mhz: f64) -> String {
+fn summary(run: &StreamRun, mhz: f64) -> String {
     let r = &run.report;
     let mut o = String::new();
     let _ = writeln!(
@@ -331,8 +331,7 @@ fn summary(s: &Stream, run: &StreamRun, mhz: f64) -> String {
     );
     let _ = writeln!(o, "kind   cores  thesis  utilisation");
     let u = r.utilisation();
-    for (i, k) in OpKind::ALL.iter().enumerate() {
-        let _ = k;
+    for i in 0..OpKind::ALL.len() {
         let _ = writeln!(
             o,
             "{:<6} {:>5}  {:>6}  {:>10.1} %",
@@ -368,6 +367,5 @@ fn summary(s: &Stream, run: &StreamRun, mhz: f64) -> String {
         }
     }
     let _ = writeln!(o, "results: {}", counts.join(", "));
-    let _ = s;
     o
 }

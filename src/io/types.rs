@@ -61,7 +61,13 @@ impl Cloud {
     /// assert_eq!(c.points[0], Cloud::thesis_surface().points[2 * 25 + 3]);
     /// assert!(Cloud::thesis_surface().crop(20, 0, 6, 1).is_err());
     /// ```
-    pub fn crop(&self, row: usize, col: usize, height: usize, width: usize) -> Result<Self, String> {
+    pub fn crop(
+        &self,
+        row: usize,
+        col: usize,
+        height: usize,
+        width: usize,
+    ) -> Result<Self, String> {
         if !self.organized {
             return Err("only an organized cloud has rows and columns to crop".into());
         }
@@ -75,7 +81,11 @@ impl Cloud {
             ));
         }
         let pick = |i: usize| (row + i / width) * self.width + col + i % width;
-        fn take<T: Copy>(v: &Option<Vec<T>>, n: usize, pick: impl Fn(usize) -> usize) -> Option<Vec<T>> {
+        fn take<T: Copy>(
+            v: &Option<Vec<T>>,
+            n: usize,
+            pick: impl Fn(usize) -> usize,
+        ) -> Option<Vec<T>> {
             v.as_ref().map(|v| (0..n).map(|i| v[pick(i)]).collect())
         }
         let n = width * height;

@@ -172,7 +172,12 @@ impl Oracle for Data {
             self.results[q % n] = self.stream.result_of(w);
         } else {
             let g = &df.front.graph;
-            let state = df.front.state.iter().map(|&s| ctx.value(g, &ar, f, s)).collect();
+            let state = df
+                .front
+                .state
+                .iter()
+                .map(|&s| ctx.value(g, &ar, f, s))
+                .collect();
             self.queue.push_back(state);
         }
         ctx.t0 = None;
@@ -183,7 +188,9 @@ impl Oracle for Data {
     fn trip_start(&mut self, slot: u32, _q: usize, first: bool, t: u64) {
         let j = slot as usize;
         let state = if first {
-            self.queue.pop_front().expect("a neighbourhood in the queue")
+            self.queue
+                .pop_front()
+                .expect("a neighbourhood in the queue")
         } else {
             let df = self.df.clone();
             let trip = df.trip.as_ref().expect("a trip");
@@ -278,7 +285,11 @@ impl StreamUnit {
                 .iter()
                 .enumerate()
                 .filter_map(|(i, n)| match n {
-                    Node::In(slot) => df.live.iter().position(|l| l == slot).map(|p| (i as NodeId, p)),
+                    Node::In(slot) => df
+                        .live
+                        .iter()
+                        .position(|l| l == slot)
+                        .map(|p| (i as NodeId, p)),
                     _ => None,
                 })
                 .collect()
@@ -465,7 +476,13 @@ impl StreamUnit {
         for n in ["IN_CNT", "ALLOC_CNT", "OUT_CNT"] {
             add(n, NameKind::Counter, 32);
         }
-        for n in ["JOB_LEVEL", "QUEUE_LEVEL", "FRONT_LEVEL", "SLOTS_BUSY", "ROB_LEVEL"] {
+        for n in [
+            "JOB_LEVEL",
+            "QUEUE_LEVEL",
+            "FRONT_LEVEL",
+            "SLOTS_BUSY",
+            "ROB_LEVEL",
+        ] {
             add(n, NameKind::Register, 16);
         }
         for (i, c) in self.core_names.iter().enumerate() {
@@ -643,12 +660,22 @@ impl<W: std::io::Write> Tracer<W> {
             }
             *last = v;
             if *width == 1 {
-                let b = if v & 1 == 1 { vcd::Value::V1 } else { vcd::Value::V0 };
+                let b = if v & 1 == 1 {
+                    vcd::Value::V1
+                } else {
+                    vcd::Value::V0
+                };
                 self.w.change_scalar(*id, b)?;
             } else {
                 let bits: Vec<vcd::Value> = (0..*width)
                     .rev()
-                    .map(|i| if v >> i & 1 == 1 { vcd::Value::V1 } else { vcd::Value::V0 })
+                    .map(|i| {
+                        if v >> i & 1 == 1 {
+                            vcd::Value::V1
+                        } else {
+                            vcd::Value::V0
+                        }
+                    })
                     .collect();
                 self.w.change_vector(*id, bits)?;
             }

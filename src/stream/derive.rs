@@ -52,8 +52,11 @@ pub enum Node {
     Gt6(NodeId),
     /// Bit 0 (a comparator core's result, a register bit).
     Bit0(NodeId),
+    /// Logical not.
     Not(NodeId),
+    /// Logical and.
     And(NodeId, NodeId),
+    /// Logical or.
     Or(NodeId, NodeId),
     /// `p ? a : b`: a multiplexer, or a register's load enable.
     Select(NodeId, NodeId, NodeId),
@@ -129,6 +132,7 @@ impl Node {
 /// A region's nodes, in an order where every node follows its inputs.
 #[derive(Clone, Debug)]
 pub struct Graph {
+    /// The nodes; a node's id is its index.
     pub nodes: Vec<Node>,
     memo: HashMap<Node, NodeId>,
     arith: Arith,
@@ -220,6 +224,7 @@ impl Graph {
 /// What a region leaves when a neighbourhood passes through it.
 #[derive(Clone, Debug)]
 pub struct Region {
+    /// The region's nodes.
     pub graph: Graph,
     /// True when the run reached DONE in this region (false: it goes on to a trip).
     pub done: NodeId,
@@ -246,7 +251,6 @@ pub struct Dataflow {
     /// The words N_CNT holds when a run leaves the front for its first trip; every trip
     /// adds one (checked), so a run's trips are its N_CNT minus this.
     pub n_at_first_trip: u32,
-    pub(crate) readout_slots: [Slot; READOUT],
 }
 
 /// Why a configuration's program could not be turned into a streaming dataflow.
@@ -553,7 +557,6 @@ pub(crate) fn derive(
             trip: None,
             live: Vec::new(),
             n_at_first_trip: 0,
-            readout_slots,
         });
     };
     let lb = lb.expect("a run that loops has a loop block");
@@ -611,8 +614,9 @@ pub(crate) fn derive(
         // N_CNT: known on entry, one more each trip.
         let n0 = fg.konst(entry[ix(n_slot)]);
         let n_in = tg.memo.get(&Node::In(n_slot)).copied();
-        let steps = n_in.is_some_and(|i| matches!(tg.nodes[again[ix(n_slot)] as usize], Node::Inc(x, _) if x == i))
-            && trip.readout_done[ix(n_slot)] == again[ix(n_slot)];
+        let steps = n_in.is_some_and(
+            |i| matches!(tg.nodes[again[ix(n_slot)] as usize], Node::Inc(x, _) if x == i),
+        ) && trip.readout_done[ix(n_slot)] == again[ix(n_slot)];
         let (Some(n0), true) = (n0, steps) else {
             return err("N_CNT does not count the trips of the iteration");
         };
@@ -633,7 +637,6 @@ pub(crate) fn derive(
             trip: Some(trip_region),
             live,
             n_at_first_trip: n0,
-            readout_slots,
         });
     }
     err("the iteration's known words do not settle")
@@ -695,7 +698,8 @@ impl Dataflow {
         }
         let trip = self.trip.as_ref().expect("a run that goes on has a trip");
         let mut state: Vec<u32> = self.front.state.iter().map(|&n| fv[n as usize]).collect();
-        let pos: HashMap<Slot, usize> = self.live.iter().enumerate().map(|(i, &s)| (s, i)).collect();
+        let pos: HashMap<Slot, usize> =
+            self.live.iter().enumerate().map(|(i, &s)| (s, i)).collect();
         for trips in 1..=max_trips {
             let tv = trip.graph.eval_all(|n| match n {
                 Node::In(s) => pos.get(&s).map_or(0, |&p| state[p]),

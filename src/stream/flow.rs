@@ -54,21 +54,32 @@ pub trait Oracle {
 /// The sizes the controller works with.
 #[derive(Clone, Copy, Debug)]
 pub struct FlowShape {
+    /// Pixels per line.
     pub width: usize,
+    /// Lines per frame.
     pub height: usize,
+    /// Cycles between front entries.
     pub front_ii: u64,
+    /// Cycles from a front entry to its results.
     pub front_latency: u64,
+    /// Cycles between trip entries.
     pub trip_ii: u64,
+    /// Cycles from a trip's entry to its slot's next turn.
     pub trip_period: u64,
+    /// Trip slots.
     pub slots: usize,
+    /// Places in the job FIFO.
     pub job_fifo: usize,
+    /// Places in the iteration queue (the front counts against it).
     pub queue: usize,
+    /// Places in the reorder buffer.
     pub rob: usize,
 }
 
 /// The controller's state.
 #[derive(Clone, Debug)]
 pub struct Flow {
+    /// The sizes.
     pub shape: FlowShape,
     /// Pixels accepted.
     pub in_cnt: usize,
@@ -76,18 +87,24 @@ pub struct Flow {
     pub alloc_cnt: usize,
     /// Results handed over.
     pub out_cnt: usize,
+    /// The job FIFO: pixels whose neighbourhood waits for the front.
     pub jobs: VecDeque<usize>,
     /// Neighbourhoods in the front: (entry edge, pixel).
     pub front: VecDeque<(u64, usize)>,
+    /// The iteration queue: pixels waiting for a free trip slot.
     pub queue: VecDeque<usize>,
     /// Each trip slot's pixel and the edge its trip began.
     pub slots: Vec<Option<(usize, u64)>>,
+    /// Which reorder-buffer places hold a result.
     pub rob: Vec<bool>,
+    /// What was counted.
     pub stats: FlowStats,
     /// The edge's phase in the front's interval and in the trips' (the cycle modulo
     /// each), and the slot whose turn the next trip edge is.
     pub front_phase: u64,
+    /// The cycle modulo `trip_ii`.
     pub trip_phase: u64,
+    /// The slot of the last trip edge.
     pub slot_turn: usize,
     /// The reorder-buffer places of the next result out and the next allocated, and the
     /// next allocated pixel's column and row.
@@ -104,10 +121,15 @@ pub struct FlowStats {
     pub in_stall: u64,
     /// Edges with M_TVALID high and M_TREADY low.
     pub out_stall: u64,
+    /// Neighbourhoods that entered the front.
     pub front_jobs: u64,
+    /// Trips started.
     pub trips: u64,
+    /// The edge of the first input handshake.
     pub first_in: Option<u64>,
+    /// The edge of the first output handshake.
     pub first_out: Option<u64>,
+    /// The edge of the last output handshake.
     pub last_out: Option<u64>,
 }
 
@@ -121,6 +143,7 @@ pub struct Edge {
 }
 
 impl Flow {
+    /// The controller after reset: every buffer empty.
     pub fn new(shape: FlowShape) -> Self {
         Self {
             shape,

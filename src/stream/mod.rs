@@ -9,6 +9,7 @@
 //! | `flow` | the controller both models run: line buffers, job FIFO, front, iteration queue, trip slots, reorder buffer |
 //! | `clocked` | [`StreamUnit`], the clocked model: steppable, read by name, traced to VCD |
 //! | `fast` | [`run_fast`], whole frames: the same results and handshake edges |
+//! | `picture` | the architecture diagram and the cores' reservation table, from the schedule |
 //!
 //! Interface (AXI4-Stream video, Xilinx UG934): one pixel per input transfer in raster
 //! order (`S_TDATA`: x in 31..0, y in 63..32, z in 95..64, binary32; `S_TUSER` on the first
@@ -31,6 +32,7 @@ mod clocked;
 pub mod derive;
 mod fast;
 pub mod flow;
+pub mod picture;
 pub mod schedule;
 
 pub use clocked::{StreamUnit, Tracer};
@@ -78,7 +80,7 @@ impl StreamParams {
             cores: None,
             job_fifo: 4,
             queue: 64,
-            rob: 4096,
+            rob: 2048,
         }
     }
 }
@@ -153,8 +155,11 @@ impl StreamStatus {
 pub struct PixelResult {
     /// NX, NY, NZ as raw bits of the configured format.
     pub normal_bits: [u32; 3],
+    /// K_CNT: the points inside the distance threshold.
     pub k: u32,
+    /// N_ITER: iterations of the inverse power method (0 when it did not run).
     pub n_iter: u32,
+    /// What happened.
     pub status: StreamStatus,
     /// The edge on which it was handed over (`M_TVALID` and `M_TREADY` high).
     pub cycle: u64,
@@ -205,15 +210,20 @@ impl PixelResult {
 /// An organized frame in raster order.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Frame {
+    /// Pixels per line.
     pub width: usize,
+    /// Lines.
     pub height: usize,
+    /// The points, line after line (NaN where the sensor saw nothing).
     pub points: Vec<[f32; 3]>,
 }
 
 impl Frame {
     /// The frame whose pixel (row, column) is `f(row, column)`.
     pub fn from_fn(width: usize, height: usize, f: impl Fn(usize, usize) -> [f32; 3]) -> Self {
-        let points = (0..width * height).map(|i| f(i / width, i % width)).collect();
+        let points = (0..width * height)
+            .map(|i| f(i / width, i % width))
+            .collect();
         Self {
             width,
             height,
@@ -279,6 +289,7 @@ pub struct StreamRun {
     pub results: Vec<PixelResult>,
     /// The edge on which each pixel was accepted.
     pub accepted: Vec<u64>,
+    /// What the run measured.
     pub report: Report,
 }
 
@@ -287,23 +298,35 @@ pub struct StreamRun {
 pub struct Report {
     /// The edge of the last result's handshake.
     pub frame_cycles: u64,
+    /// Pixels of the frame.
     pub pixels: usize,
     /// From the first pixel's acceptance to the first result's handshake.
     pub latency_cycles: u64,
     /// Cores per kind (indexed like `OpKind::ALL`), and the thesis unit's.
     pub fp_cores: [u32; 8],
+    /// The thesis unit's cores per kind.
     pub thesis_fp_cores: [u32; 8],
     /// Operations issued per kind.
     pub issued: [u64; 8],
+    /// The storage.
     pub buffer: BufferBits,
+    /// Edges with S_TVALID high and S_TREADY low.
     pub in_stall: u64,
+    /// Edges with M_TVALID high and M_TREADY low.
     pub out_stall: u64,
+    /// Neighbourhoods computed.
     pub front_jobs: u64,
+    /// Trips of the iteration engine.
     pub trips: u64,
+    /// Cycles between two front entries.
     pub front_ii: u32,
+    /// Cycles between two trip entries.
     pub trip_ii: u32,
+    /// Cycles from a front entry to its results.
     pub front_latency: u32,
+    /// Cycles between a slot's turns.
     pub trip_period: u32,
+    /// Trip slots.
     pub slots: u32,
 }
 
@@ -333,7 +356,11 @@ impl Report {
     /// The report as JSON (the keys of `normal-rtl stream --json`).
     pub fn to_json(&self, mhz: f64) -> serde_json::Value {
         let per = |v: [u32; 8]| -> serde_json::Map<String, serde_json::Value> {
-            KIND_NAMES.iter().zip(v).map(|(n, c)| (n.to_string(), c.into())).collect()
+            KIND_NAMES
+                .iter()
+                .zip(v)
+                .map(|(n, c)| (n.to_string(), c.into()))
+                .collect()
         };
         let util: serde_json::Map<String, serde_json::Value> = KIND_NAMES
             .iter()
@@ -373,6 +400,7 @@ pub struct BufferBits {
     pub jobs: u64,
     /// The iteration queue and the trip slots: the live words of a neighbourhood each.
     pub queue: u64,
+    /// The trip slots' registers.
     pub slots: u64,
     /// The reorder buffer: 112 bits (NX, NY, NZ, K, N_ITER, status) a result.
     pub rob: u64,
@@ -382,6 +410,7 @@ pub struct BufferBits {
 }
 
 impl BufferBits {
+    /// Every bit.
     pub fn total(&self) -> u64 {
         self.line + self.jobs + self.queue + self.slots + self.rob + self.pipeline
     }
@@ -398,9 +427,13 @@ impl BufferBits {
 /// derived from it and the schedule.
 #[derive(Clone, Debug)]
 pub struct Stream {
+    /// The thesis unit's configuration.
     pub hw: Hardware,
+    /// The streaming parameters.
     pub params: StreamParams,
+    /// The dataflow derived from the configuration's program.
     pub dataflow: std::sync::Arc<Dataflow>,
+    /// Its schedule.
     pub schedule: std::sync::Arc<Schedule>,
 }
 
@@ -416,8 +449,7 @@ impl Stream {
         }
         if p.job_fifo < 1 || p.queue < 1 || p.rob < 1 {
             return Err(StreamError(
-                "the job FIFO, the iteration queue and the reorder buffer need a place each"
-                    .into(),
+                "the job FIFO, the iteration queue and the reorder buffer need a place each".into(),
             ));
         }
         if hw.config().params.n_max > 512 {
@@ -524,12 +556,6 @@ impl Stream {
         PixelResult::of(&self.hw.output_of_readout(words))
     }
 
-    /// Whether pixel `p` of a frame is not finite (its three coordinates' words).
-    fn non_finite(&self, p: &[u32; 3]) -> bool {
-        let inf = 0x7F80_0000u32;
-        p.iter().any(|&w| w & inf == inf)
-    }
-
     /// The ROM words of a neighbourhood (as the thesis unit's ROMs hold them).
     fn roms(&self, hood: &[[f32; 3]; 9]) -> [[u32; 9]; 3] {
         self.hw.rom_words(hood)
@@ -550,4 +576,3 @@ fn hood_index(w: usize, q: usize) -> [usize; 9] {
     let (r, c) = (q / w, q % w);
     std::array::from_fn(|n| (r + n / 3 - 1) * w + (c + n % 3 - 1))
 }
-

@@ -18,8 +18,11 @@ use crate::unit::Latencies;
 /// its issue cycle from the region's entry.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Placed {
+    /// The operation's node.
     pub node: NodeId,
+    /// Its core.
     pub core: u16,
+    /// Its issue cycle from the region's entry.
     pub at: u32,
 }
 
@@ -48,7 +51,9 @@ pub struct Schedule {
     pub cores: Vec<OpKind>,
     /// The latency of each kind (indexed like `OpKind::ALL`).
     pub latency: [u32; 8],
+    /// The front's schedule.
     pub front: RegionSchedule,
+    /// A trip's schedule.
     pub trip: Option<RegionSchedule>,
     /// Cycles from a trip's entry to its slot's next entry: the trip's latency rounded up
     /// to a multiple of `trip_ii`.
@@ -114,9 +119,7 @@ fn place(
                 let mut t = earliest;
                 let core = loop {
                     let r = (t % ii) as usize;
-                    if let Some(c) =
-                        (0..cores.len()).find(|&c| cores[c] == kind && !busy[c][r])
-                    {
+                    if let Some(c) = (0..cores.len()).find(|&c| cores[c] == kind && !busy[c][r]) {
                         busy[c][r] = true;
                         break c;
                     }
@@ -132,8 +135,16 @@ fn place(
             _ => earliest,
         };
     }
-    let outputs = region.readout.iter().chain(&region.state).chain([&region.done]);
-    let latency_cycles = outputs.map(|&o| ready[o as usize]).max().unwrap_or(0).max(1);
+    let outputs = region
+        .readout
+        .iter()
+        .chain(&region.state)
+        .chain([&region.done]);
+    let latency_cycles = outputs
+        .map(|&o| ready[o as usize])
+        .max()
+        .unwrap_or(0)
+        .max(1);
     // Lifetimes: from the cycle a word is there to its last reader (an operation's issue,
     // or the region's end for a result).
     let mut last = vec![0u32; g.nodes.len()];
@@ -149,7 +160,12 @@ fn place(
         }
     }
     let end = latency_cycles.max(tail);
-    for &o in region.readout.iter().chain(&region.state).chain([&region.done]) {
+    for &o in region
+        .readout
+        .iter()
+        .chain(&region.state)
+        .chain([&region.done])
+    {
         last[o as usize] = end;
     }
     let width = |n: Node| if n.is_bool() { 1 } else { 32 };
@@ -185,7 +201,7 @@ pub fn schedule(
     cores_per_kind: [u32; 8],
     latencies: &Latencies,
 ) -> Result<Schedule, ScheduleError> {
-    if front_ii == 0 || trip_ii == 0 || front_ii % trip_ii != 0 {
+    if front_ii == 0 || trip_ii == 0 || !front_ii.is_multiple_of(trip_ii) {
         return Err(ScheduleError(format!(
             "--trip-ii {trip_ii} must be at least 1 and divide --front-ii {front_ii}"
         )));
@@ -198,7 +214,7 @@ pub fn schedule(
         .collect();
     let f_ops = df.front.ops();
     let t_ops = df.trip.as_ref().map_or([0; 8], Region::ops);
-    for (i, k) in OpKind::ALL.iter().enumerate() {
+    for i in 0..OpKind::ALL.len() {
         let have = cores_per_kind[i] * front_ii;
         let want = f_ops[i] + t_ops[i] * (front_ii / trip_ii);
         if want > have || t_ops[i] > cores_per_kind[i] * trip_ii {
@@ -215,7 +231,6 @@ pub fn schedule(
                 fewest_cores(df, front_ii, trip_ii)[i],
             )));
         }
-        let _ = k;
     }
     let mut busy_t = vec![vec![false; trip_ii as usize]; cores.len()];
     let trip = df
@@ -241,7 +256,11 @@ pub fn schedule(
     };
     let mut busy_f: Vec<Vec<bool>> = busy_t
         .iter()
-        .map(|b| (0..front_ii as usize).map(|r| b[r % trip_ii as usize]).collect())
+        .map(|b| {
+            (0..front_ii as usize)
+                .map(|r| b[r % trip_ii as usize])
+                .collect()
+        })
         .collect();
     let front = place(&df.front, front_ii, &cores, &latency, &mut busy_f, 0);
     Ok(Schedule {

@@ -71,24 +71,19 @@ impl Ctx {
     }
 }
 
-/// Where a core's result goes.
-#[derive(Clone, Copy, Debug)]
-enum Target {
-    /// The front context of the neighbourhood that entered on this edge.
-    Front(u64),
-    /// A trip slot, for the trip that entered on this edge.
-    Trip(u32, u64),
-}
-
-/// One pipelined core: the operations in flight, and its ports on the last edge.
+/// One pipelined core of the pool: the crate's IP core, its enable held high (a fully
+/// pipelined core takes operands on every edge), and whether an operation of the schedule
+/// issued on it on the last edge. What its result port holds on an edge, and where that
+/// goes, the schedule says: the operation issued `latency` edges earlier.
 #[derive(Clone, Debug)]
 struct Pipe {
+    core: crate::ip::IpCore,
     latency: u64,
-    flight: VecDeque<(u64, Target, NodeId, u32)>,
-    /// The result written back on the last edge.
-    q: u32,
-    /// Whether an operation was issued on the last edge.
+    /// `EN_x`: an operation of the schedule issued on the last edge.
     en: bool,
+    /// The operation each residue of the front's interval issues on it: (trip, index into
+    /// the region's `ops`).
+    table: Vec<Option<(bool, u32)>>,
 }
 
 #[derive(Clone, Debug)]
@@ -294,16 +289,31 @@ impl StreamUnit {
                 })
                 .collect()
         });
-        let pipes = sched
+        let ii_f = sched.front.ii as usize;
+        let mut pipes: Vec<Pipe> = sched
             .cores
             .iter()
-            .map(|&k| Pipe {
-                latency: u64::from(sched.latency[crate::ip::kind_index(k)]),
-                flight: VecDeque::new(),
-                q: 0,
-                en: false,
+            .map(|&k| {
+                let latency = sched.latency[crate::ip::kind_index(k)];
+                Pipe {
+                    core: crate::ip::IpCore::new(k, latency.max(1)),
+                    latency: u64::from(latency.max(1)),
+                    en: false,
+                    table: vec![None; ii_f],
+                }
             })
             .collect();
+        if let Some(t) = &sched.trip {
+            for (i, o) in t.ops.iter().enumerate() {
+                for r in ((o.at % t.ii) as usize..ii_f).step_by(t.ii as usize) {
+                    pipes[o.core as usize].table[r] = Some((true, i as u32));
+                }
+            }
+        }
+        for (i, o) in sched.front.ops.iter().enumerate() {
+            pipes[o.core as usize].table[(o.at % sched.front.ii) as usize] =
+                Some((false, i as u32));
+        }
         let d = Data {
             front_roms: region_inputs(&df.front),
             trip_ins,
@@ -377,23 +387,36 @@ impl StreamUnit {
         self.t += 1;
         let t = self.t;
         let out = if self.m_tready { self.m_result() } else { None };
-        // Write-backs due on this edge, before the controller reads them.
+        // Write-backs: each core's result port holds the operation issued `latency` edges
+        // ago, which the schedule names; written before the controller reads it.
         let ii_f = u64::from(self.d.sched.front.ii);
         let nf = self.d.front.len() as u64;
+        let sched = self.d.sched.clone();
         for p in &mut self.d.pipes {
             p.en = false;
-            while let Some(&(due, target, node, v)) = p.flight.front() {
-                if due != t {
-                    break;
-                }
-                p.flight.pop_front();
-                p.q = v;
-                let (ctx, t0) = match target {
-                    Target::Front(t0) => (&mut self.d.front[((t0 / ii_f) % nf) as usize], t0),
-                    Target::Trip(j, t0) => (&mut self.d.slots[j as usize], t0),
+            let Some(ti) = t.checked_sub(p.latency) else {
+                continue;
+            };
+            let Some((trip, k)) = p.table[(ti % ii_f) as usize] else {
+                continue;
+            };
+            let (ctx, op) = if trip {
+                let rs = sched.trip.as_ref().expect("a trip");
+                let op = rs.ops[k as usize];
+                let Some(t0) = ti.checked_sub(u64::from(op.at)) else {
+                    continue;
                 };
-                debug_assert_eq!(ctx.t0, Some(t0), "a result outlives its neighbourhood");
-                ctx.set(node, v);
+                let j = (t0 / u64::from(rs.ii)) % u64::from(sched.slots);
+                (&mut self.d.slots[j as usize], (op, t0))
+            } else {
+                let op = sched.front.ops[k as usize];
+                let Some(t0) = ti.checked_sub(u64::from(op.at)) else {
+                    continue;
+                };
+                (&mut self.d.front[((t0 / ii_f) % nf) as usize], (op, t0))
+            };
+            if ctx.t0 == Some(op.1) {
+                ctx.set(op.0.node, p.core.q());
             }
         }
         if self.s_tvalid && self.flow.s_tready() {
@@ -420,14 +443,12 @@ impl StreamUnit {
                 let Some(t0) = t.checked_sub(u64::from(p.at)) else {
                     continue;
                 };
-                let (ctx, target) = if trip {
+                let ctx = if trip {
                     let j = ((t0 / u64::from(rs.ii)) % u64::from(sched.slots)) as u32;
-                    let c = &mut d.slots[j as usize];
-                    (c, Target::Trip(j, t0))
+                    &mut d.slots[j as usize]
                 } else {
                     let nf = d.front.len() as u64;
-                    let c = &mut d.front[((t0 / u64::from(rs.ii)) % nf) as usize];
-                    (c, Target::Front(t0))
+                    &mut d.front[((t0 / u64::from(rs.ii)) % nf) as usize]
                 };
                 if ctx.t0 != Some(t0) {
                     continue;
@@ -436,10 +457,13 @@ impl StreamUnit {
                     unreachable!("only core operations are placed")
                 };
                 let (va, vb) = (ctx.value(g, &ar, f, a), ctx.value(g, &ar, f, b));
-                let v = ar.op(kind, va, vb);
                 let pipe = &mut d.pipes[p.core as usize];
+                debug_assert!(
+                    pipe.core.kind() == kind && !pipe.en,
+                    "one operation a core an edge"
+                );
+                pipe.core.clock_enabled(&ar, va, vb);
                 pipe.en = true;
-                pipe.flight.push_back((t + pipe.latency, target, p.node, v));
                 d.issued[crate::ip::kind_index(kind)] += 1;
             }
         };
@@ -447,6 +471,13 @@ impl StreamUnit {
             go(rs, &tr.graph, true, d);
         }
         go(&sched.front, &df.front.graph, false, d);
+        // The enable is held high: a core with no operation this edge still advances (its
+        // stage carries no result anyone writes back).
+        for p in &mut d.pipes {
+            if !p.en {
+                p.core.push(0);
+            }
+        }
     }
 
     /// Every name the unit answers to, with its kind and width.
@@ -536,7 +567,7 @@ impl StreamUnit {
                 if let Some(i) = name.strip_prefix("EN_").and_then(core) {
                     b(self.d.pipes[i].en)
                 } else if let Some(i) = name.strip_suffix("_q").and_then(core) {
-                    u128::from(self.d.pipes[i].q)
+                    u128::from(self.d.pipes[i].core.q())
                 } else {
                     let names = self.names();
                     return Err(NameError::Unknown {

@@ -39,6 +39,7 @@
 //! | [`trace`], [`vectors`] | VCD waveforms and HDL test vectors |
 //! | [`vcd_diff`] | a simulator's waveform against the model's |
 //! | [`vhdl`] | the unit as VHDL-2008, written from the design tables |
+//! | [`stream`] | the streaming unit (5.4 future work: pipelining, every point): a dataflow derived from the unit's compiled program, its modulo schedule, a clocked and a fast model |
 //! | `io`, `cloud`, `point`, `picture` (feature `cloud`) | whole clouds (5.4 future work): readers, writers, normal and slope maps |
 //! | `explore` (feature `cloud`) | a grid of configurations over the same neighbourhoods: cycles, accuracy, Pareto front |
 //! | [`generate`] | seeded neighbourhood generators for tests and benchmarks; edge-biased binary32 operands ([`generate::operands`]) |

@@ -1,7 +1,7 @@
 //! The streaming unit as pictures, drawn from its schedule: the architecture as a
 //! Graphviz diagram ([`architecture_dot`]) and the cores' reservation table, which
 //! operation of which region each core issues at each cycle of the front's interval
-//! ([`schedule_svg`], with the `cloud` feature).
+//! (`schedule_svg`, with the `cloud` feature).
 
 use std::fmt::Write as _;
 

@@ -458,6 +458,12 @@ impl Stream {
                 hw.config().params.n_max
             )));
         }
+        if p.front_ii == 0 || p.trip_ii == 0 || !p.front_ii.is_multiple_of(p.trip_ii) {
+            return Err(StreamError(format!(
+                "--trip-ii {} must be at least 1 and divide --front-ii {}",
+                p.trip_ii, p.front_ii
+            )));
+        }
         let df = derive::derive(&hw.prog, *hw.arith(), hw.readout_slots())
             .map_err(|e| StreamError(e.to_string()))?;
         let cores = p

@@ -136,12 +136,34 @@ fn the_vcd_shows_the_ports_and_cores() {
 fn bad_inputs_are_refused_and_nothing_is_written() {
     let d = scratch("bad");
     let out = d.join("x.csv");
-    let cases: [(&[&str], &str); 5] = [
+    let cases: [(&[&str], &str); 9] = [
         (&["data/bun0.pcd"], "organized"),
         (&["thesis:surface", "--line-width", "24"], "--line-width 24"),
         (&["thesis:surface", "--cores", "mul=2"], "mul core(s)"),
         (&["thesis:surface", "--gaps", "1.5"], "probability"),
         (&["thesis:surface", "--crop", "20,20,10,10"], "--crop"),
+        (
+            &["thesis:surface", "--crop", "18446744073709551615,0,2,1"],
+            "--crop",
+        ),
+        (
+            &["thesis:surface", "--rob", "100000000000"],
+            "--rob 100000000000: at most",
+        ),
+        (
+            &[
+                "thesis:surface",
+                "--front-ii",
+                "2147483648",
+                "--trip-ii",
+                "2147483648",
+            ],
+            "--front-ii 2147483648: at most",
+        ),
+        (
+            &["thesis:surface", "--cores", "add=4000000000"],
+            "cores of a kind",
+        ),
     ];
     for (args, says) in cases {
         let o = bin()

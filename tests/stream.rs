@@ -42,6 +42,9 @@ fn configs() -> Vec<(&'static str, Config)> {
     c.arith.format = Format::Binary16;
     c.params.rom_coordinates = RomCoordinates::Relative;
     v.push(("binary16, relative ROMs", c));
+    let mut c = Config::default();
+    c.arith.format = Format::Binary16;
+    v.push(("binary16, absolute ROMs", c));
     v
 }
 
@@ -61,22 +64,28 @@ fn hoods(seed: u64, n: usize) -> Vec<[[f32; 3]; 9]> {
 }
 
 /// The derivation is exact: evaluating the dataflow (front, then trips until DONE) gives
-/// the untimed model's output, normal bits, k, iterations and status, on every option, and
-/// its trips are the iterations after the front's.
+/// the untimed model's output, normal bits, k, iterations and status (read off N_CNT, the
+/// determinant and the last stop decision), on every option, and its trips are the
+/// iterations after the front's.
 #[test]
 fn the_dataflow_gives_the_thesis_units_outputs() {
     for (name, cfg) in configs() {
         let hw = Hardware::new(&cfg).unwrap();
         let s = Stream::new(&hw, &StreamParams::for_frame(8, 8)).unwrap();
-        let df = &s.dataflow;
+        let n0 = s.dataflow.n_at_first_trip;
         for (i, h) in hoods(7, 600).iter().enumerate() {
             let o = hw.untimed(h);
-            let (w, trips) = df.run(&hw.rom_words(h), 10_000);
-            let got = [w[3], w[4], w[5]];
-            assert_eq!(got, o.normal_bits, "{name}, neighbourhood {i}");
-            assert_eq!(w[0], o.k, "{name}, neighbourhood {i}: K_CNT");
-            let expect_trips = o.iterations.saturating_sub(1 + df.n_at_first_trip);
-            assert_eq!(trips, expect_trips, "{name}, neighbourhood {i}: trips");
+            let (got, trips) = s.evaluate(&hw.rom_words(h));
+            assert_eq!(
+                (got.normal_bits, got.k, got.iterations, got.status),
+                (o.normal_bits, o.k, o.iterations, o.status),
+                "{name}, neighbourhood {i}"
+            );
+            assert_eq!(
+                trips,
+                o.iterations.saturating_sub(1 + n0),
+                "{name}, neighbourhood {i}: trips"
+            );
         }
     }
 }
@@ -101,27 +110,45 @@ fn frame(w: usize, h: usize, seed: u64) -> Frame {
         }
     }
     f.points[w + 2] = [f32::NAN, 0.0, 1.0];
+    // Finite in binary32, infinite in binary16.
+    if let Some(p) = f.points.get_mut(3 * w + w / 2) {
+        *p = [0.3, 0.3, 70000.0];
+    }
     f
 }
 
-fn check_against_unit(hw: &Hardware, f: &Frame, run: &StreamRun) {
+/// Every pixel against the thesis unit, and the run's timing against what the untimed
+/// model's iterations imply, independently of the controller the two models share.
+fn check_against_unit(hw: &Hardware, s: &Stream, f: &Frame, run: &StreamRun) {
     let (w, h) = (f.width, f.height);
-    let mut computed = 0;
+    let format = hw.arith().config().format;
+    let (mut computed, mut trips) = (0, 0u64);
+    let n0 = s.dataflow.n_at_first_trip;
     for (q, r) in run.results.iter().enumerate() {
         let (row, col) = (q / w, q % w);
         assert_eq!(r.user, q == 0, "TUSER of pixel {q}");
         assert_eq!(r.last, col == w - 1, "TLAST of pixel {q}");
+        let zeros = (r.normal_bits, r.k, r.n_iter);
         if row == 0 || col == 0 || row == h - 1 || col == w - 1 {
             assert_eq!(
-                (r.status, r.normal_bits, r.k, r.n_iter),
-                (StreamStatus::Border, [0; 3], 0, 0),
-                "pixel {q}"
+                (r.status, zeros),
+                (StreamStatus::Border, ([0; 3], 0, 0)),
+                "{q}"
             );
             continue;
         }
         let hood = f.neighbourhood(row, col);
-        if hood.iter().flatten().any(|v| !v.is_finite()) {
-            assert_eq!(r.status, StreamStatus::NonFinite, "pixel {q}");
+        let roms = hw.rom_words(&hood);
+        let finite = roms
+            .iter()
+            .flatten()
+            .all(|&x| normal_rtl::arith::to_f64(format, x).is_finite());
+        if !finite {
+            assert_eq!(
+                (r.status, zeros),
+                (StreamStatus::NonFinite, ([0; 3], 0, 0)),
+                "{q}"
+            );
             continue;
         }
         let o: Output = hw.untimed(&hood);
@@ -130,10 +157,26 @@ fn check_against_unit(hw: &Hardware, f: &Frame, run: &StreamRun) {
             (o.normal_bits, o.k, o.iterations, StreamStatus::of(o.status)),
             "pixel ({row}, {col})"
         );
+        // Its window was complete when the pixel below and right of it entered; its result
+        // cannot leave before the front is through.
+        let formed = run.accepted[q + w + 1];
+        assert!(
+            r.cycle > formed + u64::from(s.schedule.front.latency),
+            "pixel {q} left on edge {} before its front ended",
+            r.cycle
+        );
         computed += 1;
+        trips += u64::from(o.iterations.saturating_sub(1 + n0));
     }
     assert!(computed > 0);
-    // Each result once, in raster order, on increasing edges.
+    assert_eq!(
+        run.report.front_jobs, computed,
+        "every finite interior pixel, once"
+    );
+    assert_eq!(
+        run.report.trips, trips,
+        "the trips the untimed iterations imply"
+    );
     for p in run.results.windows(2) {
         assert!(
             p[0].cycle < p[1].cycle,
@@ -166,7 +209,7 @@ fn clocked_and_fast_agree_under_random_gaps_and_backpressure() {
             assert_eq!(a.results, b.results, "{name}, seed {seed}");
             assert_eq!(a.accepted, b.accepted, "{name}, seed {seed}");
             assert_eq!(a.report, b.report, "{name}, seed {seed}");
-            check_against_unit(&hw, &f, &a);
+            check_against_unit(&hw, &s, &f, &a);
             if stall > 0.5 {
                 assert!(a.report.out_stall > 0 && a.report.in_stall > 0, "{name}");
             }
@@ -186,7 +229,7 @@ fn the_thesis_surface_streams_to_the_units_normals() {
     };
     let s = Stream::new(&hw, &StreamParams::for_frame(25, 25)).unwrap();
     let run = StreamUnit::run_frame(&s, &f, &mut Drive::full());
-    check_against_unit(&hw, &f, &run);
+    check_against_unit(&hw, &s, &f, &run);
     assert_eq!(run.results, run_fast(&s, &f, &mut Drive::full()).results);
 }
 
@@ -310,4 +353,95 @@ fn the_clocked_model_reads_by_name() {
     assert_eq!(u.value("IN_CNT").unwrap(), 3);
     let e = u.value("EN_ADD").unwrap_err().to_string();
     assert!(e.contains("EN_ADD1"), "{e}");
+}
+
+/// While M_TVALID is high and M_TREADY low, M_TDATA, M_TUSER and M_TLAST hold (UG934),
+/// and every result is handed over exactly once.
+#[test]
+fn a_stalled_result_holds_until_it_is_taken() {
+    let hw = Hardware::new(&Config::default()).unwrap();
+    let f = frame(9, 7, 5);
+    let s = Stream::new(&hw, &StreamParams::for_frame(9, 7)).unwrap();
+    let mut u = StreamUnit::new(&s);
+    let mut rng = SplitMix64(11);
+    let mut held: Option<u128> = None;
+    let mut taken = 0usize;
+    while !u.finished() {
+        let p = u.value("IN_CNT").unwrap() as usize;
+        u.s_tvalid = p < f.points.len();
+        if u.s_tvalid {
+            u.s_tdata = f.points[p].map(f32::to_bits);
+        }
+        u.m_tready = rng.next_u32() % 3 == 0;
+        let valid = u.signal("M_TVALID").unwrap();
+        let data = u.value("M_TDATA").unwrap() | u.value("M_TLAST").unwrap() << 127;
+        if let Some(h) = held {
+            assert!(valid, "a result offered is not withdrawn");
+            assert_eq!(h, data, "edge {}: the offered result changed", u.cycle());
+        }
+        let out = u.tick();
+        assert_eq!(out.is_some(), valid && u.m_tready);
+        taken += usize::from(out.is_some());
+        held = (valid && !u.m_tready).then_some(data);
+        assert!(u.cycle() < 1_000_000, "the frame ends");
+    }
+    assert_eq!(taken, f.points.len());
+    u.reset();
+    assert_eq!((u.cycle(), u.value("IN_CNT").unwrap()), (0, 0));
+}
+
+/// Tiny frames, buffers of one place and frames of NaN neither lose nor duplicate a pixel,
+/// and the models agree on them.
+#[test]
+fn tiny_frames_and_buffers_lose_nothing() {
+    for (name, cfg) in configs().into_iter().take(5) {
+        let hw = Hardware::new(&cfg).unwrap();
+        for (w, h) in [
+            (1, 1),
+            (1, 5),
+            (5, 1),
+            (2, 2),
+            (3, 3),
+            (3, 4),
+            (4, 3),
+            (7, 2),
+            (6, 6),
+        ] {
+            for nan in [false, true] {
+                let mut f = frame(w.max(3), h.max(3), 9);
+                f = Frame::from_fn(w, h, |r, c| f.points[r * f.width + c]);
+                if nan {
+                    f.points.iter_mut().for_each(|p| p[0] = f32::NAN);
+                }
+                let mut p = StreamParams::for_frame(w, h);
+                (p.rob, p.queue, p.job_fifo) = (1, 1, 1);
+                let s = Stream::new(&hw, &p).unwrap();
+                let a = StreamUnit::run_frame(&s, &f, &mut Drive::random(4, 0.5, 0.5));
+                let b = run_fast(&s, &f, &mut Drive::random(4, 0.5, 0.5));
+                assert_eq!(a.results, b.results, "{name} {w} x {h}");
+                assert_eq!(a.results.len(), w * h);
+                if w >= 3 && h >= 3 {
+                    check_against_unit_loose(&hw, &f, &a);
+                }
+            }
+        }
+    }
+}
+
+/// [`check_against_unit`]'s pixel checks without its timing (a frame may compute nothing).
+fn check_against_unit_loose(hw: &Hardware, f: &Frame, run: &StreamRun) {
+    let w = f.width;
+    for (q, r) in run.results.iter().enumerate() {
+        let (row, col) = (q / w, q % w);
+        if row == 0 || col == 0 || row + 1 == f.height || col + 1 == w {
+            assert_eq!(r.status, StreamStatus::Border);
+            continue;
+        }
+        let hood = f.neighbourhood(row, col);
+        if hood.iter().flatten().any(|v| !v.is_finite()) {
+            assert_eq!(r.status, StreamStatus::NonFinite);
+        } else {
+            assert_eq!(r.normal_bits, hw.untimed(&hood).normal_bits);
+        }
+    }
 }

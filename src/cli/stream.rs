@@ -117,19 +117,33 @@ fn parse_cores(s: &str) -> Result<Cores, String> {
         .map(Cores)
 }
 
-/// The row a pixel's result gives the cloud writers: `cloud`'s statuses (a NaN point is
-/// `invalid_point`, a NaN in its window `invalid_neighbourhood`), the normal in the
+/// The row a pixel's result gives the cloud writers, with `cloud`'s statuses: a NaN or
+/// infinite point is `invalid_point`, one in its 3 x 3 window `invalid_neighbourhood`
+/// (both read off the frame, as `cloud` does), the others the unit's; the normal in the
 /// configured format read as f32.
-fn point_normal(r: &normal_rtl::stream::PixelResult, own: &[f32; 3], hw: &Hardware) -> PointNormal {
+fn point_normal(
+    r: &normal_rtl::stream::PixelResult,
+    q: usize,
+    cloud: &normal_rtl::io::cloud::Cloud,
+    hw: &Hardware,
+) -> PointNormal {
     let format = hw.arith().config().format;
-    let status = if own.iter().any(|v| !v.is_finite()) {
+    let finite = |p: &[f32; 3]| p.iter().all(|v| v.is_finite());
+    let (w, h) = (cloud.width, cloud.height);
+    let (row, col) = (q / w, q % w);
+    let window_bad = row > 0
+        && col > 0
+        && row + 1 < h
+        && col + 1 < w
+        && (0..9).any(|n| !finite(&cloud.points[(row + n / 3 - 1) * w + col + n % 3 - 1]));
+    let status = if !finite(&cloud.points[q]) {
         PointStatus::InvalidPoint
+    } else if r.status == StreamStatus::Border {
+        PointStatus::Border
+    } else if window_bad {
+        PointStatus::InvalidNeighbourhood
     } else {
-        match r.status {
-            StreamStatus::Border => PointStatus::Border,
-            StreamStatus::NonFinite if r.k == 0 => PointStatus::InvalidNeighbourhood,
-            s => PointStatus::Unit(status_of(s)),
-        }
+        PointStatus::Unit(status_of(r.status))
     };
     let mut p = PointNormal {
         status,
@@ -238,8 +252,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
         let rows: Vec<PointNormal> = run
             .results
             .iter()
-            .zip(&cloud.points)
-            .map(|(r, p)| point_normal(r, p, &hw))
+            .enumerate()
+            .map(|(q, r)| point_normal(r, q, &cloud, &hw))
             .collect();
         let csv = out
             .extension()

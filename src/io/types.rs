@@ -71,11 +71,16 @@ impl Cloud {
         if !self.organized {
             return Err("only an organized cloud has rows and columns to crop".into());
         }
-        if height == 0 || width == 0 || row + height > self.height || col + width > self.width {
+        let inside = |a: usize, n: usize, of: usize| a.checked_add(n).is_some_and(|e| e <= of);
+        if height == 0
+            || width == 0
+            || !inside(row, height, self.height)
+            || !inside(col, width, self.width)
+        {
             return Err(format!(
                 "rows {row}..{} and columns {col}..{} do not lie within its {} x {}",
-                row + height,
-                col + width,
+                row.saturating_add(height),
+                col.saturating_add(width),
                 self.width,
                 self.height
             ));

@@ -137,12 +137,12 @@ impl Oracle for Data {
             let n = self.line.len();
             std::array::from_fn(|i| self.line[idx[i] % n])
         };
-        if hood.iter().flatten().any(|v| !v.is_finite()) {
+        let roms = self.stream.roms(&hood);
+        if self.stream.skip(&roms) {
             let n = self.results.len();
             self.results[q % n] = PixelResult::empty(StreamStatus::NonFinite);
             return Class::NonFinite;
         }
-        let roms = self.stream.roms(&hood);
         self.jobs.push_back(roms);
         Class::Compute
     }
@@ -343,6 +343,26 @@ impl StreamUnit {
             m_tready: true,
             last_edge: Default::default(),
         }
+    }
+
+    /// `RESET` (asynchronous): every buffer and pipeline empty, the edge count back to 0.
+    pub fn reset(&mut self) {
+        let s = self.d.stream.clone();
+        let ports = (
+            self.s_tvalid,
+            self.s_tdata,
+            self.s_tuser,
+            self.s_tlast,
+            self.m_tready,
+        );
+        *self = StreamUnit::new(&s);
+        (
+            self.s_tvalid,
+            self.s_tdata,
+            self.s_tuser,
+            self.s_tlast,
+            self.m_tready,
+        ) = ports;
     }
 
     /// Rising edges so far.

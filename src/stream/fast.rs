@@ -61,7 +61,7 @@ pub fn run_fast(s: &Stream, frame: &Frame, drive: &mut Drive) -> StreamRun {
         }
         let hood: [[f32; 3]; 9] =
             super::hood_index(w, q).map(|i| frame.points.get(i).copied().unwrap_or([0.0; 3]));
-        if hood.iter().flatten().any(|v| !v.is_finite()) {
+        if s.skip(&s.roms(&hood)) {
             *c = Class::NonFinite;
         } else {
             *c = Class::Compute;

@@ -39,6 +39,7 @@ pub use clocked::{StreamUnit, Tracer};
 pub use fast::run_fast;
 
 use crate::unit::{Hardware, Output, Status};
+
 use derive::Dataflow;
 use schedule::Schedule;
 
@@ -95,6 +96,13 @@ impl std::fmt::Display for StreamError {
     }
 }
 impl std::error::Error for StreamError {}
+
+/// The largest interval, line, buffer and core count a unit is built with (a bound on
+/// what a model allocates, far above any design's).
+const MAX_II: u64 = 1 << 12;
+const MAX_SIDE: u64 = 1 << 16;
+const MAX_PLACES: u64 = 1 << 20;
+const MAX_CORES: u64 = 1 << 12;
 
 /// The status code of a result (`M_TDATA` bits 111..109).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -452,10 +460,31 @@ impl Stream {
                 "the job FIFO, the iteration queue and the reorder buffer need a place each".into(),
             ));
         }
-        if hw.config().params.n_max > 512 {
+        if hw.config().params.n_max > 511 {
             return Err(StreamError(format!(
                 "N_ITER has 9 bits: N_MAX {} does not fit",
                 hw.config().params.n_max
+            )));
+        }
+        let big = |what: &str, v: u64, max: u64| {
+            (v > max).then(|| StreamError(format!("{what} {v}: at most {max}")))
+        };
+        let checks = [
+            big("--front-ii", u64::from(p.front_ii), MAX_II),
+            big("--line-width", p.width as u64, MAX_SIDE),
+            big("the frame's height", p.height as u64, MAX_SIDE),
+            big("--job-fifo", p.job_fifo as u64, MAX_PLACES),
+            big("--queue", p.queue as u64, MAX_PLACES),
+            big("--rob", p.rob as u64, MAX_PLACES),
+        ];
+        if let Some(e) = checks.into_iter().flatten().next() {
+            return Err(e);
+        }
+        if let Some(c) = p.cores
+            && let Some(&n) = c.iter().find(|&&n| u64::from(n) > MAX_CORES)
+        {
+            return Err(StreamError(format!(
+                "{n} cores of a kind: at most {MAX_CORES}"
             )));
         }
         if p.front_ii == 0 || p.trip_ii == 0 || !p.front_ii.is_multiple_of(p.trip_ii) {
@@ -557,9 +586,25 @@ impl Stream {
         }
     }
 
-    /// The result of a pixel the front and trips computed, from the readout words.
+    /// The result of a pixel the front and trips computed, from the readout words (its
+    /// ROM words are finite: the others are not computed).
     fn result_of(&self, words: [u32; derive::READOUT]) -> PixelResult {
-        PixelResult::of(&self.hw.output_of_readout(words))
+        PixelResult::of(&self.hw.output_of_readout(words, false))
+    }
+
+    /// Whether a neighbourhood's ROM words hold a NaN or an infinity in the configured
+    /// format: such a neighbourhood is reported `non_finite` and not computed (a
+    /// coordinate finite in binary32 may overflow binary16).
+    fn skip(&self, roms: &[[u32; 9]; 3]) -> bool {
+        self.hw.roms_non_finite(roms)
+    }
+
+    /// One neighbourhood (ROM words) through the derived dataflow, evaluated: the output
+    /// the thesis unit gives (its cycle counts aside), and the trips it takes. The
+    /// derivation's check against [`Hardware::untimed`].
+    pub fn evaluate(&self, roms: &[[u32; 9]; 3]) -> (Output, u32) {
+        let (w, trips) = self.dataflow.run(roms, 1 << 20);
+        (self.hw.output_of_readout(w, self.skip(roms)), trips)
     }
 
     /// The ROM words of a neighbourhood (as the thesis unit's ROMs hold them).

@@ -293,13 +293,22 @@ impl Hardware {
         wait_slots(&self.st, &self.prog)
     }
 
+    /// Whether a ROM word of a neighbourhood is a NaN or an infinity in this
+    /// configuration's format (what the status calls a non-finite input).
+    pub(crate) fn roms_non_finite(&self, roms: &[[u32; 9]; 3]) -> bool {
+        let format = self.arith.config().format;
+        roms.iter()
+            .flatten()
+            .any(|&w| output::non_finite(format, w))
+    }
+
     /// The output a run ends with, from the words of its readout slots
-    /// ([`Self::readout_slots`]'s order) on a neighbourhood whose coordinates are finite.
-    pub(crate) fn output_of_readout(&self, w: [u32; lanes::READOUT]) -> Output {
+    /// ([`Self::readout_slots`]'s order) and whether a ROM word was non-finite.
+    pub(crate) fn output_of_readout(&self, w: [u32; lanes::READOUT], input_bad: bool) -> Output {
         let format = self.arith.config().format;
         let nxyz = [w[3], w[4], w[5]];
         let (status, k, iterations) =
-            readout_status(format, false, w[0], w[1], w[2], nxyz, w[6] & 1 == 1);
+            readout_status(format, input_bad, w[0], w[1], w[2], nxyz, w[6] & 1 == 1);
         Output {
             normal_bits: nxyz,
             k,

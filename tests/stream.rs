@@ -372,7 +372,7 @@ fn a_stalled_result_holds_until_it_is_taken() {
         if u.s_tvalid {
             u.s_tdata = f.points[p].map(f32::to_bits);
         }
-        u.m_tready = rng.next_u32() % 3 == 0;
+        u.m_tready = rng.next_u32().is_multiple_of(3);
         let valid = u.signal("M_TVALID").unwrap();
         let data = u.value("M_TDATA").unwrap() | u.value("M_TLAST").unwrap() << 127;
         if let Some(h) = held {

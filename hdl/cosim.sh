@@ -12,7 +12,10 @@
 #      --rom-coordinates relative --start-vector data` into the temporary directory, on
 #      every vector of vectors/options/ (the same checks as 2, after tb_rom_vectors has
 #      checked the set's hex files against its package), and the waveforms of two vectors
-#      whose data start vector is not the inverse's first column (as 3).
+#      whose data start vector is not the inverse's first column (as 3);
+#   5. the loadable unit (`normal-rtl vhdl --rom-ports`, tb_loadable): every vector of
+#      vectors/ written through the ROM ports and started by START, one after another
+#      without RESET: NX, NY, NZ, K, N_ITER and DONE's edges, counted from START.
 # The IP core models are hdl/cores/*.vhd (CORES=DIR takes them from DIR instead, e.g.
 # other simulation models with the same entities). Run from anywhere:
 #   bash hdl/cosim.sh
@@ -145,4 +148,35 @@ for name in shift_at_eigenvalue outlier_tilted; do
     esac
     check_waveform vectors/options "$name" "${options[@]}"
 done
+
+# The loadable unit (--rom-ports): emitted into the temporary directory, one instance on
+# every vector of vectors/, loaded through its ROM ports and started by START, one run
+# after another without RESET (tb_loadable.vhd).
+start=$(now)
+"$nrtl" vhdl --out "$work/loadable" --rom-ports >/dev/null
+lib=$work/loadable-lib
+mkdir "$lib"
+load_files=()
+while read -r f; do
+    case "$f" in
+    '' | '#'*) ;;
+    ../cores/*) load_files+=("${core_models[@]}") ;;
+    *) load_files+=("$work/loadable/$f") ;;
+    esac
+done <"$work/loadable/compile_order.txt"
+ghdl -a --std=08 --workdir="$lib" "${load_files[@]}" vectors/rom_vectors.vhd \
+    hdl/tb_pkg.vhd hdl/tb_loadable.vhd
+ghdl -e --std=08 --workdir="$lib" -o "$lib/tb_loadable" tb_loadable
+echo "cosim.sh: --rom-ports: emitted, analysed and elaborated in $(elapsed "$start") s"
+vectors=$(grep -c . vectors/index.txt)
+start=$(now)
+run tb_loadable
+grep -q "tb_loadable: $vectors of $vectors vectors matched the model, 0 failed" "$work/log" || {
+    cat "$work/log"
+    echo "cosim.sh: expected $vectors vectors to match on the loadable unit" >&2
+    exit 1
+}
+grep -o '[a-z0-9_]*: ok, DONE [0-9]* edges after START' "$work/log" | sed 's/^/    /'
+echo "cosim.sh: --rom-ports: $vectors of $vectors vectors (vectors/) loaded through the ROM ports one after another," \
+    "bit-exact with the model, DONE the model's cycles after START ($(elapsed "$start") s)"
 echo "cosim.sh: ok"

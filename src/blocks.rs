@@ -226,6 +226,15 @@ impl Rom9 {
         let a = (address & 0xF) as usize;
         (a < 9).then_some(a)
     }
+    /// The write port of a ROM made a memory (`--rom-ports`): on a rising edge with
+    /// `ROM_WE` high, the word at `address` becomes `word`; addresses 9 to 15 write
+    /// nothing, as they read nothing.
+    #[inline]
+    pub fn write(&mut self, address: u32, word: u32) {
+        if let Some(a) = Self::index(address) {
+            self.words[a] = word;
+        }
+    }
     /// The word at `address` of the ROM whose nine words start `words` (0 for 9..=15).
     #[inline(always)]
     pub fn read(words: &[u32], address: u32) -> u32 {

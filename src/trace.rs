@@ -435,6 +435,14 @@ pub fn trace_neighbourhood<W: Write>(
     unit.reset();
     let bound = hw.latency().cycles(9, hw.config().params.n_max) + 1;
     let mut tracer = Tracer::new(out, &unit)?;
+    if unit.rom_ports() {
+        // The loadable unit, its ROMs loaded: START high for the first edge, so that S0
+        // runs on the second.
+        unit.set_port("START", 1).map_err(io::Error::other)?;
+        unit.tick();
+        tracer.sample(&unit)?;
+        unit.set_port("START", 0).map_err(io::Error::other)?;
+    }
     while !unit.is_done() {
         if tracer.cycle() >= bound {
             return Err(io::Error::other(format!(

@@ -383,6 +383,9 @@ pub fn config_flags(c: &Config) -> Result<Vec<String>, String> {
     if !lat.is_empty() {
         flag("latency", lat.join(","));
     }
+    if p.rom_ports {
+        f.push("--rom-ports".into());
+    }
     Ok(f)
 }
 
@@ -475,6 +478,14 @@ pub fn describe_config(c: &Config) -> Vec<(String, String)> {
                     ""
                 }
             ),
+        ));
+    }
+    if p.rom_ports {
+        options.push((
+            "ROM ports".into(),
+            "ROMx, ROMy, ROMz are memories written through ROM_WE, ROM_ADDR, ROM_X, ROM_Y, \
+             ROM_Z; a run begins on START (--rom-ports)"
+                .into(),
         ));
     }
     if p.start_vector == StartVector::Data {

@@ -24,6 +24,41 @@ begin
        else (others => '0');
 end architecture rtl;
 
+-- ROM9_PORTS: a ROM made a memory (--rom-ports, beyond the thesis), the same nine words
+-- read the same way at Address, written on a rising edge of Clk while We is high: the
+-- word at WAddress takes D (addresses 9 to 15 write nothing). A read on that edge sees
+-- the old word. RESET does not clear it; the words start at zero.
+
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+use work.normal_rtl_types.all;
+
+entity ROM9_PORTS is
+  port (
+    Clk      : in  std_logic;
+    We       : in  std_logic;
+    WAddress : in  std_logic_vector(3 downto 0);
+    D        : in  ROM_WORD;
+    Address  : in  std_logic_vector(3 downto 0);
+    Q        : out ROM_WORD := (others => '0'));
+end entity ROM9_PORTS;
+
+architecture rtl of ROM9_PORTS is
+  signal WORDS : ROM_ARRAY := (others => (others => '0'));
+begin
+  WRITE_PORT : process (Clk)
+  begin
+    if rising_edge(Clk) then
+      if We = '1' and unsigned(WAddress) <= 8 then
+        WORDS(to_integer(unsigned(WAddress))) <= D;
+      end if;
+    end if;
+  end process WRITE_PORT;
+  Q <= WORDS(to_integer(unsigned(Address))) when unsigned(Address) <= 8
+       else (others => '0');
+end architecture rtl;
+
 library ieee;
 use ieee.std_logic_1164.all;
 use work.normal_rtl_types.all;

@@ -237,6 +237,11 @@ pub struct UnitArgs {
     /// Where the inverse power iteration starts [default: fixed, EV0].
     #[arg(long, value_enum)]
     pub start_vector: Option<StartVectorArg>,
+    /// ROMx, ROMy, ROMz as memories written through ports (ROM_WE, ROM_ADDR, ROM_X,
+    /// ROM_Y, ROM_Z) and each run begun by START: the loadable unit (same results and
+    /// cycles, counted from START).
+    #[arg(long)]
+    pub rom_ports: bool,
 }
 
 impl UnitArgs {
@@ -289,6 +294,7 @@ impl UnitArgs {
                 StartVectorArg::Data => StartVector::Data,
             };
         }
+        p.rom_ports |= self.rom_ports;
         if let Some(b) = self.backend {
             c.arith.backend = match b {
                 BackendArg::Native => Backend::Native,
@@ -387,6 +393,9 @@ pub struct GridArgs {
     /// Start vector options, e.g. fixed,data.
     #[arg(long, value_enum, value_delimiter = ',')]
     pub start_vector: Vec<StartVectorArg>,
+    /// The loadable unit in every row (the same results and cycles).
+    #[arg(long)]
+    pub rom_ports: bool,
 }
 
 /// One configuration of a grid: its options and a label naming the values that vary.
@@ -508,7 +517,11 @@ impl GridArgs {
                 }
             }
         }
-        let mut points = vec![(UnitArgs::default(), Vec::<String>::new())];
+        let first = UnitArgs {
+            rom_ports: self.rom_ports,
+            ..UnitArgs::default()
+        };
+        let mut points = vec![(first, Vec::<String>::new())];
         for (name, values) in &axes {
             if values.is_empty() {
                 continue;

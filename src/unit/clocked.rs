@@ -24,6 +24,8 @@ use super::*;
 /// ```
 #[derive(Clone, Debug)]
 pub struct Unit {
+    /// The loadable unit's input ports (`--rom-ports`), sampled on every rising edge.
+    pub(super) ports: Ports,
     pub(super) m: Machine,
     pub(super) cycles: Cycles,
     pub(super) format: crate::arith::Format,
@@ -31,7 +33,146 @@ pub struct Unit {
     pub(super) rel_scale: Option<i32>,
 }
 
+/// The input ports of the loadable unit (`--rom-ports`) as a bench drives them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(super) struct Ports {
+    start: bool,
+    rom_we: bool,
+    rom_addr: u32,
+    rom: [u32; 3],
+}
+
+/// The input ports of the loadable unit, by name, with their widths.
+pub const ROM_PORTS: [(&str, u32); 6] = [
+    ("START", 1),
+    ("ROM_WE", 1),
+    ("ROM_ADDR", 4),
+    ("ROM_X", 32),
+    ("ROM_Y", 32),
+    ("ROM_Z", 32),
+];
+
+/// An input port that does not exist, or a value too wide for it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PortError(pub String);
+
+impl fmt::Display for PortError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+impl std::error::Error for PortError {}
+
 impl Unit {
+    /// Whether the ROMs are memories written through ports and a run begins on START
+    /// (`--rom-ports`).
+    pub fn rom_ports(&self) -> bool {
+        self.m.design().rom_ports
+    }
+
+    /// Drives an input port of the loadable unit (`START`, `ROM_WE`, `ROM_ADDR`, `ROM_X`,
+    /// `ROM_Y`, `ROM_Z`; [`ROM_PORTS`]) with `value` for the following edges. On each
+    /// rising edge with `ROM_WE` at 1, ROMx, ROMy and ROMz take `ROM_X`, `ROM_Y`, `ROM_Z`
+    /// at `ROM_ADDR` (after that edge's reads); an edge that samples `START` at 1 in IDLE
+    /// or DONE starts a run, S0 on the next edge.
+    ///
+    /// ```
+    /// use normal_rtl::unit::{Config, Hardware, Params};
+    /// let config = Config { params: Params { rom_ports: true, ..Params::default() }, ..Config::default() };
+    /// let hw = Hardware::new(&config).unwrap();
+    /// let pts = normal_rtl::thesis::regions()[0].points;
+    /// let mut u = hw.unit();
+    /// u.reset();
+    /// u.set_port("ROM_WE", 1).unwrap();
+    /// for (i, p) in pts.iter().enumerate() {
+    ///     u.set_port("ROM_ADDR", i as u32).unwrap();
+    ///     for (port, v) in ["ROM_X", "ROM_Y", "ROM_Z"].into_iter().zip(p) {
+    ///         u.set_port(port, v.to_bits()).unwrap();
+    ///     }
+    ///     u.tick();
+    /// }
+    /// u.set_port("ROM_WE", 0).unwrap();
+    /// assert_eq!(u.state_name(), "IDLE"); // nothing runs before START
+    /// u.set_port("START", 1).unwrap();
+    /// u.tick();
+    /// u.set_port("START", 0).unwrap();
+    /// let out = u.run_to_done(100_000).unwrap();
+    /// // The same bits and cycles as the generics unit (thesis 5.3: 1445 for region 1).
+    /// assert_eq!(out, hw.untimed(&pts));
+    /// assert_eq!(out.cycles.total, 1445);
+    /// assert!(u.set_port("ROM_ADDR", 16).unwrap_err().to_string().contains("4 bits"));
+    /// ```
+    pub fn set_port(&mut self, name: &str, value: u32) -> Result<(), PortError> {
+        let Some(&(_, bits)) = ROM_PORTS.iter().find(|(n, _)| *n == name) else {
+            let hint = names::nearest_hint(ROM_PORTS.iter().map(|(n, _)| *n), name);
+            return Err(PortError(format!("no input port named {name}{hint}")));
+        };
+        if !self.rom_ports() {
+            return Err(PortError(format!(
+                "{name} is a port of the unit with --rom-ports; this unit's ROMs are constants \
+                 (load_points, load_roms)"
+            )));
+        }
+        if bits < 32 && value >> bits != 0 {
+            return Err(PortError(format!(
+                "{name} is {bits} bits wide; {value} does not fit"
+            )));
+        }
+        let p = &mut self.ports;
+        match name {
+            "START" => p.start = value == 1,
+            "ROM_WE" => p.rom_we = value == 1,
+            "ROM_ADDR" => p.rom_addr = value,
+            "ROM_X" => p.rom[0] = value,
+            "ROM_Y" => p.rom[1] = value,
+            _ => p.rom[2] = value,
+        }
+        Ok(())
+    }
+
+    /// The value an input port of the loadable unit is driven with.
+    pub fn port(&self, name: &str) -> Result<u32, PortError> {
+        let p = &self.ports;
+        Ok(match name {
+            "START" => p.start as u32,
+            "ROM_WE" => p.rom_we as u32,
+            "ROM_ADDR" => p.rom_addr,
+            "ROM_X" => p.rom[0],
+            "ROM_Y" => p.rom[1],
+            "ROM_Z" => p.rom[2],
+            _ => {
+                let hint = names::nearest_hint(ROM_PORTS.iter().map(|(n, _)| *n), name);
+                return Err(PortError(format!("no input port named {name}{hint}")));
+            }
+        })
+    }
+
+    /// Whether the loadable unit waits for START (in IDLE after RESET, or in DONE).
+    fn at_rest(&self) -> bool {
+        self.m.state == self.m.design().reset_state || self.m.is_done()
+    }
+
+    /// One edge of the loadable unit: START read in IDLE or DONE restarts the count (that
+    /// edge is the one RESET's release is in the generics unit), the ROM write port
+    /// writes after the edge's reads.
+    fn tick_loadable(&mut self) {
+        let rest = self.at_rest();
+        if rest && self.ports.start {
+            self.cycles = Cycles::default();
+        } else if !rest {
+            self.cycles.total += 1;
+            self.cycles.phases[self.m.phase() as usize] += 1;
+        }
+        self.m.start = self.ports.start;
+        self.m.tick();
+        if self.ports.rom_we {
+            let a = self.ports.rom_addr;
+            for (rom, w) in self.m.roms.iter_mut().zip(self.ports.rom) {
+                rom.write(a, w);
+            }
+        }
+    }
+
     /// A unit of a configuration (see [`Hardware::unit`] to make many).
     pub fn new(config: &Config) -> Result<Self, ConfigError> {
         Ok(Hardware::new(config)?.unit())
@@ -92,6 +233,9 @@ impl Unit {
     /// ```
     #[inline]
     pub fn tick(&mut self) {
+        if self.m.design().rom_ports {
+            return self.tick_loadable();
+        }
         if !self.m.is_done() {
             self.cycles.total += 1;
             self.cycles.phases[self.m.phase() as usize] += 1;
@@ -99,14 +243,46 @@ impl Unit {
         self.m.tick();
     }
 
-    /// Resets, then ticks until DONE or `max_cycles`.
+    /// Resets, then ticks until DONE or `max_cycles` (the loadable unit with START high
+    /// on the first edge, as a bench pulses it).
     pub fn run(&mut self, max_cycles: u64) -> Result<Output, Timeout> {
         self.reset();
+        if self.rom_ports() {
+            let held = self.ports;
+            self.ports.start = true;
+            self.ports.rom_we = false;
+            self.tick();
+            self.ports = held;
+            self.ports.start = false;
+        }
         self.run_to_done(max_cycles)
     }
 
-    /// Ticks from the current state until DONE, at most `max_cycles` more cycles.
-    pub fn run_to_done(&mut self, max_cycles: u64) -> Result<Output, Timeout> {
+    /// Ticks from the current state until DONE, at most `max_cycles` more cycles. The
+    /// loadable unit at rest (IDLE, or DONE with START high) ticks until a run starts.
+    pub fn run_to_done(&mut self, mut max_cycles: u64) -> Result<Output, Timeout> {
+        if self.rom_ports() {
+            if self.m.is_done() && !self.ports.start {
+                return Ok(self.output());
+            }
+            // At rest, a run starts on the edge that samples START.
+            while max_cycles > 0 && self.at_rest() {
+                self.tick();
+                max_cycles -= 1;
+            }
+            if self.at_rest() {
+                return Err(Timeout {
+                    cycles: self.cycles.total,
+                });
+            }
+            // A write held on the ROM ports acts on the next edge exactly, then rewrites
+            // the same word on every edge after it.
+            if self.ports.rom_we && max_cycles > 0 {
+                self.tick();
+                max_cycles -= 1;
+            }
+            self.m.start = self.ports.start;
+        }
         // Edges that repeat one another (a wait state's, a child's whole run) run at
         // once, with the same result as ticking them (see `Machine::advance`).
         let n = self.m.run_phased(max_cycles, &mut self.cycles.phases);

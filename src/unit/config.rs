@@ -119,6 +119,11 @@ pub struct Params {
     /// The exponent s of the relative ROM coordinates' scale 2^s; `None` chooses it from
     /// d_THR (see [`Params::rom_scale`]). Unused with absolute coordinates.
     pub rom_scale_log2: Option<i32>,
+    /// ROMx, ROMy and ROMz are memories written through ports and a run begins on START
+    /// (`--rom-ports`, beyond the thesis; the ports and the cycle convention are in
+    /// hdl/README.md). Results and cycle counts are the same; only the clocked [`Unit`]
+    /// and the VHDL differ.
+    pub rom_ports: bool,
 }
 
 impl Params {
@@ -149,6 +154,7 @@ impl Default for Params {
             rom_coordinates: RomCoordinates::Absolute,
             start_vector: StartVector::Fixed,
             rom_scale_log2: None,
+            rom_ports: false,
         }
     }
 }

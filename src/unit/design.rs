@@ -94,6 +94,8 @@ impl Builder {
                 constants: Vec::new(),
                 children: Vec::new(),
                 done_state: 0,
+                reset_state: 0,
+                rom_ports: false,
                 gated,
                 cfg_names: Vec::new(),
             },
@@ -498,7 +500,21 @@ fn build_norm() -> Result<Design, DesignError> {
 /// The normal-estimation unit (4.3.3).
 pub fn unit_design() -> Result<Arc<Design>, DesignError> {
     static D: OnceLock<Result<Arc<Design>, DesignError>> = OnceLock::new();
-    D.get_or_init(|| build_unit(|_| {}).map(Arc::new)).clone()
+    D.get_or_init(|| build_unit(false, |_| {}).map(Arc::new))
+        .clone()
+}
+
+/// The unit whose ROMs are memories written through ports (`--rom-ports`, beyond the
+/// thesis): the same table, with ROMx, ROMy and ROMz written by `ROM_WE`, `ROM_ADDR`,
+/// `ROM_X`, `ROM_Y`, `ROM_Z` on a rising edge, the status START (the input port), and a
+/// state IDLE, entered on RESET, that waits for START. DONE, too, leaves for S0 on START,
+/// so that a bench loads a neighbourhood, pulses START, waits for DONE and loads the
+/// next. The edge that samples START plays the part of RESET's release: S0 runs on the
+/// edge after it, and a run's cycles are the generics unit's, counted from there.
+pub fn loadable_unit_design() -> Result<Arc<Design>, DesignError> {
+    static D: OnceLock<Result<Arc<Design>, DesignError>> = OnceLock::new();
+    D.get_or_init(|| build_unit(true, |_| {}).map(Arc::new))
+        .clone()
 }
 
 /// The unit's design with its state rows changed by `edit` first (for the tests of the
@@ -507,10 +523,10 @@ pub fn unit_design() -> Result<Arc<Design>, DesignError> {
 pub(crate) fn unit_design_edited(
     edit: impl FnOnce(&mut Vec<Row>),
 ) -> Result<Arc<Design>, DesignError> {
-    build_unit(edit).map(Arc::new)
+    build_unit(false, edit).map(Arc::new)
 }
 
-fn build_unit(edit: impl FnOnce(&mut Vec<Row>)) -> Result<Design, DesignError> {
+fn build_unit(rom_ports: bool, edit: impl FnOnce(&mut Vec<Row>)) -> Result<Design, DesignError> {
     use OpKind::*;
     let mut b = Builder::new("NE1", false);
     // Indexed like `cfg_bit`.
@@ -1196,8 +1212,29 @@ fn build_unit(edit: impl FnOnce(&mut Vec<Row>)) -> Result<Design, DesignError> {
     // The unit's DONE output port (4.3.3.4).
     b.sig("DONE");
     let mut rows = unit_rows(&mut b);
+    if rom_ports {
+        // Not in the thesis: the START input port of the loadable unit.
+        b.status("START", StatusExpr::Start);
+        b.d.rom_ports = true;
+        let done = rows.iter_mut().find(|r| r.name == "DONE");
+        if let Some(done) = done {
+            done.next = RowNext::Cond(&[("START", "S0")], "DONE");
+            done.doc = "normal available; START begins the next run";
+        }
+        // Appended, so that every other state keeps its number.
+        rows.push(Row {
+            name: "IDLE",
+            phase: Phase::Output,
+            asserts: &[],
+            next: RowNext::Cond(&[("START", "S0")], "IDLE"),
+            doc: "after RESET: wait for START (not in the thesis)",
+        });
+    }
     edit(&mut rows);
     add_states(&mut b, &rows);
+    if rom_ports {
+        b.d.reset_state = b.st_id("IDLE");
+    }
     b.finish("DONE")
 }
 

@@ -50,6 +50,10 @@ pub(crate) fn norm_config(latencies: &Latencies) -> MachineConfig {
 #[derive(Clone, Debug)]
 pub struct Hardware {
     pub(super) st: Arc<Static>,
+    /// The clocked unit's design under the same configuration: `st`'s, or the loadable
+    /// unit's under `--rom-ports` (the untimed model and the kernels run `st`'s, which
+    /// computes the same run).
+    pub(super) unit_st: Arc<Static>,
     /// The untimed model compiled from the same tables.
     pub(super) prog: Arc<engine::Program>,
     /// The same, sixteen neighbourhoods at a time, where the generated kernel applies.
@@ -194,7 +198,15 @@ impl Hardware {
             children: vec![norm_cfg.clone(), norm_cfg],
         };
         let ids = Ids::of(&design);
+        let unit_st = if p.rom_ports {
+            let loadable =
+                design::loadable_unit_design().map_err(|e| ConfigError(e.to_string()))?;
+            Some(Static::new(loadable, cfg.clone(), arith))
+        } else {
+            None
+        };
         let st = Static::new(design, cfg, arith);
+        let unit_st = unit_st.unwrap_or_else(|| st.clone());
         // The untimed model records NORM_VEC_CHECK_LT_THR as P_DECIDE reads it.
         let prog = Arc::new(engine::Program::new(&st, &[(ids.p_decide, ids.lt_thr)]));
         // The lanes, where the emitter finds the program's shape (binary32, native, Intel
@@ -203,6 +215,7 @@ impl Hardware {
         let lanes = lanes::lane_kernel(&prog, nan);
         Ok(Self {
             st,
+            unit_st,
             prog,
             lanes,
             config: config.clone(),
@@ -245,10 +258,17 @@ impl Hardware {
         crate::reference::reference_of(points, self.config.params.d_thr)
     }
 
+    /// The clocked unit's resolved design: [`Self::statics`]'s, or the loadable unit's
+    /// under `--rom-ports`.
+    pub(crate) fn unit_statics(&self) -> &Arc<Static> {
+        &self.unit_st
+    }
+
     /// A cycle-accurate unit just after reset, its ROMs holding zeros.
     pub fn unit(&self) -> Unit {
         Unit {
-            m: Machine::new(self.st.clone()),
+            ports: clocked::Ports::default(),
+            m: Machine::new(self.unit_st.clone()),
             cycles: Cycles::default(),
             format: self.arith.config().format,
             ids: self.ids,

@@ -45,6 +45,8 @@ fn accumulator(latency: u32) -> Machine {
         constants: vec!["ONE"],
         children: vec![],
         done_state: 0,
+        reset_state: 0,
+        rom_ports: false,
         gated: false,
         cfg_names: vec![],
     };

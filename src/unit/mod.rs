@@ -84,7 +84,7 @@ pub(crate) fn generated_lanes_text() -> String {
 }
 
 pub use crate::arith::{ArithConfig, Backend, Conditioning, Format, Rounding};
-pub use clocked::Unit;
+pub use clocked::{PortError, ROM_PORTS, Unit};
 pub use config::{
     Config, ConfigError, Latencies, Params, RomCoordinates, SigmaMode, StartVector, StopRule,
 };

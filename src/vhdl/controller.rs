@@ -1,7 +1,7 @@
 //! A block's controller entity: one state machine whose states are the rows of the design
 //! table, in the table's order.
 //!
-//! The state register is reset asynchronously to S0 by RESET and otherwise takes the next
+//! The state register is reset asynchronously to S0 (IDLE in the loadable unit) by RESET and otherwise takes the next
 //! state on the rising edge of CLOCK. The next state follows each row's transition (a
 //! wait stays until the comparator on its counter reads '1', a child wait until the
 //! child's DONE); a gated block (a child) goes to S0 whenever its START is low. The
@@ -80,7 +80,7 @@ pub(crate) fn emit(b: &Block, header: &str) -> Result<String, VhdlError> {
         "  signal CURRENT_STATE : STATE_TYPE := {};\n  signal NEXT_STATE : STATE_TYPE;\n  \
          -- The row number of CURRENT_STATE, for VCD files and waveform viewers.\n  \
          signal STATE : {};\nbegin\n",
-        lits[0],
+        lits[d.reset_state as usize],
         super::slv(bits)
     );
     let _ = writeln!(
@@ -92,7 +92,7 @@ pub(crate) fn emit(b: &Block, header: &str) -> Result<String, VhdlError> {
         "  STATE_REGISTER : process (CLOCK, RESET)\n  begin\n    if RESET = '1' then\n      \
          CURRENT_STATE <= {};\n    elsif rising_edge(CLOCK) then\n      CURRENT_STATE <= NEXT_STATE;\n    \
          end if;\n  end process STATE_REGISTER;\n",
-        lits[0]
+        lits[d.reset_state as usize]
     );
     // Next state.
     let mut sens = vec!["CURRENT_STATE".to_string()];

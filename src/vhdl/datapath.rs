@@ -20,6 +20,18 @@ use crate::blocks::{CMP_EQ, CounterN, comparator_name};
 use crate::unit::engine::{Design, MuxIn, MuxSpec, Src, StatusExpr};
 use crate::vectors::ROMS;
 
+/// The write port of the loadable unit's ROMs (`--rom-ports`): `ROM_WE`, `ROM_ADDR`,
+/// `ROM_X`, `ROM_Y`, `ROM_Z`, inputs of the datapath and of the top entity.
+pub(crate) fn rom_write_ports() -> Vec<(String, &'static str, String)> {
+    vec![
+        ("ROM_WE".into(), "in", "std_logic".into()),
+        ("ROM_ADDR".into(), "in", slv(4)),
+        ("ROM_X".into(), "in", slv(32)),
+        ("ROM_Y".into(), "in", slv(32)),
+        ("ROM_Z".into(), "in", slv(32)),
+    ]
+}
+
 /// The ROM axes (0 = ROMx, 1 = ROMy, 2 = ROMz) a design reads, in order.
 pub(crate) fn rom_axes(d: &Design) -> Vec<u8> {
     let mut v: Vec<u8> = super::sources(d)
@@ -104,10 +116,17 @@ pub(crate) fn emit(b: &Block, blocks: &[Block], header: &str) -> Result<String, 
             d.name
         )));
     }
-    let generics: Vec<String> = axes
-        .iter()
-        .map(|&ax| format!("{}_CONTENTS", ROMS[ax as usize].0))
-        .collect();
+    let generics: Vec<String> = if d.rom_ports {
+        // The loadable unit: the ROMs' write port instead of their contents.
+        for p in rom_write_ports() {
+            ports.push(p);
+        }
+        Vec::new()
+    } else {
+        axes.iter()
+            .map(|&ax| format!("{}_CONTENTS", ROMS[ax as usize].0))
+            .collect()
+    };
     for g in &generics {
         net.region.declare(g)?;
     }
@@ -616,6 +635,14 @@ impl Net<'_> {
                         d.cfg_names[bit],
                         mux_input(&d, d1),
                         mux_input(&d, d2)
+                    );
+                }
+                Src::Rom(ax, c) if d.rom_ports => {
+                    let a = self.counter_address(&d, c, &label)?;
+                    let port = rom_write_ports()[2 + ax as usize].0.clone();
+                    let _ = writeln!(
+                        self.body,
+                        "  {label} : entity work.ROM9_PORTS\n    port map (Clk => CLOCK, We => ROM_WE, WAddress => ROM_ADDR, D => {port},\n              Address => {a}, Q => {out});"
                     );
                 }
                 Src::Rom(ax, c) => {

@@ -110,7 +110,7 @@ pub fn emit(hw: &Hardware) -> Result<Vec<GeneratedFile>, VhdlError> {
                 .into(),
         ));
     }
-    let top = hw.statics();
+    let top = hw.unit_statics();
     let blocks = collect(top)?;
     let header = header(hw);
     let mut files: Vec<GeneratedFile> = blocks::files()
@@ -149,7 +149,8 @@ pub fn emit(hw: &Hardware) -> Result<Vec<GeneratedFile>, VhdlError> {
             path: format!("{lower}_states.txt"),
             contents: translate_file(&b.st.design),
         });
-        if b.is_top {
+        // The loadable unit has no ROM contents to fix.
+        if b.is_top && !b.design().rom_ports {
             files.push(GeneratedFile {
                 path: format!("{SYNTH_TOP}.vhd"),
                 contents: synth_top(b, &header),
@@ -557,7 +558,10 @@ fn join(b: &Block, region: &mut names::Region) -> Result<(String, String), VhdlE
         let n = d.counters[c as usize].name;
         dp_extra.push((format!("{n}_Q"), format!("{n}_Q")));
     }
-    let generics = if b.is_top {
+    if d.rom_ports {
+        dp_map.extend(datapath::rom_write_ports().into_iter().map(|p| p.0));
+    }
+    let generics = if b.is_top && !d.rom_ports {
         datapath::rom_axes(d)
             .iter()
             .map(|&ax| {
@@ -723,17 +727,26 @@ fn wrapped(items: &[String], indent: usize, width: usize) -> String {
 fn top_entity(b: &Block, header: &str) -> Result<String, VhdlError> {
     let d = b.design();
     let mut region = names::Region::new(format!("entity {TOP_ENTITY}"));
-    let generics: Vec<String> = datapath::rom_axes(d)
-        .iter()
-        .map(|&ax| crate::vectors::ROMS[ax as usize].0.to_string())
-        .collect();
+    let generics: Vec<String> = if d.rom_ports {
+        Vec::new()
+    } else {
+        datapath::rom_axes(d)
+            .iter()
+            .map(|&ax| crate::vectors::ROMS[ax as usize].0.to_string())
+            .collect()
+    };
     for g in &generics {
         region.declare(g)?;
     }
     let k_cnt = d.counter_id("K_CNT").expect("collect checked K_CNT");
     let n_cnt = d.counter_id("N_CNT").expect("collect checked N_CNT");
     let cbits = b.st.counter_bits();
-    let ports = top_ports();
+    let mut ports = top_ports();
+    if d.rom_ports {
+        // The loadable unit's ports, in the order its bench drives them.
+        ports.extend(datapath::rom_write_ports());
+        ports.push((start_name(d).into(), "in", "std_logic".into()));
+    }
     for p in &ports {
         region.declare(&p.0)?;
     }
@@ -760,22 +773,39 @@ fn top_entity(b: &Block, header: &str) -> Result<String, VhdlError> {
          \x20           else (others => '0');\n"
     );
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        "-- {TOP_ENTITY}: the normal-estimation unit (thesis 4.3.3), its datapath and\n\
-         -- controller joined through the NE1 interface (CLOCK, RESET), with the ROM\n\
-         -- contents as generics."
-    );
+    if d.rom_ports {
+        let _ = writeln!(
+            s,
+            "-- {TOP_ENTITY}: the normal-estimation unit (thesis 4.3.3), its datapath and\n\
+             -- controller joined through the NE1 interface (CLOCK, RESET), its ROMs loaded\n\
+             -- through ROM_WE, ROM_ADDR, ROM_X, ROM_Y, ROM_Z and each run begun by START\n\
+             -- (--rom-ports; the cycle convention is in hdl/README.md)."
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "-- {TOP_ENTITY}: the normal-estimation unit (thesis 4.3.3), its datapath and\n\
+             -- controller joined through the NE1 interface (CLOCK, RESET), with the ROM\n\
+             -- contents as generics."
+        );
+    }
     s.push_str(header);
-    let gens = generics
-        .iter()
-        .map(|g| format!("    {g} : ROM_ARRAY"))
-        .collect::<Vec<_>>()
-        .join(";\n");
+    let gens = if generics.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "  generic (\n{}\n  );\n",
+            generics
+                .iter()
+                .map(|g| format!("    {g} : ROM_ARRAY"))
+                .collect::<Vec<_>>()
+                .join(";\n")
+        )
+    };
     let _ = write!(
         s,
         "\nlibrary ieee;\nuse ieee.std_logic_1164.all;\nuse ieee.numeric_std.all;\nuse work.normal_rtl_types.all;\n\n\
-         entity {TOP_ENTITY} is\n  generic (\n{gens}\n  );\n  port (\n{}\n  );\nend entity {TOP_ENTITY};\n\n\
+         entity {TOP_ENTITY} is\n{gens}  port (\n{}\n  );\nend entity {TOP_ENTITY};\n\n\
          architecture structure of {TOP_ENTITY} is\n{decls}begin\n{body}end architecture structure;\n",
         port_list(&ports)
     );

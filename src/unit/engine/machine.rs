@@ -570,9 +570,10 @@ fn counter_bits_for(base: u32, max_target: u32) -> u32 {
 }
 
 impl Machine {
-    /// A machine just after reset, in state S0.
+    /// A machine just after reset, in its reset state (S0, or IDLE under `--rom-ports`).
     pub fn new(st: Arc<Static>) -> Self {
         let design = &st.design;
+        let reset_state = design.reset_state;
         let regs = design.regs.iter().map(|r| RegN::new(r.bits)).collect();
         let cores = design
             .cores
@@ -606,7 +607,7 @@ impl Machine {
             regs,
             cores,
             counters,
-            state: 0,
+            state: reset_state,
             children,
             roms: [Rom9::default(); 3],
             inputs: vec![0; n_inputs],
@@ -634,10 +635,11 @@ impl Machine {
         &self.st.arith
     }
 
-    /// Asynchronous reset: the controller goes to S0 and every IP pipeline empties.
+    /// Asynchronous reset: the controller goes to its reset state (S0, or IDLE under
+    /// `--rom-ports`) and every IP pipeline empties.
     /// Registers and counters are cleared by S0 on the next edge.
     pub fn areset(&mut self) {
-        self.state = 0;
+        self.state = self.st.design.reset_state;
         self.idle = false;
         for c in &mut self.cores {
             c.areset();

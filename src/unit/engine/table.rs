@@ -355,8 +355,13 @@ pub struct Design {
     pub counters: Vec<CounterSpec>,
     /// Status signals.
     pub statuses: Vec<StatusSpec>,
-    /// Controller states; state 0 is S0, entered on reset.
+    /// Controller states; state 0 is S0.
     pub states: Vec<StateSpec>,
+    /// The state RESET enters: S0, or IDLE in a unit whose ROMs are written through ports.
+    pub reset_state: u16,
+    /// Whether ROMx, ROMy and ROMz are memories written through the ports `ROM_WE`,
+    /// `ROM_ADDR`, `ROM_X`, `ROM_Y`, `ROM_Z` (`--rom-ports`) rather than constants.
+    pub rom_ports: bool,
     /// Multiplexers selected by control signals, indexed by `Src::Mux`.
     pub muxes: Vec<MuxSpec>,
     /// Names of the constants, indexed by `Src::Const`.

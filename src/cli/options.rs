@@ -99,9 +99,6 @@ pub enum StartVectorArg {
     Data,
 }
 
-/// The names of the latency kinds, as `--latency` takes them.
-pub const LATENCY_KINDS: [&str; 7] = normal_rtl::ip::LATENCY_NAMES;
-
 /// One `--latency` value: kind or instance names with their cycles, in order.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
 pub struct LatencySet(pub Vec<(String, u32)>);
@@ -110,20 +107,7 @@ impl LatencySet {
     /// Applies the set to a configuration: a kind name sets that kind's latency, any other
     /// name is an IP core instance's override (checked by `Hardware::new`).
     pub fn apply(&self, c: &mut Config) {
-        let l = &mut c.latencies;
-        for (name, v) in &self.0 {
-            let v = *v;
-            match name.as_str() {
-                "add" => l.add = v,
-                "sub" => l.sub = v,
-                "mul" => l.mul = v,
-                "div" => l.div = v,
-                "cmp" => l.cmp = v,
-                "sqrt" => l.sqrt = v,
-                "abs" => l.abs = v,
-                _ => l.overrides.push((name.clone(), v)),
-            }
-        }
+        normal_rtl::unit::apply_latency(&self.0, c);
     }
 }
 
@@ -137,47 +121,12 @@ impl std::fmt::Display for LatencySet {
 /// Parses `NAME=CYCLES[,NAME=CYCLES...]`. A name given twice is refused: the set is one
 /// configuration, and the second value would silently win (a grid repeats the flag).
 pub fn parse_latency(s: &str) -> Result<LatencySet, String> {
-    let mut set: Vec<(String, u32)> = Vec::new();
-    for part in s.split(',') {
-        let part = part.trim();
-        let Some((name, cycles)) = part.split_once('=') else {
-            return Err(format!(
-                "{part:?} is not NAME=CYCLES (a kind, {}, or an IP core instance such as \
-                 DIV4_1)",
-                LATENCY_KINDS.join(", ")
-            ));
-        };
-        let name = name.trim();
-        if name.is_empty() {
-            return Err(format!("{part:?} names no kind or instance"));
-        }
-        let cycles: u32 = cycles
-            .trim()
-            .parse()
-            .map_err(|_| format!("{part:?}: {:?} is not a whole number of cycles", cycles))?;
-        if let Some((_, first)) = set.iter().find(|(n, _)| n == name) {
-            return Err(format!(
-                "{s:?} names {name} twice ({name}={first} and {name}={cycles}): one --latency \
-                 set is one configuration; for a grid of explore, repeat the flag: \
-                 --latency {name}={first} --latency {name}={cycles}"
-            ));
-        }
-        set.push((name.to_string(), cycles));
-    }
-    Ok(LatencySet(set))
+    normal_rtl::unit::parse_latency(s).map(LatencySet)
 }
 
 /// Parses `X,Y,Z`.
 pub fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|t| t.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| format!("{s:?} is not three numbers X,Y,Z"))?;
-    match v[..] {
-        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok([x, y, z]),
-        _ => Err(format!("{s:?} is not three finite numbers X,Y,Z")),
-    }
+    normal_rtl::unit::parse_vec3(s)
 }
 
 /// The unit's configuration options: one value each. Hyphenated values are accepted, so
@@ -676,6 +625,51 @@ mod tests {
         assert_eq!(c.latencies.overrides, [("DIV4_1".to_string(), 20)]);
         // Nothing given: the thesis.
         assert_eq!(UnitArgs::default().config(None), Config::default());
+    }
+
+    /// The library's parser of options by name (the C ABI's and the Python package's)
+    /// knows the same names as the command line and reads them to the same
+    /// configuration.
+    #[test]
+    fn the_library_takes_the_same_options_as_the_command_line() {
+        let mut lib: Vec<String> = normal_rtl::unit::OPTION_NAMES
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        lib.sort();
+        assert_eq!(longs(UnitArgs::augment_args(Command::new("one"))), lib);
+        let pairs = [
+            ("stop-rule", "absolute"),
+            ("d-thr", "0.05"),
+            ("sigma", "-0.017"),
+            ("sigma-mode", "trace"),
+            ("delta", "0.01"),
+            ("n-max", "40"),
+            ("constant-1", "0.11"),
+            ("ev0", "1,0,0"),
+            ("latency", "add=3,DIV4_1=20"),
+            ("latency", "add=4,abs=2"),
+            ("backend", "softfloat"),
+            ("format", "bfloat16"),
+            ("rounding", "toward-zero"),
+            ("conditioning", "ieee"),
+            ("rom-coordinates", "relative"),
+            ("rom-scale", "5"),
+            ("start-vector", "data"),
+        ];
+        let mut argv = vec!["x".to_string()];
+        for (n, v) in pairs {
+            argv.push(format!("--{n}"));
+            argv.push(v.to_string());
+        }
+        argv.push("--rom-ports".into());
+        let cli = One::try_parse_from(&argv).unwrap().unit.config(None);
+        let lib = normal_rtl::unit::config_from_options(
+            pairs.into_iter().chain([("rom_ports", "true")]),
+        )
+        .unwrap();
+        assert_eq!(lib, cli);
+        assert!(cli.params.rom_ports && cli.params.rom_scale_log2 == Some(5));
     }
 
     #[test]

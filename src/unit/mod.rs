@@ -55,6 +55,7 @@ mod latency;
 #[cfg(test)]
 mod machine_tests;
 pub(crate) mod names;
+mod options;
 mod output;
 mod periodic;
 #[cfg(any(test, feature = "regen"))]
@@ -92,6 +93,9 @@ pub use engine::Phase;
 pub use hardware::Hardware;
 pub use latency::LatencyFormula;
 pub use names::{Name, NameError, NameKind};
+pub use options::{
+    OPTION_NAMES, apply_latency, config_from_options, parse_latency, parse_vec3,
+};
 pub use output::{Cycles, Output, Status, Timeout};
 pub use states::{state_diagrams_dot, state_table_markdown};
 pub use untimed::{Executor, UntimedModel};

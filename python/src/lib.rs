@@ -50,6 +50,9 @@ fn option_text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
     Ok(vec![v.str()?.to_string()])
 }
 
+/// A point as Python sees it.
+type Point = (f32, f32, f32);
+
 /// Nine points from a Python sequence of nine (x, y, z).
 fn points_of(points: &Bound<'_, PyAny>) -> PyResult<[[f32; 3]; 9]> {
     let rows: Vec<Bound<'_, PyAny>> = points
@@ -337,7 +340,7 @@ impl Unit {
 /// The test neighbourhoods of thesis 5.2 as (id, points): regions 1 to 4, region 2 both as
 /// printed and as the text says.
 #[pyfunction]
-fn thesis_regions() -> Vec<(&'static str, Vec<(f32, f32, f32)>)> {
+fn thesis_regions() -> Vec<(&'static str, Vec<Point>)> {
     model::thesis::regions()
         .iter()
         .map(|r| (r.id, r.points.iter().map(|p| (p[0], p[1], p[2])).collect()))
@@ -355,7 +358,9 @@ fn normal_rtl(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("Error", m.py().get_type::<Error>())?;
     m.add(
         "OPTION_NAMES",
-        model::unit::OPTION_NAMES.map(|n| n.replace('-', "_")).to_vec(),
+        model::unit::OPTION_NAMES
+            .map(|n| n.replace('-', "_"))
+            .to_vec(),
     )?;
     Ok(())
 }

@@ -664,10 +664,9 @@ mod tests {
         }
         argv.push("--rom-ports".into());
         let cli = One::try_parse_from(&argv).unwrap().unit.config(None);
-        let lib = normal_rtl::unit::config_from_options(
-            pairs.into_iter().chain([("rom_ports", "true")]),
-        )
-        .unwrap();
+        let lib =
+            normal_rtl::unit::config_from_options(pairs.into_iter().chain([("rom_ports", "true")]))
+                .unwrap();
         assert_eq!(lib, cli);
         assert!(cli.params.rom_ports && cli.params.rom_scale_log2 == Some(5));
     }

@@ -93,9 +93,7 @@ pub use engine::Phase;
 pub use hardware::Hardware;
 pub use latency::LatencyFormula;
 pub use names::{Name, NameError, NameKind};
-pub use options::{
-    OPTION_NAMES, apply_latency, config_from_options, parse_latency, parse_vec3,
-};
+pub use options::{OPTION_NAMES, apply_latency, config_from_options, parse_latency, parse_vec3};
 pub use output::{Cycles, Output, Status, Timeout};
 pub use states::{state_diagrams_dot, state_table_markdown};
 pub use untimed::{Executor, UntimedModel};

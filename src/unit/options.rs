@@ -105,10 +105,7 @@ fn choice<T: Copy>(
         .find(|&c| name(c) == value)
         .ok_or_else(|| {
             let all: Vec<&str> = choices.iter().map(|&c| name(c)).collect();
-            format!(
-                "--{option}: {value:?} is not one of {}",
-                all.join(", ")
-            )
+            format!("--{option}: {value:?} is not one of {}", all.join(", "))
         })
 }
 
@@ -148,12 +145,22 @@ fn set_option(c: &mut Config, option: &str, value: &str) -> Result<(), String> {
     let f = |what| number::<f64>(option, value, what);
     match option {
         "stop-rule" => {
-            p.stop_rule = choice(option, value, &[StopRule::Relative, StopRule::Absolute], StopRule::name)?
+            p.stop_rule = choice(
+                option,
+                value,
+                &[StopRule::Relative, StopRule::Absolute],
+                StopRule::name,
+            )?
         }
         "d-thr" => p.d_thr = f("a distance in metres")?,
         "sigma" => p.sigma = f("a number")?,
         "sigma-mode" => {
-            p.sigma_mode = choice(option, value, &[SigmaMode::Fixed, SigmaMode::Trace], SigmaMode::name)?
+            p.sigma_mode = choice(
+                option,
+                value,
+                &[SigmaMode::Fixed, SigmaMode::Trace],
+                SigmaMode::name,
+            )?
         }
         "delta" => p.delta = f("a number")?,
         "n-max" => p.n_max = number(option, value, "a whole number 1..=256")?,
@@ -164,8 +171,12 @@ fn set_option(c: &mut Config, option: &str, value: &str) -> Result<(), String> {
             apply_latency(&set, c);
         }
         "backend" => {
-            c.arith.backend =
-                choice(option, value, &[Backend::Native, Backend::SoftFloat], Backend::name)?
+            c.arith.backend = choice(
+                option,
+                value,
+                &[Backend::Native, Backend::SoftFloat],
+                Backend::name,
+            )?
         }
         "format" => {
             c.arith.format = choice(
@@ -180,7 +191,11 @@ fn set_option(c: &mut Config, option: &str, value: &str) -> Result<(), String> {
             c.arith.conditioning = match value {
                 "intel" => Conditioning::INTEL,
                 "ieee" => Conditioning::IEEE,
-                _ => return Err(format!("--conditioning: {value:?} is not one of intel, ieee")),
+                _ => {
+                    return Err(format!(
+                        "--conditioning: {value:?} is not one of intel, ieee"
+                    ));
+                }
             }
         }
         "rom-coordinates" => {

@@ -257,7 +257,9 @@ unsafe fn points_of(points: *const f32) -> Result<[[f32; 3]; 9], (i32, String)> 
     }
     // SAFETY: the caller passes 27 floats.
     let s = unsafe { std::slice::from_raw_parts(points, 27) };
-    Ok(std::array::from_fn(|i| [s[3 * i], s[3 * i + 1], s[3 * i + 2]]))
+    Ok(std::array::from_fn(|i| {
+        [s[3 * i], s[3 * i + 1], s[3 * i + 2]]
+    }))
 }
 
 /// The transaction: nine points (x, y, z each, ROM order 3 x row + column, centre at 4:
@@ -382,7 +384,11 @@ pub unsafe extern "C" fn nrtl_read(
 ///
 /// `unit` is null or from [`nrtl_unit_new`]; `name` is null or NUL-terminated.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn nrtl_set_port(unit: *mut NrtlUnit, name: *const c_char, value: u32) -> i32 {
+pub unsafe extern "C" fn nrtl_set_port(
+    unit: *mut NrtlUnit,
+    name: *const c_char,
+    value: u32,
+) -> i32 {
     guard(|| {
         // SAFETY: the caller passes a unit from nrtl_unit_new or null.
         let u = unsafe { unit.as_mut() }.ok_or_else(|| null("unit"))?;
@@ -443,7 +449,9 @@ struct Slot {
 static SLOTS: Mutex<Vec<Slot>> = Mutex::new(Vec::new());
 
 fn with_slot<T>(h: i32, f: impl FnOnce(&mut Slot) -> Result<T, String>) -> Result<T, String> {
-    let mut slots = SLOTS.lock().map_err(|_| "the handle table is poisoned".to_string())?;
+    let mut slots = SLOTS
+        .lock()
+        .map_err(|_| "the handle table is poisoned".to_string())?;
     let n = slots.len();
     let s = usize::try_from(h)
         .ok()
@@ -467,7 +475,9 @@ pub extern "C" fn nrtl_vhpi_new() -> i32 {
     let r = catch_unwind(|| -> Result<i32, String> {
         let hw = Hardware::new(&Config::default()).map_err(|e| e.0)?;
         let unit = hw.unit();
-        let mut slots = SLOTS.lock().map_err(|_| "the handle table is poisoned".to_string())?;
+        let mut slots = SLOTS
+            .lock()
+            .map_err(|_| "the handle table is poisoned".to_string())?;
         slots.push(Slot {
             unit: Box::new(NrtlUnit { hw, unit }),
             points: [[0.0; 3]; 9],

@@ -6,8 +6,8 @@ use std::path::Path;
 
 fn generated() -> String {
     let dir = env!("CARGO_MANIFEST_DIR");
-    let config = cbindgen::Config::from_file(Path::new(dir).join("cbindgen.toml"))
-        .expect("cbindgen.toml");
+    let config =
+        cbindgen::Config::from_file(Path::new(dir).join("cbindgen.toml")).expect("cbindgen.toml");
     let mut out = Vec::new();
     cbindgen::Builder::new()
         .with_crate(dir)
@@ -32,7 +32,13 @@ fn the_header_is_current() {
         path.display()
     );
     // Every entry point is declared (a check of the check).
-    for f in ["nrtl_unit_new", "nrtl_untimed", "nrtl_tick", "nrtl_read", "nrtl_vhpi_run"] {
+    for f in [
+        "nrtl_unit_new",
+        "nrtl_untimed",
+        "nrtl_tick",
+        "nrtl_read",
+        "nrtl_vhpi_run",
+    ] {
         assert!(want.contains(&format!(" {f}(")), "{f}");
     }
 }

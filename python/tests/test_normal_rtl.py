@@ -1,0 +1,130 @@
+"""Tests of the Python package: run with `python -m unittest discover -s python/tests` in an
+environment where `pip install ./python` was run."""
+
+import math
+import struct
+import unittest
+
+import normal_rtl
+
+
+def regions():
+    return dict(normal_rtl.thesis_regions())
+
+
+def angle_deg(a, b):
+    dot = abs(sum(x * y for x, y in zip(a, b)))
+    na = math.sqrt(sum(x * x for x in a))
+    nb = math.sqrt(sum(x * x for x in b))
+    return math.degrees(math.acos(min(1.0, dot / (na * nb))))
+
+
+class TheModel(unittest.TestCase):
+    def test_the_thesis_regions(self):
+        """Thesis 5.2: every region keeps its nine points; the normal is the f64
+        reference's within 0.01 degrees (up to sign, 5.2.3/5.2.4)."""
+        hw = normal_rtl.Hardware()
+        self.assertEqual(len(regions()), 5)
+        for name, pts in regions().items():
+            r = hw.untimed(pts)
+            ref = hw.reference(pts)
+            self.assertEqual((r.status, r.k), ("ok", 9), name)
+            self.assertEqual(ref.k, 9, name)
+            self.assertLess(angle_deg(r.normal, ref.normal), 0.01, name)
+            self.assertEqual(r.cycles, hw.cycles(r.k, r.n), name)
+
+    def test_the_stepped_unit_is_the_untimed_model(self):
+        """Thesis 5.3: the centroid is registered on the 104th edge; the clocked run ends
+        with the untimed model's bits and cycles."""
+        hw = normal_rtl.Hardware()
+        pts = regions()["3 clear green"]
+        u = hw.unit()
+        u.load_points(pts)
+        u.tick(103)
+        self.assertTrue(u.signal("LOAD_XC"))
+        u.tick()
+        mean = sum(p[0] for p in pts) / 9
+        xc = struct.unpack("<f", struct.pack("<I", u.reg("XC")))[0]
+        self.assertAlmostEqual(xc, mean, places=6)
+        self.assertEqual(u.state, "D_FETCH")
+        self.assertEqual(u.run_to_done(), hw.untimed(pts))
+        self.assertTrue(u.done)
+        names = {n for n, _, _ in u.names()}
+        self.assertIn("NORM_COMPUTATION_EV0.NORM", names)
+        self.assertIn(("XC", "register", 32), u.names())
+
+    def test_the_loadable_unit_counts_from_start(self):
+        hw = normal_rtl.Hardware(rom_ports=True)
+        plain = normal_rtl.Hardware()
+        u = hw.unit()
+        self.assertEqual(u.state, "IDLE")
+        for pts in regions().values():
+            u.set_port("ROM_WE", 1)
+            for a, (x, y, z) in enumerate(hw.rom_words(pts)):
+                u.set_port("ROM_ADDR", a)
+                u.set_port("ROM_X", x)
+                u.set_port("ROM_Y", y)
+                u.set_port("ROM_Z", z)
+                u.tick()
+            u.set_port("ROM_WE", 0)
+            u.set_port("START", 1)
+            u.tick()
+            u.set_port("START", 0)
+            self.assertFalse(u.done)
+            self.assertEqual(u.run_to_done(), plain.untimed(pts))
+
+    def test_options_take_the_command_lines_names(self):
+        pts = regions()["1 clear blue"]
+        default = normal_rtl.Hardware().untimed(pts)
+        # N_MAX = 1: one iteration at most.
+        self.assertEqual(normal_rtl.Hardware(n_max=1).untimed(pts).n, 1)
+        slow = normal_rtl.Hardware(latency={"add": 20}).untimed(pts)
+        self.assertGreater(slow.cycles, default.cycles)
+        self.assertEqual(
+            normal_rtl.Hardware(latency="add=20").untimed(pts), slow
+        )
+        half = normal_rtl.Hardware(format="binary16", rom_coordinates="relative")
+        self.assertEqual(half.untimed(pts).status, "ok")
+        self.assertEqual(
+            normal_rtl.Hardware(ev0=(1, 1, 1), stop_rule="relative").untimed(pts), default
+        )
+        self.assertIn("rom_ports", normal_rtl.OPTION_NAMES)
+
+
+class BadArguments(unittest.TestCase):
+    """Bad arguments raise normal_rtl.Error (a ValueError) with the model's message."""
+
+    def test_an_unknown_option_names_the_nearest(self):
+        with self.assertRaisesRegex(normal_rtl.Error, "no option named n-maks.*n-max"):
+            normal_rtl.Hardware(n_maks=64)
+
+    def test_a_value_out_of_range(self):
+        with self.assertRaisesRegex(normal_rtl.Error, "N_MAX must be 1..=256"):
+            normal_rtl.Hardware(n_max=999)
+        with self.assertRaisesRegex(normal_rtl.Error, "format.*binary32"):
+            normal_rtl.Hardware(format="binary64")
+        with self.assertRaisesRegex(ValueError, "d_THR"):
+            normal_rtl.Hardware(d_thr=-1)
+
+    def test_bad_points(self):
+        hw = normal_rtl.Hardware()
+        with self.assertRaisesRegex(normal_rtl.Error, "nine .x, y, z."):
+            hw.untimed([(0, 0, 0)] * 8)
+        with self.assertRaisesRegex(normal_rtl.Error, "point 2"):
+            hw.untimed([(0, 0, 0)] * 2 + [("a", 0, 0)] + [(0, 0, 0)] * 6)
+
+    def test_a_misspelt_name(self):
+        u = normal_rtl.Hardware().unit()
+        with self.assertRaisesRegex(normal_rtl.Error, "did you mean XC"):
+            u.reg("XCC")
+        with self.assertRaisesRegex(normal_rtl.Error, "--rom-ports"):
+            u.set_port("START", 1)
+
+    def test_a_unit_that_waits_for_start(self):
+        u = normal_rtl.Hardware(rom_ports=True).unit()
+        with self.assertRaisesRegex(normal_rtl.Error, "not done after"):
+            u.run_to_done(10)
+
+
+if __name__ == "__main__":
+    unittest.main()

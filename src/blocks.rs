@@ -295,7 +295,8 @@ impl BlockKind {
             BlockKind::CmpGt6 => named(&["CMP_GT_6"]),
             BlockKind::Mux2To1 => named(&["MUX_2TO1"]),
             BlockKind::Mux4To1 => named(&["MUX_4TO1"]),
-            BlockKind::Rom => named(&["ROM9", "X_ROM", "Y_ROM", "Z_ROM"]),
+            // ROM9_PORTS: the ROM made a memory of the loadable unit (--rom-ports).
+            BlockKind::Rom => named(&["ROM9", "ROM9_PORTS", "X_ROM", "Y_ROM", "Z_ROM"]),
             BlockKind::ChangeK => named(&["CHANGE_K"]),
         }
     }

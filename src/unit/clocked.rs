@@ -120,7 +120,11 @@ impl Unit {
         }
         let p = &mut self.ports;
         match name {
-            "START" => p.start = value == 1,
+            "START" => {
+                p.start = value == 1;
+                // The status START reads the port as driven now.
+                self.m.start = p.start;
+            }
             "ROM_WE" => p.rom_we = value == 1,
             "ROM_ADDR" => p.rom_addr = value,
             "ROM_X" => p.rom[0] = value,

@@ -2,7 +2,8 @@
 //! `.cargo/config.toml`).
 //!
 //! - `regen`: rewrites every committed generated file (the untimed model's kernels,
-//!   `hdl/gen/`, the IP core models, `docs/states.md`, the test vectors) and removes the
+//!   `hdl/gen/`, the IP core models, `docs/states.md`, the test vectors, the C ABI's
+//!   header) and removes the
 //!   files a family no longer writes. Run it once after a change to the design table,
 //!   then the tests.
 //!   It draws the docs' explore pictures with the binary (`cargo run --bin normal-rtl`).
@@ -28,13 +29,24 @@ fn main() -> ExitCode {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .expect("xtask/ lies in the repository");
-    let families = match normal_rtl::regen::families() {
+    let mut families = match normal_rtl::regen::families() {
         Ok(f) => f,
         Err(e) => {
             eprintln!("error: {e}");
             return ExitCode::FAILURE;
         }
     };
+    // The C ABI's header, which cbindgen writes from crates/capi (a crate the library's
+    // own families cannot build); its test checks it too.
+    families.push(normal_rtl::regen::Family {
+        name: "the C ABI's header".into(),
+        dir: "crates/capi/include".into(),
+        files: vec![normal_rtl::regen::File {
+            path: "normal_rtl.h".into(),
+            bytes: normal_rtl_capi::header().into_bytes(),
+        }],
+        owns: normal_rtl::regen::Owns::Written,
+    });
     if check {
         let stale = normal_rtl::regen::stale(root, &families);
         for s in &stale {

@@ -1,8 +1,8 @@
 //! The C ABI of normal-rtl: a configured unit created and destroyed by handle, a
 //! transaction call (nine points in, the result out), a stepping call (tick, read a
 //! thesis-named block), and error codes with a message ([`nrtl_last_error`]). The header
-//! is `include/normal_rtl.h`, which the test `tests/header.rs` regenerates with cbindgen and
-//! compares with the committed one.
+//! is `include/normal_rtl.h`, written by cbindgen (`cargo xtask regen`); the test
+//! `tests/header.rs` regenerates it and compares it with the committed one.
 //!
 //! The `nrtl_vhpi_*` functions take and return only 32-bit integers, for GHDL's VHPIDIRECT
 //! (VHDL `integer`) and SystemVerilog DPI-C (`int`), which pass no structs or strings
@@ -11,6 +11,23 @@
 //!
 //! Every function checks its pointers and never unwinds into C: a panic in the model (none
 //! is known) is caught and reported as [`NRTL_ERR_INTERNAL`].
+
+/// The C header, `include/normal_rtl.h`, as cbindgen writes it from this crate's source
+/// with `cbindgen.toml` (`cargo xtask regen` writes it; `tests/header.rs` checks it).
+#[cfg(feature = "header")]
+pub fn header() -> String {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let config = cbindgen::Config::from_file(std::path::Path::new(dir).join("cbindgen.toml"))
+        .expect("cbindgen.toml");
+    let mut out = Vec::new();
+    cbindgen::Builder::new()
+        .with_crate(dir)
+        .with_config(config)
+        .generate()
+        .expect("cbindgen reads the crate")
+        .write(&mut out);
+    String::from_utf8(out).expect("cbindgen writes UTF-8")
+}
 
 use std::cell::RefCell;
 use std::ffi::{CStr, CString, c_char};

@@ -1,6 +1,7 @@
 //! The committed C header is the one cbindgen writes from this crate's source, so that it
 //! cannot drift from the functions: this test regenerates it and compares.
-//! `NRTL_BLESS=1 cargo test -p normal-rtl-capi --test header` rewrites it after a change.
+//! `cargo xtask regen` rewrites it after a change (so does
+//! `NRTL_BLESS=1 cargo test -p normal-rtl-capi --test header`).
 
 use std::path::Path;
 
@@ -28,7 +29,7 @@ fn the_header_is_current() {
     let have = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         have == want,
-        "{} is stale: NRTL_BLESS=1 cargo test -p normal-rtl-capi --test header rewrites it",
+        "{} is stale: cargo xtask regen rewrites it",
         path.display()
     );
     // Every entry point is declared (a check of the check).

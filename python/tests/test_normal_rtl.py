@@ -1,9 +1,12 @@
 """Tests of the Python package: run with `python -m unittest discover -s python/tests` in an
 environment where `pip install ./python` was run."""
 
+import contextlib
+import io
 import math
 import struct
 import unittest
+from pathlib import Path
 
 import normal_rtl
 
@@ -124,6 +127,21 @@ class BadArguments(unittest.TestCase):
         u = normal_rtl.Hardware(rom_ports=True).unit()
         with self.assertRaisesRegex(normal_rtl.Error, "not done after"):
             u.run_to_done(10)
+
+
+class TheDocs(unittest.TestCase):
+    def test_the_worked_example_runs(self):
+        """docs/verification.md's Python example, run as the page shows it."""
+        page = Path(__file__).resolve().parents[2] / "docs" / "verification.md"
+        text = page.read_text()
+        section = text[text.index("## Python and cocotb"):]
+        start = section.index("```python\n") + len("```python\n")
+        code = section[start:section.index("```", start)]
+        self.assertIn("hw.untimed(pts)", code)
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            exec(compile(code, str(page), "exec"), {})
+        self.assertIn("did you mean XC", out.getvalue())
 
 
 if __name__ == "__main__":

@@ -757,15 +757,29 @@ fn vhdl_package(rows: &[Row], width: u32, config: &[(String, String)], origin: &
     for (k, v) in config {
         let _ = writeln!(s, "--   {k} = {v}");
     }
-    s.push_str(
-        "--\n\
-         -- X_ROM_<name>, Y_ROM_<name> and Z_ROM_<name> are the ROM contents (thesis 4.3.1.5)\n\
-         -- as the generics ROMx, ROMy and ROMz of normal_estimation take them, e.g.\n\
-         --   generic map (ROMx => X_ROM_region_1, ROMy => Y_ROM_region_1, ROMz => Z_ROM_region_1)\n\
-         -- The tables at the end index every vector by its number (its line in index.txt):\n\
-         --   generic map (ROMx => X_ROMS(i), ROMy => Y_ROMS(i), ROMz => Z_ROMS(i))\n\n\
-         library ieee;\nuse ieee.std_logic_1164.all;\n",
-    );
+    if config.iter().any(|(k, _)| k == "ROM ports") {
+        // The loadable unit (--rom-ports) takes the words through its ports.
+        s.push_str(
+            "--\n\
+             -- X_ROM_<name>, Y_ROM_<name> and Z_ROM_<name> are the ROM contents (thesis 4.3.1.5)\n\
+             -- the loadable unit takes through its ports, address a on one edge each:\n\
+             --   ROM_WE <= '1'; ROM_ADDR <= std_logic_vector(to_unsigned(a, 4));\n\
+             --   ROM_X <= X_ROMS(i)(a); ROM_Y <= Y_ROMS(i)(a); ROM_Z <= Z_ROMS(i)(a);\n\
+             -- then START for one edge; DONE rises CYCLES_<name> edges after it\n\
+             -- (hdl/tb_loadable.vhd). The tables at the end index every vector by its number.\n\n\
+             library ieee;\nuse ieee.std_logic_1164.all;\n",
+        );
+    } else {
+        s.push_str(
+            "--\n\
+             -- X_ROM_<name>, Y_ROM_<name> and Z_ROM_<name> are the ROM contents (thesis 4.3.1.5)\n\
+             -- as the generics ROMx, ROMy and ROMz of normal_estimation take them, e.g.\n\
+             --   generic map (ROMx => X_ROM_region_1, ROMy => Y_ROM_region_1, ROMz => Z_ROM_region_1)\n\
+             -- The tables at the end index every vector by its number (its line in index.txt):\n\
+             --   generic map (ROMx => X_ROMS(i), ROMy => Y_ROMS(i), ROMz => Z_ROMS(i))\n\n\
+             library ieee;\nuse ieee.std_logic_1164.all;\n",
+        );
+    }
     if width == 32 {
         // The unit's own ROM types (hdl/gen/normal_rtl_types.vhd), so that a constant of
         // this package is a generic of normal_estimation.

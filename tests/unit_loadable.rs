@@ -241,3 +241,26 @@ fn the_emitted_loadable_unit_has_the_ports() {
         .contents;
     assert!(!top.contains("ROM_WE") && top.contains("ROMx : ROM_ARRAY"));
 }
+
+/// The vectors of the loadable unit: the same ROM words and expected results and cycles as
+/// the generics unit's (the cycles counted from START), the package saying how to write
+/// them through the ports.
+#[test]
+fn the_vectors_of_the_loadable_unit() {
+    use normal_rtl::vectors::{generate, vector_set};
+    let set = vector_set();
+    let get = |hw: &Hardware, name: &str| {
+        generate(hw, &set)
+            .into_iter()
+            .find(|f| f.path == name)
+            .map(|f| f.contents)
+            .unwrap_or_else(|| panic!("no {name}"))
+    };
+    let plain = Hardware::new(&Config::default()).unwrap();
+    let hw = loadable();
+    assert_eq!(get(&hw, "expected.csv"), get(&plain, "expected.csv"));
+    let pkg = get(&hw, "rom_vectors.vhd");
+    assert!(pkg.contains("ROM_X <= X_ROMS(i)(a)"), "{}", &pkg[..2000]);
+    assert!(pkg.contains("--rom-ports"), "the header names the option");
+    assert!(!get(&plain, "rom_vectors.vhd").contains("ROM_WE"));
+}

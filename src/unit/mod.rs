@@ -55,6 +55,7 @@ mod latency;
 #[cfg(test)]
 mod machine_tests;
 pub(crate) mod names;
+mod options;
 mod output;
 mod periodic;
 #[cfg(any(test, feature = "regen"))]
@@ -84,7 +85,7 @@ pub(crate) fn generated_lanes_text() -> String {
 }
 
 pub use crate::arith::{ArithConfig, Backend, Conditioning, Format, Rounding};
-pub use clocked::Unit;
+pub use clocked::{PortError, ROM_PORTS, Unit};
 pub use config::{
     Config, ConfigError, Latencies, Params, RomCoordinates, SigmaMode, StartVector, StopRule,
 };
@@ -92,6 +93,7 @@ pub use engine::Phase;
 pub use hardware::Hardware;
 pub use latency::LatencyFormula;
 pub use names::{Name, NameError, NameKind};
+pub use options::{OPTION_NAMES, apply_latency, config_from_options, parse_latency, parse_vec3};
 pub use output::{Cycles, Output, Status, Timeout};
 pub use states::{state_diagrams_dot, state_table_markdown};
 pub use untimed::{Executor, UntimedModel};

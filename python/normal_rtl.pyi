@@ -77,6 +77,88 @@ class Hardware:
         """The ROM words (x, y, z) this configuration writes for the nine points."""
     def cycles(self, k: int, n: int) -> int:
         """The latency formula: the cycles of a run keeping k points, iterating n times."""
+    def stream(
+        self,
+        width: int,
+        height: int,
+        front_ii: int = 12,
+        trip_ii: int = 2,
+        job_fifo: int = 4,
+        queue: int = 64,
+        rob: int = 2048,
+    ) -> "Stream":
+        """The streaming unit of this configuration for width x height frames
+        (docs/stream.md)."""
+
+class PixelResult:
+    """One pixel's result as the streaming unit hands it over."""
+
+    #: NX, NY, NZ as raw bits of the configured format.
+    nx: int
+    ny: int
+    nz: int
+    #: K_CNT.
+    k: int
+    #: N_ITER.
+    n_iter: int
+    #: "ok", "border", "too_few_points", "not_converged", "non_finite" or "singular".
+    status: str
+    #: The edge on which it was handed over.
+    cycle: int
+    #: M_TUSER, M_TLAST.
+    user: bool
+    last: bool
+    #: M_TDATA, 128 bits.
+    tdata: int
+    def __eq__(self, other: object) -> bool: ...
+
+class Stream:
+    """The streaming unit of one configuration and frame size."""
+
+    def run(
+        self,
+        points: Sequence[Tuple[float, float, float]],
+        model: str = "fast",
+        gaps: float = 0.0,
+        backpressure: float = 0.0,
+        seed: int = 1,
+        clock_mhz: float = 200.0,
+    ) -> Tuple[list[PixelResult], dict]:
+        """A frame (raster order) on the "fast" or "clocked" model, with random S_TVALID
+        gaps and M_TREADY stalls: the results and the report (`stream --json`'s keys)."""
+    def unit(self) -> "StreamUnit":
+        """The clocked model just after reset."""
+
+class StreamUnit:
+    """The streaming unit's clocked model, one rising edge at a time."""
+
+    def tick(self) -> Optional[PixelResult]:
+        """One rising edge; the result handed over on it, if any."""
+    def reset(self) -> None:
+        """RESET: every buffer empty, the edge count back to 0."""
+    def set_input(
+        self,
+        valid: bool,
+        x: float = 0.0,
+        y: float = 0.0,
+        z: float = 0.0,
+        user: bool = False,
+        last: bool = False,
+    ) -> None:
+        """S_TVALID, S_TDATA's x, y, z, S_TUSER and S_TLAST for the next edge."""
+    m_tready: bool
+    def value(self, name: str) -> int:
+        """A name's value now, up to 128 bits ("S_TREADY", "M_TDATA", "ADD1_q")."""
+    def signal(self, name: str) -> bool:
+        """A one-bit name's value now."""
+    def names(self) -> list[Tuple[str, str, int]]:
+        """Every name the lookups take, as (name, kind, width)."""
+    @property
+    def cycle(self) -> int:
+        """Rising edges since reset."""
+    @property
+    def finished(self) -> bool:
+        """Whether every result of the frame has been handed over."""
 
 class Unit:
     """The cycle-accurate unit, one rising clock edge at a time."""

@@ -243,6 +243,234 @@ impl Hardware {
     fn cycles(&self, k: u32, n: u32) -> u64 {
         self.hw.latency().cycles(k, n)
     }
+
+    /// The streaming unit of this configuration for frames of width x height
+    /// (docs/stream.md): a neighbourhood enters the front every front_ii cycles, a trip
+    /// of the iteration every trip_ii.
+    #[pyo3(signature = (width, height, front_ii = 12, trip_ii = 2, job_fifo = 4, queue = 64, rob = 2048))]
+    #[allow(clippy::too_many_arguments)]
+    fn stream(
+        &self,
+        width: usize,
+        height: usize,
+        front_ii: u32,
+        trip_ii: u32,
+        job_fifo: usize,
+        queue: usize,
+        rob: usize,
+    ) -> PyResult<Stream> {
+        let mut p = model::stream::StreamParams::for_frame(width, height);
+        (p.front_ii, p.trip_ii, p.job_fifo, p.queue, p.rob) =
+            (front_ii, trip_ii, job_fifo, queue, rob);
+        let s = model::stream::Stream::new(&self.hw, &p).map_err(err)?;
+        Ok(Stream { s })
+    }
+}
+
+/// One pixel's result as the streaming unit hands it over (M_TDATA, M_TUSER, M_TLAST).
+#[pyclass(module = "normal_rtl", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PixelResult {
+    /// NX as raw bits of the configured format.
+    #[pyo3(get)]
+    nx: u32,
+    /// NY.
+    #[pyo3(get)]
+    ny: u32,
+    /// NZ.
+    #[pyo3(get)]
+    nz: u32,
+    /// K_CNT.
+    #[pyo3(get)]
+    k: u32,
+    /// N_ITER.
+    #[pyo3(get)]
+    n_iter: u32,
+    /// "ok", "border", "too_few_points", "not_converged", "non_finite" or "singular".
+    #[pyo3(get)]
+    status: &'static str,
+    /// The edge on which it was handed over.
+    #[pyo3(get)]
+    cycle: u64,
+    /// M_TUSER: the frame's first pixel.
+    #[pyo3(get)]
+    user: bool,
+    /// M_TLAST: a line's last pixel.
+    #[pyo3(get)]
+    last: bool,
+    /// M_TDATA as one 128-bit integer.
+    #[pyo3(get)]
+    tdata: u128,
+}
+
+impl From<model::stream::PixelResult> for PixelResult {
+    fn from(r: model::stream::PixelResult) -> Self {
+        let tdata = r
+            .tdata()
+            .iter()
+            .enumerate()
+            .map(|(i, &w)| u128::from(w) << (32 * i))
+            .sum();
+        Self {
+            nx: r.normal_bits[0],
+            ny: r.normal_bits[1],
+            nz: r.normal_bits[2],
+            k: r.k,
+            n_iter: r.n_iter,
+            status: r.status.name(),
+            cycle: r.cycle,
+            user: r.user,
+            last: r.last,
+            tdata,
+        }
+    }
+}
+
+#[pymethods]
+impl PixelResult {
+    fn __repr__(&self) -> String {
+        format!(
+            "PixelResult(status={:?}, nx=0x{:08X}, ny=0x{:08X}, nz=0x{:08X}, k={}, n_iter={}, cycle={})",
+            self.status, self.nx, self.ny, self.nz, self.k, self.n_iter, self.cycle
+        )
+    }
+}
+
+/// The streaming unit of one configuration and frame size.
+#[pyclass(module = "normal_rtl", frozen)]
+pub struct Stream {
+    s: model::stream::Stream,
+}
+
+fn frame_of(
+    s: &model::stream::Stream,
+    points: &Bound<'_, PyAny>,
+) -> PyResult<model::stream::Frame> {
+    let (w, h) = (s.params.width, s.params.height);
+    let pts: Vec<(f32, f32, f32)> = points
+        .extract()
+        .map_err(|_| err("points must be a sequence of (x, y, z), line after line"))?;
+    if pts.len() != w * h {
+        return Err(err(format!(
+            "a {w} x {h} frame has {} points, not {}",
+            w * h,
+            pts.len()
+        )));
+    }
+    Ok(model::stream::Frame {
+        width: w,
+        height: h,
+        points: pts.into_iter().map(|(x, y, z)| [x, y, z]).collect(),
+    })
+}
+
+#[pymethods]
+impl Stream {
+    /// Runs a frame (width x height (x, y, z) in raster order) on the fast or the clocked
+    /// model, with random S_TVALID gaps and M_TREADY stalls of the given probabilities:
+    /// the results in raster order, and the report as a dict (`stream --json`'s keys).
+    #[pyo3(signature = (points, model = "fast", gaps = 0.0, backpressure = 0.0, seed = 1, clock_mhz = 200.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn run<'py>(
+        &self,
+        py: Python<'py>,
+        points: &Bound<'py, PyAny>,
+        model: &str,
+        gaps: f64,
+        backpressure: f64,
+        seed: u64,
+        clock_mhz: f64,
+    ) -> PyResult<(Vec<PixelResult>, Bound<'py, PyAny>)> {
+        let frame = frame_of(&self.s, points)?;
+        for (name, p) in [("gaps", gaps), ("backpressure", backpressure)] {
+            if !(0.0..1.0).contains(&p) {
+                return Err(err(format!("{name} {p}: a probability in [0, 1)")));
+            }
+        }
+        let mut drive = model::stream::Drive::random(seed, gaps, backpressure);
+        let run = match model {
+            "fast" => model::stream::run_fast(&self.s, &frame, &mut drive),
+            "clocked" => model::stream::StreamUnit::run_frame(&self.s, &frame, &mut drive),
+            m => return Err(err(format!("model {m:?}: \"fast\" or \"clocked\""))),
+        };
+        let report = py
+            .import("json")?
+            .call_method1("loads", (run.report.to_json(clock_mhz).to_string(),))?;
+        Ok((run.results.into_iter().map(Into::into).collect(), report))
+    }
+
+    /// The clocked model just after reset, to drive edge by edge.
+    fn unit(&self) -> StreamUnit {
+        StreamUnit {
+            u: model::stream::StreamUnit::new(&self.s),
+        }
+    }
+}
+
+/// The streaming unit's clocked model, stepped one rising edge at a time.
+#[pyclass(module = "normal_rtl")]
+pub struct StreamUnit {
+    u: model::stream::StreamUnit,
+}
+
+#[pymethods]
+impl StreamUnit {
+    /// One rising edge; the result handed over on it, if any.
+    fn tick(&mut self) -> Option<PixelResult> {
+        self.u.tick().map(Into::into)
+    }
+
+    /// RESET: every buffer empty, the edge count back to 0.
+    fn reset(&mut self) {
+        self.u.reset();
+    }
+
+    /// Drives the input side for the next edge: S_TVALID, S_TDATA's x, y, z, S_TUSER and
+    /// S_TLAST.
+    #[pyo3(signature = (valid, x = 0.0, y = 0.0, z = 0.0, user = false, last = false))]
+    fn set_input(&mut self, valid: bool, x: f32, y: f32, z: f32, user: bool, last: bool) {
+        self.u.s_tvalid = valid;
+        self.u.s_tdata = [x, y, z].map(f32::to_bits);
+        self.u.s_tuser = user;
+        self.u.s_tlast = last;
+    }
+
+    /// M_TREADY for the next edge.
+    #[setter]
+    fn set_m_tready(&mut self, ready: bool) {
+        self.u.m_tready = ready;
+    }
+
+    /// A name's value now (up to 128 bits: "S_TREADY", "M_TDATA", "ADD1_q", "SLOTS_BUSY").
+    fn value(&self, name: &str) -> PyResult<u128> {
+        self.u.value(name).map_err(err)
+    }
+
+    /// A one-bit name's value now.
+    fn signal(&self, name: &str) -> PyResult<bool> {
+        self.u.signal(name).map_err(err)
+    }
+
+    /// Every name the lookups take, as (name, kind, width).
+    fn names(&self) -> Vec<(String, &'static str, u32)> {
+        self.u
+            .names()
+            .into_iter()
+            .map(|n| (n.name, n.kind.noun(), n.width))
+            .collect()
+    }
+
+    /// Rising edges since reset.
+    #[getter]
+    fn cycle(&self) -> u64 {
+        self.u.cycle()
+    }
+
+    /// Whether every result of the frame has been handed over.
+    #[getter]
+    fn finished(&self) -> bool {
+        self.u.finished()
+    }
 }
 
 /// The cycle-accurate unit, stepped one rising edge at a time.
@@ -353,6 +581,9 @@ fn normal_rtl(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(thesis_regions, m)?)?;
     m.add_class::<Hardware>()?;
     m.add_class::<Unit>()?;
+    m.add_class::<Stream>()?;
+    m.add_class::<StreamUnit>()?;
+    m.add_class::<PixelResult>()?;
     m.add_class::<Result>()?;
     m.add_class::<Reference>()?;
     m.add("Error", m.py().get_type::<Error>())?;

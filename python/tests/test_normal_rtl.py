@@ -144,5 +144,87 @@ class TheDocs(unittest.TestCase):
         self.assertIn("did you mean XC", out.getvalue())
 
 
+class TheStreamingUnit(unittest.TestCase):
+    """The streaming unit (docs/stream.md) against the thesis unit, from Python."""
+
+    W, H = 7, 6
+
+    def frame(self):
+        pts = []
+        for r in range(self.H):
+            for c in range(self.W):
+                z = 1.0 + 0.05 * c + 0.02 * r + (0.4 if (r, c) == (2, 4) else 0.0)
+                pts.append((0.1 * c, 0.1 * r, z))
+        pts[self.W + 1] = (float("nan"), 0.0, 1.0)
+        return pts
+
+    def test_every_pixel_is_the_units_and_both_models_agree(self):
+        hw = normal_rtl.Hardware()
+        s = hw.stream(self.W, self.H, rob=8, queue=40)
+        pts = self.frame()
+        fast, report = s.run(pts, gaps=0.3, backpressure=0.3, seed=3)
+        clocked, report2 = s.run(pts, model="clocked", gaps=0.3, backpressure=0.3, seed=3)
+        self.assertEqual(fast, clocked)
+        self.assertEqual(report, report2)
+        self.assertEqual(report["pixels"], self.W * self.H)
+        for key in ("frame_cycles", "fp_cores", "thesis_fp_cores", "utilisation", "buffer_bits"):
+            self.assertIn(key, report)
+        for q, res in enumerate(fast):
+            r, c = divmod(q, self.W)
+            if r in (0, self.H - 1) or c in (0, self.W - 1):
+                self.assertEqual((res.status, res.nx, res.k), ("border", 0, 0), q)
+                continue
+            hood = [pts[(r + n // 3 - 1) * self.W + c + n % 3 - 1] for n in range(9)]
+            if any(math.isnan(v) for p in hood for v in p):
+                self.assertEqual(res.status, "non_finite", q)
+                continue
+            want = hw.untimed(hood)
+            self.assertEqual(
+                (res.nx, res.ny, res.nz, res.k, res.n_iter, res.status),
+                (want.nx, want.ny, want.nz, want.k, want.n, want.status),
+                (r, c),
+            )
+            # M_TDATA's fields (docs/stream.md): NX in 31..0, K in 99..96, N_ITER in 108..100.
+            self.assertEqual(res.tdata & 0xFFFFFFFF, want.nx)
+            self.assertEqual((res.tdata >> 96) & 0xF, want.k)
+            self.assertEqual((res.tdata >> 100) & 0x1FF, want.n)
+        cycles = [res.cycle for res in fast]
+        self.assertEqual(cycles, sorted(set(cycles)))
+
+    def test_the_clocked_model_steps_and_reads_by_name(self):
+        hw = normal_rtl.Hardware()
+        pts = self.frame()
+        u = hw.stream(self.W, self.H).unit()
+        out = []
+        while not u.finished:
+            p = u.value("IN_CNT")
+            if p < len(pts):
+                u.set_input(True, *pts[p], user=p == 0, last=p % self.W == self.W - 1)
+            else:
+                u.set_input(False)
+            r = u.tick()
+            if r is not None:
+                out.append(r)
+            self.assertLess(u.cycle, 100_000)
+        fast, _ = hw.stream(self.W, self.H).run(pts)
+        self.assertEqual(out, fast)
+        self.assertIn(("EN_ADD1", "control signal", 1), u.names())
+        with self.assertRaises(normal_rtl.Error) as e:
+            u.value("SLOT_BUSY")
+        self.assertIn("SLOTS_BUSY", str(e.exception))
+
+    def test_bad_arguments_raise(self):
+        hw = normal_rtl.Hardware()
+        with self.assertRaises(normal_rtl.Error):
+            hw.stream(7, 6, front_ii=12, trip_ii=5)
+        s = hw.stream(7, 6)
+        with self.assertRaises(normal_rtl.Error):
+            s.run([(0.0, 0.0, 0.0)] * 5)
+        with self.assertRaises(normal_rtl.Error):
+            s.run(self.frame(), model="gate-level")
+        with self.assertRaises(normal_rtl.Error):
+            s.run(self.frame(), gaps=1.5)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -15,7 +15,9 @@
 #      whose data start vector is not the inverse's first column (as 3);
 #   5. the loadable unit (`normal-rtl vhdl --rom-ports`, tb_loadable): every vector of
 #      vectors/ written through the ROM ports and started by START, one after another
-#      without RESET: NX, NY, NZ, K, N_ITER and DONE's edges, counted from START.
+#      without RESET: NX, NY, NZ, K, N_ITER and DONE's edges, counted from START; and
+#      the waveforms of two vectors from RESET, writes and START included (as 3, the
+#      registers, counters and controller states).
 # The IP core models are hdl/cores/*.vhd (CORES=DIR takes them from DIR instead, e.g.
 # other simulation models with the same entities). Run from anywhere:
 #   bash hdl/cosim.sh
@@ -179,4 +181,17 @@ grep -q "tb_loadable: $vectors of $vectors vectors matched the model, 0 failed" 
 grep -o '[a-z0-9_]*: ok, DONE [0-9]* edges after START' "$work/log" | sed 's/^/    /'
 echo "cosim.sh: --rom-ports: $vectors of $vectors vectors (vectors/) loaded through the ROM ports one after another," \
     "bit-exact with the model, DONE the model's cycles after START ($(elapsed "$start") s)"
+# Waveforms of the loadable unit from RESET, the nine writes and START included, against
+# the model's (`trace --rom-ports` drives the ports as tb_loadable does): every register,
+# counter and controller state at every instant. (Not --all: the bench changes START
+# 1 ns after an edge, the model's samples show it from the edge on.)
+for name in region_1 outlier_one; do
+    i=$(($(grep -nx "$name" vectors/index.txt | cut -d: -f1) - 1))
+    start=$(now)
+    run tb_loadable -gFIRST="$i" -gLAST="$i" --vcd="$work/sim.vcd"
+    "$nrtl" trace --input vectors/neighbourhoods.txt --index "$i" --rom-ports --vcd "$work/model.vcd" >/dev/null
+    "$nrtl" vcd-diff "$work/model.vcd" "$work/sim.vcd" | sed "s/^/    $name: /"
+    echo "cosim.sh: --rom-ports: waveform of $name equal to the model's ($(elapsed "$start") s)"
+    rm -f "$work/sim.vcd" "$work/model.vcd"
+done
 echo "cosim.sh: ok"

@@ -431,17 +431,38 @@ pub fn trace_neighbourhood<W: Write>(
     out: W,
 ) -> io::Result<(Output, W)> {
     let mut unit = hw.unit();
-    unit.load_points(points);
+    if !unit.rom_ports() {
+        unit.load_points(points);
+    }
     unit.reset();
-    let bound = hw.latency().cycles(9, hw.config().params.n_max) + 1;
+    // The loadable unit's ten edges of writes and START come first.
+    let bound = hw.latency().cycles(9, hw.config().params.n_max) + 11;
     let mut tracer = Tracer::new(out, &unit)?;
     if unit.rom_ports() {
-        // The loadable unit, its ROMs loaded: START high for the first edge, so that S0
-        // runs on the second.
-        unit.set_port("START", 1).map_err(io::Error::other)?;
+        // The loadable unit as hdl/tb_loadable.vhd drives it: the nine words written
+        // through the ROM ports on edges 1 to 9, START high for edge 10, S0 on edge 11.
+        // The bench drives the inputs just after an edge, so each sample shows those
+        // driven for the next one.
+        let port =
+            |u: &mut crate::unit::Unit, n: &str, v: u32| u.set_port(n, v).map_err(io::Error::other);
+        let words = hw.rom_words(points);
+        port(&mut unit, "ROM_WE", 1)?;
+        let [xs, ys, zs] = words;
+        for (a, ((x, y), z)) in xs.into_iter().zip(ys).zip(zs).enumerate() {
+            port(&mut unit, "ROM_ADDR", a as u32)?;
+            port(&mut unit, "ROM_X", x)?;
+            port(&mut unit, "ROM_Y", y)?;
+            port(&mut unit, "ROM_Z", z)?;
+            unit.tick();
+            if a == 8 {
+                port(&mut unit, "ROM_WE", 0)?;
+                port(&mut unit, "START", 1)?;
+            }
+            tracer.sample(&unit)?;
+        }
         unit.tick();
+        port(&mut unit, "START", 0)?;
         tracer.sample(&unit)?;
-        unit.set_port("START", 0).map_err(io::Error::other)?;
     }
     while !unit.is_done() {
         if tracer.cycle() >= bound {

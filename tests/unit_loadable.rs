@@ -264,3 +264,22 @@ fn the_vectors_of_the_loadable_unit() {
     assert!(pkg.contains("--rom-ports"), "the header names the option");
     assert!(!get(&plain, "rom_vectors.vhd").contains("ROM_WE"));
 }
+
+/// `trace --rom-ports` drives the ports as hdl/tb_loadable.vhd does (nine writes on edges 1
+/// to 9, START for edge 10), so its waveform ends with DONE on edge cycles + 10
+/// (hdl/cosim.sh compares it with GHDL's).
+#[test]
+fn the_loadable_units_trace_writes_the_roms_first() {
+    let hw = loadable();
+    let pts = normal_rtl::thesis::regions()[0].points;
+    let (out, vcd) = normal_rtl::trace::trace_neighbourhood(&hw, &pts, Vec::new()).unwrap();
+    assert_eq!(out, hw.untimed(&pts));
+    let vcd = String::from_utf8(vcd).unwrap();
+    // 100 ps timescale: edge n at n * 50.
+    let last = vcd
+        .lines()
+        .filter_map(|l| l.strip_prefix('#')?.parse::<u64>().ok())
+        .max()
+        .unwrap();
+    assert_eq!(last, (out.cycles.total + 10) * 50);
+}

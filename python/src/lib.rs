@@ -50,6 +50,14 @@ fn option_text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
     Ok(vec![v.str()?.to_string()])
 }
 
+/// A unit's names as Python sees them: (name, kind, width).
+fn name_tuples(names: Vec<model::unit::Name>) -> Vec<(String, &'static str, u32)> {
+    names
+        .into_iter()
+        .map(|n| (n.name, n.kind.noun(), n.width))
+        .collect()
+}
+
 /// A point as Python sees it.
 type Point = (f32, f32, f32);
 
@@ -453,11 +461,7 @@ impl StreamUnit {
 
     /// Every name the lookups take, as (name, kind, width).
     fn names(&self) -> Vec<(String, &'static str, u32)> {
-        self.u
-            .names()
-            .into_iter()
-            .map(|n| (n.name, n.kind.noun(), n.width))
-            .collect()
+        name_tuples(self.u.names())
     }
 
     /// Rising edges since reset.
@@ -516,11 +520,7 @@ impl Unit {
 
     /// Every name the lookups take, as (name, kind, width).
     fn names(&self) -> Vec<(String, &'static str, u32)> {
-        self.u
-            .names()
-            .into_iter()
-            .map(|n| (n.name, n.kind.noun(), n.width))
-            .collect()
+        name_tuples(self.u.names())
     }
 
     /// The controller state's name.

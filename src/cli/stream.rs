@@ -11,6 +11,7 @@ use super::CliError;
 use super::cloud::{Input, PcdDataArg, PlyFormatArg, check_output};
 use super::options::UnitArgs;
 use normal_rtl::arith::OpKind;
+use normal_rtl::cloud::Neighbourhoods;
 use normal_rtl::io::cloud::{PcdData, PlyEncoding, WriteOptions, write_atomically, write_cloud};
 use normal_rtl::point::{PointNormal, PointStatus};
 use normal_rtl::stream::{
@@ -117,34 +118,16 @@ fn parse_cores(s: &str) -> Result<Cores, String> {
         .map(Cores)
 }
 
-/// The row a pixel's result gives the cloud writers, with `cloud`'s statuses: a NaN or
-/// infinite point is `invalid_point`, one in its 3 x 3 window `invalid_neighbourhood`
-/// (both read off the frame, as `cloud` does), the others the unit's; the normal in the
-/// configured format read as f32.
+/// The row a pixel's result gives the cloud writers, with `cloud`'s statuses for the
+/// pixels the unit does not run on (`Neighbourhoods::get`, which `cloud` reads them off),
+/// the unit's for the others; the normal in the configured format read as f32.
 fn point_normal(
     r: &normal_rtl::stream::PixelResult,
-    q: usize,
-    cloud: &normal_rtl::io::cloud::Cloud,
+    skipped: Option<PointStatus>,
     hw: &Hardware,
 ) -> PointNormal {
     let format = hw.arith().config().format;
-    let finite = |p: &[f32; 3]| p.iter().all(|v| v.is_finite());
-    let (w, h) = (cloud.width, cloud.height);
-    let (row, col) = (q / w, q % w);
-    let window_bad = row > 0
-        && col > 0
-        && row + 1 < h
-        && col + 1 < w
-        && (0..9).any(|n| !finite(&cloud.points[(row + n / 3 - 1) * w + col + n % 3 - 1]));
-    let status = if !finite(&cloud.points[q]) {
-        PointStatus::InvalidPoint
-    } else if r.status == StreamStatus::Border {
-        PointStatus::Border
-    } else if window_bad {
-        PointStatus::InvalidNeighbourhood
-    } else {
-        PointStatus::Unit(status_of(r.status))
-    };
+    let status = skipped.unwrap_or(PointStatus::Unit(status_of(r.status)));
     let mut p = PointNormal {
         status,
         k: r.k.min(255) as u8,
@@ -249,11 +232,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
     };
     let wall = start.elapsed().as_secs_f64();
     if let Some(out) = &a.out {
+        let hoods = Neighbourhoods::new(&cloud);
         let rows: Vec<PointNormal> = run
             .results
             .iter()
             .enumerate()
-            .map(|(q, r)| point_normal(r, q, &cloud, &hw))
+            .map(|(q, r)| point_normal(r, hoods.get(q).err(), &hw))
             .collect();
         let csv = out
             .extension()

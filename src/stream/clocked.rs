@@ -128,8 +128,6 @@ fn outputs(g: &Graph, ar: &Arith, f: Format, ctx: &mut Ctx, r: &Region) -> (bool
 }
 
 impl Oracle for Data {
-    fn input(&mut self, _p: usize) {}
-
     fn class(&mut self, q: usize) -> Class {
         let w = self.stream.params.width;
         let hood: [[f32; 3]; 9] = {
@@ -391,8 +389,7 @@ impl StreamUnit {
         } else {
             self.d.results[q % self.d.results.len()]
         };
-        r.user = q == 0;
-        r.last = q % self.flow.shape.width == self.flow.shape.width - 1;
+        (r.user, r.last) = self.d.stream.flags(q);
         Some(r)
     }
 

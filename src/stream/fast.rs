@@ -59,8 +59,7 @@ pub fn run_fast(s: &Stream, frame: &Frame, drive: &mut Drive) -> StreamRun {
         if flow.border(q) {
             continue;
         }
-        let hood: [[f32; 3]; 9] =
-            super::hood_index(w, q).map(|i| frame.points.get(i).copied().unwrap_or([0.0; 3]));
+        let hood = frame.neighbourhood(q / w, q % w);
         if s.skip(&s.roms(&hood)) {
             *c = Class::NonFinite;
         } else {
@@ -96,7 +95,9 @@ pub fn run_fast(s: &Stream, frame: &Frame, drive: &mut Drive) -> StreamRun {
             results[q].cycle = t;
         }
     }
-    s.finish(&mut results);
+    for (q, r) in results.iter_mut().enumerate() {
+        (r.user, r.last) = s.flags(q);
+    }
     let (f_ops, t_ops) = s.ops();
     let st = flow.stats;
     let issued = std::array::from_fn(|k| {

@@ -47,8 +47,6 @@ pub trait Oracle {
     fn trip_start(&mut self, slot: u32, q: usize, first: bool, t: u64);
     /// Whether pixel `q`'s trip in `slot`, entered on edge `t0`, ended its iteration.
     fn trip_done(&mut self, slot: u32, q: usize, t0: u64) -> bool;
-    /// A pixel accepted at the input (the model writes its line buffer).
-    fn input(&mut self, _p: usize) {}
 }
 
 /// The sizes the controller works with.
@@ -202,12 +200,6 @@ impl Flow {
         }
     }
 
-    /// The pixel in the front that entered on edge `t0`.
-    #[inline]
-    pub fn front_at(&self, t0: u64) -> Option<usize> {
-        self.front.iter().find(|&&(t, _)| t == t0).map(|&(_, q)| q)
-    }
-
     /// Edge `t` (from 1): the handshakes and moves of the list above.
     pub fn tick(&mut self, t: u64, s_tvalid: bool, m_tready: bool, o: &mut impl Oracle) -> Edge {
         let mut e = Edge::default();
@@ -236,7 +228,6 @@ impl Flow {
             self.stats.out_stall += 1;
         }
         if s_tvalid && s_tready {
-            o.input(self.in_cnt);
             e.input = Some(self.in_cnt);
             self.in_cnt += 1;
             self.stats.first_in.get_or_insert(t);

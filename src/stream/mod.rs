@@ -241,7 +241,7 @@ impl Frame {
 
     /// The neighbourhood of an interior pixel in ROM order (3 x row + column, centre 4).
     pub fn neighbourhood(&self, r: usize, c: usize) -> [[f32; 3]; 9] {
-        std::array::from_fn(|n| self.points[(r + n / 3 - 1) * self.width + (c + n % 3 - 1)])
+        hood_index(self.width, r * self.width + c).map(|i| self.points[i])
     }
 }
 
@@ -612,13 +612,9 @@ impl Stream {
         self.hw.rom_words(hood)
     }
 
-    /// Every edge's drive, the results' edges and flags filled in.
-    fn finish(&self, results: &mut [PixelResult]) {
-        let w = self.params.width;
-        for (q, r) in results.iter_mut().enumerate() {
-            r.user = q == 0;
-            r.last = q % w == w - 1;
-        }
+    /// `M_TUSER` and `M_TLAST` of pixel `q`'s result.
+    fn flags(&self, q: usize) -> (bool, bool) {
+        (q == 0, q % self.params.width == self.params.width - 1)
     }
 }
 

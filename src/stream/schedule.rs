@@ -103,7 +103,6 @@ fn place(
     cores: &[OpKind],
     latency: &[u32; 8],
     busy: &mut [Vec<bool>],
-    tail: u32,
 ) -> RegionSchedule {
     let g = &region.graph;
     let need = region.needed();
@@ -145,6 +144,28 @@ fn place(
         .max()
         .unwrap_or(0)
         .max(1);
+    let mut by_residue = vec![Vec::new(); ii as usize];
+    for (k, p) in ops.iter().enumerate() {
+        by_residue[(p.at % ii) as usize].push(k as u32);
+    }
+    let mut rs = RegionSchedule {
+        ii,
+        ops,
+        ready,
+        latency: latency_cycles,
+        by_residue,
+        reg_bits: 0,
+    };
+    rs.reg_bits = reg_bits(region, &rs, latency_cycles);
+    rs
+}
+
+/// The pipeline register bits of a placed region whose results are held until `end`
+/// cycles after its entry.
+fn reg_bits(region: &Region, rs: &RegionSchedule, end: u32) -> u64 {
+    let g = &region.graph;
+    let need = region.needed();
+    let (ready, ops, ii) = (&rs.ready, &rs.ops, rs.ii);
     // Lifetimes: from the cycle a word is there to its last reader (an operation's issue,
     // or the region's end for a result).
     let mut last = vec![0u32; g.nodes.len()];
@@ -159,7 +180,7 @@ fn place(
             last[j as usize] = last[j as usize].max(when);
         }
     }
-    let end = latency_cycles.max(tail);
+    let end = end.max(rs.latency);
     for &o in region
         .readout
         .iter()
@@ -169,8 +190,7 @@ fn place(
         last[o as usize] = end;
     }
     let width = |n: Node| if n.is_bool() { 1 } else { 32 };
-    let reg_bits = g
-        .nodes
+    g.nodes
         .iter()
         .enumerate()
         .filter(|&(i, n)| need[i] && !matches!(n, Node::Const(_)))
@@ -178,19 +198,7 @@ fn place(
             let life = last[i].saturating_sub(ready[i]);
             u64::from(life.div_ceil(ii)) * width(n)
         })
-        .sum();
-    let mut by_residue = vec![Vec::new(); ii as usize];
-    for (k, p) in ops.iter().enumerate() {
-        by_residue[(p.at % ii) as usize].push(k as u32);
-    }
-    RegionSchedule {
-        ii,
-        ops,
-        ready,
-        latency: latency_cycles,
-        by_residue,
-        reg_bits,
-    }
+        .sum()
 }
 
 /// Schedules a dataflow on `cores` (per kind, indexed like `OpKind::ALL`).
@@ -233,27 +241,20 @@ pub fn schedule(
         }
     }
     let mut busy_t = vec![vec![false; trip_ii as usize]; cores.len()];
-    let trip = df
+    let mut trip = df
         .trip
         .as_ref()
-        .map(|t| place(t, trip_ii, &cores, &latency, &mut busy_t, 0));
-    let (trip_period, slots) = match &trip {
-        Some(t) => {
+        .map(|t| (t, place(t, trip_ii, &cores, &latency, &mut busy_t)));
+    let (trip_period, slots) = match &mut trip {
+        Some((region, t)) => {
             let p = t.latency.div_ceil(trip_ii) * trip_ii;
+            // The trips' words wait for their slot's next turn: count them to the period.
+            t.reg_bits = reg_bits(region, t, p);
             (p, p / trip_ii)
         }
         None => (0, 0),
     };
-    // The trips' words wait for their slot's next entry: count them to the period.
-    let trip = match (trip, &df.trip) {
-        (Some(_), Some(t)) => {
-            let mut busy = vec![vec![false; trip_ii as usize]; cores.len()];
-            let s = place(t, trip_ii, &cores, &latency, &mut busy, trip_period);
-            busy_t = busy;
-            Some(s)
-        }
-        _ => None,
-    };
+    let trip = trip.map(|(_, t)| t);
     let mut busy_f: Vec<Vec<bool>> = busy_t
         .iter()
         .map(|b| {
@@ -262,7 +263,7 @@ pub fn schedule(
                 .collect()
         })
         .collect();
-    let front = place(&df.front, front_ii, &cores, &latency, &mut busy_f, 0);
+    let front = place(&df.front, front_ii, &cores, &latency, &mut busy_f);
     Ok(Schedule {
         cores,
         latency,
